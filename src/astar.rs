@@ -1,0 +1,220 @@
+//! A* on an occupancy grid (model.md §4): 8-connected, octile costs (1 and
+//! sqrt 2) and heuristic, no corner cutting (the Moving AI convention).
+
+use crate::grid::Grid;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::fmt;
+
+const SQRT2: f64 = std::f64::consts::SQRT_2;
+
+/// Why a plan could not be made.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PlanError {
+    /// The start cell is not on the map.
+    StartOffMap,
+    /// The goal cell is not on the map.
+    GoalOffMap,
+    /// The start cell is blocked.
+    StartBlocked,
+    /// The goal cell is blocked.
+    GoalBlocked,
+    /// Start and goal are not connected.
+    NoPath,
+}
+
+impl fmt::Display for PlanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            PlanError::StartOffMap => "the start is off the map",
+            PlanError::GoalOffMap => "the goal is off the map",
+            PlanError::StartBlocked => "the start is inside an obstacle (of the map inflated by the footprint)",
+            PlanError::GoalBlocked => "the goal is inside an obstacle (of the map inflated by the footprint)",
+            PlanError::NoPath => "no path connects the start to the goal",
+        })
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+/// A plan: the cells from start to goal and its octile cost in cells.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Cells (gx, gy) from start to goal, both included.
+    pub cells: Vec<(i64, i64)>,
+    /// Length in cell units (1 per straight step, sqrt 2 per diagonal step).
+    pub cost: f64,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+struct Node {
+    f: f64,
+    g: f64,
+    idx: u32,
+}
+impl Eq for Node {}
+impl Ord for Node {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // Min-heap on f; among equal f, deeper nodes (larger g) first.
+        o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g))
+    }
+}
+impl PartialOrd for Node {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// Octile distance between two cells.
+pub fn octile(dx: i64, dy: i64) -> f64 {
+    let (a, b) = (dx.unsigned_abs(), dy.unsigned_abs());
+    let (hi, lo) = if a > b { (a, b) } else { (b, a) };
+    (hi - lo) as f64 + lo as f64 * SQRT2
+}
+
+/// A reusable A* search: its buffers survive between queries on grids of the
+/// same size, so repeated planning allocates nothing.
+#[derive(Default)]
+pub struct AStar {
+    g: Vec<f64>,
+    parent: Vec<u32>,
+    stamp: Vec<u32>,
+    closed: Vec<u32>,
+    generation: u32,
+    heap: BinaryHeap<Node>,
+}
+
+impl AStar {
+    /// An empty search.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Plans from `start` to `goal` (cells) on `grid`.
+    ///
+    /// ```
+    /// use avi_playground::{astar::AStar, geometry::Vec2, grid::Grid};
+    /// let g = Grid::from_rows(&["...", ".#.", "..."], 1.0, Vec2::ZERO).unwrap();
+    /// let plan = AStar::new().plan(&g, (0, 0), (2, 2)).unwrap();
+    /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
+    /// ```
+    pub fn plan(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
+        if !grid.contains_cell(start.0, start.1) {
+            return Err(PlanError::StartOffMap);
+        }
+        if !grid.contains_cell(goal.0, goal.1) {
+            return Err(PlanError::GoalOffMap);
+        }
+        if grid.blocked(start.0, start.1) {
+            return Err(PlanError::StartBlocked);
+        }
+        if grid.blocked(goal.0, goal.1) {
+            return Err(PlanError::GoalBlocked);
+        }
+        let w = grid.width();
+        let n = w * grid.height();
+        if self.stamp.len() != n {
+            self.g = vec![0.0; n];
+            self.parent = vec![0; n];
+            self.stamp = vec![0; n];
+            self.closed = vec![0; n];
+            self.generation = 0;
+        }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.closed.iter_mut().for_each(|s| *s = 0);
+            self.generation = 1;
+        }
+        let gen = self.generation;
+        let cells = grid.cells();
+        let free = |x: i64, y: i64| {
+            x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < n / w && !cells[y as usize * w + x as usize]
+        };
+        let s = start.1 as usize * w + start.0 as usize;
+        let t = goal.1 as usize * w + goal.0 as usize;
+        self.heap.clear();
+        self.g[s] = 0.0;
+        self.stamp[s] = gen;
+        self.parent[s] = s as u32;
+        self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
+        const STEPS: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
+        while let Some(Node { g, idx, .. }) = self.heap.pop() {
+            let i = idx as usize;
+            if self.closed[i] == gen {
+                continue;
+            }
+            self.closed[i] = gen;
+            if i == t {
+                return Ok(Plan { cells: self.walk_back(s, t, w), cost: g });
+            }
+            let (x, y) = ((i % w) as i64, (i / w) as i64);
+            for &(dx, dy) in &STEPS {
+                let (nx, ny) = (x + dx, y + dy);
+                if !free(nx, ny) {
+                    continue;
+                }
+                let step = if dx != 0 && dy != 0 {
+                    // No corner cutting: both side cells must be free.
+                    if !free(x + dx, y) || !free(x, y + dy) {
+                        continue;
+                    }
+                    SQRT2
+                } else {
+                    1.0
+                };
+                let j = ny as usize * w + nx as usize;
+                if self.closed[j] == gen {
+                    continue;
+                }
+                let ng = g + step;
+                if self.stamp[j] != gen || ng < self.g[j] {
+                    self.stamp[j] = gen;
+                    self.g[j] = ng;
+                    self.parent[j] = idx;
+                    self.heap.push(Node { f: ng + octile(goal.0 - nx, goal.1 - ny), g: ng, idx: j as u32 });
+                }
+            }
+        }
+        Err(PlanError::NoPath)
+    }
+
+    fn walk_back(&self, s: usize, t: usize, w: usize) -> Vec<(i64, i64)> {
+        let mut out = vec![];
+        let mut i = t;
+        loop {
+            out.push(((i % w) as i64, (i / w) as i64));
+            if i == s {
+                break;
+            }
+            i = self.parent[i] as usize;
+        }
+        out.reverse();
+        out
+    }
+}
+
+/// One-shot convenience around [`AStar::plan`].
+pub fn astar(grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
+    AStar::new().plan(grid, start, goal)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn octile_distance() {
+        assert_eq!(octile(3, 0), 3.0);
+        assert!((octile(-2, 3) - (1.0 + 2.0 * SQRT2)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn buffers_are_reused_across_queries() {
+        let g = Grid::from_rows(&["....", "....", "...."], 1.0, crate::geometry::Vec2::ZERO).unwrap();
+        let mut a = AStar::new();
+        for _ in 0..3 {
+            assert_eq!(a.plan(&g, (0, 0), (3, 2)).unwrap().cells.len(), 4);
+        }
+    }
+}

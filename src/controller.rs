@@ -1,0 +1,177 @@
+//! The virtual impedance controllers (model.md §5): conventional (attracted to
+//! the path), goal-attracted conventional, and adaptive (reference model with
+//! gradient adaptation of K and D).
+
+use crate::geometry::Vec2;
+use crate::lidar::Scan;
+use crate::params::Params;
+use serde::{Deserialize, Serialize};
+
+/// Which controller a robot runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// Adaptive virtual impedance (Sections 3-5 of the paper).
+    Adaptive,
+    /// Conventional virtual impedance attracted to the planned path (Section 2).
+    Conventional,
+    /// Textbook virtual impedance attracted straight to the goal.
+    GoalAttracted,
+}
+
+impl ControllerKind {
+    /// The scenario-file name of the controller.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Adaptive => "adaptive",
+            ControllerKind::Conventional => "conventional",
+            ControllerKind::GoalAttracted => "goal_attracted",
+        }
+    }
+    /// Parses a scenario-file name.
+    pub fn parse(s: &str) -> Result<ControllerKind, String> {
+        match s {
+            "adaptive" => Ok(ControllerKind::Adaptive),
+            "conventional" => Ok(ControllerKind::Conventional),
+            "goal_attracted" => Ok(ControllerKind::GoalAttracted),
+            other => Err(format!("unknown controller {other:?} (expected adaptive, conventional or goal_attracted)")),
+        }
+    }
+}
+
+/// Attraction U = K (x_d - x) + D (xdot_d - xdot), Eq. (2).
+pub fn attraction(k: f64, d: f64, x_d: Vec2, xdot_d: Vec2, x: Vec2, xdot: Vec2) -> Vec2 {
+    (x_d - x) * k + (xdot_d - xdot) * d
+}
+
+/// Repulsion of Eq. (4)-(5) from every ray hit inside the security zone S,
+/// plus the optional keep-right term (beyond the paper, model.md §5.1).
+///
+/// For hit j at distance d_j along unit ray u_j, n_j = -u_j points from the
+/// hit to the robot and ddot_j = n_j . (xdot - xdot_j) is the rate of change
+/// of d_j (negative when closing), with xdot read as v_c (§5.3) and xdot_j
+/// the velocity of what the ray hit: V = sum K_e (S - d_j) n_j - D_e ddot_j n_j.
+/// *Correction*: the damping opposes the closing speed (the paper's
+/// `+ D (xdot_i - xdot_j)` feeds energy in).
+pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: Vec2) -> Vec2 {
+    let s = p.security_zone;
+    let mut f = Vec2::ZERO;
+    for (j, (&a, &d)) in scan.angles.iter().zip(&scan.ranges).enumerate() {
+        if d.is_nan() || d >= s {
+            continue;
+        }
+        let n = -Vec2::from_angle(theta + a);
+        let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(Vec2::ZERO));
+        let spring = p.obstacle_stiffness * (s - d);
+        f += n * (spring - p.obstacle_damping * ddot);
+        if p.keep_right_gain > 0.0 {
+            // n turned a quarter turn left points to the robot's right when
+            // the hit is dead ahead; weight by how frontal the hit is.
+            let frontal = libm::cos(a).max(0.0);
+            f += Vec2::new(-n.y, n.x) * (p.keep_right_gain * spring * frontal);
+        }
+    }
+    f
+}
+
+/// Adaptive state of one robot: the reference model and the adapted K, D.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Adaptation {
+    /// Adapted stiffness K.
+    pub k: f64,
+    /// Adapted damping D.
+    pub d: f64,
+    /// Reference model position x_ref.
+    pub x_ref: Vec2,
+    /// Reference model velocity xdot_ref.
+    pub v_ref: Vec2,
+    /// Last value of the cost J, Eq. (27).
+    pub cost: f64,
+}
+
+impl Adaptation {
+    /// Starts at the parameters' K and D with the reference model at `start`, at rest.
+    pub fn new(p: &Params, start: Vec2) -> Self {
+        Adaptation { k: p.stiffness, d: p.damping, x_ref: start, v_ref: Vec2::ZERO, cost: 0.0 }
+    }
+
+    /// One step of the reference model (Eq. 19-26) and of the gradient update
+    /// of K and D (Eq. 27-42), for a robot at `x` with velocity `xdot` (v_c),
+    /// reference point `x_d`, `xdot_d`, and the robot's latest `scan`.
+    pub fn update(&mut self, p: &Params, x: Vec2, xdot: Vec2, reference: (Vec2, Vec2), scan: &Scan, dt: f64) {
+        let (x_d, xdot_d) = reference;
+        // Reference model, Eq. (19) corrected: xddot_ref = w_n^2 (x_d - x_ref) + 2 zeta w_n (xdot_d - xdot_ref).
+        let wn = p.reference_omega();
+        let a_ref = (x_d - self.x_ref) * (wn * wn) + (xdot_d - self.v_ref) * (2.0 * p.reference_damping_ratio * wn);
+        self.v_ref += a_ref * dt;
+        self.x_ref += self.v_ref * dt;
+
+        // g = (X - X_ref) - lambda sum_j delta_ij (X - X_j), X = [x, xdot, y, ydot];
+        // sensed points are static (X_j has zero velocity), delta_ij = 1
+        // inside the sensing envelope R (Eq. 27-39).
+        // Only the velocity part of g is needed: dX/dK and dX/dD have no
+        // position part (Eq. 40-41).
+        let e_pos = x - self.x_ref;
+        let e_vel = xdot - self.v_ref;
+        let mut g_vel = e_vel;
+        let mut obstacle_cost = 0.0;
+        for &d in &scan.ranges {
+            if d < p.sensing_envelope {
+                g_vel = g_vel - xdot * p.obstacle_weight;
+                let dsec = p.security_distance;
+                obstacle_cost += p.obstacle_weight * (dsec * dsec - d * d);
+            }
+        }
+        self.cost = 0.5 * (e_pos.norm_sq() + e_vel.norm_sq()) + 0.5 * obstacle_cost;
+
+        // Sensitivities, Eq. (40)-(41): dX/dK = [0, -(x - x_d)/M, 0, -(y - y_d)/M],
+        // dX/dD = [0, -(xdot - xdot_d)/M, 0, -(ydot - ydot_d)/M].
+        let m = p.virtual_mass;
+        let dj_dk = g_vel.dot((x - x_d) * (-1.0 / m));
+        let dj_dd = g_vel.dot((xdot - xdot_d) * (-1.0 / m));
+        // Update, Eq. (42), clamped to the positive band.
+        self.k = (self.k - p.adaptation_rate * dj_dk).clamp(p.stiffness_min, p.stiffness_max);
+        self.d = (self.d - p.adaptation_rate * dj_dd).clamp(p.damping_min, p.damping_max);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn repulsion_is_zero_outside_security_zone() {
+        let p = Params::default();
+        let scan = Scan { angles: vec![0.0], ranges: vec![1.5], hit_velocity: vec![Vec2::ZERO] };
+        assert_eq!(repulsion(&p, 0.0, &scan, Vec2::ZERO), Vec2::ZERO);
+    }
+
+    #[test]
+    fn repulsion_pushes_away_and_damping_opposes_closing() {
+        let p = Params { keep_right_gain: 0.0, ..Params::default() };
+        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![Vec2::ZERO] };
+        let still = repulsion(&p, 0.0, &scan, Vec2::ZERO);
+        assert!(still.x < 0.0 && still.y.abs() < 1e-12);
+        let closing = repulsion(&p, 0.0, &scan, Vec2::new(0.2, 0.0));
+        assert!(closing.x < still.x, "closing speed adds repulsion");
+    }
+
+    #[test]
+    fn keep_right_turns_to_the_right() {
+        let p = Params::default();
+        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![Vec2::ZERO] };
+        let f = repulsion(&p, 0.0, &scan, Vec2::ZERO);
+        assert!(f.y < 0.0, "heading +x, the right is -y: {f:?}");
+    }
+
+    #[test]
+    fn lagging_robot_stiffens() {
+        let p = Params::default();
+        let mut a = Adaptation::new(&p, Vec2::ZERO);
+        a.x_ref = Vec2::new(1.0, 0.0);
+        a.v_ref = Vec2::new(0.2, 0.0);
+        let scan = Scan::default();
+        a.update(&p, Vec2::ZERO, Vec2::ZERO, (Vec2::new(1.0, 0.0), Vec2::new(0.15, 0.0)), &scan, 0.02);
+        assert!(a.k > p.stiffness, "K {}", a.k);
+    }
+}

@@ -1,0 +1,361 @@
+//! Occupancy grids (model.md §1): the known map the planner sees and the true
+//! world the LiDAR sees, with text and Moving AI parsing, footprint inflation
+//! and a Euclidean distance transform.
+
+use crate::geometry::Vec2;
+
+/// A binary occupancy grid. Cell (gx, gy) has gx = column from the left and
+/// gy = row from the bottom, so world y grows with gy; row 0 of a text map or
+/// image (its top row) is gy = height - 1.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grid {
+    width: usize,
+    height: usize,
+    resolution: f64,
+    origin: Vec2,
+    cells: Vec<bool>,
+}
+
+/// Largest side a grid may have, in cells (keeps memory bounded on bad input).
+pub const MAX_SIDE: usize = 4096;
+
+impl Grid {
+    /// An all-free grid; `origin` is the world position of the bottom-left corner.
+    pub fn new(width: usize, height: usize, resolution: f64, origin: Vec2) -> Result<Grid, String> {
+        if width == 0 || height == 0 {
+            return Err(format!("map size {width}x{height}: both sides must be at least 1 cell"));
+        }
+        if width > MAX_SIDE || height > MAX_SIDE {
+            return Err(format!("map size {width}x{height}: at most {MAX_SIDE} cells a side"));
+        }
+        if !(resolution.is_finite() && resolution > 0.0) {
+            return Err(format!("resolution {resolution}: must be a positive number of metres per cell"));
+        }
+        if !origin.is_finite() {
+            return Err("origin: must be two finite numbers".into());
+        }
+        Ok(Grid { width, height, resolution, origin, cells: vec![false; width * height] })
+    }
+
+    /// Parses text rows, top row first: '.', 'G', 'S' free; '#', '@', 'O', 'T', 'W' blocked.
+    pub fn from_rows<S: AsRef<str>>(rows: &[S], resolution: f64, origin: Vec2) -> Result<Grid, String> {
+        let height = rows.len();
+        if height == 0 {
+            return Err("map has no rows".into());
+        }
+        let width = rows[0].as_ref().chars().count();
+        let mut g = Grid::new(width, height, resolution, origin)?;
+        for (r, row) in rows.iter().enumerate() {
+            let row = row.as_ref();
+            let n = row.chars().count();
+            if n != width {
+                return Err(format!("row {r} has {n} cells, row 0 has {width}: all rows must be the same length"));
+            }
+            let gy = height - 1 - r;
+            for (gx, ch) in row.chars().enumerate() {
+                let blocked = match ch {
+                    '.' | 'G' | 'S' => false,
+                    '#' | '@' | 'O' | 'T' | 'W' => true,
+                    other => {
+                        return Err(format!(
+                            "row {r}, column {gx}: unknown map character {other:?} (use '.' for free, '#' for wall)"
+                        ))
+                    }
+                };
+                g.cells[gy * width + gx] = blocked;
+            }
+        }
+        Ok(g)
+    }
+
+    /// Parses a Moving AI `.map` file (`type octile`, `height`, `width`, `map`).
+    pub fn from_movingai(text: &str, resolution: f64, origin: Vec2) -> Result<Grid, String> {
+        let mut lines = text.lines();
+        let (mut h, mut w) = (None, None);
+        loop {
+            let line = lines.next().ok_or("Moving AI map: no `map` line before the end of the file")?;
+            let line = line.trim();
+            if line.is_empty() {
+                continue;
+            }
+            let mut parts = line.split_whitespace();
+            let key = parts.next().unwrap_or("");
+            let val = parts.next();
+            match key {
+                "type" => {
+                    if val != Some("octile") {
+                        return Err(format!(
+                            "Moving AI map: type {:?} is not supported (only octile)",
+                            val.unwrap_or("")
+                        ));
+                    }
+                }
+                "height" | "width" => {
+                    let n: usize = val.and_then(|v| v.parse().ok()).ok_or_else(|| {
+                        format!("Moving AI map: `{key}` needs a whole number, got {:?}", val.unwrap_or(""))
+                    })?;
+                    if key == "height" {
+                        h = Some(n)
+                    } else {
+                        w = Some(n)
+                    }
+                }
+                "map" => break,
+                other => return Err(format!("Moving AI map: unexpected header line {other:?}")),
+            }
+        }
+        let h = h.ok_or("Moving AI map: missing `height`")?;
+        let w = w.ok_or("Moving AI map: missing `width`")?;
+        let rows: Vec<&str> = lines.map(|l| l.trim_end_matches('\r')).filter(|l| !l.is_empty()).collect();
+        if rows.len() != h {
+            return Err(format!("Moving AI map: header says height {h} but {} map rows follow", rows.len()));
+        }
+        let g = Grid::from_rows(&rows, resolution, origin).map_err(|e| format!("Moving AI map: {e}"))?;
+        if g.width != w {
+            return Err(format!("Moving AI map: header says width {w} but rows have {} cells", g.width));
+        }
+        Ok(g)
+    }
+
+    /// The grid as text rows, top row first ('.' free, '#' blocked).
+    pub fn to_rows(&self) -> Vec<String> {
+        (0..self.height)
+            .rev()
+            .map(|gy| (0..self.width).map(|gx| if self.cells[gy * self.width + gx] { '#' } else { '.' }).collect())
+            .collect()
+    }
+
+    /// Width in cells.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+    /// Height in cells.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+    /// Metres per cell.
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+    /// World position of the bottom-left corner.
+    pub fn origin(&self) -> Vec2 {
+        self.origin
+    }
+    /// The cells, row by row from the bottom (true = blocked).
+    pub fn cells(&self) -> &[bool] {
+        &self.cells
+    }
+    /// Number of blocked cells.
+    pub fn blocked_count(&self) -> usize {
+        self.cells.iter().filter(|&&c| c).count()
+    }
+    /// True when (gx, gy) is blocked; cells off the map count as blocked.
+    pub fn blocked(&self, gx: i64, gy: i64) -> bool {
+        if gx < 0 || gy < 0 || gx as usize >= self.width || gy as usize >= self.height {
+            return true;
+        }
+        self.cells[gy as usize * self.width + gx as usize]
+    }
+    /// Sets a cell; returns false when (gx, gy) is off the map.
+    pub fn set(&mut self, gx: i64, gy: i64, blocked: bool) -> bool {
+        if gx < 0 || gy < 0 || gx as usize >= self.width || gy as usize >= self.height {
+            return false;
+        }
+        self.cells[gy as usize * self.width + gx as usize] = blocked;
+        true
+    }
+    /// The cell holding world point `p` (possibly off the map).
+    pub fn cell_of(&self, p: Vec2) -> (i64, i64) {
+        (
+            libm::floor((p.x - self.origin.x) / self.resolution) as i64,
+            libm::floor((p.y - self.origin.y) / self.resolution) as i64,
+        )
+    }
+    /// True when (gx, gy) lies on the map.
+    pub fn contains_cell(&self, gx: i64, gy: i64) -> bool {
+        gx >= 0 && gy >= 0 && (gx as usize) < self.width && (gy as usize) < self.height
+    }
+    /// True when world point `p` lies on the map.
+    pub fn contains(&self, p: Vec2) -> bool {
+        let (gx, gy) = self.cell_of(p);
+        p.is_finite() && self.contains_cell(gx, gy)
+    }
+    /// World position of the centre of cell (gx, gy).
+    pub fn cell_center(&self, gx: i64, gy: i64) -> Vec2 {
+        Vec2::new(
+            self.origin.x + (gx as f64 + 0.5) * self.resolution,
+            self.origin.y + (gy as f64 + 0.5) * self.resolution,
+        )
+    }
+    /// World size of the map (width, height) in metres.
+    pub fn extent(&self) -> Vec2 {
+        Vec2::new(self.width as f64 * self.resolution, self.height as f64 * self.resolution)
+    }
+    /// Blocks every cell that overlaps the open box [x0, y0, x1, y1] (world metres).
+    pub fn fill_box(&mut self, x0: f64, y0: f64, x1: f64, y1: f64) {
+        let eps = 1e-9;
+        let (cx0, cy0) = self.cell_of(Vec2::new(x0 + eps, y0 + eps));
+        let (cx1, cy1) = self.cell_of(Vec2::new(x1 - eps, y1 - eps));
+        for gy in cy0.max(0)..=cy1.min(self.height as i64 - 1) {
+            for gx in cx0.max(0)..=cx1.min(self.width as i64 - 1) {
+                self.cells[gy as usize * self.width + gx as usize] = true;
+            }
+        }
+    }
+    /// The union of this grid and another of the same size.
+    pub fn union(&self, other: &Grid) -> Grid {
+        let mut g = self.clone();
+        for (a, b) in g.cells.iter_mut().zip(&other.cells) {
+            *a |= *b;
+        }
+        g
+    }
+
+    /// Distance in metres from each cell centre to the nearest blocked cell
+    /// centre (exact Euclidean transform, Felzenszwalb-Huttenlocher); infinite
+    /// when the grid has no blocked cell.
+    pub fn distance_transform(&self) -> Vec<f64> {
+        let (w, h) = (self.width, self.height);
+        let inf = 1e20;
+        let mut d: Vec<f64> = self.cells.iter().map(|&b| if b { 0.0 } else { inf }).collect();
+        let n = w.max(h);
+        let (mut f, mut out) = (vec![0.0; n], vec![0.0; n]);
+        let (mut v, mut z) = (vec![0usize; n], vec![0.0; n + 1]);
+        for gx in 0..w {
+            for gy in 0..h {
+                f[gy] = d[gy * w + gx];
+            }
+            edt_1d(&f[..h], &mut out[..h], &mut v, &mut z);
+            for gy in 0..h {
+                d[gy * w + gx] = out[gy];
+            }
+        }
+        for gy in 0..h {
+            f[..w].copy_from_slice(&d[gy * w..gy * w + w]);
+            edt_1d(&f[..w], &mut out[..w], &mut v, &mut z);
+            d[gy * w..gy * w + w].copy_from_slice(&out[..w]);
+        }
+        let r = self.resolution;
+        d.iter().map(|&s| if s >= inf { f64::INFINITY } else { libm::sqrt(s) * r }).collect()
+    }
+
+    /// The grid with every cell blocked whose centre lies within `radius`
+    /// metres of a blocked cell (model.md §4: plan on the inflated map).
+    pub fn inflate(&self, radius: f64) -> Grid {
+        if radius <= 0.0 {
+            return self.clone();
+        }
+        let dt = self.distance_transform();
+        // A blocked cell's edge is half a cell nearer than its centre.
+        let limit = radius + 0.5 * self.resolution;
+        let mut g = self.clone();
+        for (c, &d) in g.cells.iter_mut().zip(&dt) {
+            *c = d < limit;
+        }
+        g
+    }
+}
+
+/// One-dimensional squared distance transform of sampled function `f`.
+fn edt_1d(f: &[f64], out: &mut [f64], v: &mut [usize], z: &mut [f64]) {
+    let n = f.len();
+    let mut k = 0usize;
+    v[0] = 0;
+    z[0] = f64::NEG_INFINITY;
+    z[1] = f64::INFINITY;
+    for q in 1..n {
+        let qf = q as f64;
+        loop {
+            let p = v[k];
+            let pf = p as f64;
+            let s = ((f[q] + qf * qf) - (f[p] + pf * pf)) / (2.0 * qf - 2.0 * pf);
+            if s <= z[k] && k > 0 {
+                k -= 1;
+                continue;
+            }
+            if s <= z[k] {
+                // k == 0 and the new parabola dominates from -inf
+                v[0] = q;
+                z[0] = f64::NEG_INFINITY;
+                z[1] = f64::INFINITY;
+                break;
+            }
+            k += 1;
+            v[k] = q;
+            z[k] = s;
+            z[k + 1] = f64::INFINITY;
+            break;
+        }
+    }
+    k = 0;
+    for (q, o) in out.iter_mut().enumerate() {
+        let qf = q as f64;
+        while z[k + 1] < qf {
+            k += 1;
+        }
+        let p = v[k] as f64;
+        *o = (qf - p) * (qf - p) + f[v[k]];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn brute(g: &Grid) -> Vec<f64> {
+        let mut out = vec![f64::INFINITY; g.width * g.height];
+        for y in 0..g.height {
+            for x in 0..g.width {
+                for by in 0..g.height {
+                    for bx in 0..g.width {
+                        if g.cells[by * g.width + bx] {
+                            let dx = x as f64 - bx as f64;
+                            let dy = y as f64 - by as f64;
+                            let d = libm::sqrt(dx * dx + dy * dy) * g.resolution;
+                            out[y * g.width + x] = out[y * g.width + x].min(d);
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn distance_transform_matches_brute_force() {
+        let mut g = Grid::new(13, 9, 0.1, Vec2::ZERO).unwrap();
+        let mut r = crate::rng::Rng::new(5);
+        for i in 0..g.cells.len() {
+            g.cells[i] = r.uniform() < 0.12;
+        }
+        let a = g.distance_transform();
+        let b = brute(&g);
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).abs() < 1e-9, "{x} vs {y}");
+        }
+    }
+
+    #[test]
+    fn rows_round_trip_top_first() {
+        let rows = ["..#", "...", "#.."];
+        let g = Grid::from_rows(&rows, 0.05, Vec2::ZERO).unwrap();
+        assert!(g.blocked(2, 2));
+        assert!(g.blocked(0, 0));
+        assert!(!g.blocked(1, 1));
+        assert_eq!(g.to_rows(), rows);
+    }
+
+    #[test]
+    fn ragged_rows_are_rejected() {
+        let e = Grid::from_rows(&["...", ".."], 0.05, Vec2::ZERO).unwrap_err();
+        assert!(e.contains("row 1"), "{e}");
+    }
+
+    #[test]
+    fn fill_box_covers_overlapping_cells() {
+        let mut g = Grid::new(10, 10, 0.1, Vec2::ZERO).unwrap();
+        g.fill_box(0.2, 0.3, 0.4, 0.5);
+        assert_eq!(g.blocked_count(), 4);
+        assert!(g.blocked(2, 3) && g.blocked(3, 4) && !g.blocked(4, 4));
+    }
+}

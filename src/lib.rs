@@ -1,0 +1,24 @@
+//! avi-playground: the system of "Adaptive Virtual Impedance Control of a
+//! Mobile Multi-Robot System" (Engelbrecht, Steyn, Djouani, Robotics 2021):
+//! A* on a known grid map, virtual impedance path following (conventional and
+//! adaptive), TurtleBot3 Burger kinematics, LiDAR, dynamic obstacles and
+//! robots, as a pure-Rust core with a headless runner and a wasm page.
+//!
+//! The equations are those of `docs/model.md` (the paper's numbering, with its
+//! errors corrected); each module says which it implements.
+
+pub mod astar;
+pub mod controller;
+pub mod geometry;
+pub mod grid;
+pub mod kinematics;
+pub mod lidar;
+pub mod metrics;
+pub mod movingai;
+pub mod obstacles;
+pub mod params;
+pub mod path;
+pub mod rng;
+pub mod rosmap;
+pub mod scenario;
+pub mod world;

@@ -1,0 +1,277 @@
+//! Per-robot metrics (model.md §7) and the telemetry time series.
+
+use serde::Serialize;
+
+/// One telemetry sample of one robot.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct TelemetryRow {
+    /// Sim time, s.
+    pub t: f64,
+    /// Position x, m.
+    pub x: f64,
+    /// Position y, m.
+    pub y: f64,
+    /// Heading, rad.
+    pub theta: f64,
+    /// Linear speed V, m/s.
+    pub v: f64,
+    /// Angular speed w, rad/s.
+    pub w: f64,
+    /// Right wheel speed, rad/s.
+    pub wheel_right: f64,
+    /// Left wheel speed, rad/s.
+    pub wheel_left: f64,
+    /// Stiffness K in use.
+    pub k: f64,
+    /// Damping D in use.
+    pub d: f64,
+    /// Adaptive cost J (Eq. 27; 0 for the conventional controllers).
+    pub j: f64,
+    /// Cross-track error from the planned path, m.
+    pub cross_track: f64,
+    /// Nearest sensed distance, m (infinite when nothing is sensed).
+    pub nearest: f64,
+}
+
+/// CSV header matching [`TelemetryRow::csv`], with the robot id first.
+pub const CSV_HEADER: &str = "robot,t,x,y,theta,v,w,wheel_right,wheel_left,k,d,j,cross_track,nearest";
+
+impl TelemetryRow {
+    /// The row as CSV (empty field for an infinite nearest distance).
+    pub fn csv(&self, robot: usize) -> String {
+        let nearest = if self.nearest.is_finite() { format!("{:.6}", self.nearest) } else { String::new() };
+        format!(
+            "{robot},{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{nearest}",
+            self.t,
+            self.x,
+            self.y,
+            self.theta,
+            self.v,
+            self.w,
+            self.wheel_right,
+            self.wheel_left,
+            self.k,
+            self.d,
+            self.j,
+            self.cross_track
+        )
+    }
+}
+
+/// Running accumulators of §7 for one robot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MetricsAcc {
+    /// Time the goal was reached, s.
+    pub time_to_goal: Option<f64>,
+    /// Distance travelled, m.
+    pub path_length: f64,
+    cross_sq: f64,
+    samples: u64,
+    /// Largest cross-track error, m.
+    pub cross_max: f64,
+    /// Smallest clearance to walls, obstacles and robots, m.
+    pub min_clearance: f64,
+    /// Number of times the clearance went below zero.
+    pub collisions: u32,
+    in_collision: bool,
+    /// Time with something sensed inside the security zone, s.
+    pub security_zone_time: f64,
+    in_zone: bool,
+    recovering_since: Option<f64>,
+    /// Longest recovery, s (None if the robot never had to recover).
+    pub recovery_time: Option<f64>,
+    /// Angular speed sign reversals above the dead band.
+    pub omega_sign_reversals: u32,
+    last_sign: i8,
+    omega_dot_sq: f64,
+    last_w: f64,
+    abs_turn: f64,
+    net_turn: f64,
+}
+
+impl Default for MetricsAcc {
+    fn default() -> Self {
+        MetricsAcc {
+            time_to_goal: None,
+            path_length: 0.0,
+            cross_sq: 0.0,
+            samples: 0,
+            cross_max: 0.0,
+            min_clearance: f64::INFINITY,
+            collisions: 0,
+            in_collision: false,
+            security_zone_time: 0.0,
+            in_zone: false,
+            recovering_since: None,
+            recovery_time: None,
+            omega_sign_reversals: 0,
+            last_sign: 0,
+            omega_dot_sq: 0.0,
+            last_w: 0.0,
+            abs_turn: 0.0,
+            net_turn: 0.0,
+        }
+    }
+}
+
+/// What one step contributes to the metrics.
+#[derive(Clone, Copy, Debug)]
+pub struct StepSample {
+    /// Sim time at the end of the step, s.
+    pub t: f64,
+    /// Step, s.
+    pub dt: f64,
+    /// Distance moved in the step, m.
+    pub moved: f64,
+    /// Cross-track error, m.
+    pub cross_track: f64,
+    /// Clearance, m.
+    pub clearance: f64,
+    /// Nearest sensed distance, m.
+    pub nearest: f64,
+    /// Angular speed, rad/s.
+    pub w: f64,
+}
+
+impl MetricsAcc {
+    /// Adds one step (`security_zone`, `dead_band` and `recovery_tol` from the params).
+    pub fn add(&mut self, s: &StepSample, security_zone: f64, dead_band: f64, recovery_tol: f64) {
+        self.path_length += s.moved;
+        self.cross_sq += s.cross_track * s.cross_track;
+        self.samples += 1;
+        self.cross_max = self.cross_max.max(s.cross_track);
+        self.min_clearance = self.min_clearance.min(s.clearance);
+        let colliding = s.clearance < 0.0;
+        if colliding && !self.in_collision {
+            self.collisions += 1;
+        }
+        self.in_collision = colliding;
+        let in_zone = s.nearest < security_zone;
+        if in_zone {
+            self.security_zone_time += s.dt;
+            self.recovering_since = None;
+        } else if self.in_zone && s.cross_track >= recovery_tol {
+            self.recovering_since = Some(s.t - s.dt);
+        }
+        self.in_zone = in_zone;
+        if let Some(t0) = self.recovering_since {
+            if s.cross_track < recovery_tol {
+                self.note_recovery(s.t - t0);
+                self.recovering_since = None;
+            }
+        }
+        if s.w.abs() > dead_band {
+            let sign = if s.w > 0.0 { 1 } else { -1 };
+            if self.last_sign != 0 && sign != self.last_sign {
+                self.omega_sign_reversals += 1;
+            }
+            self.last_sign = sign;
+        }
+        let wd = (s.w - self.last_w) / s.dt;
+        self.omega_dot_sq += wd * wd;
+        self.last_w = s.w;
+        self.abs_turn += s.w.abs() * s.dt;
+        self.net_turn += s.w * s.dt;
+    }
+
+    fn note_recovery(&mut self, d: f64) {
+        self.recovery_time = Some(self.recovery_time.map_or(d, |r: f64| r.max(d)));
+    }
+
+    /// Closes an unfinished recovery at time `t` (end of run).
+    pub fn finish(&mut self, t: f64) {
+        if let Some(t0) = self.recovering_since.take() {
+            self.note_recovery(t - t0);
+        }
+    }
+
+    /// RMS cross-track error, m.
+    pub fn cross_track_rms(&self) -> f64 {
+        if self.samples == 0 {
+            0.0
+        } else {
+            libm::sqrt(self.cross_sq / self.samples as f64)
+        }
+    }
+    /// RMS angular acceleration, rad/s^2.
+    pub fn omega_dot_rms(&self) -> f64 {
+        if self.samples == 0 {
+            0.0
+        } else {
+            libm::sqrt(self.omega_dot_sq / self.samples as f64)
+        }
+    }
+    /// Integral of |w| minus the net heading change, rad.
+    pub fn excess_turning(&self) -> f64 {
+        self.abs_turn - self.net_turn.abs()
+    }
+}
+
+/// The metrics of one robot as reported by the runner and the page.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RobotReport {
+    /// Robot index.
+    pub id: usize,
+    /// Controller name.
+    pub controller: &'static str,
+    /// Goal reached within tolerance before the time limit.
+    pub reached_goal: bool,
+    /// Time to goal, s.
+    pub time_to_goal_s: Option<f64>,
+    /// Distance travelled, m.
+    pub path_length_m: f64,
+    /// RMS cross-track error, m.
+    pub cross_track_rms_m: f64,
+    /// Largest cross-track error, m.
+    pub cross_track_max_m: f64,
+    /// Smallest clearance, m.
+    pub min_clearance_m: f64,
+    /// Collisions (clearance went below zero).
+    pub collisions: u32,
+    /// Time with something inside the security zone, s.
+    pub security_zone_time_s: f64,
+    /// Longest recovery back to the path, s.
+    pub recovery_time_s: Option<f64>,
+    /// Angular speed sign reversals above the dead band.
+    pub omega_sign_reversals: u32,
+    /// RMS angular acceleration, rad/s^2.
+    pub omega_dot_rms: f64,
+    /// Excess turning, rad.
+    pub excess_turning_rad: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample(t: f64, w: f64, cross: f64, nearest: f64) -> StepSample {
+        StepSample { t, dt: 0.1, moved: 0.01, cross_track: cross, clearance: 1.0, nearest, w }
+    }
+
+    #[test]
+    fn reversals_ignore_the_dead_band() {
+        let mut m = MetricsAcc::default();
+        for (i, w) in [0.2, 0.01, -0.01, 0.3, -0.2, 0.04, 0.3].iter().enumerate() {
+            m.add(&sample(i as f64 * 0.1, *w, 0.0, 5.0), 1.0, 0.05, 0.05);
+        }
+        assert_eq!(m.omega_sign_reversals, 2);
+    }
+
+    #[test]
+    fn recovery_runs_from_leaving_the_zone_to_back_on_path() {
+        let mut m = MetricsAcc::default();
+        m.add(&sample(0.1, 0.0, 0.3, 0.5), 1.0, 0.05, 0.05);
+        m.add(&sample(0.2, 0.0, 0.3, 1.5), 1.0, 0.05, 0.05);
+        m.add(&sample(0.3, 0.0, 0.1, 1.5), 1.0, 0.05, 0.05);
+        m.add(&sample(0.4, 0.0, 0.01, 1.5), 1.0, 0.05, 0.05);
+        assert!((m.recovery_time.unwrap() - 0.3).abs() < 1e-9);
+    }
+
+    #[test]
+    fn excess_turning_of_a_wiggle() {
+        let mut m = MetricsAcc::default();
+        m.add(&sample(0.1, 1.0, 0.0, 5.0), 1.0, 0.05, 0.05);
+        m.add(&sample(0.2, -1.0, 0.0, 5.0), 1.0, 0.05, 0.05);
+        assert!((m.excess_turning() - 0.2).abs() < 1e-12);
+    }
+}

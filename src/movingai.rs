@@ -1,0 +1,66 @@
+//! Moving AI benchmark scenario files (`.scen`, version 1): each line is a
+//! query with its published optimal octile length.
+
+/// One benchmark query.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenQuery {
+    /// Bucket number.
+    pub bucket: u32,
+    /// Map file named by the query.
+    pub map: String,
+    /// Map width the query expects.
+    pub width: usize,
+    /// Map height the query expects.
+    pub height: usize,
+    /// Start cell (x = column, y = row from the top).
+    pub start: (i64, i64),
+    /// Goal cell (x = column, y = row from the top).
+    pub goal: (i64, i64),
+    /// Published optimal length.
+    pub optimal: f64,
+}
+
+/// Parses a `.scen` file; the message names the line on error.
+pub fn parse_scen(text: &str) -> Result<Vec<ScenQuery>, String> {
+    let mut out = vec![];
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim_end_matches('\r');
+        if line.trim().is_empty() {
+            continue;
+        }
+        if n == 0 && line.trim_start().starts_with("version") {
+            let v = line.split_whitespace().nth(1).unwrap_or("");
+            if v != "1" && v != "1.0" {
+                return Err(format!("line 1: scenario version {v:?} is not supported (only 1)"));
+            }
+            continue;
+        }
+        let f: Vec<&str> = line.split('\t').flat_map(|s| s.split(' ')).filter(|s| !s.is_empty()).collect();
+        if f.len() != 9 {
+            return Err(format!(
+                "line {}: expected 9 fields (bucket map width height sx sy gx gy optimal), got {}",
+                n + 1,
+                f.len()
+            ));
+        }
+        let int = |i: usize, what: &str| -> Result<i64, String> {
+            f[i].parse::<i64>().map_err(|_| format!("line {}: {what} {:?} is not a whole number", n + 1, f[i]))
+        };
+        let optimal: f64 =
+            f[8].parse().map_err(|_| format!("line {}: optimal length {:?} is not a number", n + 1, f[8]))?;
+        let (w, h) = (int(2, "width")?, int(3, "height")?);
+        if w <= 0 || h <= 0 {
+            return Err(format!("line {}: width and height must be positive", n + 1));
+        }
+        out.push(ScenQuery {
+            bucket: int(0, "bucket")?.max(0) as u32,
+            map: f[1].to_string(),
+            width: w as usize,
+            height: h as usize,
+            start: (int(4, "start x")?, int(5, "start y")?),
+            goal: (int(6, "goal x")?, int(7, "goal y")?),
+            optimal,
+        });
+    }
+    Ok(out)
+}

@@ -1,0 +1,267 @@
+//! Every tunable of model.md in one struct with its default, plus a table
+//! describing each one (for the scenario format, the runner and the page).
+
+use serde::{Deserialize, Serialize};
+
+/// The LiDAR layout (model.md §3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ScanKind {
+    /// The paper's seven rays over the front half-plane (Table 1).
+    Paper7,
+    /// A full 360-ray scan at 1 degree, like the LDS-01 (0.12-3.5 m).
+    Full360,
+}
+
+/// All model parameters; `Default` gives model.md's defaults.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    /// Wheel radius r, m (Table 1).
+    pub wheel_radius: f64,
+    /// Wheel separation L, m (Table 1).
+    pub wheel_separation: f64,
+    /// Footprint radius of the robot disc, m.
+    pub footprint_radius: f64,
+    /// Maximum linear speed, m/s.
+    pub max_linear_speed: f64,
+    /// Maximum angular speed, rad/s.
+    pub max_angular_speed: f64,
+    /// Virtual mass M, kg (Table 1).
+    pub virtual_mass: f64,
+    /// Stiffness K of the attraction to the path, N/m (Table 1).
+    pub stiffness: f64,
+    /// Damping D of the attraction to the path, N s/m (Table 1).
+    pub damping: f64,
+    /// Repulsion stiffness K_e inside the security zone, N/m (Eq. 4).
+    pub obstacle_stiffness: f64,
+    /// Repulsion damping D_e on the closing speed, N s/m (Eq. 5).
+    pub obstacle_damping: f64,
+    /// Sensing envelope R: hits farther away are ignored, m (Table 1).
+    pub sensing_envelope: f64,
+    /// Security zone S: repulsion acts only inside it, m (Table 1).
+    pub security_zone: f64,
+    /// LiDAR layout.
+    pub scan: ScanKind,
+    /// Standard deviation of Gaussian range noise, m (0 = none).
+    pub range_noise_std: f64,
+    /// Extra clearance added to the footprint when inflating the known map, m.
+    pub inflation_margin: f64,
+    /// Speed of the reference point along the path, m/s.
+    pub nominal_speed: f64,
+    /// Farthest the reference point may run ahead of the robot's projection, m.
+    pub lookahead: f64,
+    /// Heading gain k_theta of the drive's tracking law, 1/s (§5.3).
+    pub heading_gain: f64,
+    /// Symmetry-breaking gain: share of the frontal repulsion turned to the robot's right (0 = the paper's radial repulsion).
+    pub keep_right_gain: f64,
+    /// Security constraint distance L_block, m (Eq. 6).
+    pub block_distance: f64,
+    /// Half-angle of the sector ahead checked by Eq. (6), rad.
+    pub block_half_angle: f64,
+    /// Adaptation rate eta of the gradient descent (Eq. 42).
+    pub adaptation_rate: f64,
+    /// Weight lambda of the obstacle term of the cost (Eq. 27).
+    pub obstacle_weight: f64,
+    /// Security distance d_sec of the cost (Eq. 27), m.
+    pub security_distance: f64,
+    /// Damping ratio zeta of the reference model (Eq. 19).
+    pub reference_damping_ratio: f64,
+    /// Natural frequency w_n of the reference model, rad/s; 0 means sqrt(K/M).
+    pub reference_natural_frequency: f64,
+    /// Lower bound of the adapted stiffness K.
+    pub stiffness_min: f64,
+    /// Upper bound of the adapted stiffness K.
+    pub stiffness_max: f64,
+    /// Lower bound of the adapted damping D.
+    pub damping_min: f64,
+    /// Upper bound of the adapted damping D.
+    pub damping_max: f64,
+    /// Distance to the goal that counts as reached, m (§7).
+    pub goal_tolerance: f64,
+    /// Angular speeds below this do not count as a sign reversal, rad/s (§7).
+    pub omega_dead_band: f64,
+    /// Cross-track error under which the robot counts as back on its path, m (§7).
+    pub recovery_tolerance: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            wheel_radius: 0.033,
+            wheel_separation: 0.160,
+            footprint_radius: 0.105,
+            max_linear_speed: 0.22,
+            max_angular_speed: 2.84,
+            virtual_mass: 1.0,
+            stiffness: 3.0,
+            damping: 4.0,
+            // Chosen so that repulsion inside S dominates attraction, as the
+            // paper asks: one ray 0.4 m from a wall already pushes with
+            // 10 * (1 - 0.4) = 6 N, twice the spring's pull at 1 m (K = 3).
+            obstacle_stiffness: 10.0,
+            obstacle_damping: 2.0,
+            sensing_envelope: 2.0,
+            security_zone: 1.0,
+            scan: ScanKind::Paper7,
+            range_noise_std: 0.0,
+            inflation_margin: 0.05,
+            nominal_speed: 0.15,
+            lookahead: 1.5,
+            heading_gain: 3.0,
+            keep_right_gain: 0.5,
+            block_distance: 0.155,
+            block_half_angle: std::f64::consts::FRAC_PI_3,
+            adaptation_rate: 0.5,
+            obstacle_weight: 0.05,
+            security_distance: 1.0,
+            reference_damping_ratio: 1.0,
+            reference_natural_frequency: 0.0,
+            stiffness_min: 0.5,
+            stiffness_max: 20.0,
+            damping_min: 0.5,
+            damping_max: 20.0,
+            goal_tolerance: 0.1,
+            omega_dead_band: 0.05,
+            recovery_tolerance: 0.05,
+        }
+    }
+}
+
+/// Description of one numeric parameter, for validation and for the page.
+#[derive(Clone, Debug, Serialize)]
+pub struct ParamInfo {
+    /// Field name in the scenario's `params`.
+    pub name: &'static str,
+    /// Human label with unit.
+    pub label: &'static str,
+    /// Smallest accepted value.
+    pub min: f64,
+    /// Largest accepted value.
+    pub max: f64,
+    /// True when the minimum itself is excluded.
+    pub min_exclusive: bool,
+}
+
+const fn info(name: &'static str, label: &'static str, min: f64, max: f64, min_exclusive: bool) -> ParamInfo {
+    ParamInfo { name, label, min, max, min_exclusive }
+}
+
+/// The numeric parameters with their accepted ranges (all but `scan`).
+pub const PARAM_TABLE: &[ParamInfo] = &[
+    info("wheel_radius", "wheel radius r (m)", 0.0, 1.0, true),
+    info("wheel_separation", "wheel separation L (m)", 0.0, 2.0, true),
+    info("footprint_radius", "footprint radius (m)", 0.0, 2.0, true),
+    info("max_linear_speed", "max linear speed (m/s)", 0.0, 10.0, true),
+    info("max_angular_speed", "max angular speed (rad/s)", 0.0, 20.0, true),
+    info("virtual_mass", "virtual mass M (kg)", 0.0, 100.0, true),
+    info("stiffness", "stiffness K (N/m)", 0.0, 100.0, true),
+    info("damping", "damping D (N s/m)", 0.0, 100.0, true),
+    info("obstacle_stiffness", "repulsion stiffness K_e (N/m)", 0.0, 1000.0, false),
+    info("obstacle_damping", "repulsion damping D_e (N s/m)", 0.0, 1000.0, false),
+    info("sensing_envelope", "sensing envelope R (m)", 0.0, 10.0, true),
+    info("security_zone", "security zone S (m)", 0.0, 10.0, true),
+    info("range_noise_std", "LiDAR range noise std (m)", 0.0, 1.0, false),
+    info("inflation_margin", "inflation margin (m)", 0.0, 2.0, false),
+    info("nominal_speed", "reference point speed (m/s)", 0.0, 10.0, true),
+    info("lookahead", "reference look-ahead (m)", 0.0, 20.0, true),
+    info("heading_gain", "heading gain k_theta (1/s)", 0.0, 100.0, true),
+    info("keep_right_gain", "keep-right gain", 0.0, 5.0, false),
+    info("block_distance", "security constraint L_block (m)", 0.0, 5.0, false),
+    info("block_half_angle", "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
+    info("adaptation_rate", "adaptation rate eta", 0.0, 1000.0, false),
+    info("obstacle_weight", "cost obstacle weight lambda", 0.0, 10.0, false),
+    info("security_distance", "cost security distance d_sec (m)", 0.0, 10.0, false),
+    info("reference_damping_ratio", "reference model zeta", 0.0, 10.0, true),
+    info("reference_natural_frequency", "reference model w_n (rad/s, 0 = sqrt(K/M))", 0.0, 100.0, false),
+    info("stiffness_min", "adapted K lower bound", 0.0, 100.0, true),
+    info("stiffness_max", "adapted K upper bound", 0.0, 100.0, true),
+    info("damping_min", "adapted D lower bound", 0.0, 100.0, true),
+    info("damping_max", "adapted D upper bound", 0.0, 100.0, true),
+    info("goal_tolerance", "goal tolerance (m)", 0.0, 10.0, true),
+    info("omega_dead_band", "omega dead band (rad/s)", 0.0, 10.0, false),
+    info("recovery_tolerance", "recovery tolerance (m)", 0.0, 10.0, true),
+];
+
+impl Params {
+    /// Checks every value against its range and the cross-field rules; the
+    /// message names the field as `params.NAME`.
+    pub fn validate(&self) -> Result<(), String> {
+        let v = serde_json::to_value(self).map_err(|e| e.to_string())?;
+        for p in PARAM_TABLE {
+            let x = v.get(p.name).and_then(|x| x.as_f64()).unwrap_or(f64::NAN);
+            let low_ok = if p.min_exclusive { x > p.min } else { x >= p.min };
+            if !(x.is_finite() && low_ok && x <= p.max) {
+                let op = if p.min_exclusive { "above" } else { "at least" };
+                return Err(format!("params.{}: {x} is out of range ({op} {} and at most {})", p.name, p.min, p.max));
+            }
+        }
+        if self.stiffness_min > self.stiffness_max {
+            return Err("params.stiffness_min: must not exceed stiffness_max".into());
+        }
+        if self.damping_min > self.damping_max {
+            return Err("params.damping_min: must not exceed damping_max".into());
+        }
+        if self.security_zone > self.sensing_envelope {
+            return Err("params.security_zone: must not exceed sensing_envelope".into());
+        }
+        Ok(())
+    }
+
+    /// Returns a copy with one parameter set from a typed value (validated).
+    pub fn with(&self, name: &str, value: f64) -> Result<Params, String> {
+        if !PARAM_TABLE.iter().any(|p| p.name == name) {
+            return Err(format!("params.{name}: no such parameter"));
+        }
+        let mut v = serde_json::to_value(self).map_err(|e| e.to_string())?;
+        let num = serde_json::Number::from_f64(value)
+            .ok_or_else(|| format!("params.{name}: {value} is not a finite number"))?;
+        v[name] = serde_json::Value::Number(num);
+        let p: Params = serde_json::from_value(v).map_err(|e| format!("params.{name}: {e}"))?;
+        p.validate()?;
+        Ok(p)
+    }
+
+    /// Reads one numeric parameter by name.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        serde_json::to_value(self).ok()?.get(name)?.as_f64()
+    }
+
+    /// Largest wheel speed, rad/s: enough for both the top linear speed and
+    /// turning in place at the top angular speed (Eq. 7-9).
+    pub fn max_wheel_speed(&self) -> f64 {
+        (self.max_linear_speed / self.wheel_radius)
+            .max(self.max_angular_speed * self.wheel_separation / (2.0 * self.wheel_radius))
+    }
+
+    /// Natural frequency of the reference model (Eq. 19): w_n, or sqrt(K/M) when 0.
+    pub fn reference_omega(&self) -> f64 {
+        if self.reference_natural_frequency > 0.0 {
+            self.reference_natural_frequency
+        } else {
+            libm::sqrt(self.stiffness / self.virtual_mass)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_every_table_entry_is_a_field() {
+        let p = Params::default();
+        p.validate().unwrap();
+        for i in PARAM_TABLE {
+            assert!(p.get(i.name).is_some(), "{}", i.name);
+        }
+    }
+
+    #[test]
+    fn with_rejects_out_of_range_and_unknown() {
+        let p = Params::default();
+        assert!(p.with("stiffness", -1.0).unwrap_err().contains("params.stiffness"));
+        assert!(p.with("nope", 1.0).unwrap_err().contains("no such parameter"));
+        assert_eq!(p.with("stiffness", 5.0).unwrap().stiffness, 5.0);
+    }
+}
