@@ -22,3 +22,8 @@ pub mod rng;
 pub mod rosmap;
 pub mod scenario;
 pub mod world;
+pub mod editor;
+pub mod presets;
+pub mod share;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
