@@ -96,12 +96,11 @@ m.box(0.0, 0.0, 8.0, 0.9)
 m.box(0.0, 2.1, 8.0, 3.0)
 m.box(0.0, 0.0, 1.0, 3.0)
 m.box(7.0, 0.0, 8.0, 3.0)
-for x0 in (1.0, 6.4):  # wider bays at both ends
-    m.cells  # keep the map simple: the corridor is 1.2 m wide
 scenario("corridor",
-         "A 1.2 m corridor with two robots meeting head-on. Radial repulsion has no sideways part when "
-         "the other robot is dead ahead; the keep-right term lets them pass (set keep_right_gain to 0 to "
-         "see them stall).",
+         "A 1.2 m corridor with two robots meeting head-on: the known limit of radial repulsion "
+         "(model.md 5.1). Dead ahead it has no sideways part, and the walls push back harder than the "
+         "keep-right term pushes aside, so both robots stall facing each other. Try a wider corridor or "
+         "a larger keep_right_gain.",
          m, [robot(1.3, 1.5, 0.0, 6.7, 1.5), robot(6.7, 1.5, math.pi, 1.3, 1.5)], duration=120.0)
 
 # Eight robots swapping places across a circle.
@@ -114,6 +113,7 @@ for i in range(8):
     robots.append(robot(round(x, 3), round(y, 3), round(a + math.pi, 4), round(gx, 3), round(gy, 3)))
 scenario("circle-swap",
          "Eight robots on a 2.6 m circle swap with the robot opposite: all planned paths meet in the "
-         "centre, the hardest case for radial repulsion.",
+         "centre, the hardest case for radial repulsion. With the defaults most robots deadlock in a "
+         "ring round the centre; raise keep_right_gain to 2 and watch a roundabout form.",
          m, robots, duration=180.0)
 print("wrote", sorted(os.listdir("maps")))

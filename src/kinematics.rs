@@ -7,6 +7,9 @@ use crate::params::Params;
 /// Commands slower than this (m/s) leave the robot standing (TurtleBot3's velocity resolution is about 0.01 m/s).
 pub const MIN_TRACKED_SPEED: f64 = 0.005;
 
+/// Beyond this heading error (rad) a turn in progress keeps its direction.
+pub const TURN_COMMIT_ANGLE: f64 = 0.6 * std::f64::consts::PI;
+
 /// A planar pose.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Pose {
@@ -49,9 +52,10 @@ pub fn saturate(p: &Params, v: f64, w: f64) -> DriveCommand {
 /// The drive's tracking of the controller's planar velocity v_c (§5.3):
 /// e = wrap(atan2(v_c) - theta), w = k_theta e, V = |v_c| cos e (no reversing),
 /// both clamped to the robot's limits; `may_move` false holds V at zero (Eq. 6).
-/// `last_w` is the previous angular speed: when v_c points almost straight
-/// behind, the turn keeps its direction instead of flipping every step as e
-/// crosses +-pi (a chatter the plain law has in its singular point).
+/// `last_w` is the previous angular speed: when v_c points well behind
+/// (|e| > [`TURN_COMMIT_ANGLE`]), a turn in progress keeps its direction
+/// instead of flipping every step as e crosses +-pi or as the rays sweep
+/// across an obstacle's edge (a chatter at the sample rate otherwise).
 pub fn track(p: &Params, v_c: Vec2, theta: f64, may_move: bool, last_w: f64) -> DriveCommand {
     let speed = v_c.norm();
     // Below the drive's velocity resolution the command's direction is noise
@@ -60,8 +64,9 @@ pub fn track(p: &Params, v_c: Vec2, theta: f64, may_move: bool, last_w: f64) -> 
         return saturate(p, 0.0, 0.0);
     }
     let mut e = wrap_angle(v_c.angle() - theta);
-    if e.abs() > 0.9 * std::f64::consts::PI && last_w * e < 0.0 {
-        e = -e;
+    if e.abs() > TURN_COMMIT_ANGLE && last_w * e < 0.0 {
+        // Keep turning the way we were: go round the long way.
+        e -= 2.0 * std::f64::consts::PI * e.signum();
     }
     let w = (p.heading_gain * e).clamp(-p.max_angular_speed, p.max_angular_speed);
     let v = if may_move { (speed * libm::cos(e)).clamp(0.0, p.max_linear_speed) } else { 0.0 };

@@ -1,0 +1,51 @@
+//! The same scenario and seed give bit-identical trajectories.
+mod common;
+
+use avi_playground::world::World;
+
+fn trace(sc: &avi_playground::scenario::Scenario, steps: usize) -> Vec<u64> {
+    let mut w = World::new(sc);
+    let mut out = vec![];
+    for _ in 0..steps {
+        w.step(sc.file.sim.dt);
+        for r in &w.robots {
+            out.extend([r.pose.position.x.to_bits(), r.pose.position.y.to_bits(), r.pose.theta.to_bits()]);
+        }
+    }
+    out
+}
+
+#[test]
+fn same_scenario_same_seed_bit_identical() {
+    let mut sc = common::preset("paper-sim2");
+    sc.file.params.range_noise_std = 0.01;
+    assert_eq!(trace(&sc, 1500), trace(&sc, 1500));
+    let multi = common::preset("paper-multi");
+    assert_eq!(trace(&multi, 1000), trace(&multi, 1000));
+}
+
+#[test]
+fn noise_follows_the_seed() {
+    let mut a = common::preset("paper-sim1");
+    a.file.params.range_noise_std = 0.02;
+    let mut b = a.clone();
+    b.file.sim.seed = 2;
+    assert_ne!(trace(&a, 1500), trace(&b, 1500), "a different seed gives different noise");
+}
+
+#[test]
+fn a_cloned_world_continues_identically() {
+    let sc = common::preset("paper-multi");
+    let mut w = World::new(&sc);
+    for _ in 0..300 {
+        w.step(0.02);
+    }
+    let mut c = w.clone();
+    for _ in 0..300 {
+        w.step(0.02);
+        c.step(0.02);
+    }
+    for (a, b) in w.robots.iter().zip(&c.robots) {
+        assert_eq!(a.pose, b.pose);
+    }
+}
