@@ -109,9 +109,18 @@ impl Default for Params {
             nominal_speed: 0.15,
             lookahead: 1.5,
             heading_gain: 3.0,
+            // Beyond the paper (model.md 5.1): 0 stalls both controllers in
+            // front of simulation 1's box; 1.0 helped the circle swap but broke
+            // the U-trap's adaptive run; 0.5 serves every preset it can.
             keep_right_gain: 0.5,
             block_distance: 0.155,
             block_half_angle: std::f64::consts::FRAC_PI_3,
+            // eta and lambda (Eq. 42, 27), from a sweep on paper-sim1: eta = 0.5
+            // reached the goal first (50.5 s) with the fewest omega reversals
+            // of the adaptive runs; 2 and 8 drove K, D to their bounds and
+            // passed closer to the box (README, "Measured"). lambda = 0.05
+            // keeps the obstacle term (up to 7 rays inside R) below the
+            // tracking term, so it cannot flip the gradient's sign.
             adaptation_rate: 0.5,
             obstacle_weight: 0.05,
             security_distance: 1.0,
