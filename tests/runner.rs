@@ -1,0 +1,158 @@
+//! The `avi` runner: output shapes, exit codes and messages on bad input.
+mod common;
+
+use std::process::Command;
+
+fn avi(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_avi")).args(args).current_dir(common::repo("")).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("avi-runner-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn run_json_has_every_metric() {
+    let (code, out, err) = avi(&["run", "maps/paper-multi.json", "--json", "--duration", "5"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["scenario"], "paper-multi");
+    let robots = v["robots"].as_array().unwrap();
+    assert_eq!(robots.len(), 4);
+    for key in [
+        "id",
+        "controller",
+        "reached_goal",
+        "time_to_goal_s",
+        "path_length_m",
+        "cross_track_rms_m",
+        "cross_track_max_m",
+        "min_clearance_m",
+        "collisions",
+        "security_zone_time_s",
+        "recovery_time_s",
+        "omega_sign_reversals",
+        "omega_dot_rms",
+        "excess_turning_rad",
+    ] {
+        assert!(robots[0].get(key).is_some(), "missing {key}");
+    }
+}
+
+#[test]
+fn run_controller_override_and_csv() {
+    let csv = tmp("csv").join("t.csv");
+    let (code, out, err) = avi(&[
+        "run",
+        "maps/paper-sim1.json",
+        "--controller",
+        "conventional",
+        "--duration",
+        "2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("conventional"), "{out}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(avi_playground::metrics::CSV_HEADER));
+    assert_eq!(lines.count(), 100, "2 s at dt = 0.02");
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line() {
+    let bad = tmp("bad");
+    std::fs::write(bad.join("syntax.json"), "{ \"version\": 1,\n \"name\": }").unwrap();
+    std::fs::write(
+        bad.join("wall.json"),
+        r##"{"version":1,"name":"w","map":{"rows":["#.."]},"robots":[{"start":[0.02,0.02,0],"goal":[0.12,0.02]}]}"##,
+    )
+    .unwrap();
+    let syntax = bad.join("syntax.json");
+    let wall = bad.join("wall.json");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["run", "maps/nope.json"], "nope.json"),
+        (vec!["run", syntax.to_str().unwrap()], "line 2"),
+        (vec!["run", wall.to_str().unwrap()], "robots[0]"),
+        (vec!["run", "maps/paper-sim1.json", "--controller", "pid"], "--controller"),
+        (vec!["run", "maps/paper-sim1.json", "--duration", "-1"], "--duration"),
+        (vec!["run", "maps/paper-sim1.json", "--frobnicate"], "--frobnicate"),
+        (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "1,1", "--to", "x"], "--to"),
+        (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "100,1", "--to", "2,2"], "off the map"),
+        (vec!["scen", "maps/paper-sim1.json"], "line"),
+        (vec!["fly"], "unknown command"),
+        (vec![], "no command"),
+    ];
+    for (args, want) in cases {
+        let (code, out, err) = avi(&args);
+        assert_eq!(code, 2, "{args:?}: {out} {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: one line, no backtrace: {err}");
+        assert!(err.contains(want), "{args:?}: expected {want:?} in {err:?}");
+    }
+}
+
+#[test]
+fn plan_in_metres_and_in_cells() {
+    let (code, out, _) =
+        avi(&["plan", "--map", "maps/paper-sim1.json", "--from", "1.0,1.2", "--to", "7.0,4.6", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["found"], true);
+    assert!(v["cost"].as_f64().unwrap() > 6.0 && v["cost"].as_f64().unwrap() < 9.0, "{v}");
+    let arena = "../shared/data/movingai/arena.map";
+    let (code, out, _) = avi(&["plan", "--map", arena, "--from", "1,13", "--to", "4,12", "--cells", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!((v["cost"].as_f64().unwrap() - 3.41421).abs() < 1e-4, "the .scen file's third query: {v}");
+    let (code, out, _) = avi(&["plan", "--map", arena, "--from", "0,0", "--to", "4,12", "--cells", "--json"]);
+    assert_eq!(code, 1, "a blocked start is a planning result, not bad input");
+    assert!(out.contains("\"found\":false") && out.contains("start"), "{out}");
+}
+
+#[test]
+fn scen_json_matches_all() {
+    let (code, out, err) = avi(&["scen", "../shared/data/movingai/arena.map.scen", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["queries"], v["matched"]);
+    assert!(v["worst_abs_error"].as_f64().unwrap() <= 1e-4);
+    assert!(v["plan_ms_total"].as_f64().is_some());
+}
+
+#[test]
+fn ros_map_scenario_runs_to_the_goal_and_plans() {
+    // The simulation 1 floor written as a ROS map_server map, then driven through the runner.
+    let dir = tmp("ros");
+    let sc = common::preset("paper-sim1");
+    let (yaml, pgm) = avi_playground::rosmap::encode_ros_map(&sc.known, "floor.pgm");
+    std::fs::write(dir.join("floor.yaml"), yaml).unwrap();
+    std::fs::write(dir.join("floor.pgm"), pgm).unwrap();
+    let mut file = sc.file.clone();
+    file.map = avi_playground::scenario::MapSpec { file: Some("floor.yaml".into()), ..Default::default() };
+    file.unknown_obstacles.clear();
+    std::fs::write(dir.join("ros.json"), serde_json::to_string(&file).unwrap()).unwrap();
+    let (code, out, err) = avi(&["run", dir.join("ros.json").to_str().unwrap(), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["robots"][0]["reached_goal"], true, "{v}");
+    let (code, out, err) = avi(&[
+        "plan",
+        "--map",
+        dir.join("floor.yaml").to_str().unwrap(),
+        "--from",
+        "1.0,1.2",
+        "--to",
+        "7.0,4.6",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"found\":true"), "{out}");
+}
