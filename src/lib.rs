@@ -9,6 +9,7 @@
 
 pub mod astar;
 pub mod controller;
+pub mod editor;
 pub mod geometry;
 pub mod grid;
 pub mod kinematics;
@@ -18,12 +19,11 @@ pub mod movingai;
 pub mod obstacles;
 pub mod params;
 pub mod path;
+pub mod presets;
 pub mod rng;
 pub mod rosmap;
 pub mod scenario;
-pub mod world;
-pub mod editor;
-pub mod presets;
 pub mod share;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+pub mod world;

@@ -8,7 +8,8 @@ use avi_playground::world::World;
 /// Goes round the unknown obstacle and comes back to the planned path.
 fn assert_leaves_and_returns(w: &World) {
     let tel = &w.robots[0].telemetry;
-    let (imax, max) = tel.iter().enumerate().fold((0, 0.0), |b, (i, r)| if r.cross_track > b.1 { (i, r.cross_track) } else { b });
+    let (imax, max) =
+        tel.iter().enumerate().fold((0, 0.0), |b, (i, r)| if r.cross_track > b.1 { (i, r.cross_track) } else { b });
     assert!(max > 0.2, "left the path to go round the obstacle: max cross-track {max}");
     assert!(tel[imax..].iter().any(|r| r.cross_track < 0.05), "came back within 5 cm of the path after the detour");
 }

@@ -98,8 +98,11 @@ fn missing_robots_and_map() {
 
 #[test]
 fn a_robot_inside_a_wall_is_reported_by_the_world() {
-    let s = Scenario::from_json(&GOOD.replace("\"start\": [0.025, 0.025, 0.0]", "\"start\": [0.125, 0.075, 0.0]"), &NoFiles)
-        .unwrap();
+    let s = Scenario::from_json(
+        &GOOD.replace("\"start\": [0.025, 0.025, 0.0]", "\"start\": [0.125, 0.075, 0.0]"),
+        &NoFiles,
+    )
+    .unwrap();
     let w = avi_playground::world::World::new(&s);
     let errs = w.plan_errors();
     assert_eq!(errs.len(), 1);

@@ -29,15 +29,7 @@ pub fn inline(rows: &[&str], robots: &str, extra: &str) -> Scenario {
 
 /// An open room of `w` x `h` cells with a wall border.
 pub fn room(w: usize, h: usize) -> Vec<String> {
-    (0..h)
-        .map(|y| {
-            if y == 0 || y == h - 1 {
-                "#".repeat(w)
-            } else {
-                format!("#{}#", ".".repeat(w - 2))
-            }
-        })
-        .collect()
+    (0..h).map(|y| if y == 0 || y == h - 1 { "#".repeat(w) } else { format!("#{}#", ".".repeat(w - 2)) }).collect()
 }
 
 /// Runs a scenario to its time limit (or until all robots arrive).
