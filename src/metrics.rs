@@ -238,6 +238,8 @@ pub struct RobotReport {
     pub omega_dot_rms: f64,
     /// Excess turning, rad.
     pub excess_turning_rad: f64,
+    /// Pose [x, y, theta] at the end of the run (compares runs bit for bit).
+    pub final_pose: [f64; 3],
 }
 
 #[cfg(test)]

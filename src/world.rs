@@ -382,6 +382,7 @@ impl World {
                     omega_sign_reversals: m.omega_sign_reversals,
                     omega_dot_rms: m.omega_dot_rms(),
                     excess_turning_rad: m.excess_turning(),
+                    final_pose: [r.pose.position.x, r.pose.position.y, r.pose.theta],
                 }
             })
             .collect()
