@@ -26,14 +26,43 @@ fn paper_run(name: &str) -> World {
 fn simulation_1_goes_round_the_unknown_box_and_back() {
     let w = paper_run("paper-sim1");
     assert_leaves_and_returns(&w);
-    // It senses the box before it is repelled: something within R = 2 m but outside S = 1 m.
-    assert!(w.robots[0].telemetry.iter().any(|r| r.nearest > 1.0 && r.nearest < 2.0));
+}
+
+#[test]
+fn simulation_1_sees_the_box_before_the_security_zone() {
+    // The first ray to land on the unknown box does so between S = 1 m and R = 2 m.
+    let sc = common::preset("paper-sim1");
+    let b = sc.file.unknown_obstacles[0].bbox;
+    let mut w = World::new(&sc);
+    let inside = |p: avi_playground::geometry::Vec2| {
+        p.x >= b[0] - 1e-9 && p.x <= b[2] + 1e-9 && p.y >= b[1] - 1e-9 && p.y <= b[3] + 1e-9
+    };
+    for _ in 0..5000 {
+        w.step(sc.file.sim.dt);
+        let r = &w.robots[0];
+        for (&a, &d) in r.scan.angles.iter().zip(&r.scan.ranges) {
+            let hit = r.pose.position + avi_playground::geometry::Vec2::from_angle(r.pose.theta + a) * d;
+            if d.is_finite() && inside(hit) {
+                assert!(d > 1.0 && d <= 2.0, "first seen at {d} m");
+                return;
+            }
+        }
+    }
+    panic!("the box was never seen");
 }
 
 #[test]
 fn simulation_2_avoids_the_crossing_person_and_recovers() {
     let w = paper_run("paper-sim2");
     assert_leaves_and_returns(&w);
+    // The person really came inside the security zone (surface within S = 1 m of the robot's centre).
+    let person = &w.dynamic[0];
+    let closest = w.robots[0]
+        .telemetry
+        .iter()
+        .map(|r| avi_playground::geometry::Vec2::new(r.x, r.y).dist(person.position(r.t)) - person.radius)
+        .fold(f64::INFINITY, f64::min);
+    assert!(closest < 1.0, "the person passed {closest} m from the robot");
     assert!(w.reports()[0].recovery_time_s.is_some(), "a recovery after the person left the security zone");
 }
 
