@@ -1,0 +1,98 @@
+#!/usr/bin/env node
+// Browser benchmark (not a timed test): frame time of the page in headless
+// Chromium with 10, 100 and 500 robots, and the wasm step time against the
+// native one for the same scene (native: the `avi` runner, timed from here).
+//
+// Usage: node scripts/bench-web.mjs [--avi PATH]   (after scripts/build-web.sh)
+// The native figure needs a release `avi` binary: PATH, $AVI_BIN, or
+// target/release/avi; without one only the wasm figures are printed.
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { startServer, launch, open, ROOT } from '../tests/web/harness.mjs';
+
+const argAvi = process.argv.indexOf('--avi');
+const aviBin = [argAvi > 0 ? process.argv[argAvi + 1] : null, process.env.AVI_BIN, path.join(ROOT, 'target/release/avi')]
+  .find((p) => p && fs.existsSync(p));
+
+// A 20 m x 20 m room (400 x 400 cells), robots on a grid, each going to the mirror point across the room.
+function scene(n) {
+  const cells = 400, res = 0.05, side = cells * res;
+  const rows = [];
+  for (let r = 0; r < cells; r++) rows.push(r === 0 || r === cells - 1 ? '#'.repeat(cells) : `#${'.'.repeat(cells - 2)}#`);
+  const cols = Math.ceil(Math.sqrt(n));
+  const gap = (side - 2) / cols;
+  const robots = [];
+  for (let i = 0; i < n; i++) {
+    const x = 1 + gap * (i % cols) + gap / 2, y = 1 + gap * Math.floor(i / cols) + gap / 2;
+    const gx = side - x, gy = side - y;
+    robots.push({ start: [x, y, Math.atan2(gy - y, gx - x)], goal: [gx, gy], controller: 'adaptive' });
+  }
+  return {
+    version: 1, name: `bench-${n}`, description: `${n} robots crossing a 20 m room`,
+    map: { resolution: res, origin: [0, 0], rows },
+    dynamic_obstacles: [{ radius: 0.25, speed: 0.2, mode: 'ping_pong', waypoints: [[2, 10], [18, 10]] }],
+    robots, sim: { dt: 0.02, duration_s: 600, seed: 1 },
+  };
+}
+
+function nativeStepMs(file, steps) {
+  const t = (d) => {
+    const t0 = process.hrtime.bigint();
+    execFileSync(aviBin, ['run', file, '--duration', String(d), '--json'], { stdio: ['ignore', 'pipe', 'inherit'] });
+    return Number(process.hrtime.bigint() - t0) / 1e6;
+  };
+  t(0.02); // warm the file cache
+  const best = (d) => Math.min(...Array.from({ length: 5 }, () => t(d)));
+  return (best(steps * 0.02) - best(0.02)) / (steps - 1);
+}
+
+const server = await startServer();
+const browser = await launch();
+const ctx = await browser.newContext({ viewport: { width: 1400, height: 860 } });
+const { page, errors } = await open(ctx, server.url);
+const results = [];
+for (const n of [10, 100, 500]) {
+  const json = JSON.stringify(scene(n));
+  await page.evaluate((t) => { window.__avi.loadJson(t); window.__avi.setSpeed(1); window.__avi.play(); }, json);
+  await page.waitForTimeout(500);
+  await page.evaluate(() => window.__avi.resetFrameStats());
+  const secs = 4;
+  await page.waitForTimeout(secs * 1000);
+  const f = await page.evaluate(() => ({ ...window.__avi.frameStats }));
+  // The same k steps from the start, best of 5, in the page and natively.
+  const steps = n >= 500 ? 200 : n >= 100 ? 1000 : 4000;
+  const wasm = await page.evaluate((k) => {
+    const pg = window.__avi.pg;
+    window.__avi.pause();
+    let best = Infinity;
+    for (let rep = 0; rep < 5; rep++) {
+      pg.reset();
+      const t0 = performance.now();
+      pg.step(k);
+      best = Math.min(best, (performance.now() - t0) / k);
+    }
+    return best;
+  }, steps);
+  let native = null;
+  if (aviBin) {
+    const file = path.join(os.tmpdir(), `avi-bench-${n}.json`);
+    fs.writeFileSync(file, json);
+    native = nativeStepMs(file, steps);
+  }
+  results.push({ n, fps: f.n / secs, frameMs: f.work / f.n, frameMax: f.max, wasm, native });
+}
+await browser.close();
+await server.close();
+
+const pad = (s, w) => String(s).padStart(w);
+console.log(`Headless Chromium (${'/usr/bin/chromium'}), scene: 20 m room, 400x400 cells, robots crossing to mirror goals, 1 dynamic obstacle, dt 0.02 s, 1x speed`);
+console.log(`${pad('robots', 7)} ${pad('frames/s', 9)} ${pad('frame ms', 9)} ${pad('max ms', 8)} ${pad('wasm step ms', 13)} ${pad('native step ms', 15)} ${pad('wasm/native', 12)}`);
+for (const r of results) {
+  console.log(`${pad(r.n, 7)} ${pad(r.fps.toFixed(1), 9)} ${pad(r.frameMs.toFixed(2), 9)} ${pad(r.frameMax.toFixed(1), 8)} ${pad(r.wasm.toFixed(3), 13)} `
+    + `${pad(r.native == null ? 'n/a' : r.native.toFixed(3), 15)} ${pad(r.native == null ? 'n/a' : (r.wasm / r.native).toFixed(2) + 'x', 12)}`);
+}
+console.log('frame ms = the page\'s own work per animation frame (steps + drawing + panels), averaged; frames/s = animation frames in 4 s.');
+console.log(aviBin ? `native = ${aviBin} run SCENE --duration D --json, timed from node: (best of 5 for D = k steps - best of 5 for 1 step) / (k - 1); wasm = best of 5 runs of pg.step(k) from the start (k = 4000, 1000, 200).` : 'native: no avi binary found (build with cargo build --release, or pass --avi PATH)');
+if (errors.length) console.log('console errors:', errors);

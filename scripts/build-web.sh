@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds the page: compiles the crate to wasm and writes www/pkg/ (no serving).
+# Usage: scripts/build-web.sh [--dev]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PWD/node_modules/.bin:$PATH"
+if ! command -v wasm-pack >/dev/null 2>&1 || ! command -v wasm-bindgen >/dev/null 2>&1 \
+  || [ ! -x node_modules/.bin/wasm-opt ] \
+  || ! rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
+  scripts/setup.sh
+fi
+profile=--release
+if [ "${1:-}" = "--dev" ]; then profile=--dev; fi
+# A target dir of its own keeps the wasm build from waiting on native builds' locks.
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target/web}"
+# 128-bit SIMD (every current browser has it: Chrome 91, Firefox 89, Safari 16.4)
+# makes the step about 25% faster; AVI_WASM_SIMD=0 builds without it.
+if [ "${AVI_WASM_SIMD:-1}" != 0 ]; then
+  export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="${CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS:-} -C target-feature=+simd128"
+fi
+wasm-pack build --target web "$profile" --out-dir www/pkg --no-typescript --no-pack
+rm -f www/pkg/.gitignore
+echo "[build-web] page ready in www/ (serve it with scripts/serve.sh)" >&2

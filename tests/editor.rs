@@ -1,0 +1,238 @@
+//! The scene editor: each edit command, validation, undo/redo, world rebuild.
+
+use avi_playground::controller::ControllerKind;
+use avi_playground::editor::{brush_cells, Editor, Layer};
+use avi_playground::geometry::Vec2;
+use avi_playground::obstacles::MotionMode;
+use avi_playground::presets;
+
+fn editor() -> Editor {
+    Editor::new(presets::load("paper-sim1").unwrap())
+}
+
+fn path_of(ed: &Editor) -> Vec<Vec2> {
+    ed.build_world().robots[0].path.as_ref().expect("a path").points().to_vec()
+}
+
+#[test]
+fn painting_a_wall_on_the_path_changes_the_plan() {
+    let mut ed = editor();
+    let before = path_of(&ed);
+    let mid = before[before.len() / 2];
+    let n = ed.paint(Layer::Known, mid.x, mid.y, 4.0, true).unwrap();
+    assert!(n > 0);
+    assert!(ed.scenario().known.blocked(ed.scenario().known.cell_of(mid).0, ed.scenario().known.cell_of(mid).1));
+    assert_ne!(path_of(&ed), before);
+    assert!(ed.undo());
+    assert_eq!(path_of(&ed), before);
+    assert!(ed.redo());
+    assert_ne!(path_of(&ed), before);
+}
+
+#[test]
+fn painting_unknown_cells_leaves_the_plan_but_changes_the_truth() {
+    let mut ed = editor();
+    let before = path_of(&ed);
+    let mid = before[before.len() / 3];
+    let n0 = ed.scenario().file.unknown_obstacles.len();
+    ed.paint(Layer::Unknown, mid.x, mid.y, 2.0, true).unwrap();
+    assert!(ed.scenario().file.unknown_obstacles.len() > n0);
+    assert_eq!(path_of(&ed), before);
+    let w = ed.build_world();
+    let (cx, cy) = w.truth().cell_of(mid);
+    assert!(w.truth().blocked(cx, cy));
+    // Erasing cuts the cells out again.
+    ed.paint(Layer::Unknown, mid.x, mid.y, 2.0, false).unwrap();
+    let w = ed.build_world();
+    assert!(!w.truth().blocked(cx, cy));
+}
+
+#[test]
+fn erasing_part_of_an_unknown_box_splits_it() {
+    let mut ed = editor();
+    let b = ed.scenario().file.unknown_obstacles[0].bbox;
+    let c = Vec2::new((b[0] + b[2]) / 2.0, (b[1] + b[3]) / 2.0);
+    ed.erase(c.x, c.y, 0.0).unwrap();
+    let w = ed.build_world();
+    let (cx, cy) = w.truth().cell_of(c);
+    assert!(!w.truth().blocked(cx, cy));
+    assert!(w.truth().blocked(cx + 1, cy) || w.truth().blocked(cx - 1, cy));
+    assert_eq!(ed.undo_len(), 1, "erase is one undo step");
+}
+
+#[test]
+fn a_stroke_is_one_undo_step() {
+    let mut ed = editor();
+    ed.begin_stroke();
+    for i in 0..10 {
+        ed.paint(Layer::Known, 2.0 + 0.1 * i as f64, 3.0, 1.0, true).unwrap();
+    }
+    ed.end_stroke();
+    assert_eq!(ed.undo_len(), 1);
+    assert!(ed.undo());
+    assert_eq!(ed.scenario(), editor().scenario());
+}
+
+#[test]
+fn brush_radius_zero_is_one_cell_and_off_map_is_an_error() {
+    let ed = editor();
+    assert_eq!(brush_cells(&ed.scenario().known, 1.0, 1.0, 0.0).len(), 1);
+    assert_eq!(brush_cells(&ed.scenario().known, 1.0, 1.0, 1.0).len(), 5);
+    let mut ed = editor();
+    assert!(ed.paint(Layer::Known, -5.0, 1.0, 1.0, true).unwrap_err().contains("off the map"));
+}
+
+#[test]
+fn moving_start_heading_and_goal() {
+    let mut ed = editor();
+    ed.set_robot_start(0, 1.2345678, 1.5).unwrap();
+    ed.set_robot_heading(0, 7.0).unwrap();
+    ed.set_robot_goal(0, 6.0, 4.0).unwrap();
+    let r = &ed.scenario().file.robots[0];
+    assert_eq!(r.start[0], 1.235, "snapped to 1 mm");
+    assert!(r.start[2].abs() <= std::f64::consts::PI);
+    assert_eq!(r.goal, [6.0, 4.0]);
+    let w = ed.build_world();
+    assert_eq!(w.robots[0].pose.position, Vec2::new(1.235, 1.5));
+}
+
+#[test]
+fn an_invalid_edit_is_refused_and_changes_nothing() {
+    let mut ed = editor();
+    let before = ed.scenario().clone();
+    let e = ed.set_robot_goal(0, 100.0, 1.0).unwrap_err();
+    assert!(e.contains("robots[0].goal"), "{e}");
+    assert!(ed.set_robot_start(3, 1.0, 1.0).unwrap_err().contains("no such robot"));
+    assert!(ed.remove_robot(0).unwrap_err().contains("at least one robot"));
+    assert!(ed.set_param("stiffness", -1.0).unwrap_err().contains("params.stiffness"));
+    assert!(ed.set_param("nope", 1.0).unwrap_err().contains("no such parameter"));
+    assert_eq!(ed.scenario(), &before);
+    assert_eq!(ed.undo_len(), 0);
+}
+
+#[test]
+fn add_and_remove_robots() {
+    let mut ed = editor();
+    let i = ed.add_robot([1.0, 1.0, 0.0], [2.0, 1.0], ControllerKind::Conventional).unwrap();
+    assert_eq!(i, 1);
+    assert_eq!(ed.build_world().robots.len(), 2);
+    ed.remove_robot(0).unwrap();
+    assert_eq!(ed.scenario().file.robots[0].controller, ControllerKind::Conventional);
+}
+
+#[test]
+fn controller_for_one_or_all() {
+    let mut ed = editor();
+    ed.add_robot([1.0, 1.0, 0.0], [2.0, 1.0], ControllerKind::Adaptive).unwrap();
+    ed.set_controller(Some(1), ControllerKind::GoalAttracted).unwrap();
+    let kinds: Vec<_> = ed.scenario().file.robots.iter().map(|r| r.controller).collect();
+    assert_eq!(kinds, [ControllerKind::Adaptive, ControllerKind::GoalAttracted]);
+    ed.set_controller(None, ControllerKind::Conventional).unwrap();
+    assert!(ed.scenario().file.robots.iter().all(|r| r.controller == ControllerKind::Conventional));
+}
+
+#[test]
+fn switching_controller_changes_the_run() {
+    let mut ed = editor();
+    let run = |ed: &Editor| {
+        let mut w = ed.build_world();
+        for _ in 0..1500 {
+            w.step(0.02);
+        }
+        w.robots[0].pose
+    };
+    let a = run(&ed);
+    ed.set_controller(None, ControllerKind::Conventional).unwrap();
+    assert_ne!(run(&ed), a);
+}
+
+#[test]
+fn dynamic_obstacle_placement_route_and_settings() {
+    let mut ed = editor();
+    let n = ed.scenario().file.dynamic_obstacles.len();
+    let i = ed.add_dynamic(2.0, 2.0, 0.2, 0.1, MotionMode::PingPong).unwrap();
+    assert_eq!(i, n);
+    ed.add_waypoint(i, 4.0, 2.0).unwrap();
+    ed.add_waypoint(i, 4.0, 4.0).unwrap();
+    ed.move_waypoint(i, 1, 4.5, 2.0).unwrap();
+    ed.set_dynamic(i, 0.3, 0.2, MotionMode::Loop, 1.5).unwrap();
+    let d = &ed.scenario().file.dynamic_obstacles[i];
+    assert_eq!(d.waypoints, vec![[2.0, 2.0], [4.5, 2.0], [4.0, 4.0]]);
+    assert_eq!((d.radius, d.speed, d.mode, d.start_delay_s), (0.3, 0.2, MotionMode::Loop, 1.5));
+    assert!(ed.set_dynamic(i, -1.0, 0.2, MotionMode::Loop, 0.0).unwrap_err().contains("radius"));
+    ed.set_route(i, &[[1.0, 1.0], [2.0, 2.0]]).unwrap();
+    let w = ed.build_world();
+    assert_eq!(w.dynamic[i].position(0.0), Vec2::new(1.0, 1.0));
+    ed.remove_dynamic(i).unwrap();
+    assert_eq!(ed.scenario().file.dynamic_obstacles.len(), n);
+}
+
+#[test]
+fn resize_keeps_the_bottom_left_and_refuses_to_drop_robots() {
+    let mut ed = editor();
+    let g0 = ed.scenario().known.clone();
+    ed.resize(200, 150).unwrap();
+    let g = &ed.scenario().known;
+    assert_eq!((g.width(), g.height()), (200, 150));
+    assert_eq!(g.blocked(0, 0), g0.blocked(0, 0));
+    assert!(!g.blocked(199, 149));
+    let e = ed.resize(20, 20).unwrap_err();
+    assert!(e.contains("off the map"), "{e}");
+}
+
+#[test]
+fn clear_map_removes_walls_and_unknown_obstacles() {
+    let mut ed = editor();
+    ed.clear_map().unwrap();
+    assert_eq!(ed.scenario().known.blocked_count(), 0);
+    assert!(ed.scenario().file.unknown_obstacles.is_empty());
+    assert_eq!(ed.scenario().file.robots.len(), 1);
+}
+
+#[test]
+fn params_set_and_restore_defaults() {
+    let mut ed = editor();
+    ed.set_param("stiffness", 5.5).unwrap();
+    assert_eq!(ed.build_world().params.stiffness, 5.5);
+    ed.reset_params().unwrap();
+    assert_eq!(ed.scenario().file.params, avi_playground::params::Params::default());
+}
+
+#[test]
+fn undo_depth_is_bounded_and_redo_clears_on_edit() {
+    let mut ed = editor();
+    for i in 0..150 {
+        ed.set_robot_goal(0, 2.0 + 0.01 * i as f64, 2.0).unwrap();
+    }
+    assert!(ed.undo_len() <= avi_playground::editor::MAX_UNDO);
+    ed.undo();
+    assert_eq!(ed.redo_len(), 1);
+    ed.set_robot_goal(0, 3.0, 3.0).unwrap();
+    assert_eq!(ed.redo_len(), 0);
+}
+
+#[test]
+fn replace_map_keeps_fitting_robots_or_places_one() {
+    let mut ed = editor();
+    let g = avi_playground::grid::Grid::new(40, 30, 0.1, Vec2::ZERO).unwrap();
+    ed.replace_map(g, "small").unwrap();
+    let sc = ed.scenario();
+    assert_eq!(sc.known.width(), 40);
+    assert_eq!(sc.file.robots.len(), 1);
+    assert!(sc.file.unknown_obstacles.is_empty(), "the old scene's obstacles do not carry over");
+    assert_eq!(sc.file.name, "small");
+    assert!(ed.build_world().robots[0].path.is_some());
+    let tiny = avi_playground::grid::Grid::from_rows(&["##", "##"], 0.05, Vec2::ZERO).unwrap();
+    assert!(ed.replace_map(tiny, "tiny").unwrap_err().contains("no free cell"));
+}
+
+#[test]
+fn version_moves_on_every_change() {
+    let mut ed = editor();
+    let v = ed.version();
+    ed.set_robot_goal(0, 2.0, 2.0).unwrap();
+    assert!(ed.version() > v);
+    let v = ed.version();
+    ed.undo();
+    assert!(ed.version() > v);
+}

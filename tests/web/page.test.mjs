@@ -1,0 +1,217 @@
+// The page in real headless Chromium: loading, running a preset to its goal,
+// editing the map, switching controller, the panic display.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launch, open, shot } from './harness.mjs';
+
+let server, browser;
+before(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const fresh = () => browser.newContext({ viewport: { width: 1400, height: 860 } });
+
+test('the page loads with no console error and opens the paper\'s simulation 1, playing', async () => {
+  const ctx = await fresh();
+  const { page, errors } = await open(ctx, server.url);
+  await page.waitForTimeout(1200);
+  const s = await page.evaluate(() => ({
+    source: window.__avi.source, name: window.__avi.S.info.name, t: window.__avi.pg.time(), playing: window.__avi.S.playing,
+    params: document.querySelectorAll('#params input').length, presets: document.querySelectorAll('#preset option').length,
+  }));
+  assert.equal(s.source, 'default');
+  assert.equal(s.name, 'paper-sim1');
+  assert.ok(s.playing && s.t > 0.3, `playing, t = ${s.t}`);
+  assert.ok(s.params >= 30, `parameter fields: ${s.params}`);
+  assert.equal(s.presets, 7, 'six presets and "(custom scene)"');
+  await shot(page, 'load');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('a preset plays, the robot moves and reaches its goal', async () => {
+  const ctx = await fresh();
+  const { page, errors } = await open(ctx, server.url);
+  await page.selectOption('#preset', 'paper-sim2');
+  await page.evaluate(() => window.__avi.setSpeed(60)); // 60x real time, fixed dt steps
+  const start = await page.evaluate(() => window.__avi.positions());
+  await page.waitForFunction(() => window.__avi.pg.finished(), null, { timeout: 60000 });
+  const r = await page.evaluate(() => ({ rep: JSON.parse(window.__avi.pg.reports_json())[0], pos: window.__avi.positions(), t: window.__avi.pg.time() }));
+  assert.ok(r.rep.reached_goal, `reached at t = ${r.t}`);
+  assert.equal(r.rep.collisions, 0);
+  assert.ok(Math.hypot(r.pos[0] - start[0], r.pos[1] - start[1]) > 3, 'the robot moved');
+  await page.waitForTimeout(700);
+  const cell = await page.locator('#metrics tbody tr').first().locator('td').nth(2).textContent();
+  assert.equal(cell, '✓');
+  await shot(page, 'preset-reached');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('painting a wall cell on the path changes the planned path', async () => {
+  const ctx = await fresh();
+  const { page, errors } = await open(ctx, server.url);
+  await page.evaluate(() => window.__avi.pause());
+  const before = await page.evaluate(() => Array.from(window.__avi.pg.path(0)));
+  const n = before.length / 2;
+  const mid = [before[2 * Math.floor(n / 2)], before[2 * Math.floor(n / 2) + 1]];
+  const [sx, sy] = await page.evaluate(([x, y]) => window.__avi.toScreen(x, y), mid);
+  const box = await page.locator('#view').boundingBox();
+  await page.click('[data-tool=wall]');
+  await page.keyboard.press('[');
+  await page.mouse.click(box.x + sx, box.y + sy);
+  const after = await page.evaluate(() => Array.from(window.__avi.pg.path(0)));
+  assert.notDeepEqual(after, before);
+  const layer = await page.evaluate(([x, y]) => {
+    const pg = window.__avi.pg;
+    const gx = Math.floor((x - pg.origin_x()) / pg.resolution()), gy = Math.floor((y - pg.origin_y()) / pg.resolution());
+    return pg.map_layers()[gy * pg.map_width() + gx];
+  }, mid);
+  assert.equal(layer & 1, 1, 'the clicked cell is a known wall');
+  assert.equal(await page.evaluate(() => window.__avi.pg.time()), 0, 'the run restarted');
+  await shot(page, 'painted');
+  // Undo brings the old path back.
+  await page.click('#undo');
+  assert.deepEqual(await page.evaluate(() => Array.from(window.__avi.pg.path(0))), before);
+  // A dragged stroke across the path is one undo step and replans.
+  const undo0 = await page.evaluate(() => window.__avi.pg.undo_len());
+  await page.mouse.move(box.x + sx, box.y + sy - 40);
+  await page.mouse.down();
+  await page.mouse.move(box.x + sx, box.y + sy + 40, { steps: 8 });
+  await page.mouse.up();
+  assert.equal(await page.evaluate(() => window.__avi.pg.undo_len()), undo0 + 1);
+  assert.notDeepEqual(await page.evaluate(() => Array.from(window.__avi.pg.path(0))), before);
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('switching the controller changes the run', async () => {
+  const ctx = await fresh();
+  const { page, errors } = await open(ctx, server.url);
+  const run = () => page.evaluate(() => { window.__avi.pause(); window.__avi.reset(); window.__avi.stepN(1500); return window.__avi.positions(); });
+  const adaptive = await run();
+  await page.selectOption('#controller', 'conventional');
+  await page.click('#ctrl-all');
+  const conventional = await run();
+  assert.notDeepEqual(conventional, adaptive);
+  const kinds = await page.evaluate(() => window.__avi.S.info.robots.map((r) => r.controller));
+  assert.deepEqual(kinds, ['conventional']);
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('editing tools: add a robot by dragging, place a dynamic obstacle with a route, drag a goal', async () => {
+  const ctx = await fresh();
+  const { page, errors } = await open(ctx, server.url);
+  await page.evaluate(() => window.__avi.pause());
+  const box = await page.locator('#view').boundingBox();
+  const at = async (x, y) => {
+    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
+    return [box.x + sx, box.y + sy];
+  };
+  await page.click('[data-tool=robot]');
+  let [ax, ay] = await at(1.0, 4.5);
+  let [bx, by] = await at(6.5, 5.0);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move((ax + bx) / 2, (ay + by) / 2);
+  await page.mouse.move(bx, by);
+  await page.mouse.up();
+  assert.equal(await page.evaluate(() => window.__avi.pg.robot_count()), 2);
+  await page.click('[data-tool=dynamic]');
+  for (const [x, y] of [[4.0, 1.0], [4.0, 3.0], [4.0, 3.0]]) {
+    const [px, py] = await at(x, y);
+    await page.mouse.click(px, py);
+  }
+  const dyn = await page.evaluate(() => window.__avi.S.info.dynamic_obstacles.at(-1));
+  assert.deepEqual(dyn.waypoints, [[4, 1], [4, 3]]);
+  await page.fill('#sel-body input >> nth=1', '0.3');
+  await page.press('#sel-body input >> nth=1', 'Enter');
+  assert.equal(await page.evaluate(() => window.__avi.S.info.dynamic_obstacles.at(-1).speed), 0.3);
+  // Drag robot 1's goal with the Select tool.
+  await page.click('[data-tool=select]');
+  const g = await page.evaluate(() => window.__avi.S.info.robots[1].goal);
+  [ax, ay] = await at(g[0], g[1]);
+  [bx, by] = await at(6.0, 2.0);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 4 });
+  await page.mouse.up();
+  const g2 = await page.evaluate(() => window.__avi.S.info.robots[1].goal);
+  assert.ok(Math.hypot(g2[0] - 6.0, g2[1] - 2.0) < 0.1, `goal moved to ${g2}`);
+  const undos = await page.evaluate(() => window.__avi.pg.undo_len());
+  await page.keyboard.press('Control+z');
+  assert.equal(await page.evaluate(() => window.__avi.pg.undo_len()), undos - 1, 'a drag is one undo step');
+  await page.evaluate(() => window.__avi.stepN(200));
+  await shot(page, 'edited');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('a parameter typed out of range shows an inline message and is not applied', async () => {
+  const ctx = await fresh();
+  const { page, errors } = await open(ctx, server.url);
+  await page.fill('#param-stiffness', '-3');
+  await page.press('#param-stiffness', 'Enter');
+  const err = page.locator('#param-stiffness + .err');
+  assert.match(await err.textContent(), /params\.stiffness/);
+  assert.equal(await page.evaluate(() => window.__avi.pg.param('stiffness')), 3);
+  await page.fill('#param-stiffness', '5');
+  await page.press('#param-stiffness', 'Enter');
+  assert.equal(await err.isHidden(), true);
+  assert.equal(await page.evaluate(() => window.__avi.pg.param('stiffness')), 5);
+  await page.click('#params-defaults');
+  assert.equal(await page.evaluate(() => window.__avi.pg.param('stiffness')), 3);
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('a panic in the core is shown in the page', async () => {
+  const ctx = await fresh();
+  const { page } = await open(ctx, server.url);
+  await page.evaluate(() => { try { window.__avi.avi.panic_for_test(); } catch (_) { /* the page shows it */ } });
+  await page.locator('#panic').waitFor({ state: 'visible', timeout: 5000 });
+  assert.match(await page.locator('#panic-text').textContent(), /test panic/);
+  await shot(page, 'panic');
+  await ctx.close();
+});
+
+test('touch and high-DPI: a tap paints, two fingers pinch-zoom, the canvas backs 2x pixels', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 2, hasTouch: true });
+  const { page, errors } = await open(ctx, server.url);
+  await page.evaluate(() => window.__avi.pause());
+  const dims = await page.evaluate(() => { const c = document.getElementById('view'); const r = c.getBoundingClientRect(); return [c.width, c.height, r.width, r.height]; });
+  assert.ok(Math.abs(dims[0] - dims[2] * 2) <= 1 && Math.abs(dims[1] - dims[3] * 2) <= 1, `backing ${dims}`);
+  await page.tap('[data-tool=wall]');
+  const box = await page.locator('#view').boundingBox();
+  const [sx, sy] = await page.evaluate(() => window.__avi.toScreen(2.0, 4.0));
+  const blocked = () => page.evaluate(() => {
+    const pg = window.__avi.pg;
+    const gx = Math.floor((2.0 - pg.origin_x()) / pg.resolution()), gy = Math.floor((4.0 - pg.origin_y()) / pg.resolution());
+    return pg.map_layers()[gy * pg.map_width() + gx] & 1;
+  });
+  assert.equal(await blocked(), 0);
+  await page.touchscreen.tap(box.x + sx, box.y + sy);
+  assert.equal(await blocked(), 1, 'the tap painted a wall');
+  // Two touch pointers moving apart zoom in.
+  const scale0 = await page.evaluate(() => window.__avi.toScreen(1, 0)[0] - window.__avi.toScreen(0, 0)[0]);
+  await page.evaluate(([cx, cy]) => {
+    const c = document.getElementById('view');
+    const ev = (type, id, x, y) => c.dispatchEvent(new PointerEvent(type, { pointerId: id, pointerType: 'touch', clientX: x, clientY: y, bubbles: true, isPrimary: id === 11 }));
+    ev('pointerdown', 11, cx - 20, cy);
+    ev('pointerdown', 12, cx + 20, cy);
+    for (let k = 1; k <= 5; k++) { ev('pointermove', 11, cx - 20 - 10 * k, cy); ev('pointermove', 12, cx + 20 + 10 * k, cy); }
+    ev('pointerup', 11, cx - 70, cy);
+    ev('pointerup', 12, cx + 70, cy);
+  }, [box.x + box.width / 2, box.y + box.height / 2]);
+  const scale1 = await page.evaluate(() => window.__avi.toScreen(1, 0)[0] - window.__avi.toScreen(0, 0)[0]);
+  assert.ok(scale1 > scale0 * 2, `pinch zoomed from ${scale0} to ${scale1} px/m`);
+  await shot(page, 'touch-hidpi');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});

@@ -1,0 +1,484 @@
+// The page: boots the wasm handle, runs the frame loop (fixed dt, speed =
+// more steps per frame), wires the buttons, files, links, autosave and
+// keyboard. Planning, sensing and control all happen in the Rust core.
+
+import init, * as avi from './pkg/avi_playground.js';
+import { createView } from './view.js';
+import { createPlots } from './plots.js';
+import { createPanels } from './panels.js';
+import { attachInput } from './input.js';
+import { createFiles } from './files.js';
+
+const $ = (id) => document.getElementById(id);
+const AUTOSAVE_KEY = 'avi-playground.scene.v1';
+const SPEEDS = [0.25, 0.5, 1, 2, 4, 8];
+
+const S = {
+  pg: null,
+  stride: 20,
+  playing: false,
+  speed: 1,
+  tool: 'select',
+  brush: 2,
+  selected: null,
+  info: null,
+  paths: [],
+  trails: [],
+  rayAngles: [],
+  planErrors: [],
+  worldEpoch: 0,
+  headingHandle: 0.45,
+  hover: null,
+  placing: null,
+  routeDraft: null,
+  dead: false,
+  plotRobot: () => (S.selected && S.selected.kind === 'robot' ? S.selected.i : S.pg && S.pg.robot_count() > 0 ? 0 : -1),
+};
+
+// ----- messages and failures -----
+
+function message(text, kind = 'info', extra) {
+  const box = $('messages');
+  for (const m of box.querySelectorAll('.msg')) if (m.dataset.text === text) m.remove();
+  const el = document.createElement('div');
+  el.className = `msg ${kind}`;
+  el.dataset.text = text;
+  el.setAttribute('role', kind === 'error' ? 'alert' : 'status');
+  const span = document.createElement('span');
+  span.textContent = text;
+  el.append(span);
+  if (extra) el.append(extra);
+  const close = document.createElement('button');
+  close.className = 'close';
+  close.textContent = '×';
+  close.title = 'Dismiss';
+  close.addEventListener('click', () => el.remove());
+  el.append(close);
+  box.append(el);
+  while (box.children.length > 4) box.firstChild.remove();
+  if (kind !== 'error') setTimeout(() => el.remove(), extra ? 15000 : 5000);
+  else setTimeout(() => el.remove(), 20000);
+  return el;
+}
+
+function showPanic(text) {
+  if (S.dead) return;
+  S.dead = true;
+  S.playing = false;
+  $('panic-text').textContent = String(text);
+  $('panic').hidden = false;
+}
+window.__aviPanic = (msg) => showPanic(msg);
+window.addEventListener('error', (e) => { if (!S.dead) message(`Page error: ${e.message}`, 'error'); });
+window.addEventListener('unhandledrejection', (e) => { if (!S.dead) message(`Page error: ${text(e.reason)}`, 'error'); });
+
+const isPanic = (e) => e instanceof WebAssembly.RuntimeError || (e && /unreachable|RuntimeError/.test(String(e.name || '')));
+const text = (e) => (e && e.message ? e.message : String(e));
+
+function guard(e, quiet) {
+  if (isPanic(e)) showPanic(`${text(e)}\n\n${lastPanic || ''}`);
+  else if (!quiet) message(text(e), 'error');
+}
+
+let lastPanic = '';
+const origError = console.error;
+console.error = (...args) => {
+  const t = args.map(String).join(' ');
+  if (t.includes('panicked at')) lastPanic = t;
+  origError.apply(console, args);
+};
+
+// Runs an edit; on success the scene is refreshed (the run restarts), on error the message is shown and nothing changes.
+function act(fn) {
+  if (S.dead) return undefined;
+  try {
+    const r = fn();
+    changed();
+    return r;
+  } catch (e) {
+    guard(e);
+    return undefined;
+  }
+}
+
+// ----- scene state -----
+
+let view, plots, panels, files;
+let autosaveTimer = null;
+
+function changed(fromPreset = false) {
+  const pg = S.pg;
+  S.info = JSON.parse(pg.scene_info());
+  const n = pg.robot_count();
+  S.paths = Array.from({ length: n }, (_, i) => pg.path(i));
+  S.rayAngles = Array.from(pg.ray_angles());
+  S.planErrors = JSON.parse(pg.plan_errors_json());
+  S.trails = Array.from({ length: n }, () => []);
+  S.trailRows = new Array(n).fill(0);
+  S.worldEpoch++;
+  if (S.selected) {
+    const list = S.selected.kind === 'robot' ? S.info.robots : S.info.dynamic_obstacles;
+    if (S.selected.i >= list.length) S.selected = null;
+  }
+  view.rebuildMap();
+  $('map-w').value = S.info.map.width;
+  $('map-h').value = S.info.map.height;
+  $('map-info').textContent = `${S.info.map.width} × ${S.info.map.height} cells at ${S.info.map.resolution} m · `
+    + `${(S.info.map.width * S.info.map.resolution).toFixed(2)} × ${(S.info.map.height * S.info.map.resolution).toFixed(2)} m`;
+  $('scene-name').textContent = `${S.info.name}${S.info.description ? ': ' + S.info.description : ''}`;
+  // The menu names the preset only while the scene is that preset, unedited.
+  $('preset').value = fromPreset && [...$('preset').options].some((o) => o.value === S.info.name) ? S.info.name : '';
+  $('undo').disabled = pg.undo_len() === 0;
+  $('redo').disabled = pg.redo_len() === 0;
+  panels.updateParams();
+  panels.updateSelection();
+  panels.updateMetrics();
+  const planFails = S.planErrors.length;
+  if (planFails) message(`${planFails} robot${planFails > 1 ? 's have' : ' has'} no path: ${S.planErrors.map((e) => `robot ${e[0]}: ${e[1]}`).slice(0, 3).join('; ')}`, 'error');
+  clearTimeout(autosaveTimer);
+  autosaveTimer = setTimeout(autosave, 300);
+}
+
+function autosave() {
+  try {
+    localStorage.setItem(AUTOSAVE_KEY, S.pg.link());
+  } catch (e) {
+    message(`Autosave failed: ${text(e)}`, 'error');
+  }
+}
+
+function resetRun() {
+  if (S.dead) return;
+  S.pg.reset();
+  S.trails = S.trails.map(() => []);
+  S.trailRows = S.trails.map(() => 0);
+  S.worldEpoch++;
+}
+
+function setPlaying(on) {
+  if (S.dead) return;
+  if (on && S.pg.finished()) resetRun();
+  S.playing = on;
+  $('play').textContent = on ? '❚❚ Pause' : '▶ Play';
+  $('play').classList.toggle('active', on);
+}
+
+function setSpeed(v) {
+  S.speed = v;
+  const sel = $('speed');
+  if ([...sel.options].some((o) => Number(o.value) === v)) sel.value = String(v);
+}
+
+function select(sel) {
+  S.selected = sel;
+  panels.updateSelection();
+  $('plot-robot').textContent = `(robot ${S.plotRobot()})`;
+}
+
+function setTool(t) {
+  if (S.tool === 'dynamic' && t !== 'dynamic' && inputApi.finishRoute) inputApi.finishRoute();
+  S.tool = t;
+  for (const b of document.querySelectorAll('#tools button')) b.classList.toggle('active', b.dataset.tool === t);
+  hint();
+}
+
+const HINTS = {
+  select: 'Drag a robot (or its start ghost) to move its start, the white handle to turn it, its goal ring to move the goal; drag route points; drag empty space to pan.',
+  wall: 'Paint known walls: the planner sees them and plans around them.',
+  unknown: 'Paint unknown obstacles: only the LiDAR sees them, the plan goes straight through.',
+  erase: 'Erase walls and unknown obstacles.',
+  robot: 'Press at the start and drag to the goal (a click puts the goal 1 m ahead).',
+  dynamic: 'Click to place a moving obstacle, then click its route points; Enter or double-click finishes.',
+};
+function hint(t) {
+  $('tool-hint').textContent = t || HINTS[S.tool] || '';
+}
+
+function removeSelected() {
+  const sel = S.selected;
+  if (!sel) return;
+  if (sel.kind === 'robot') act(() => S.pg.remove_robot(sel.i));
+  else act(() => S.pg.remove_dynamic(sel.i));
+  if (S.routeDraft === sel.i && sel.kind === 'dynamic') S.routeDraft = null;
+  select(null);
+}
+
+const inputApi = {
+  act,
+  changed,
+  guard,
+  select,
+  hint,
+  message,
+  removeSelected,
+  controllerKind: () => $('controller').value,
+  toggleRoute(i) {
+    if (S.routeDraft === i) S.routeDraft = null;
+    else { setTool('dynamic'); S.routeDraft = i; hint('Click to add route points; Enter or double-click finishes.'); }
+    panels.updateSelection();
+  },
+};
+
+// ----- loading -----
+
+function afterLoad(fromPreset = false) {
+  S.selected = null;
+  S.routeDraft = null;
+  changed(fromPreset);
+  view.fit();
+}
+
+function loadLink(link, quiet) {
+  try {
+    S.pg.load_link(link);
+    afterLoad();
+    return true;
+  } catch (e) {
+    if (!quiet) guard(new Error(`This link could not be opened: ${text(e)}. The current scene is kept.`));
+    return false;
+  }
+}
+
+// ----- frame loop -----
+
+let last = performance.now();
+let acc = 0;
+let lastPlots = 0, lastMetrics = 0;
+let lastSig = '', plotsDue = true, metricsDue = true;
+const frameStats = { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 };
+
+// Trails come from the recorded telemetry, fetched incrementally (new rows only).
+function updateTrails() {
+  const pg = S.pg;
+  const n = pg.robot_count();
+  const steps = pg.steps();
+  if (!S.trailRows || S.trailRows.length !== n || steps < (S.trailSteps || 0)) {
+    S.trailRows = new Array(n).fill(0);
+    S.trails = Array.from({ length: n }, () => []);
+  }
+  S.trailSteps = steps;
+  for (let i = 0; i < n; i++) {
+    const have = S.trailRows[i];
+    const total = pg.telemetry_len(i);
+    if (total < have || !S.trails[i]) { S.trails[i] = []; S.trailRows[i] = 0; }
+    if (total <= S.trailRows[i]) continue;
+    const fresh = pg.track(i, S.trailRows[i]);
+    S.trailRows[i] = total;
+    let t = S.trails[i];
+    for (let k = 0; k < fresh.length; k += 2) {
+      const m = t.length;
+      if (m === 0 || Math.hypot(t[m - 2] - fresh[k], t[m - 1] - fresh[k + 1]) > 0.02) t.push(fresh[k], fresh[k + 1]);
+    }
+    if (t.length > 4000) t = S.trails[i] = t.filter((_, j) => (j >> 1) % 2 === 0 || j >= t.length - 2);
+  }
+}
+
+function frame(now) {
+  if (S.dead) return;
+  const t0 = performance.now();
+  try {
+    const wall = Math.min(0.1, Math.max(0, (now - last) / 1000));
+    last = now;
+    const pg = S.pg;
+    if (S.strokeDirty) {
+      S.strokeDirty = false;
+      if (pg.sync()) changed();
+    }
+    if (S.playing) {
+      const dt = pg.dt();
+      acc += wall * S.speed;
+      let n = Math.floor(acc / dt + 1e-9);
+      acc -= n * dt;
+      if (n > 0) {
+        const s0 = performance.now();
+        pg.step(n);
+        frameStats.stepMs += performance.now() - s0;
+        frameStats.steps += n;
+      }
+      if (pg.finished()) {
+        setPlaying(false);
+        const reached = JSON.parse(pg.reports_json()).filter((r) => r.reached_goal).length;
+        message(`Run finished at t = ${pg.time().toFixed(2)} s: ${reached} of ${pg.robot_count()} robots at their goals.`, 'ok');
+      }
+    }
+    // Redraw only when something visible changed (an idle page costs no CPU).
+    const c = view.cam;
+    const sig = [pg.steps(), S.worldEpoch, pg.version(), c.cx, c.cy, c.scale, view.canvas.width, view.canvas.height,
+      S.hover && S.hover.join(), S.placing && S.placing.goal.join(), S.selected && `${S.selected.kind}${S.selected.i}`,
+      S.tool, S.brush, S.routeDraft].join('|');
+    if (sig !== lastSig) {
+      lastSig = sig;
+      updateTrails();
+      view.draw();
+      $('clock').textContent = `t = ${pg.time().toFixed(2)} s / ${pg.duration()} s`;
+      plotsDue = metricsDue = true;
+    }
+    if (plotsDue && now - lastPlots > 100) { plots.draw(); lastPlots = now; plotsDue = false; }
+    if (metricsDue && now - lastMetrics > 500) { panels.updateMetrics(); lastMetrics = now; metricsDue = false; }
+  } catch (e) {
+    guard(e);
+    if (S.dead) return;
+  }
+  const work = performance.now() - t0;
+  frameStats.n++;
+  frameStats.work += work;
+  frameStats.max = Math.max(frameStats.max, work);
+  requestAnimationFrame(frame);
+}
+
+// ----- wiring -----
+
+function wire() {
+  $('play').addEventListener('click', () => setPlaying(!S.playing));
+  $('step').addEventListener('click', () => { setPlaying(false); S.pg.step(1); });
+  $('reset').addEventListener('click', () => resetRun());
+  $('speed').addEventListener('change', (e) => setSpeed(Number(e.target.value)));
+  $('undo').addEventListener('click', () => { if (S.pg.undo()) changed(); });
+  $('redo').addEventListener('click', () => { if (S.pg.redo()) changed(); });
+  $('copy-link').addEventListener('click', () => files.copyLink());
+  for (const b of document.querySelectorAll('#tools button')) b.addEventListener('click', () => setTool(b.dataset.tool));
+  $('brush').addEventListener('input', (e) => { S.brush = Number(e.target.value); $('brush-out').textContent = e.target.value; });
+  $('resize').addEventListener('click', () => {
+    const w = Number($('map-w').value), h = Number($('map-h').value);
+    if (!Number.isInteger(w) || !Number.isInteger(h) || w < 1 || h < 1) { message('Map size: whole numbers of cells, at least 1', 'error'); return; }
+    act(() => S.pg.resize(w, h));
+    view.fit();
+  });
+  $('clear-map').addEventListener('click', () => act(() => S.pg.clear_map()));
+  $('fit').addEventListener('click', () => view.fit());
+  $('open-map').addEventListener('click', () => $('map-file').click());
+  $('map-file').addEventListener('change', (e) => { files.openFiles(e.target.files); e.target.value = ''; });
+  $('import-json').addEventListener('click', () => $('json-file').click());
+  $('json-file').addEventListener('change', (e) => { files.openFiles(e.target.files); e.target.value = ''; });
+  $('export-json').addEventListener('click', () => files.download(`${files.safeName()}.json`, new Blob([S.pg.to_json()], { type: 'application/json' })));
+  $('export-csv').addEventListener('click', () => files.download(`${files.safeName()}-telemetry.csv`, new Blob([S.pg.telemetry_csv()], { type: 'text/csv' })));
+  $('export-png').addEventListener('click', () => $('view').toBlob((b) => files.download(`${files.safeName()}.png`, b), 'image/png'));
+  $('ctrl-all').addEventListener('click', () => act(() => S.pg.set_controller(-1, $('controller').value)));
+  $('ctrl-one').addEventListener('click', () => {
+    if (!S.selected || S.selected.kind !== 'robot') { message('Select a robot first (Select tool, click a robot).', 'info'); return; }
+    act(() => S.pg.set_controller(S.selected.i, $('controller').value));
+  });
+  $('panic-reload').addEventListener('click', () => location.reload());
+
+  const presetSel = $('preset');
+  presetSel.add(new Option('(custom scene)', ''));
+  for (const name of JSON.parse(avi.preset_names())) presetSel.add(new Option(name, name));
+  presetSel.addEventListener('change', () => {
+    if (!presetSel.value) return;
+    try {
+      S.pg.load_preset(presetSel.value);
+      afterLoad(true);
+      setPlaying(true);
+    } catch (e) { guard(e); }
+  });
+
+  const stage = $('stage');
+  let depth = 0;
+  stage.addEventListener('dragenter', (e) => { e.preventDefault(); depth++; $('drop').hidden = false; });
+  stage.addEventListener('dragover', (e) => e.preventDefault());
+  stage.addEventListener('dragleave', () => { if (--depth <= 0) { depth = 0; $('drop').hidden = true; } });
+  stage.addEventListener('drop', (e) => {
+    e.preventDefault();
+    depth = 0;
+    $('drop').hidden = true;
+    files.openFiles(e.dataTransfer.files);
+  });
+
+  window.addEventListener('hashchange', () => {
+    const h = location.hash.slice(1);
+    if (h && loadLink(h)) { history.replaceState(null, '', location.pathname + location.search); setPlaying(true); }
+  });
+
+  window.addEventListener('keydown', (e) => {
+    const tag = (e.target && e.target.tagName) || '';
+    if (['INPUT', 'SELECT', 'TEXTAREA'].includes(tag)) return;
+    const k = e.key;
+    const mod = e.ctrlKey || e.metaKey;
+    if (mod && (k === 'z' || k === 'Z')) { e.preventDefault(); if (e.shiftKey ? S.pg.redo() : S.pg.undo()) changed(); return; }
+    if (mod && (k === 'y' || k === 'Y')) { e.preventDefault(); if (S.pg.redo()) changed(); return; }
+    if (mod) return;
+    const tools = { v: 'select', w: 'wall', u: 'unknown', e: 'erase', a: 'robot', o: 'dynamic' };
+    if (k === ' ') { e.preventDefault(); setPlaying(!S.playing); }
+    else if (k === 'n' || k === 'N') { setPlaying(false); S.pg.step(1); }
+    else if (k === 'r' || k === 'R') resetRun();
+    else if (k === '+' || k === '=') setSpeed(SPEEDS[Math.min(SPEEDS.length - 1, SPEEDS.indexOf(S.speed) + 1)] || 1);
+    else if (k === '-' || k === '_') setSpeed(SPEEDS[Math.max(0, SPEEDS.indexOf(S.speed) - 1)] || 1);
+    else if (tools[k.toLowerCase()]) setTool(tools[k.toLowerCase()]);
+    else if (k === '[') { S.brush = Math.max(0, S.brush - 1); $('brush').value = S.brush; $('brush-out').textContent = S.brush; }
+    else if (k === ']') { S.brush = Math.min(12, S.brush + 1); $('brush').value = S.brush; $('brush-out').textContent = S.brush; }
+    else if (k === 'Delete' || k === 'Backspace') removeSelected();
+    else if (k === 'f' || k === 'F') view.fit();
+    else if (k === 'l' || k === 'L') files.copyLink();
+    else if (k === 'Enter' || k === 'Escape') { if (inputApi.finishRoute) inputApi.finishRoute(); if (k === 'Escape') select(null); }
+  });
+
+  new ResizeObserver(() => { view.resize(); lastSig = ''; }).observe($('stage'));
+  window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener?.('change', () => view.resize());
+}
+
+// ----- boot -----
+
+async function boot() {
+  try {
+    await init();
+    S.pg = new avi.Playground();
+  } catch (e) {
+    showPanic(`The simulation could not start: ${text(e)}`);
+    return;
+  }
+  S.stride = avi.robot_stride();
+  view = createView($('view'), S);
+  S.info = JSON.parse(S.pg.scene_info());
+  panels = createPanels(S, avi, inputApi);
+  plots = createPlots(S, { vw: $('plot-vw'), kd: $('plot-kd'), ct: $('plot-ct') });
+  attachInput($('view'), S, view, inputApi);
+  files = createFiles({ S, avi, message, guard, afterLoad });
+  wire();
+  view.resize();
+
+  // Link first, then the autosave, then the default preset (already open).
+  const hash = location.hash.slice(1);
+  let source = 'default';
+  if (hash) {
+    if (loadLink(hash)) source = 'link';
+    history.replaceState(null, '', location.pathname + location.search);
+  }
+  if (source === 'default') {
+    const saved = localStorage.getItem(AUTOSAVE_KEY);
+    if (saved) {
+      if (loadLink(saved, true)) source = 'autosave';
+      else message('The autosaved scene could not be restored; opened the paper\'s simulation 1.', 'error');
+    }
+  }
+  S.pg.end_stroke();
+  afterLoad(source === 'default');
+  select(null);
+  setTool('select');
+  if (source === 'autosave') message('Restored your last scene (autosaved in this browser).', 'info');
+  setPlaying(true);
+  window.__avi = {
+    S,
+    avi,
+    get pg() { return S.pg; },
+    source,
+    play: () => setPlaying(true),
+    pause: () => setPlaying(false),
+    setSpeed: (v) => { S.speed = v; },
+    stepN: (n) => { S.pg.step(n); updateTrails(); view.draw(); panels.updateMetrics(); return S.pg.time(); },
+    positions: () => Array.from(S.pg.robots()).filter((_, k) => k % S.stride < 3),
+    link: () => files.linkUrl(),
+    copyLink: () => files.copyLink(),
+    openFiles: (f) => files.openFiles(f),
+    loadJson: (t) => { S.pg.load_json(t); afterLoad(); },
+    frameStats,
+    resetFrameStats: () => Object.assign(frameStats, { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 }),
+    redraw: () => view.draw(),
+    toScreen: (x, y) => view.toScreen(x, y),
+    reset: () => resetRun(),
+    fit: () => view.fit(),
+    ready: true,
+  };
+  requestAnimationFrame((t) => { last = t; frame(t); });
+}
+
+boot();
