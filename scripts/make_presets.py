@@ -113,7 +113,8 @@ for i in range(8):
     robots.append(robot(round(x, 3), round(y, 3), round(a + math.pi, 4), round(gx, 3), round(gy, 3)))
 scenario("circle-swap",
          "Eight robots on a 2.6 m circle swap with the robot opposite: all planned paths meet in the "
-         "centre, the hardest case for radial repulsion. With the defaults most robots deadlock in a "
-         "ring round the centre; raise keep_right_gain to 2 and watch a roundabout form.",
+         "centre, the hardest case for radial repulsion. With the defaults about half the adaptive "
+         "robots get through and the rest deadlock in a ring round the centre; compare the "
+         "conventional controller, and try keep_right_gain 2.",
          m, robots, duration=180.0)
 print("wrote", sorted(os.listdir("maps")))

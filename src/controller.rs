@@ -55,6 +55,7 @@ pub fn attraction(k: f64, d: f64, x_d: Vec2, xdot_d: Vec2, x: Vec2, xdot: Vec2) 
 /// `+ D (xdot_i - xdot_j)` feeds energy in).
 pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: Vec2) -> Vec2 {
     let s = p.security_zone;
+    let weight = crate::lidar::ray_weight(p.scan);
     let mut f = Vec2::ZERO;
     for (j, (&a, &d)) in scan.angles.iter().zip(&scan.ranges).enumerate() {
         if d.is_nan() || d >= s {
@@ -62,8 +63,8 @@ pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: Vec2) -> Vec2 {
         }
         let n = -Vec2::from_angle(theta + a);
         let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(Vec2::ZERO));
-        let spring = p.obstacle_stiffness * (s - d);
-        f += n * (spring - p.obstacle_damping * ddot);
+        let spring = weight * p.obstacle_stiffness * (s - d);
+        f += n * (spring - weight * p.obstacle_damping * ddot);
         if p.keep_right_gain > 0.0 {
             // n turned a quarter turn left points to the robot's right when
             // the hit is dead ahead; weight by how frontal the hit is.
@@ -106,20 +107,22 @@ impl Adaptation {
         self.v_ref += a_ref * dt;
         self.x_ref += self.v_ref * dt;
 
-        // g = (X - X_ref) - lambda sum_j delta_ij (X - X_j), X = [x, xdot, y, ydot];
-        // sensed points are static (X_j has zero velocity), delta_ij = 1
-        // inside the sensing envelope R (Eq. 27-39).
+        // g = (X - X_ref) - lambda sum_j delta_ij (X - X_j), X = [x, xdot, y, ydot],
+        // X_j the sensed point with the velocity of what the ray hit; delta_ij = 1
+        // inside the sensing envelope R (Eq. 27-39), each ray weighted as in Eq. (4).
         // Only the velocity part of g is needed: dX/dK and dX/dD have no
         // position part (Eq. 40-41).
         let e_pos = x - self.x_ref;
         let e_vel = xdot - self.v_ref;
+        let weight = crate::lidar::ray_weight(p.scan);
         let mut g_vel = e_vel;
         let mut obstacle_cost = 0.0;
-        for &d in &scan.ranges {
+        for (j, &d) in scan.ranges.iter().enumerate() {
             if d < p.sensing_envelope {
-                g_vel = g_vel - xdot * p.obstacle_weight;
+                let v_j = scan.hit_velocity.get(j).copied().unwrap_or(Vec2::ZERO);
+                g_vel = g_vel - (xdot - v_j) * (weight * p.obstacle_weight);
                 let dsec = p.security_distance;
-                obstacle_cost += p.obstacle_weight * (dsec * dsec - d * d);
+                obstacle_cost += weight * p.obstacle_weight * (dsec * dsec - d * d);
             }
         }
         self.cost = 0.5 * (e_pos.norm_sq() + e_vel.norm_sq()) + 0.5 * obstacle_cost;
@@ -130,8 +133,12 @@ impl Adaptation {
         let dj_dk = g_vel.dot((x - x_d) * (-1.0 / m));
         let dj_dd = g_vel.dot((xdot - xdot_d) * (-1.0 / m));
         // Update, Eq. (42), clamped to the positive band.
-        self.k = (self.k - p.adaptation_rate * dj_dk).clamp(p.stiffness_min, p.stiffness_max);
-        self.d = (self.d - p.adaptation_rate * dj_dd).clamp(p.damping_min, p.damping_max);
+        let (k, d) = (self.k - p.adaptation_rate * dj_dk, self.d - p.adaptation_rate * dj_dd);
+        // A non-finite step (a diverging input) keeps the previous gains.
+        if k.is_finite() && d.is_finite() {
+            self.k = k.clamp(p.stiffness_min, p.stiffness_max);
+            self.d = d.clamp(p.damping_min, p.damping_max);
+        }
     }
 }
 

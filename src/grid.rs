@@ -240,7 +240,8 @@ impl Grid {
     }
 
     /// The grid with every cell blocked whose centre lies within `radius`
-    /// metres of a blocked cell (model.md §4: plan on the inflated map).
+    /// metres of a blocked cell or of the map's edge (model.md §4: plan on the
+    /// inflated map).
     pub fn inflate(&self, radius: f64) -> Grid {
         if radius <= 0.0 {
             return self.clone();
@@ -249,8 +250,13 @@ impl Grid {
         // A blocked cell's edge is half a cell nearer than its centre.
         let limit = radius + 0.5 * self.resolution;
         let mut g = self.clone();
-        for (c, &d) in g.cells.iter_mut().zip(&dt) {
-            *c = d < limit;
+        let (w, h, r) = (self.width, self.height, self.resolution);
+        for (i, (c, &d)) in g.cells.iter_mut().zip(&dt).enumerate() {
+            // The map's border counts as a wall, as it does for the LiDAR and
+            // the clearance: the nearest off-map cell centre is one cell out.
+            let (gx, gy) = (i % w, i / w);
+            let border = (gx.min(w - 1 - gx).min(gy).min(h - 1 - gy) + 1) as f64 * r;
+            *c = d < limit || border < limit;
         }
         g
     }

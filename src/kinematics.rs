@@ -4,12 +4,6 @@
 use crate::geometry::{wrap_angle, Vec2};
 use crate::params::Params;
 
-/// Commands slower than this (m/s) leave the robot standing (TurtleBot3's velocity resolution is about 0.01 m/s).
-pub const MIN_TRACKED_SPEED: f64 = 0.005;
-
-/// Beyond this heading error (rad) a turn in progress keeps its direction.
-pub const TURN_COMMIT_ANGLE: f64 = 0.6 * std::f64::consts::PI;
-
 /// A planar pose.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Pose {
@@ -53,22 +47,26 @@ pub fn saturate(p: &Params, v: f64, w: f64) -> DriveCommand {
 /// e = wrap(atan2(v_c) - theta), w = k_theta e, V = |v_c| cos e (no reversing),
 /// both clamped to the robot's limits; `may_move` false holds V at zero (Eq. 6).
 /// `last_w` is the previous angular speed: when v_c points well behind
-/// (|e| > [`TURN_COMMIT_ANGLE`]), a turn in progress keeps its direction
+/// (|e| > `turn_commit_angle`), a turn in progress keeps its direction
 /// instead of flipping every step as e crosses +-pi or as the rays sweep
 /// across an obstacle's edge (a chatter at the sample rate otherwise).
 pub fn track(p: &Params, v_c: Vec2, theta: f64, may_move: bool, last_w: f64) -> DriveCommand {
     let speed = v_c.norm();
-    // Below the drive's velocity resolution the command's direction is noise
-    // (forces in balance): stand still rather than spin after it.
-    if speed < MIN_TRACKED_SPEED {
+    if speed == 0.0 {
         return saturate(p, 0.0, 0.0);
     }
     let mut e = wrap_angle(v_c.angle() - theta);
-    if e.abs() > TURN_COMMIT_ANGLE && last_w * e < 0.0 {
+    if e.abs() > p.turn_commit_angle && last_w * e < 0.0 {
         // Keep turning the way we were: go round the long way.
         e -= 2.0 * std::f64::consts::PI * e.signum();
     }
-    let w = (p.heading_gain * e).clamp(-p.max_angular_speed, p.max_angular_speed);
+    // Below `min_tracked_speed` the command's direction is noise (forces in
+    // balance): creep along it without turning rather than spin after it.
+    let w = if speed < p.min_tracked_speed {
+        0.0
+    } else {
+        (p.heading_gain * e).clamp(-p.max_angular_speed, p.max_angular_speed)
+    };
     let v = if may_move { (speed * libm::cos(e)).clamp(0.0, p.max_linear_speed) } else { 0.0 };
     saturate(p, v, w)
 }

@@ -25,6 +25,17 @@ pub fn scan_angles(kind: ScanKind) -> Vec<f64> {
     }
 }
 
+/// Weight of one ray in the sums over sensed points (Eq. 4-5 and 27): its
+/// angular spacing over the paper's 30 degrees, so a 360-ray scan pushes as
+/// hard as the seven rays of Table 1 rather than 30 times harder
+/// (*interpretation*: the paper only uses the seven rays).
+pub fn ray_weight(kind: ScanKind) -> f64 {
+    match kind {
+        ScanKind::Paper7 => 1.0,
+        ScanKind::Full360 => 1.0 / 30.0,
+    }
+}
+
 /// Range limits (min, max) of a scan kind under the given sensing envelope.
 pub fn range_limits(p: &Params) -> (f64, f64) {
     match p.scan {
@@ -123,8 +134,9 @@ impl DiscSet {
             lo = Vec2::new(lo.x.min(d.center.x), lo.y.min(d.center.y));
             hi = Vec2::new(hi.x.max(d.center.x), hi.y.max(d.center.y));
         }
-        let cols = (((hi.x - lo.x) / cell) as usize + 1).min(1024);
-        let rows = (((hi.y - lo.y) / cell) as usize + 1).min(1024);
+        // At most 1024 buckets a side, whatever the spread (far waypoints).
+        let cols = ((hi.x - lo.x) / cell).clamp(0.0, 1023.0) as usize + 1;
+        let rows = ((hi.y - lo.y) / cell).clamp(0.0, 1023.0) as usize + 1;
         set.min = lo;
         set.cols = cols;
         set.rows = rows;

@@ -78,7 +78,7 @@ pub struct MetricsAcc {
     pub security_zone_time: f64,
     in_zone: bool,
     recovering_since: Option<f64>,
-    /// Longest recovery, s (None if the robot never had to recover).
+    /// Longest completed recovery, s (None if none was completed).
     pub recovery_time: Option<f64>,
     /// Angular speed sign reversals above the dead band.
     pub omega_sign_reversals: u32,
@@ -178,11 +178,9 @@ impl MetricsAcc {
         self.recovery_time = Some(self.recovery_time.map_or(d, |r: f64| r.max(d)));
     }
 
-    /// Closes an unfinished recovery at time `t` (end of run).
-    pub fn finish(&mut self, t: f64) {
-        if let Some(t0) = self.recovering_since.take() {
-            self.note_recovery(t - t0);
-        }
+    /// True when a recovery was still under way at the end of the run (or at the goal).
+    pub fn recovery_unfinished(&self) -> bool {
+        self.recovering_since.is_some()
     }
 
     /// RMS cross-track error, m.
@@ -230,8 +228,10 @@ pub struct RobotReport {
     pub collisions: u32,
     /// Time with something inside the security zone, s.
     pub security_zone_time_s: f64,
-    /// Longest recovery back to the path, s.
+    /// Longest completed recovery back to the path, s.
     pub recovery_time_s: Option<f64>,
+    /// A recovery was still under way when the run ended or the goal was reached.
+    pub recovery_unfinished: bool,
     /// Angular speed sign reversals above the dead band.
     pub omega_sign_reversals: u32,
     /// RMS angular acceleration, rad/s^2.
@@ -267,6 +267,15 @@ mod tests {
         m.add(&sample(0.3, 0.0, 0.1, 1.5), 1.0, 0.05, 0.05);
         m.add(&sample(0.4, 0.0, 0.01, 1.5), 1.0, 0.05, 0.05);
         assert!((m.recovery_time.unwrap() - 0.3).abs() < 1e-9);
+    }
+
+    #[test]
+    fn regression_an_unfinished_recovery_is_not_reported_as_done() {
+        let mut m = MetricsAcc::default();
+        m.add(&sample(0.1, 0.0, 0.3, 0.5), 1.0, 0.05, 0.05);
+        m.add(&sample(0.2, 0.0, 0.3, 1.5), 1.0, 0.05, 0.05);
+        assert_eq!(m.recovery_time, None);
+        assert!(m.recovery_unfinished());
     }
 
     #[test]

@@ -53,6 +53,10 @@ pub struct Params {
     pub lookahead: f64,
     /// Heading gain k_theta of the drive's tracking law, 1/s (§5.3).
     pub heading_gain: f64,
+    /// Beyond this heading error a turn in progress keeps its direction, rad (>= pi: the plain §5.3 law).
+    pub turn_commit_angle: f64,
+    /// Commands slower than this do not turn the robot, m/s (0: the plain §5.3 law).
+    pub min_tracked_speed: f64,
     /// Symmetry-breaking gain: share of the frontal repulsion turned to the robot's right (0 = the paper's radial repulsion).
     pub keep_right_gain: f64,
     /// Security constraint distance L_block, m (Eq. 6).
@@ -109,16 +113,25 @@ impl Default for Params {
             nominal_speed: 0.15,
             lookahead: 1.5,
             heading_gain: 3.0,
-            // Beyond the paper (model.md 5.1): 0 stalls both controllers in
-            // front of simulation 1's box; 1.0 helped the circle swap but broke
-            // the U-trap's adaptive run; 0.5 serves every preset it can.
+            // Two additions to the §5.3 law, for every controller alike; both
+            // can be switched off. Without the first the turn flipped every
+            // step when v_c pointed behind the robot (e crossing +-pi, or rays
+            // sweeping an obstacle's edge); without the second a robot whose
+            // forces balance spun after the noise-level direction of v_c (it
+            // still creeps along v_c, so a slow approach to the goal goes on).
+            turn_commit_angle: 0.6 * std::f64::consts::PI,
+            min_tracked_speed: 0.005,
+            // Beyond the paper (model.md 5.1): at 0 the conventional controller
+            // stalls in front of simulation 1's box; 1 and 2 helped the circle
+            // swap but broke the U-trap's adaptive run; 0.5 serves every preset
+            // it can (README, "Measured").
             keep_right_gain: 0.5,
             block_distance: 0.155,
             block_half_angle: std::f64::consts::FRAC_PI_3,
             // eta and lambda (Eq. 42, 27), from a sweep on paper-sim1: eta = 0.5
             // reached the goal first (50.5 s) with the fewest omega reversals
-            // of the adaptive runs; 2 and 8 drove K, D to their bounds and
-            // passed closer to the box (README, "Measured"). lambda = 0.05
+            // of the adaptive runs; 2 and 8 drove K, D to their bounds, passed
+            // closer to the box and arrived later (README, "Model"). lambda = 0.05
             // keeps the obstacle term (up to 7 rays inside R) below the
             // tracking term, so it cannot flip the gradient's sign.
             adaptation_rate: 0.5,
@@ -158,12 +171,12 @@ const fn info(name: &'static str, label: &'static str, min: f64, max: f64, min_e
 
 /// The numeric parameters with their accepted ranges (all but `scan`).
 pub const PARAM_TABLE: &[ParamInfo] = &[
-    info("wheel_radius", "wheel radius r (m)", 0.0, 1.0, true),
-    info("wheel_separation", "wheel separation L (m)", 0.0, 2.0, true),
-    info("footprint_radius", "footprint radius (m)", 0.0, 2.0, true),
+    info("wheel_radius", "wheel radius r (m)", 0.001, 1.0, false),
+    info("wheel_separation", "wheel separation L (m)", 0.01, 2.0, false),
+    info("footprint_radius", "footprint radius (m)", 0.01, 2.0, false),
     info("max_linear_speed", "max linear speed (m/s)", 0.0, 10.0, true),
     info("max_angular_speed", "max angular speed (rad/s)", 0.0, 20.0, true),
-    info("virtual_mass", "virtual mass M (kg)", 0.0, 100.0, true),
+    info("virtual_mass", "virtual mass M (kg)", 0.01, 100.0, false),
     info("stiffness", "stiffness K (N/m)", 0.0, 100.0, true),
     info("damping", "damping D (N s/m)", 0.0, 100.0, true),
     info("obstacle_stiffness", "repulsion stiffness K_e (N/m)", 0.0, 1000.0, false),
@@ -175,6 +188,8 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info("nominal_speed", "reference point speed (m/s)", 0.0, 10.0, true),
     info("lookahead", "reference look-ahead (m)", 0.0, 20.0, true),
     info("heading_gain", "heading gain k_theta (1/s)", 0.0, 100.0, true),
+    info("turn_commit_angle", "turn commit angle (rad, >= pi: off)", 0.0, 4.0, false),
+    info("min_tracked_speed", "slowest command that turns (m/s, 0: off)", 0.0, 0.1, false),
     info("keep_right_gain", "keep-right gain", 0.0, 5.0, false),
     info("block_distance", "security constraint L_block (m)", 0.0, 5.0, false),
     info("block_half_angle", "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),

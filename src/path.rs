@@ -116,6 +116,9 @@ impl Path {
     }
 }
 
+/// How far (m) the robot's projection onto the path may move in one step.
+pub const PROJECTION_WINDOW: f64 = 0.5;
+
 /// The moving reference point x_d on the path (model.md §5, *interpretation*):
 /// it advances at the nominal speed, never more than the look-ahead ahead of
 /// the robot's projection, and stops at the goal.
@@ -146,13 +149,15 @@ impl Reference {
 
     /// Advances by `dt` for a robot at `p`.
     pub fn advance(&mut self, path: &Path, p: Vec2, nominal_speed: f64, lookahead: f64, dt: f64) -> ReferenceState {
-        // The projection only moves forward, and looks no farther than the
-        // reference point itself plus a margin, so loops in the path cannot
-        // make it jump ahead.
-        let (s_r, cross) = path.project(p, self.s_robot, self.s.max(self.s_robot) + 0.5);
-        self.s_robot = self.s_robot.max(s_r);
+        // The robot's projection is searched near the previous one (so a
+        // path passing close to itself cannot make it jump), and may move
+        // back when the robot is pushed back along the path.
+        let (s_r, cross) = path.project(p, self.s_robot - PROJECTION_WINDOW, self.s_robot + PROJECTION_WINDOW);
+        self.s_robot = s_r;
         let old = self.s;
         let cap = (self.s_robot + lookahead).min(path.length());
+        // x_d never moves backwards: while the robot is pushed back it waits,
+        // so it is then at most the look-ahead plus the push ahead.
         let new = (old + nominal_speed * dt).min(cap).max(old);
         self.s = new;
         let speed = if dt > 0.0 { (new - old) / dt } else { 0.0 };

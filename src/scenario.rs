@@ -245,8 +245,23 @@ impl Scenario {
         let f = &self.file;
         f.params.validate()?;
         let sim = &f.sim;
-        if !(sim.dt.is_finite() && sim.dt > 0.0 && sim.dt <= 0.2) {
-            return Err(format!("sim.dt: {} must be above 0 and at most 0.2 s", sim.dt));
+        if !(sim.dt.is_finite() && (1e-4..=0.2).contains(&sim.dt)) {
+            return Err(format!("sim.dt: {} must be between 0.0001 and 0.2 s", sim.dt));
+        }
+        // The explicit updates must stay stable at this step.
+        let p = &f.params;
+        let checks = [
+            ("reference_natural_frequency", p.reference_omega() * sim.dt, 0.5, "w_n dt (w_n = sqrt(K/M) when 0)"),
+            ("damping_max", p.damping_max.max(p.damping) * sim.dt / p.virtual_mass, 1.0, "D_max dt / M"),
+            ("heading_gain", p.heading_gain * sim.dt, 1.0, "k_theta dt"),
+        ];
+        for (name, value, max, what) in checks {
+            if value > max {
+                return Err(format!(
+                    "params.{name}: {what} = {value:.3} with sim.dt = {} must be at most {max}; lower it or the step",
+                    sim.dt
+                ));
+            }
         }
         if !(sim.duration_s.is_finite() && sim.duration_s > 0.0 && sim.duration_s <= 86_400.0) {
             return Err(format!("sim.duration_s: {} must be above 0 and at most 86400 s", sim.duration_s));
@@ -259,8 +274,10 @@ impl Scenario {
         }
         let g = &self.known;
         for (i, r) in f.robots.iter().enumerate() {
-            if !finite(&r.start) {
-                return Err(format!("robots[{i}].start: must be three finite numbers [x, y, theta]"));
+            if !finite(&r.start) || r.start[2].abs() > 1000.0 {
+                return Err(format!(
+                    "robots[{i}].start: must be three finite numbers [x, y, theta], |theta| <= 1000 rad"
+                ));
             }
             if !finite(&r.goal) {
                 return Err(format!("robots[{i}].goal: must be two finite numbers [x, y]"));
@@ -293,8 +310,18 @@ impl Scenario {
             if d.waypoints.is_empty() {
                 return Err(format!("dynamic_obstacles[{i}].waypoints: needs at least one point"));
             }
-            if d.waypoints.iter().any(|w| !finite(w)) {
-                return Err(format!("dynamic_obstacles[{i}].waypoints: every point must be two finite numbers"));
+            let (o, e) = (g.origin(), g.extent());
+            let near_map = |w: &[f64; 2]| {
+                finite(w)
+                    && w[0] >= o.x - 100.0
+                    && w[0] <= o.x + e.x + 100.0
+                    && w[1] >= o.y - 100.0
+                    && w[1] <= o.y + e.y + 100.0
+            };
+            if !d.waypoints.iter().all(near_map) {
+                return Err(format!(
+                    "dynamic_obstacles[{i}].waypoints: every point must be two finite numbers within 100 m of the map"
+                ));
             }
         }
         Ok(())

@@ -224,8 +224,10 @@ impl World {
         if approx - res > fp + 0.5 {
             return (approx - res).min(border) - fp;
         }
-        let r = (libm::ceil(approx / res) as i64 + 2).min(64);
-        let mut best = border;
+        let wanted = libm::ceil(approx / res) as i64 + 2;
+        let r = wanted.min(64);
+        // A window cut short may miss the nearest cell: the transform's lower bound stands in.
+        let mut best = if wanted > r { border.min(approx - std::f64::consts::SQRT_2 * res) } else { border };
         for gy in cy - r..=cy + r {
             for gx in cx - r..=cx + r {
                 if g.contains_cell(gx, gy) && g.blocked(gx, gy) {
@@ -245,7 +247,9 @@ impl World {
         }
         let p = self.params.clone();
         let limits = range_limits(&p);
-        let discs = DiscSet::new(self.discs(), limits.1 + 0.5);
+        let all = self.discs();
+        let widest = all.iter().map(|d| d.radius).fold(0.0, f64::max);
+        let discs = DiscSet::new(all, limits.1 + widest);
         let mut next: Vec<Pose> = Vec::with_capacity(self.robots.len());
         for i in 0..self.robots.len() {
             let pose = self.robots[i].pose;
@@ -264,7 +268,9 @@ impl World {
             cast_scan(&self.truth, &discs, Some(i), pose, (&self.angles, limits), &mut r.scan);
             if p.range_noise_std > 0.0 {
                 for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
-                    *d = (*d + p.range_noise_std * self.rng.gaussian()).max(0.0);
+                    let noisy = *d + p.range_noise_std * self.rng.gaussian();
+                    // A reading pushed outside the sensor's range is no reading.
+                    *d = if noisy < limits.0 || noisy > limits.1 { f64::INFINITY } else { noisy.max(0.0) };
                 }
             }
             // Reference point (§5) and the controller's x_d, xdot_d.
@@ -326,7 +332,6 @@ impl World {
             if q.position.dist(r.goal) < p.goal_tolerance {
                 r.reached = true;
                 r.metrics.time_to_goal = Some(t);
-                r.metrics.finish(t);
             }
             if record {
                 r.telemetry.push(TelemetryRow {
@@ -365,8 +370,7 @@ impl World {
             .iter()
             .enumerate()
             .map(|(id, r)| {
-                let mut m = r.metrics.clone();
-                m.finish(self.time);
+                let m = &r.metrics;
                 RobotReport {
                     id,
                     controller: r.controller.name(),
@@ -379,6 +383,7 @@ impl World {
                     collisions: m.collisions,
                     security_zone_time_s: m.security_zone_time,
                     recovery_time_s: m.recovery_time,
+                    recovery_unfinished: m.recovery_unfinished(),
                     omega_sign_reversals: m.omega_sign_reversals,
                     omega_dot_rms: m.omega_dot_rms(),
                     excess_turning_rad: m.excess_turning(),

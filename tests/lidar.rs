@@ -67,3 +67,36 @@ fn full_scan_has_360_rays_and_lds01_limits() {
     let far = Params { sensing_envelope: 5.0, security_zone: 1.0, ..p };
     assert_eq!(range_limits(&far).1, 3.5);
 }
+
+#[test]
+fn regression_far_discs_do_not_overflow_the_buckets() {
+    // A waypoint 1e20 m away made the bucket count overflow.
+    let set = DiscSet::new(
+        vec![
+            Disc { center: Vec2::new(0.0, 0.0), radius: 0.1, velocity: Vec2::ZERO },
+            Disc { center: Vec2::new(1e20, -1e20), radius: 0.1, velocity: Vec2::ZERO },
+        ],
+        2.0,
+    );
+    let mut seen = vec![];
+    set.near(Vec2::new(0.5, 0.0), |i| seen.push(i));
+    assert!(seen.contains(&0));
+}
+
+#[test]
+fn regression_wide_discs_are_seen_from_afar() {
+    // A 3 m disc whose centre lies beyond the bucket reach was invisible.
+    let p = Params::default();
+    let g = open(400, 400);
+    let discs = DiscSet::new(
+        vec![
+            Disc { center: Vec2::new(5.0, 5.0), radius: 0.105, velocity: Vec2::ZERO },
+            Disc { center: Vec2::new(9.5, 5.0), radius: 3.0, velocity: Vec2::ZERO },
+        ],
+        2.0 + 3.0,
+    );
+    let mut scan = Scan::default();
+    let pose = Pose { position: Vec2::new(5.0, 5.0), theta: 0.0 };
+    cast_scan(&g, &discs, Some(0), pose, (&scan_angles(p.scan), range_limits(&p)), &mut scan);
+    assert!((scan.ranges[3] - 1.5).abs() < 1e-9, "{}", scan.ranges[3]);
+}

@@ -164,3 +164,15 @@ fn inflation_keeps_the_footprint_off_walls() {
         }
     }
 }
+
+#[test]
+fn regression_the_map_edge_is_inflated_like_a_wall() {
+    // Without a '#' border the plan ran along the edge row, where the LiDAR
+    // (which sees off-map as blocked) then held the robot.
+    let grid = Grid::new(40, 20, 0.05, Vec2::ZERO).unwrap();
+    let inf = grid.inflate(0.155);
+    for gx in 0..40 {
+        assert!(inf.blocked(gx, 0) && inf.blocked(gx, 2), "cell centres within 0.18 m of the edge");
+    }
+    assert!(!inf.blocked(10, 4), "0.225 m from the edge is free");
+}

@@ -118,3 +118,20 @@ fn moving_ai_map_file_loads_relative_to_the_scenario() {
     assert_eq!((s.known.width(), s.known.height()), (49, 49));
     assert_eq!(s.known.resolution(), 0.1);
 }
+
+#[test]
+fn regression_unstable_steps_are_rejected() {
+    // The explicit reference model diverged (NaN poses) for w_n dt above about 1.
+    let e = err(&GOOD.replace("\"dt\": 0.02", "\"dt\": 0.2").replace("\"stiffness\": 3.0", "\"stiffness\": 20.0"));
+    assert!(e.contains("params.reference_natural_frequency") && e.contains("sim.dt"), "{e}");
+    let e = err(&GOOD.replace("\"dt\": 0.02", "\"dt\": 0.1"));
+    assert!(e.contains("params.damping_max"), "D_max dt / M = 2: {e}");
+    let e = err(&GOOD.replace("\"dt\": 0.02", "\"dt\": 0.00001"));
+    assert!(e.contains("sim.dt"), "{e}");
+}
+
+#[test]
+fn regression_far_waypoints_are_rejected() {
+    let e = err(&GOOD.replace("[[0.1,0.1],[0.4,0.1]]", "[[0.1,0.1],[1e20,0.1]]"));
+    assert!(e.contains("dynamic_obstacles[0].waypoints"), "{e}");
+}

@@ -123,11 +123,10 @@ fn run(args: &[String]) -> Result<(), Fail> {
     }
     let mut duration = sc.file.sim.duration_s;
     if let Some(d) = o.value("duration") {
-        duration = d
-            .parse::<f64>()
-            .ok()
-            .filter(|d| d.is_finite() && *d > 0.0)
-            .ok_or_else(|| bad(format!("--duration: {d:?} is not a positive number of seconds")))?;
+        duration =
+            d.parse::<f64>().ok().filter(|d| d.is_finite() && *d > 0.0 && *d <= 86_400.0).ok_or_else(|| {
+                bad(format!("--duration: {d:?} must be a number of seconds above 0 and at most 86400"))
+            })?;
     }
     let mut world = World::new(&sc);
     if let Some((i, e)) = world.plan_errors().into_iter().next() {
@@ -137,15 +136,7 @@ fn run(args: &[String]) -> Result<(), Fail> {
     world.run(sc.file.sim.dt, duration);
     let reports = world.reports();
     if let Some(csv) = o.value("csv") {
-        let mut out = String::from(CSV_HEADER);
-        out.push('\n');
-        for (i, r) in world.robots.iter().enumerate() {
-            for row in &r.telemetry {
-                out.push_str(&row.csv(i));
-                out.push('\n');
-            }
-        }
-        std::fs::write(csv, out).map_err(|e| Fail(1, format!("--csv {csv}: {e}")))?;
+        write_csv(csv, &world).map_err(|e| Fail(1, format!("--csv {csv}: {e}")))?;
     }
     if o.flag("json") {
         let v = serde_json::json!({ "scenario": sc.file.name, "sim_time_s": world.time(), "robots": reports });
@@ -154,6 +145,19 @@ fn run(args: &[String]) -> Result<(), Fail> {
         print_table(&sc.file.name, world.time(), &reports);
     }
     Ok(())
+}
+
+/// Streams the telemetry of every robot to `path`.
+fn write_csv(path: &str, world: &World) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
+    writeln!(out, "{CSV_HEADER}")?;
+    for (i, r) in world.robots.iter().enumerate() {
+        for row in &r.telemetry {
+            writeln!(out, "{}", row.csv(i))?;
+        }
+    }
+    out.flush()
 }
 
 fn opt(v: Option<f64>, digits: usize) -> String {
@@ -239,6 +243,9 @@ fn plan(args: &[String]) -> Result<(), Fail> {
     let to_cell = |p: Vec2| -> Result<(i64, i64), Fail> {
         if p.x.fract() != 0.0 || p.y.fract() != 0.0 {
             return Err(bad(format!("--cells: ({}, {}) must be whole cell coordinates", p.x, p.y)));
+        }
+        if p.x < 0.0 || p.y < 0.0 || p.x >= grid.width() as f64 || p.y >= h as f64 {
+            return Err(bad(format!("--cells: cell ({}, {}) is off the {}x{} map", p.x, p.y, grid.width(), h)));
         }
         Ok((p.x as i64, h - 1 - p.y as i64))
     };
@@ -334,6 +341,10 @@ fn scen(args: &[String]) -> Result<(), Fail> {
                 grid.width(),
                 grid.height()
             )));
+        }
+        let on_map = |c: (i64, i64)| c.0 >= 0 && c.1 >= 0 && c.0 < grid.width() as i64 && c.1 < h;
+        if !on_map(q.start) || !on_map(q.goal) {
+            return Err(bad(format!("{}: query {i} has a start or goal off the map", path.display())));
         }
         let cost = astar
             .plan(&grid, (q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1))
