@@ -80,7 +80,12 @@ fn mean(rs: &[RobotReport], f: impl Fn(&RobotReport) -> f64) -> f64 {
 }
 
 fn with(name: &str, c: ControllerKind) -> Vec<RobotReport> {
+    with_scan(name, c, avi_playground::params::ScanKind::Paper7)
+}
+
+fn with_scan(name: &str, c: ControllerKind, scan: avi_playground::params::ScanKind) -> Vec<RobotReport> {
     let mut sc = common::preset(name);
+    sc.file.params.scan = scan;
     sc.file.robots.iter_mut().for_each(|r| r.controller = c);
     common::run(&sc).reports()
 }
@@ -107,5 +112,27 @@ fn adaptive_oscillates_less_than_conventional_where_reproduced() {
             assert!(mean(&a, |r| r.omega_dot_rms) < mean(&c, |r| r.omega_dot_rms));
             assert!(mean(&a, |r| r.excess_turning_rad) < mean(&c, |r| r.excess_turning_rad));
         }
+    }
+}
+
+/// The same claim with the 360-ray scan: there it holds on all three scenes
+/// for the RMS angular acceleration and the excess turning (not for the count
+/// of sign reversals, which the test only prints).
+#[test]
+fn with_a_360_ray_scan_adaptive_oscillates_less_on_all_three() {
+    let full = avi_playground::params::ScanKind::Full360;
+    for name in ["paper-sim1", "paper-sim2", "paper-multi"] {
+        let a = with_scan(name, ControllerKind::Adaptive, full);
+        let c = with_scan(name, ControllerKind::Conventional, full);
+        assert!(a.iter().chain(&c).all(|r| r.reached_goal && r.collisions == 0), "{name}");
+        let (wa, wc) = (mean(&a, |r| r.omega_dot_rms), mean(&c, |r| r.omega_dot_rms));
+        let (ea, ec) = (mean(&a, |r| r.excess_turning_rad), mean(&c, |r| r.excess_turning_rad));
+        eprintln!(
+            "{name} (360 rays): omega_dot_rms {wa:.2} vs {wc:.2}; excess_turning {ea:.2} vs {ec:.2}; reversals {:.1} vs {:.1}",
+            mean(&a, |r| r.omega_sign_reversals as f64),
+            mean(&c, |r| r.omega_sign_reversals as f64)
+        );
+        assert!(wa < wc, "{name}: {wa} vs {wc}");
+        assert!(ea < ec, "{name}: {ea} vs {ec}");
     }
 }
