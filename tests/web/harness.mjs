@@ -67,3 +67,25 @@ export async function shot(page, name) {
   await page.screenshot({ path: file });
   return file;
 }
+
+/**
+ * Registers a server and a browser for the calling test file (started before
+ * its tests, closed after). Returns `{ server, browser, fresh }`, whose fields
+ * are filled in once the tests start; `fresh()` opens a new 1400x860 context.
+ */
+export function useBrowser(before, after) {
+  const env = {
+    server: null,
+    browser: null,
+    fresh: () => env.browser.newContext({ viewport: { width: 1400, height: 860 } }),
+  };
+  before(async () => {
+    env.server = await startServer();
+    env.browser = await launch();
+  });
+  after(async () => {
+    await env.browser?.close();
+    await env.server?.close();
+  });
+  return env;
+}

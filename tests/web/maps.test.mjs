@@ -2,19 +2,9 @@
 // Moving AI map open by the file picker or by drag-and-drop, plan and share.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, open, shot } from './harness.mjs';
+import { useBrowser, open, shot } from './harness.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
-const fresh = () => browser.newContext({ viewport: { width: 1400, height: 860 } });
+const env = useBrowser(before, after);
 
 // A 101 x 67 room (odd sizes) with a wall across the middle leaving a gap at the top, 0.1 m cells.
 function rosRoom() {
@@ -33,8 +23,8 @@ function rosRoom() {
 }
 
 test('a ROS map (YAML + PGM) opens by the picker, plans round its wall and travels in a link', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   const { yaml, pgm, w, h } = rosRoom();
   await page.setInputFiles('#map-file', [
     { name: 'room.yaml', mimeType: 'application/x-yaml', buffer: Buffer.from(yaml) },
@@ -59,8 +49,8 @@ test('a ROS map (YAML + PGM) opens by the picker, plans round its wall and trave
   const maxY = Math.max(...path.filter((_, k) => k % 2 === 1));
   assert.ok(maxY > 3.9, `the path goes up through the gap (max y ${maxY})`);
   const link = await page.evaluate(() => window.__avi.pg.link());
-  const p2ctx = await fresh();
-  const { page: p2 } = await open(p2ctx, `${server.url}#${link}`);
+  const p2ctx = await env.fresh();
+  const { page: p2 } = await open(p2ctx, `${env.server.url}#${link}`);
   assert.equal(await p2.evaluate(() => window.__avi.pg.to_json()), await page.evaluate(() => window.__avi.pg.to_json()));
   await page.evaluate(() => { window.__avi.S.pg.reset(); window.__avi.redraw(); });
   await page.evaluate(() => document.querySelector('#fit').click());
@@ -74,8 +64,8 @@ test('a ROS map (YAML + PGM) opens by the picker, plans round its wall and trave
 });
 
 test('a ROS map without its image and a broken image give readable messages', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   const before = await page.evaluate(() => window.__avi.pg.to_json());
   const { yaml, pgm } = rosRoom();
   await page.setInputFiles('#map-file', [{ name: 'room.yaml', mimeType: 'application/x-yaml', buffer: Buffer.from(yaml) }]);
@@ -93,8 +83,8 @@ test('a ROS map without its image and a broken image give readable messages', as
 });
 
 test('a Moving AI map opens by drag-and-drop and plans', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   const rows = [];
   for (let r = 0; r < 48; r++) {
     let s = '';

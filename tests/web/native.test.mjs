@@ -5,17 +5,9 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { startServer, launch, open, ROOT } from './harness.mjs';
+import { useBrowser, open, ROOT } from './harness.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useBrowser(before, after);
 
 function aviBinary() {
   const bin = process.env.AVI_BIN || path.join(ROOT, 'target/release/avi');
@@ -29,8 +21,8 @@ for (const [preset, seconds] of [['paper-multi', 30], ['paper-sim2', 40]]) {
     const native = JSON.parse(out.toString());
     const want = native.robots.flatMap((r) => r.final_pose);
     const steps = Math.round(seconds / 0.02);
-    const ctx = await browser.newContext();
-    const { page, errors } = await open(ctx, server.url);
+    const ctx = await env.browser.newContext();
+    const { page, errors } = await open(ctx, env.server.url);
     const got = await page.evaluate(([name, n]) => {
       window.__avi.pause();
       window.__avi.pg.load_preset(name);

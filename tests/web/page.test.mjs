@@ -2,23 +2,13 @@
 // editing the map, switching controller, the panic display.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, open, shot } from './harness.mjs';
+import { useBrowser, open, shot } from './harness.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
-const fresh = () => browser.newContext({ viewport: { width: 1400, height: 860 } });
+const env = useBrowser(before, after);
 
 test('the page loads with no console error and opens the paper\'s simulation 1, playing', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await page.waitForTimeout(1200);
   const s = await page.evaluate(() => ({
     source: window.__avi.source, name: window.__avi.S.info.name, t: window.__avi.pg.time(), playing: window.__avi.S.playing,
@@ -35,8 +25,8 @@ test('the page loads with no console error and opens the paper\'s simulation 1, 
 });
 
 test('a preset plays, the robot moves and reaches its goal', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await page.selectOption('#preset', 'paper-sim2');
   await page.evaluate(() => window.__avi.setSpeed(60)); // 60x real time, fixed dt steps
   const start = await page.evaluate(() => window.__avi.positions());
@@ -54,8 +44,8 @@ test('a preset plays, the robot moves and reaches its goal', async () => {
 });
 
 test('painting a wall cell on the path changes the planned path', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await page.evaluate(() => window.__avi.pause());
   const before = await page.evaluate(() => Array.from(window.__avi.pg.path(0)));
   const n = before.length / 2;
@@ -91,8 +81,8 @@ test('painting a wall cell on the path changes the planned path', async () => {
 });
 
 test('switching the controller changes the run', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   const run = () => page.evaluate(() => { window.__avi.pause(); window.__avi.reset(); window.__avi.stepN(1500); return window.__avi.positions(); });
   const adaptive = await run();
   await page.selectOption('#controller', 'conventional');
@@ -106,8 +96,8 @@ test('switching the controller changes the run', async () => {
 });
 
 test('editing tools: add a robot by dragging, place a dynamic obstacle with a route, drag a goal', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await page.evaluate(() => window.__avi.pause());
   const box = await page.locator('#view').boundingBox();
   const at = async (x, y) => {
@@ -154,8 +144,8 @@ test('editing tools: add a robot by dragging, place a dynamic obstacle with a ro
 });
 
 test('a parameter typed out of range shows an inline message and is not applied', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await page.fill('#param-stiffness', '-3');
   await page.press('#param-stiffness', 'Enter');
   const err = page.locator('#param-stiffness + .err');
@@ -172,8 +162,8 @@ test('a parameter typed out of range shows an inline message and is not applied'
 });
 
 test('a panic in the core is shown in the page', async () => {
-  const ctx = await fresh();
-  const { page } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page } = await open(ctx, env.server.url);
   await page.evaluate(() => { try { window.__avi.avi.panic_for_test(); } catch (_) { /* the page shows it */ } });
   await page.locator('#panic').waitFor({ state: 'visible', timeout: 5000 });
   assert.match(await page.locator('#panic-text').textContent(), /test panic/);
@@ -182,8 +172,8 @@ test('a panic in the core is shown in the page', async () => {
 });
 
 test('touch and high-DPI: a tap paints, two fingers pinch-zoom, the canvas backs 2x pixels', async () => {
-  const ctx = await browser.newContext({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 2, hasTouch: true });
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.browser.newContext({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 2, hasTouch: true });
+  const { page, errors } = await open(ctx, env.server.url);
   await page.evaluate(() => window.__avi.pause());
   const dims = await page.evaluate(() => { const c = document.getElementById('view'); const r = c.getBoundingClientRect(); return [c.width, c.height, r.width, r.height]; });
   assert.ok(Math.abs(dims[0] - dims[2] * 2) <= 1 && Math.abs(dims[1] - dims[3] * 2) <= 1, `backing ${dims}`);

@@ -3,19 +3,9 @@
 // JSON import by drag-and-drop.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, open, shot } from './harness.mjs';
+import { useBrowser, open, shot } from './harness.mjs';
 
-let server, browser;
-before(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
-const fresh = () => browser.newContext({ viewport: { width: 1400, height: 860 } });
+const env = useBrowser(before, after);
 const scene = (page) => page.evaluate(() => window.__avi.pg.to_json());
 
 // Edits through the page's own handlers: a wall stroke, a second robot, a changed parameter.
@@ -42,17 +32,17 @@ async function edit(page) {
 }
 
 test('the copy-link URL opened in a fresh page gives the same scene and the same run', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await edit(page);
   await page.click('#copy-link');
   const url = await page.locator('#link-out').inputValue();
-  assert.ok(url.startsWith(server.url + '#v1.'), url);
+  assert.ok(url.startsWith(env.server.url + '#v1.'), url);
   assert.ok(url.length < 2000, `link of ${url.length} chars`);
   const run = (p) => p.evaluate(() => { window.__avi.pause(); window.__avi.reset(); window.__avi.stepN(1200); return window.__avi.positions(); });
   const mine = await run(page);
   const json = await scene(page);
-  const other = await fresh(); // no shared storage
+  const other = await env.fresh(); // no shared storage
   const { page: page2, errors: errors2 } = await open(other, url);
   assert.equal(await page2.evaluate(() => window.__avi.source), 'link');
   assert.equal(await scene(page2), json);
@@ -68,8 +58,8 @@ test('the copy-link URL opened in a fresh page gives the same scene and the same
 });
 
 test('a corrupt link shows its message and keeps the scene', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await edit(page);
   const json = await scene(page);
   await page.evaluate(() => { location.hash = '#v1.eJzLSM3JyQcABiwCFQ-broken'; });
@@ -79,7 +69,7 @@ test('a corrupt link shows its message and keeps the scene', async () => {
   assert.equal(await scene(page), json, 'scene unchanged');
   await shot(page, 'corrupt-link');
   // A corrupt link at load: the message, and the autosaved scene instead.
-  const { page: p2 } = await open(ctx, server.url + '#v1.@@@');
+  const { page: p2 } = await open(ctx, env.server.url + '#v1.@@@');
   await p2.locator('.msg.error', { hasText: 'could not be opened' }).waitFor({ timeout: 5000 });
   assert.equal(await scene(p2), json);
   assert.deepEqual(errors, []);
@@ -87,8 +77,8 @@ test('a corrupt link shows its message and keeps the scene', async () => {
 });
 
 test('a bad file shows its message and keeps the scene; a good one opens by drag-and-drop', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await edit(page);
   const json = await scene(page);
   await page.setInputFiles('#json-file', { name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"version": 1, "name": "x", "map": {"rows": ["..", "."]}, "robots": []}') });
@@ -119,8 +109,8 @@ test('a bad file shows its message and keeps the scene; a good one opens by drag
 });
 
 test('a reload keeps the edits (autosave)', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await edit(page);
   const json = await scene(page);
   await page.waitForTimeout(600); // autosave is debounced
@@ -135,8 +125,8 @@ test('a reload keeps the edits (autosave)', async () => {
 });
 
 test('exports: scene JSON, telemetry CSV and canvas PNG download', async () => {
-  const ctx = await fresh();
-  const { page, errors } = await open(ctx, server.url);
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
   await page.evaluate(() => { window.__avi.pause(); window.__avi.reset(); window.__avi.stepN(50); });
   const get = async (id) => {
     const [d] = await Promise.all([page.waitForEvent('download'), page.click(id)]);
