@@ -106,3 +106,65 @@ test('a Moving AI map opens by drag-and-drop and plans', async () => {
   assert.deepEqual(errors, []);
   await ctx.close();
 });
+
+test('a 1024 x 1024 Moving AI map loads with the busy indicator, draws and plans', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  await page.evaluate(() => window.__avi.pause());
+  // A border and a long wall with a gap, so the plan has to go round.
+  const n = 1024;
+  const rows = [];
+  for (let y = 0; y < n; y++) {
+    let row = '';
+    for (let x = 0; x < n; x++) {
+      const border = x === 0 || y === 0 || x === n - 1 || y === n - 1;
+      const wall = x === 512 && y > 40;
+      row += border || wall ? '@' : '.';
+    }
+    rows.push(row);
+  }
+  const text = `type octile\nheight ${n}\nwidth ${n}\nmap\n${rows.join('\n')}\n`;
+  await page.evaluate(() => {
+    window.__busySeen = false;
+    const el = document.getElementById('busy');
+    new MutationObserver(() => { if (!el.hidden) window.__busySeen = true; }).observe(el, { attributes: true });
+  });
+  const dt = await page.evaluateHandle((t) => {
+    const d = new DataTransfer();
+    d.items.add(new File([t], 'big.map'));
+    return d;
+  }, text);
+  await page.dispatchEvent('#stage', 'drop', { dataTransfer: dt });
+  await page.locator('.msg.ok', { hasText: 'big.map' }).waitFor({ timeout: 60000 });
+  const r = await page.evaluate(() => ({
+    w: window.__avi.pg.map_width(), h: window.__avi.pg.map_height(), busy: window.__busySeen,
+    errors: window.__avi.pg.plan_errors_json(),
+  }));
+  assert.deepEqual([r.w, r.h], [n, n]);
+  assert.ok(r.busy, 'the busy indicator was shown while the map loaded');
+  // Drag a new robot from one side of the wall to the other with the robot
+  // tool: the plan goes through the gap at the top.
+  const box = await page.locator('#view').boundingBox();
+  const at = async (x, y) => {
+    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
+    return [box.x + sx, box.y + sy];
+  };
+  await page.click('[data-tool=robot]');
+  const [a, b] = await at(20, 25);
+  const [c, d] = await at(31, 25);
+  await page.mouse.move(a, b);
+  await page.mouse.down();
+  await page.mouse.move(c, d, { steps: 4 });
+  await page.mouse.up();
+  await page.click('[data-tool=select]');
+  const path = await page.evaluate(() => {
+    const pg = window.__avi.pg;
+    return Array.from(pg.path(pg.robot_count() - 1));
+  });
+  assert.ok(path.length >= 6, 'a path was planned');
+  const maxY = Math.max(...path.filter((_, k) => k % 2 === 1));
+  assert.ok(maxY > 48, `it goes round the wall's end near the top (max y ${maxY})`);
+  await shot(page, 'big-map');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
