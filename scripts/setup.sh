@@ -21,7 +21,7 @@ fi
 
 if ! command -v wasm-pack >/dev/null 2>&1; then
   log "installing wasm-pack (about 4 minutes)"
-  cargo install wasm-pack
+  cargo install wasm-pack --version "=0.15.1"
 fi
 
 if [ ! -x /usr/bin/chromium ] || [ ! -x /usr/bin/chromedriver ]; then
