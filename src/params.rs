@@ -49,6 +49,8 @@ pub struct Params {
     pub inflation_margin: f64,
     /// Speed of the reference point along the path, m/s.
     pub nominal_speed: f64,
+    /// Deceleration of the reference point into the goal, m/s^2 (0: it stops at once).
+    pub goal_deceleration: f64,
     /// Farthest the reference point may run ahead of the robot's projection, m.
     pub lookahead: f64,
     /// Heading gain k_theta of the drive's tracking law, 1/s (§5.3).
@@ -111,6 +113,9 @@ impl Default for Params {
             range_noise_std: 0.0,
             inflation_margin: 0.05,
             nominal_speed: 0.15,
+            // "Slow it to zero at the goal" (model.md §5): from 0.15 m/s over
+            // the last 0.22 m, without the force step of a sudden stop.
+            goal_deceleration: 0.05,
             lookahead: 1.5,
             heading_gain: 3.0,
             // Two additions to the §5.3 law, for every controller alike; both
@@ -129,7 +134,7 @@ impl Default for Params {
             block_distance: 0.155,
             block_half_angle: std::f64::consts::FRAC_PI_3,
             // eta and lambda (Eq. 42, 27), from a sweep on paper-sim1: eta = 0.5
-            // reached the goal first (50.5 s) with the fewest omega reversals
+            // reached the goal first (50.9 s) with the fewest omega reversals
             // of the adaptive runs; 2 and 8 drove K, D to their bounds, passed
             // closer to the box and arrived later (README, "Model"). lambda = 0.05
             // keeps the obstacle term (up to 7 rays inside R) below the
@@ -186,6 +191,7 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info("range_noise_std", "LiDAR range noise std (m)", 0.0, 1.0, false),
     info("inflation_margin", "inflation margin (m)", 0.0, 2.0, false),
     info("nominal_speed", "reference point speed (m/s)", 0.0, 10.0, true),
+    info("goal_deceleration", "reference deceleration at the goal (m/s^2, 0: stop at once)", 0.0, 10.0, false),
     info("lookahead", "reference look-ahead (m)", 0.0, 20.0, true),
     info("heading_gain", "heading gain k_theta (1/s)", 0.0, 100.0, true),
     info("turn_commit_angle", "turn commit angle (rad, >= pi: off)", 0.0, 4.0, false),

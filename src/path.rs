@@ -148,7 +148,10 @@ impl Reference {
     }
 
     /// Advances by `dt` for a robot at `p`.
-    pub fn advance(&mut self, path: &Path, p: Vec2, nominal_speed: f64, lookahead: f64, dt: f64) -> ReferenceState {
+    /// `motion` is (nominal speed, look-ahead, deceleration): the point slows
+    /// to zero at the goal at that deceleration (0: it stops at once).
+    pub fn advance(&mut self, path: &Path, p: Vec2, motion: (f64, f64, f64), dt: f64) -> ReferenceState {
+        let (nominal_speed, lookahead, decel) = motion;
         // The robot's projection is searched near the previous one (so a
         // path passing close to itself cannot make it jump), and may move
         // back when the robot is pushed back along the path.
@@ -158,7 +161,11 @@ impl Reference {
         let cap = (self.s_robot + lookahead).min(path.length());
         // x_d never moves backwards: while the robot is pushed back it waits,
         // so it is then at most the look-ahead plus the push ahead.
-        let new = (old + nominal_speed * dt).min(cap).max(old);
+        let left = path.length() - old;
+        let speed = if decel > 0.0 { nominal_speed.min(libm::sqrt(2.0 * decel * left)) } else { nominal_speed };
+        // Never stall short of the goal: at least a millimetre a second.
+        let speed = if left > 0.0 { speed.max(1e-3) } else { 0.0 };
+        let new = (old + speed * dt).min(cap).max(old);
         self.s = new;
         let speed = if dt > 0.0 { (new - old) / dt } else { 0.0 };
         ReferenceState { position: path.point_at(new), velocity: path.tangent_at(new) * speed, cross_track: cross }
@@ -198,13 +205,13 @@ mod tests {
         let p = l_path();
         let mut r = Reference::new();
         for _ in 0..1000 {
-            r.advance(&p, Vec2::ZERO, 0.15, 1.5, 0.02);
+            r.advance(&p, Vec2::ZERO, (0.15, 1.5, 0.0), 0.02);
         }
         assert!((r.s - 1.5).abs() < 1e-9, "held at the look-ahead: {}", r.s);
         for _ in 0..1000 {
-            r.advance(&p, Vec2::new(2.0, 1.0), 0.15, 1.5, 0.02);
+            r.advance(&p, Vec2::new(2.0, 1.0), (0.15, 1.5, 0.05), 0.02);
         }
-        let st = r.advance(&p, Vec2::new(2.0, 1.0), 0.15, 1.5, 0.02);
+        let st = r.advance(&p, Vec2::new(2.0, 1.0), (0.15, 1.5, 0.05), 0.02);
         assert_eq!(st.velocity, Vec2::ZERO);
         assert_eq!(st.position, Vec2::new(2.0, 1.0));
     }

@@ -274,7 +274,8 @@ impl World {
                 }
             }
             // Reference point (§5) and the controller's x_d, xdot_d.
-            r.ref_state = r.reference.advance(path, pose.position, p.nominal_speed, p.lookahead, dt);
+            let motion = (p.nominal_speed, p.lookahead, p.goal_deceleration);
+            r.ref_state = r.reference.advance(path, pose.position, motion, dt);
             let (x_d, xdot_d) = match r.controller {
                 ControllerKind::GoalAttracted => (r.goal, Vec2::ZERO),
                 _ => (r.ref_state.position, r.ref_state.velocity),
