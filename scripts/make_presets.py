@@ -101,20 +101,20 @@ scenario("corridor",
          "(model.md 5.1). Dead ahead it has no sideways part, and the walls push back harder than the "
          "keep-right term pushes aside, so both robots stall facing each other. Try a wider corridor or "
          "a larger keep_right_gain.",
-         m, [robot(1.3, 1.5, 0.0, 6.7, 1.5), robot(6.7, 1.5, math.pi, 1.3, 1.5)], duration=120.0)
+         m, [robot(2.0, 1.5, 0.0, 6.0, 1.5), robot(6.0, 1.5, math.pi, 2.0, 1.5)], duration=120.0)
 
 # Eight robots swapping places across a circle.
-m = Map(7.0, 7.0)
+m = Map(8.0, 8.0)  # goals 1.35 m from the walls, outside the security zone
 robots = []
 for i in range(8):
     a = 2 * math.pi * i / 8
-    x, y = 3.5 + 2.6 * math.cos(a), 3.5 + 2.6 * math.sin(a)
-    gx, gy = 3.5 - 2.6 * math.cos(a), 3.5 - 2.6 * math.sin(a)
+    x, y = 4.0 + 2.6 * math.cos(a), 4.0 + 2.6 * math.sin(a)
+    gx, gy = 4.0 - 2.6 * math.cos(a), 4.0 - 2.6 * math.sin(a)
     robots.append(robot(round(x, 3), round(y, 3), round(a + math.pi, 4), round(gx, 3), round(gy, 3)))
 scenario("circle-swap",
          "Eight robots on a 2.6 m circle swap with the robot opposite: all planned paths meet in the "
-         "centre, the hardest case for radial repulsion. With the defaults about half the adaptive "
-         "robots get through and the rest deadlock in a ring round the centre; compare the "
-         "conventional controller, and try keep_right_gain 2.",
+         "centre, the hardest case for radial repulsion. With the defaults every adaptive robot gets "
+         "through, slowly, while the conventional ones deadlock in a ring round the centre; try both, "
+         "and keep_right_gain 1.",
          m, robots, duration=180.0)
 print("wrote", sorted(os.listdir("maps")))

@@ -448,6 +448,11 @@ impl Playground {
         serde_json::to_string(&self.world.reports()).unwrap_or_default()
     }
 
+    /// Robots whose goal a wall will likely hold them short of, as JSON [[index, message], ...].
+    pub fn goal_warnings_json(&self) -> String {
+        serde_json::to_string(&self.world.goal_warnings()).unwrap_or_else(|_| "[]".into())
+    }
+
     /// Robots whose planning failed, as JSON [[index, message], …].
     pub fn plan_errors_json(&self) -> String {
         let v: Vec<(usize, String)> = self.world.plan_errors().into_iter().map(|(i, e)| (i, e.to_string())).collect();

@@ -184,6 +184,40 @@ impl World {
     pub fn plan_errors(&self) -> Vec<(usize, PlanError)> {
         self.robots.iter().enumerate().filter_map(|(i, r)| r.plan_error.clone().map(|e| (i, e))).collect()
     }
+    /// Goals that the robot will likely stop short of: a wall inside the
+    /// security zone S ahead of the goal, in the direction the path arrives
+    /// in, pushes back. With that ray's repulsion balancing the spring,
+    /// Eq. (2) and (4) give a gap of e = K_e (S - d) / (K + K_e) for a wall d
+    /// beyond the goal; a warning names the robots where e reaches the goal
+    /// tolerance.
+    pub fn goal_warnings(&self) -> Vec<(usize, String)> {
+        let p = &self.params;
+        let mut out = vec![];
+        for (i, r) in self.robots.iter().enumerate() {
+            let Some(path) = &r.path else { continue };
+            // The arrival direction over the last half metre (the very last
+            // segment, from a cell centre to the exact goal, may be skewed).
+            let back = r.goal - path.point_at(path.length() - 0.5);
+            if back.norm() < 1e-6 {
+                continue;
+            }
+            let ahead = back * (1.0 / back.norm());
+            let Some(d) = crate::lidar::cast_grid(&self.truth, r.goal, ahead, p.security_zone) else { continue };
+            let w = crate::lidar::ray_weight(p.scan);
+            let gap = w * p.obstacle_stiffness * (p.security_zone - d) / (p.stiffness + w * p.obstacle_stiffness);
+            if gap >= p.goal_tolerance {
+                out.push((
+                    i,
+                    format!(
+                        "a wall {d:.2} m beyond the goal, inside the {:.1} m security zone, may hold the robot about {gap:.2} m short (move the goal into the open, or lower security_zone)",
+                        p.security_zone
+                    ),
+                ));
+            }
+        }
+        out
+    }
+
     /// True when every robot with a plan has reached its goal.
     pub fn all_reached(&self) -> bool {
         self.robots.iter().all(|r| r.reached || r.path.is_none())

@@ -134,7 +134,9 @@ function changed(fromPreset = false) {
   panels.updateSelection();
   panels.updateMetrics();
   const planFails = S.planErrors.length;
+  const warnings = JSON.parse(pg.goal_warnings_json());
   if (planFails) message(`${planFails} robot${planFails > 1 ? 's have' : ' has'} no path: ${S.planErrors.map((e) => `robot ${e[0]}: ${e[1]}`).slice(0, 3).join('; ')}`, 'error');
+  else if (warnings.length) message(warnings.map((w) => `Robot ${w[0]}: ${w[1]}.`).slice(0, 3).join(' '), 'info');
   clearTimeout(autosaveTimer);
   autosaveTimer = setTimeout(autosave, 300);
 }

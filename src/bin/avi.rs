@@ -132,6 +132,9 @@ fn run(args: &[String]) -> Result<(), Fail> {
     if let Some((i, e)) = world.plan_errors().into_iter().next() {
         return Err(bad(format!("{}: robots[{i}]: {e}", path.display())));
     }
+    for (i, w) in world.goal_warnings() {
+        eprintln!("avi: warning: robots[{i}]: {w}");
+    }
     world.telemetry_every = if o.value("csv").is_some() { 1 } else { 0 };
     world.run(sc.file.sim.dt, duration);
     let reports = world.reports();
