@@ -37,12 +37,20 @@ const S = {
 
 // ----- messages and failures -----
 
-function message(text, kind = 'info', extra) {
+// A message with a `topic` replaces the earlier one of that topic (a drag
+// that re-plans at every step shows only its latest outcome).
+function clearTopic(topic) {
+  for (const m of $('messages').querySelectorAll('.msg')) if (m.dataset.topic === topic) m.remove();
+}
+
+function message(text, kind = 'info', extra, topic) {
   const box = $('messages');
   for (const m of box.querySelectorAll('.msg')) if (m.dataset.text === text) m.remove();
+  if (topic) clearTopic(topic);
   const el = document.createElement('div');
   el.className = `msg ${kind}`;
   el.dataset.text = text;
+  if (topic) el.dataset.topic = topic;
   el.setAttribute('role', kind === 'error' ? 'alert' : 'status');
   const span = document.createElement('span');
   span.textContent = text;
@@ -135,8 +143,9 @@ function changed(fromPreset = false) {
   panels.updateMetrics();
   const planFails = S.planErrors.length;
   const warnings = JSON.parse(pg.goal_warnings_json());
-  if (planFails) message(`${planFails} robot${planFails > 1 ? 's have' : ' has'} no path: ${S.planErrors.map((e) => `robot ${e[0]}: ${e[1]}`).slice(0, 3).join('; ')}`, 'error');
-  else if (warnings.length) message(warnings.map((w) => `Robot ${w[0]}: ${w[1]}.`).slice(0, 3).join(' '), 'info');
+  if (planFails) message(`${planFails} robot${planFails > 1 ? 's have' : ' has'} no path: ${S.planErrors.map((e) => `robot ${e[0]}: ${e[1]}`).slice(0, 3).join('; ')}`, 'error', undefined, 'plan');
+  else if (warnings.length) message(warnings.map((w) => `Robot ${w[0]}: ${w[1]}.`).slice(0, 3).join(' '), 'info', undefined, 'plan');
+  else clearTopic('plan');
   clearTimeout(autosaveTimer);
   autosaveTimer = setTimeout(autosave, 300);
 }

@@ -205,3 +205,29 @@ test('touch and high-DPI: a tap paints, two fingers pinch-zoom, the canvas backs
   assert.deepEqual(errors, []);
   await ctx.close();
 });
+
+test('dragging a goal close before a wall shows the stop-short warning', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  await page.evaluate(() => window.__avi.pause());
+  const box = await page.locator('#view').boundingBox();
+  const at = async (x, y) => {
+    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
+    return [box.x + sx, box.y + sy];
+  };
+  // Simulation 1's goal is at (7.0, 4.6), 0.95 m from the right wall: no warning.
+  assert.equal(await page.locator('.msg', { hasText: 'may hold the robot' }).count(), 0);
+  const [ax, ay] = await at(7.0, 4.6);
+  const [bx, by] = await at(7.6, 4.6);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps: 4 });
+  await page.mouse.up();
+  await page.locator('.msg', { hasText: 'may hold the robot' }).waitFor({ timeout: 5000 });
+  const warnings = await page.evaluate(() => JSON.parse(window.__avi.pg.goal_warnings_json()));
+  assert.equal(warnings.length, 1);
+  assert.equal(await page.locator('.msg', { hasText: 'may hold the robot' }).count(), 1, 'the latest outcome only');
+  await shot(page, 'goal-warning');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
