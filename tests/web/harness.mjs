@@ -89,3 +89,20 @@ export function useBrowser(before, after) {
   });
   return env;
 }
+
+/** A function from world metres to page pixels for the canvas of `page`. */
+export async function worldToPage(page) {
+  const box = await page.locator('#view').boundingBox();
+  return async (x, y) => {
+    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
+    return [box.x + sx, box.y + sy];
+  };
+}
+
+/** Drags the mouse from one page point to another in `steps` moves. */
+export async function drag(page, [ax, ay], [bx, by], steps = 4) {
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  await page.mouse.move(bx, by, { steps });
+  await page.mouse.up();
+}

@@ -2,7 +2,7 @@
 // Moving AI map open by the file picker or by drag-and-drop, plan and share.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, open, shot } from './harness.mjs';
+import { useBrowser, open, shot, worldToPage, drag } from './harness.mjs';
 
 const env = useBrowser(before, after);
 
@@ -144,18 +144,11 @@ test('a 1024 x 1024 Moving AI map loads with the busy indicator, draws and plans
   assert.ok(r.busy, 'the busy indicator was shown while the map loaded');
   // Drag a new robot from one side of the wall to the other with the robot
   // tool: the plan goes through the gap at the top.
-  const box = await page.locator('#view').boundingBox();
-  const at = async (x, y) => {
-    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
-    return [box.x + sx, box.y + sy];
-  };
+  const at = await worldToPage(page);
   await page.click('[data-tool=robot]');
   const [a, b] = await at(20, 25);
   const [c, d] = await at(31, 25);
-  await page.mouse.move(a, b);
-  await page.mouse.down();
-  await page.mouse.move(c, d, { steps: 4 });
-  await page.mouse.up();
+  await drag(page, [a, b], [c, d], 4);
   await page.click('[data-tool=select]');
   const path = await page.evaluate(() => {
     const pg = window.__avi.pg;

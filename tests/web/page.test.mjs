@@ -2,7 +2,7 @@
 // editing the map, switching controller, the panic display.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, open, shot } from './harness.mjs';
+import { useBrowser, open, shot, worldToPage, drag } from './harness.mjs';
 
 const env = useBrowser(before, after);
 
@@ -99,11 +99,7 @@ test('editing tools: add a robot by dragging, place a dynamic obstacle with a ro
   const ctx = await env.fresh();
   const { page, errors } = await open(ctx, env.server.url);
   await page.evaluate(() => window.__avi.pause());
-  const box = await page.locator('#view').boundingBox();
-  const at = async (x, y) => {
-    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
-    return [box.x + sx, box.y + sy];
-  };
+  const at = await worldToPage(page);
   await page.click('[data-tool=robot]');
   let [ax, ay] = await at(1.0, 4.5);
   let [bx, by] = await at(6.5, 5.0);
@@ -128,10 +124,7 @@ test('editing tools: add a robot by dragging, place a dynamic obstacle with a ro
   const g = await page.evaluate(() => window.__avi.S.info.robots[1].goal);
   [ax, ay] = await at(g[0], g[1]);
   [bx, by] = await at(6.0, 2.0);
-  await page.mouse.move(ax, ay);
-  await page.mouse.down();
-  await page.mouse.move(bx, by, { steps: 4 });
-  await page.mouse.up();
+  await drag(page, [ax, ay], [bx, by], 4);
   const g2 = await page.evaluate(() => window.__avi.S.info.robots[1].goal);
   assert.ok(Math.hypot(g2[0] - 6.0, g2[1] - 2.0) < 0.1, `goal moved to ${g2}`);
   const undos = await page.evaluate(() => window.__avi.pg.undo_len());
@@ -210,19 +203,12 @@ test('dragging a goal close before a wall shows the stop-short warning', async (
   const ctx = await env.fresh();
   const { page, errors } = await open(ctx, env.server.url);
   await page.evaluate(() => window.__avi.pause());
-  const box = await page.locator('#view').boundingBox();
-  const at = async (x, y) => {
-    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
-    return [box.x + sx, box.y + sy];
-  };
+  const at = await worldToPage(page);
   // Simulation 1's goal is at (7.0, 4.6), 0.95 m from the right wall: no warning.
   assert.equal(await page.locator('.msg', { hasText: 'may hold the robot' }).count(), 0);
   const [ax, ay] = await at(7.0, 4.6);
   const [bx, by] = await at(7.6, 4.6);
-  await page.mouse.move(ax, ay);
-  await page.mouse.down();
-  await page.mouse.move(bx, by, { steps: 4 });
-  await page.mouse.up();
+  await drag(page, [ax, ay], [bx, by], 4);
   await page.locator('.msg', { hasText: 'may hold the robot' }).waitFor({ timeout: 5000 });
   const warnings = await page.evaluate(() => JSON.parse(window.__avi.pg.goal_warnings_json()));
   assert.equal(warnings.length, 1);

@@ -3,7 +3,7 @@
 // JSON import by drag-and-drop.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, open, shot } from './harness.mjs';
+import { useBrowser, open, shot, worldToPage, drag } from './harness.mjs';
 
 const env = useBrowser(before, after);
 const scene = (page) => page.evaluate(() => window.__avi.pg.to_json());
@@ -11,21 +11,14 @@ const scene = (page) => page.evaluate(() => window.__avi.pg.to_json());
 // Edits through the page's own handlers: a wall stroke, a second robot, a changed parameter.
 async function edit(page) {
   await page.evaluate(() => window.__avi.pause());
-  const box = await page.locator('#view').boundingBox();
-  const at = async (x, y) => {
-    const [sx, sy] = await page.evaluate(([a, b]) => window.__avi.toScreen(a, b), [x, y]);
-    return [box.x + sx, box.y + sy];
-  };
+  const at = await worldToPage(page);
   await page.click('[data-tool=unknown]');
   const [a, b] = await at(2.0, 2.2);
   await page.mouse.click(a, b);
   await page.click('[data-tool=robot]');
   const [c, d] = await at(1.0, 4.6);
   const [e, f] = await at(6.6, 4.9);
-  await page.mouse.move(c, d);
-  await page.mouse.down();
-  await page.mouse.move(e, f, { steps: 3 });
-  await page.mouse.up();
+  await drag(page, [c, d], [e, f], 3);
   await page.fill('#param-adaptation_rate', '0.8');
   await page.press('#param-adaptation_rate', 'Enter');
   await page.click('[data-tool=select]');
