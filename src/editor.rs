@@ -120,8 +120,10 @@ impl Editor {
         })
     }
 
-    /// Undoes the last edit; false when there is none.
+    /// Undoes the last edit; false when there is none. A stroke in progress
+    /// starts a new undo step after it.
     pub fn undo(&mut self) -> bool {
+        self.stroke_saved = false;
         match self.undo.pop() {
             Some(prev) => {
                 self.redo.push(std::mem::replace(&mut self.scenario, prev));
@@ -134,6 +136,7 @@ impl Editor {
 
     /// Redoes the last undone edit; false when there is none.
     pub fn redo(&mut self) -> bool {
+        self.stroke_saved = false;
         match self.redo.pop() {
             Some(next) => {
                 self.undo.push(std::mem::replace(&mut self.scenario, next));
@@ -157,6 +160,11 @@ impl Editor {
     /// Paints (`blocked`) or erases a disc of cells of radius `radius_cells`
     /// around (x, y) on `layer`; returns how many cells changed.
     pub fn paint(&mut self, layer: Layer, x: f64, y: f64, radius_cells: f64, blocked: bool) -> Result<usize, String> {
+        let g = &self.scenario.known;
+        let widest = g.width().max(g.height()) as f64;
+        if !(radius_cells.is_finite() && (0.0..=widest).contains(&radius_cells)) {
+            return Err(format!("paint: brush radius {radius_cells} must be between 0 and {widest} cells"));
+        }
         let cells = brush_cells(&self.scenario.known, x, y, radius_cells);
         if cells.is_empty() {
             return Err(format!("paint: ({x:.2}, {y:.2}) is off the map"));
@@ -421,6 +429,24 @@ impl Editor {
     }
 
     /// Sets one numeric parameter by name (validated by [`Params::with`]).
+    /// Checks what [`Editor::set_param`] would do, against the whole scene
+    /// (including the step's stability limits), without changing anything.
+    pub fn check_param(&self, name: &str, value: f64) -> Result<(), String> {
+        let mut next = self.scenario.clone();
+        next.file.params = next.file.params.with(name, value)?;
+        next.validate()
+    }
+
+    /// Checks what [`Editor::set_sim`] would do, without changing anything.
+    pub fn check_sim(&self, seed: u64, duration_s: f64, dt: f64) -> Result<(), String> {
+        let mut next = self.scenario.clone();
+        next.file.sim.seed = seed;
+        next.file.sim.duration_s = duration_s;
+        next.file.sim.dt = dt;
+        next.validate()
+    }
+
+    /// Sets a parameter by name (validated).
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), String> {
         let p = self.scenario.file.params.with(name, value)?;
         self.edit(|s| {
@@ -488,14 +514,11 @@ fn covered(obs: &[UnknownObstacle], p: Vec2) -> bool {
     obs.iter().any(|o| p.x > o.bbox[0] && p.x < o.bbox[2] && p.y > o.bbox[1] && p.y < o.bbox[3])
 }
 
+/// The box of one cell, exactly on its edges (not snapped: on an origin that
+/// is not a whole millimetre a snapped edge would reach into the next cell).
 fn cell_box(g: &Grid, gx: i64, gy: i64) -> [f64; 4] {
     let (o, r) = (g.origin(), g.resolution());
-    [
-        snap(o.x + gx as f64 * r),
-        snap(o.y + gy as f64 * r),
-        snap(o.x + (gx + 1) as f64 * r),
-        snap(o.y + (gy + 1) as f64 * r),
-    ]
+    [o.x + gx as f64 * r, o.y + gy as f64 * r, o.x + (gx + 1) as f64 * r, o.y + (gy + 1) as f64 * r]
 }
 
 /// Adds the uncovered cells as boxes, merging horizontal runs of a row.

@@ -46,7 +46,9 @@ pub fn base64url_decode(text: &str) -> Result<Vec<u8>, String> {
             b'0'..=b'9' => c - b'0' + 52,
             b'-' | b'+' => 62,
             b'_' | b'/' => 63,
-            b'=' => break,
+            // Padding may only end the text.
+            b'=' if text.bytes().skip(i).all(|b| b == b'=') => break,
+            b'=' => return Err(format!("character {i} ('=') is padding in the middle of the link")),
             _ => return Err(format!("character {} ({:?}) is not base64url", i, c as char)),
         };
         acc = (acc << 6) | u32::from(v);
@@ -91,7 +93,9 @@ fn unrle(text: &str, w: usize, h: usize) -> Result<Vec<String>, String> {
     let mut blocked = false;
     for part in text.split(',') {
         let n: usize = part.trim().parse().map_err(|_| format!("grid.rle: {part:?} is not a run length"))?;
-        if flat.len() + n > total {
+        // `n > total - len` rather than `len + n > total`: a crafted run
+        // length must not overflow.
+        if n > total - flat.len() {
             return Err(format!("grid.rle: runs cover more than the {w}x{h} cells"));
         }
         flat.extend(std::iter::repeat_n(if blocked { '#' } else { '.' }, n));
@@ -158,8 +162,13 @@ pub fn from_link_json(text: &str) -> Result<Scenario, String> {
     let mut v: Value = serde_json::from_str(text).map_err(|e| format!("not JSON ({e})"))?;
     let obj = v.as_object_mut().ok_or("not a JSON object")?;
     let grid = obj.remove("grid").ok_or("grid: missing")?;
-    let num = |k: &str| grid.get(k).and_then(Value::as_u64).ok_or(format!("grid.{k}: missing or not a whole number"));
-    let (w, h) = (num("w")? as usize, num("h")? as usize);
+    let num = |k: &str| {
+        grid.get(k)
+            .and_then(Value::as_u64)
+            .and_then(|n| usize::try_from(n).ok())
+            .ok_or(format!("grid.{k}: missing or not a whole number"))
+    };
+    let (w, h) = (num("w")?, num("h")?);
     if w == 0 || h == 0 || w > crate::grid::MAX_SIDE || h > crate::grid::MAX_SIDE {
         return Err(format!("grid: size {w}x{h} is out of range"));
     }

@@ -244,12 +244,14 @@ impl Playground {
         self.rebuild();
     }
 
-    /// Takes `n` steps of the scenario's fixed dt (none once the time limit is reached); returns the sim time.
+    /// Takes up to `n` steps of the scenario's fixed dt (none once the run is finished); returns the sim time.
     pub fn step(&mut self, n: u32) -> f64 {
-        let dt = self.editor.scenario().file.sim.dt;
-        let limit = self.editor.scenario().file.sim.duration_s;
+        let sim = &self.editor.scenario().file.sim;
+        let (dt, limit) = (sim.dt, sim.duration_s);
+        // The same stopping rule as the native runner: a step count, and
+        // nothing more once every robot has arrived.
         for _ in 0..n {
-            if self.world.time() >= limit - 1e-9 {
+            if self.world.finished(dt, limit) {
                 break;
             }
             self.world.step(dt);
@@ -279,7 +281,8 @@ impl Playground {
 
     /// True when every robot with a plan is at its goal, or the time limit is reached.
     pub fn finished(&self) -> bool {
-        self.world.all_reached() || self.world.time() >= self.duration() - 1e-9
+        let sim = &self.editor.scenario().file.sim;
+        self.world.finished(sim.dt, sim.duration_s)
     }
 
     // ----- drawing -----
@@ -518,19 +521,22 @@ impl Playground {
     }
 
     /// Moves robot `i`'s start.
-    pub fn set_robot_start(&mut self, i: usize, x: f64, y: f64) -> Result<(), JsValue> {
+    pub fn set_robot_start(&mut self, i: f64, x: f64, y: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
         let r = self.editor.set_robot_start(i, x, y);
         self.done(r)
     }
 
     /// Sets robot `i`'s start heading, rad.
-    pub fn set_robot_heading(&mut self, i: usize, theta: f64) -> Result<(), JsValue> {
+    pub fn set_robot_heading(&mut self, i: f64, theta: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
         let r = self.editor.set_robot_heading(i, theta);
         self.done(r)
     }
 
     /// Moves robot `i`'s goal.
-    pub fn set_robot_goal(&mut self, i: usize, x: f64, y: f64) -> Result<(), JsValue> {
+    pub fn set_robot_goal(&mut self, i: f64, x: f64, y: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
         let r = self.editor.set_robot_goal(i, x, y);
         self.done(r)
     }
@@ -543,15 +549,17 @@ impl Playground {
     }
 
     /// Removes robot `i`.
-    pub fn remove_robot(&mut self, i: usize) -> Result<(), JsValue> {
+    pub fn remove_robot(&mut self, i: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
         let r = self.editor.remove_robot(i);
         self.done(r)
     }
 
-    /// Sets the controller of robot `which`, or of all robots when `which` < 0.
-    pub fn set_controller(&mut self, which: i32, kind: &str) -> Result<(), JsValue> {
+    /// Sets the controller of robot `which`, or of all robots when `which` is -1.
+    pub fn set_controller(&mut self, which: f64, kind: &str) -> Result<(), JsValue> {
         let k = controller(kind)?;
-        let r = self.editor.set_controller(usize::try_from(which).ok(), k);
+        let which = if which == -1.0 { None } else { Some(index(which, "robot")?) };
+        let r = self.editor.set_controller(which, k);
         self.done(r)
     }
 
@@ -563,40 +571,38 @@ impl Playground {
     }
 
     /// Appends a waypoint to obstacle `i`'s route.
-    pub fn add_waypoint(&mut self, i: usize, x: f64, y: f64) -> Result<(), JsValue> {
+    pub fn add_waypoint(&mut self, i: f64, x: f64, y: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
         let r = self.editor.add_waypoint(i, x, y);
         self.done(r)
     }
 
     /// Moves waypoint `j` of obstacle `i`.
-    pub fn move_waypoint(&mut self, i: usize, j: usize, x: f64, y: f64) -> Result<(), JsValue> {
+    pub fn move_waypoint(&mut self, i: f64, j: f64, x: f64, y: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
+        let j = index(j, "waypoint")?;
         let r = self.editor.move_waypoint(i, j, x, y);
         self.done(r)
     }
 
     /// Sets obstacle `i`'s radius, speed, mode and start delay.
-    pub fn set_dynamic(
-        &mut self,
-        i: usize,
-        radius: f64,
-        speed: f64,
-        mode_name: &str,
-        delay: f64,
-    ) -> Result<(), JsValue> {
+    pub fn set_dynamic(&mut self, i: f64, radius: f64, speed: f64, mode_name: &str, delay: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
         let m = mode(mode_name)?;
         let r = self.editor.set_dynamic(i, radius, speed, m, delay);
         self.done(r)
     }
 
     /// Removes dynamic obstacle `i`.
-    pub fn remove_dynamic(&mut self, i: usize) -> Result<(), JsValue> {
+    pub fn remove_dynamic(&mut self, i: f64) -> Result<(), JsValue> {
+        let i = index(i, "index")?;
         let r = self.editor.remove_dynamic(i);
         self.done(r)
     }
 
     /// Resizes the map, cells.
-    pub fn resize(&mut self, width: usize, height: usize) -> Result<(), JsValue> {
-        let r = self.editor.resize(width, height);
+    pub fn resize(&mut self, width: f64, height: f64) -> Result<(), JsValue> {
+        let r = self.editor.resize(index(width, "width")?, index(height, "height")?);
         self.done(r)
     }
 
@@ -608,7 +614,13 @@ impl Playground {
 
     /// Checks a parameter value without applying it.
     pub fn check_param(&self, name: &str, value: f64) -> Result<(), JsValue> {
-        self.editor.scenario().file.params.with(name, value).map(|_| ()).map_err(err)
+        self.editor.check_param(name, value).map_err(err)
+    }
+
+    /// Checks step, time limit and seed against the whole scene, changing nothing.
+    pub fn check_sim(&self, seed: f64, duration_s: f64, dt: f64) -> Result<(), JsValue> {
+        let seed = whole_seed(seed)?;
+        self.editor.check_sim(seed, duration_s, dt).map_err(err)
     }
 
     /// Sets a parameter (validated).
@@ -641,10 +653,8 @@ impl Playground {
 
     /// Sets seed, duration (s) and dt (s).
     pub fn set_sim(&mut self, seed: f64, duration_s: f64, dt: f64) -> Result<(), JsValue> {
-        if !(seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed < 9.007e15) {
-            return Err(err(format!("sim.seed: {seed} must be a whole number 0 or more")));
-        }
-        let r = self.editor.set_sim(seed as u64, duration_s, dt);
+        let seed = whole_seed(seed)?;
+        let r = self.editor.set_sim(seed, duration_s, dt);
         self.done(r)
     }
 
@@ -674,5 +684,24 @@ impl Playground {
     /// Redo steps available.
     pub fn redo_len(&self) -> usize {
         self.editor.redo_len()
+    }
+}
+
+/// A seed from JavaScript: a whole number that a JS number holds exactly.
+fn whole_seed(seed: f64) -> Result<u64, JsValue> {
+    if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9_007_199_254_740_991.0 {
+        Ok(seed as u64)
+    } else {
+        Err(err(format!("sim.seed: {seed} must be a whole number from 0 to 2^53 - 1")))
+    }
+}
+
+/// An index or count from JavaScript: a whole number 0 or more (wasm-bindgen
+/// would turn NaN, undefined or -1 into 0 or 4294967295 silently).
+fn index(v: f64, what: &str) -> Result<usize, JsValue> {
+    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= u32::MAX as f64 {
+        Ok(v as usize)
+    } else {
+        Err(err(format!("{what} {v}: must be a whole number 0 or more")))
     }
 }

@@ -390,13 +390,17 @@ impl World {
 
     /// Runs until every robot is at its goal or `duration` seconds have passed.
     pub fn run(&mut self, dt: f64, duration: f64) {
-        let n = libm::ceil(duration / dt - 1e-9) as u64;
-        for _ in 0..n {
-            if self.all_reached() {
-                break;
-            }
+        while !self.finished(dt, duration) {
             self.step(dt);
         }
+    }
+
+    /// True when the run is over: every robot is at its goal, or the steps of
+    /// `duration` at `dt` are taken (counted, so that every build stops at the
+    /// same step).
+    pub fn finished(&self, dt: f64, duration: f64) -> bool {
+        let limit = if dt > 0.0 && duration.is_finite() { libm::ceil(duration / dt - 1e-9).max(0.0) as u64 } else { 0 };
+        self.all_reached() || self.steps >= limit
     }
 
     /// The §7 metrics of every robot now.

@@ -236,3 +236,45 @@ fn version_moves_on_every_change() {
     ed.undo();
     assert!(ed.version() > v);
 }
+
+#[test]
+fn regression_unknown_cells_on_an_odd_origin_block_exactly_one_cell() {
+    // A gmapping-style origin (-51.224998): snapped box edges reached into the next column.
+    let rows: Vec<String> = (0..20).map(|_| ".".repeat(40)).collect();
+    let text = format!(
+        r#"{{"version":1,"name":"o","map":{{"resolution":0.05,"origin":[-51.224998,-3.000001],"rows":{}}},
+        "robots":[{{"start":[-50.9,-2.7,0],"goal":[-49.9,-2.7]}}]}}"#,
+        serde_json::to_string(&rows).unwrap()
+    );
+    let sc = avi_playground::scenario::Scenario::from_json(&text, &avi_playground::scenario::NoFiles).unwrap();
+    let mut ed = avi_playground::editor::Editor::new(sc);
+    let c = ed.scenario().known.cell_center(17, 9);
+    ed.paint(avi_playground::editor::Layer::Unknown, c.x, c.y, 0.0, true).unwrap();
+    let w = avi_playground::world::World::new(ed.scenario());
+    assert_eq!(w.truth().blocked_count(), 1, "one painted cell, one blocked cell");
+    assert!(w.truth().blocked(17, 9));
+    ed.erase(c.x, c.y, 0.0).unwrap();
+    assert!(ed.scenario().file.unknown_obstacles.is_empty(), "and the eraser removes it");
+}
+
+#[test]
+fn regression_a_huge_brush_is_refused_not_looped() {
+    let mut ed = avi_playground::editor::Editor::new(avi_playground::presets::load("paper-sim1").unwrap());
+    for r in [f64::INFINITY, f64::NAN, 1e9, -1.0] {
+        let e = ed.paint(avi_playground::editor::Layer::Known, 1.0, 1.0, r, true).unwrap_err();
+        assert!(e.contains("brush radius"), "{e}");
+    }
+}
+
+#[test]
+fn regression_undo_during_a_stroke_keeps_the_scene_before_the_stroke_reachable() {
+    let mut ed = avi_playground::editor::Editor::new(avi_playground::presets::load("paper-sim1").unwrap());
+    let before = ed.scenario().known.clone();
+    ed.begin_stroke();
+    ed.paint(avi_playground::editor::Layer::Known, 4.0, 1.0, 1.0, true).unwrap();
+    assert!(ed.undo());
+    ed.paint(avi_playground::editor::Layer::Known, 4.0, 2.0, 1.0, true).unwrap();
+    ed.end_stroke();
+    assert!(ed.undo(), "the edit after the undo is a step of its own");
+    assert_eq!(ed.scenario().known, before);
+}

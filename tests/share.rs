@@ -144,3 +144,20 @@ fn link_with_robot_off_the_map_is_rejected() {
     let e = share::decode(&share::encode(&sc)).unwrap_err();
     assert!(e.contains("robots[0].start"), "{e}");
 }
+
+#[test]
+fn regression_huge_run_lengths_are_an_error_not_a_panic() {
+    // `len + n` wrapped on wasm32 and the repeat then panicked with a capacity overflow.
+    for n in ["4294967295", "18446744073709551615"] {
+        let json = format!(r#"{{"grid":{{"w":2,"h":1,"res":0.05,"org":[0,0],"rle":"1,{n}"}}}}"#);
+        let e = avi_playground::share::from_link_json(&json).unwrap_err();
+        assert!(e.contains("grid.rle"), "{e}");
+    }
+}
+
+#[test]
+fn regression_padding_in_the_middle_of_a_link_is_refused() {
+    let good = avi_playground::share::encode(&avi_playground::presets::load("paper-sim1").unwrap());
+    let bad = format!("{good}=garbage");
+    assert!(avi_playground::share::decode(&bad).is_err());
+}

@@ -66,10 +66,10 @@ fn editing_resets_the_run_and_changes_the_plan() {
     pg.end_stroke();
     let i = pg.add_robot(1.0, 1.0, 0.0, 2.0, 1.0, "conventional").unwrap();
     assert_eq!(i, 1);
-    pg.set_controller(-1, "goal_attracted").unwrap();
+    pg.set_controller(-1.0, "goal_attracted").unwrap();
     assert_eq!(pg.robots().to_vec()[ROBOT_STRIDE + 18], 2.0);
     let d = pg.add_dynamic(3.0, 1.0, 0.2, 0.1, "loop").unwrap();
-    pg.add_waypoint(d, 3.0, 3.0).unwrap();
+    pg.add_waypoint(d as f64, 3.0, 3.0).unwrap();
     assert_eq!(pg.dynamic().length(), 3 * (d as u32 + 1));
 }
 
@@ -80,9 +80,15 @@ fn errors_are_readable_and_change_nothing() {
     assert!(message(pg.load_json("{not json").unwrap_err()).contains("not a valid scene"));
     assert!(message(pg.load_link("v1.@@").unwrap_err()).contains("not base64url"));
     assert!(message(pg.set_param("stiffness", -1.0).unwrap_err()).contains("params.stiffness"));
-    assert!(message(pg.set_controller(0, "fast").unwrap_err()).contains("unknown controller"));
-    assert!(message(pg.set_robot_goal(0, 99.0, 0.5).unwrap_err()).contains("off the map"));
-    assert!(message(pg.remove_robot(0).unwrap_err()).contains("at least one robot"));
+    assert!(message(pg.set_controller(0.0, "fast").unwrap_err()).contains("unknown controller"));
+    assert!(message(pg.set_robot_goal(0.0, 99.0, 0.5).unwrap_err()).contains("off the map"));
+    assert!(message(pg.remove_robot(0.0).unwrap_err()).contains("at least one robot"));
+    // NaN, negative or fractional indices are refused, not read as robot 0.
+    for bad in [f64::NAN, -1.0, 0.5, 1e12] {
+        assert!(message(pg.remove_robot(bad).unwrap_err()).contains("whole number"));
+        assert!(message(pg.set_robot_goal(bad, 1.0, 1.0).unwrap_err()).contains("whole number"));
+    }
+    assert!(message(pg.paint("known", 1.0, 1.0, f64::INFINITY, true).unwrap_err()).contains("brush radius"));
     assert!(pg.check_param("stiffness", 5.0).is_ok());
     assert_eq!(pg.to_json(), json);
     assert_eq!(pg.undo_len(), 0);

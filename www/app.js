@@ -11,6 +11,8 @@ import { createFiles } from './files.js';
 
 const $ = (id) => document.getElementById(id);
 const AUTOSAVE_KEY = 'avi-playground.scene.v1';
+const PREVIOUS_KEY = `${AUTOSAVE_KEY}.before-link`;
+const UNREADABLE_KEY = `${AUTOSAVE_KEY}.unreadable`;
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8];
 
 const S = {
@@ -77,8 +79,17 @@ function showPanic(text) {
   $('panic').hidden = false;
 }
 window.__aviPanic = (msg) => showPanic(msg);
-window.addEventListener('error', (e) => { if (!S.dead) message(`Page error: ${e.message}`, 'error'); });
-window.addEventListener('unhandledrejection', (e) => { if (!S.dead) message(`Page error: ${text(e.reason)}`, 'error'); });
+// A wasm trap anywhere (out of memory, a panic) shows the panic overlay; other page errors a message.
+window.addEventListener('error', (e) => {
+  if (S.dead) return;
+  if (isPanic(e.error)) guard(e.error);
+  else message(`Page error: ${e.message}`, 'error');
+});
+window.addEventListener('unhandledrejection', (e) => {
+  if (S.dead) return;
+  if (isPanic(e.reason)) guard(e.reason);
+  else message(`Page error: ${text(e.reason)}`, 'error');
+});
 
 const isPanic = (e) => e instanceof WebAssembly.RuntimeError || (e && /unreachable|RuntimeError/.test(String(e.name || '')));
 const text = (e) => (e && e.message ? e.message : String(e));
@@ -97,14 +108,15 @@ console.error = (...args) => {
 };
 
 // Runs an edit; on success the scene is refreshed (the run restarts), on error the message is shown and nothing changes.
-function act(fn) {
+// `quiet` keeps repeated failures of a drag (one per pointer move) out of the messages.
+function act(fn, quiet) {
   if (S.dead) return undefined;
   try {
     const r = fn();
     changed();
     return r;
   } catch (e) {
-    guard(e);
+    guard(e, quiet);
     return undefined;
   }
 }
@@ -150,13 +162,35 @@ function changed(fromPreset = false) {
   autosaveTimer = setTimeout(autosave, 300);
 }
 
+// Browser storage, which may be blocked (privacy settings) or full: never fatal.
+function stored(key) {
+  try { return localStorage.getItem(key); } catch (_) { return null; }
+}
+function store(key, value) {
+  try { localStorage.setItem(key, value); return null; } catch (e) { return e; }
+}
+function unstore(key) {
+  try { localStorage.removeItem(key); } catch (_) { /* storage blocked: nothing to remove */ }
+}
+
+let autosaveWarned = false;
 function autosave() {
-  try {
-    localStorage.setItem(AUTOSAVE_KEY, S.pg.link());
-  } catch (e) {
-    message(`Autosave failed: ${text(e)}`, 'error');
+  clearTimeout(autosaveTimer);
+  autosaveTimer = null;
+  if (S.dead) return;
+  const e = store(AUTOSAVE_KEY, S.pg.link());
+  if (e) {
+    // Never leave an older scene behind that a reload would restore as "your last scene".
+    unstore(AUTOSAVE_KEY);
+    if (!autosaveWarned) message(`Autosave failed (${text(e)}): export the scene as JSON to keep it.`, 'error');
+    autosaveWarned = true;
+  } else {
+    autosaveWarned = false;
   }
 }
+// Edits made just before the tab closes are saved too.
+window.addEventListener('pagehide', () => { if (autosaveTimer) autosave(); });
+document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden' && autosaveTimer) autosave(); });
 
 function resetRun() {
   if (S.dead) return;
@@ -245,7 +279,8 @@ function loadLink(link, quiet) {
     afterLoad();
     return true;
   } catch (e) {
-    if (!quiet) guard(new Error(`This link could not be opened: ${text(e)}. The current scene is kept.`));
+    if (isPanic(e)) guard(e);
+    else if (!quiet) guard(new Error(`This link could not be opened: ${text(e)}. The current scene is kept.`));
     return false;
   }
 }
@@ -450,15 +485,21 @@ async function boot() {
   // Link first, then the autosave, then the default preset (already open).
   const hash = location.hash.slice(1);
   let source = 'default';
+  const saved = stored(AUTOSAVE_KEY);
   if (hash) {
-    if (loadLink(hash)) source = 'link';
+    if (loadLink(hash)) {
+      source = 'link';
+      // The link's scene will be autosaved over the user's own: keep that one aside.
+      if (saved) store(PREVIOUS_KEY, saved);
+    }
     history.replaceState(null, '', location.pathname + location.search);
   }
-  if (source === 'default') {
-    const saved = localStorage.getItem(AUTOSAVE_KEY);
-    if (saved) {
-      if (loadLink(saved, true)) source = 'autosave';
-      else message('The autosaved scene could not be restored; opened the paper\'s simulation 1.', 'error');
+  if (source === 'default' && saved) {
+    if (loadLink(saved, true)) source = 'autosave';
+    else {
+      // Kept, not overwritten: a later build may read it, and it can be downloaded.
+      store(UNREADABLE_KEY, saved);
+      message('The autosaved scene could not be restored (it is kept aside in this browser\'s storage); opened the paper\'s simulation 1.', 'error');
     }
   }
   S.pg.end_stroke();
@@ -466,6 +507,15 @@ async function boot() {
   select(null);
   setTool('select');
   if (source === 'autosave') message('Restored your last scene (autosaved in this browser).', 'info');
+  if (source === 'link' && stored(PREVIOUS_KEY)) {
+    const back = document.createElement('button');
+    back.textContent = 'Reopen my previous scene';
+    back.addEventListener('click', () => {
+      const prev = stored(PREVIOUS_KEY);
+      if (prev && loadLink(prev)) message('Reopened your previous scene (the link\'s scene is one undo away).', 'ok');
+    });
+    message('Opened the shared link. Your own last scene is kept.', 'info', back);
+  }
   setPlaying(true);
   window.__avi = {
     S,

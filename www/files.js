@@ -44,6 +44,7 @@ export function createFiles({ S, avi, message, guard, afterLoad }) {
         try {
           await busy(() => S.pg.load_json(t), heavy);
         } catch (e) {
+          if (e instanceof WebAssembly.RuntimeError) throw e; // a trap: the panic overlay, not a file message
           throw new Error(`${json.name}: ${text(e)}. The current scene is kept.`);
         }
         afterLoad();

@@ -94,10 +94,15 @@ export function createPanels(S, avi, api) {
       api.act(() => S.pg.set_sim(s.seed, s.duration_s, s.dt));
     },
   });
+  // The core checks the whole scene (ranges and the step's stability limits).
+  const simCheck = (key) => (v) => {
+    const s = { ...sim(), [key]: v };
+    S.pg.check_sim(s.seed, s.duration_s, s.dt);
+  };
   const simFields = {
-    dt: simField('dt', 'time step dt (s)', (v) => { if (!(v > 0 && v <= 0.2)) throw new Error(`sim.dt: ${v} must be above 0 and at most 0.2 s`); }),
-    duration_s: simField('duration_s', 'time limit (s)', (v) => { if (!(v > 0 && v <= 86400)) throw new Error(`sim.duration_s: ${v} must be above 0 and at most 86400 s`); }),
-    seed: simField('seed', 'random seed', (v) => { if (!(Number.isInteger(v) && v >= 0)) throw new Error(`sim.seed: ${v} must be a whole number 0 or more`); }),
+    dt: simField('dt', 'time step dt (s)', simCheck('dt')),
+    duration_s: simField('duration_s', 'time limit (s)', simCheck('duration_s')),
+    seed: simField('seed', 'random seed', simCheck('seed')),
   };
 
   $('params-defaults').addEventListener('click', () => {

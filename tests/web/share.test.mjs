@@ -140,3 +140,40 @@ test('exports: scene JSON, telemetry CSV and canvas PNG download', async () => {
   assert.deepEqual(errors, []);
   await ctx.close();
 });
+
+test('opening a link keeps the user\'s own autosaved scene, one click away', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  await edit(page);
+  const mine = await scene(page);
+  await page.waitForTimeout(600); // autosave is debounced
+  // A colleague's link: the U-trap preset.
+  const link = await page.evaluate(() => {
+    const pg = new window.__avi.avi.Playground();
+    pg.load_preset('u-trap');
+    return pg.link();
+  });
+  const { page: linked, errors: errors2 } = await open(ctx, `${env.server.url}#${link}`); // same browser storage
+  assert.equal(await linked.evaluate(() => window.__avi.source), 'link');
+  assert.notEqual(await scene(linked), mine);
+  await linked.waitForTimeout(600); // the link's scene is autosaved now
+  await linked.click('button:has-text("Reopen my previous scene")');
+  assert.equal(await scene(linked), mine, 'the scene from before the link is back');
+  assert.deepEqual(errors, []);
+  assert.deepEqual(errors2, []);
+  await ctx.close();
+});
+
+test('an autosave that cannot be read is kept aside, not overwritten', async () => {
+  const ctx = await env.fresh();
+  const { page } = await open(ctx, env.server.url);
+  await page.waitForTimeout(600); // let the first autosave happen
+  await page.evaluate(() => localStorage.setItem('avi-playground.scene.v1', 'v1.not-a-scene'));
+  await page.reload();
+  await page.waitForFunction(() => window.__avi && window.__avi.ready);
+  await page.locator('.msg.error', { hasText: 'could not be restored' }).waitFor({ timeout: 5000 });
+  assert.equal(await page.evaluate(() => window.__avi.source), 'default');
+  await page.waitForTimeout(600);
+  assert.equal(await page.evaluate(() => localStorage.getItem('avi-playground.scene.v1.unreadable')), 'v1.not-a-scene');
+  await ctx.close();
+});
