@@ -13,6 +13,14 @@ use serde::{Deserialize, Serialize};
 pub const VERSION: u32 = 1;
 /// Most robots a scenario may hold.
 pub const MAX_ROBOTS: usize = 5000;
+/// Most unknown-obstacle boxes a scenario may hold.
+pub const MAX_UNKNOWN: usize = 200_000;
+/// Most dynamic obstacles a scenario may hold.
+pub const MAX_DYNAMIC: usize = 1000;
+/// Most waypoints one dynamic obstacle may have.
+pub const MAX_WAYPOINTS: usize = 1000;
+/// Largest seed: a whole number a JavaScript number holds exactly, so links and the page keep it.
+pub const MAX_SEED: u64 = (1 << 53) - 1;
 
 /// The map as written in a scenario: inline rows or a file.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -265,6 +273,18 @@ impl Scenario {
         }
         if !(sim.duration_s.is_finite() && sim.duration_s > 0.0 && sim.duration_s <= 86_400.0) {
             return Err(format!("sim.duration_s: {} must be above 0 and at most 86400 s", sim.duration_s));
+        }
+        if sim.seed > MAX_SEED {
+            return Err(format!("sim.seed: {} is above the largest seed, 2^53 - 1", sim.seed));
+        }
+        if f.unknown_obstacles.len() > MAX_UNKNOWN {
+            return Err(format!("unknown_obstacles: {} boxes, at most {MAX_UNKNOWN}", f.unknown_obstacles.len()));
+        }
+        if f.dynamic_obstacles.len() > MAX_DYNAMIC {
+            return Err(format!("dynamic_obstacles: {} obstacles, at most {MAX_DYNAMIC}", f.dynamic_obstacles.len()));
+        }
+        if let Some(i) = f.dynamic_obstacles.iter().position(|d| d.waypoints.len() > MAX_WAYPOINTS) {
+            return Err(format!("dynamic_obstacles[{i}].waypoints: at most {MAX_WAYPOINTS} points"));
         }
         if f.robots.is_empty() {
             return Err("robots: a scenario needs at least one robot".into());

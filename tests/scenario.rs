@@ -135,3 +135,12 @@ fn regression_far_waypoints_are_rejected() {
     let e = err(&GOOD.replace("[[0.1,0.1],[0.4,0.1]]", "[[0.1,0.1],[1e20,0.1]]"));
     assert!(e.contains("dynamic_obstacles[0].waypoints"), "{e}");
 }
+
+#[test]
+fn counts_and_seeds_are_bounded() {
+    let e = err(&GOOD.replace("\"seed\": 1", "\"seed\": 18446744073709551615"));
+    assert!(e.contains("sim.seed"), "{e}");
+    let many: Vec<String> = (0..1001).map(|i| format!("[0.1,{}]", 0.1 + i as f64 * 1e-4)).collect();
+    let e = err(&GOOD.replace("[[0.1,0.1],[0.4,0.1]]", &format!("[{}]", many.join(","))));
+    assert!(e.contains("dynamic_obstacles[0].waypoints"), "{e}");
+}
