@@ -146,7 +146,8 @@ impl Playground {
 
     fn rebuild(&mut self) {
         self.stale = false;
-        self.world = self.editor.build_world();
+        // Maps and paths the edit left alone are reused (big maps stay responsive).
+        self.world = World::rebuilt(self.editor.scenario(), &self.world);
         self.world.telemetry_every = telemetry_every(self.editor.scenario());
     }
 

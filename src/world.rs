@@ -13,6 +13,7 @@ use crate::params::Params;
 use crate::path::{Path, Reference, ReferenceState};
 use crate::rng::Rng;
 use crate::scenario::Scenario;
+use std::sync::Arc;
 
 /// One simulated robot: its plan, controller state, sensing and metrics.
 #[derive(Clone, Debug)]
@@ -62,15 +63,49 @@ impl Robot {
     }
 }
 
+/// The static maps a world derives from its scenario; worlds rebuilt after
+/// an edit that left the map alone share them instead of recomputing them.
+#[derive(Debug)]
+struct StaticMaps {
+    known: Grid,
+    inflated: Grid,
+    truth: Grid,
+    truth_distance: Vec<f64>,
+    inflation: f64,
+    unknown: Vec<[f64; 4]>,
+}
+
+impl StaticMaps {
+    fn new(sc: &Scenario) -> StaticMaps {
+        let p = &sc.file.params;
+        let inflation = p.footprint_radius + p.inflation_margin;
+        let known = sc.known.clone();
+        let inflated = known.inflate(inflation);
+        let mut truth = known.clone();
+        let unknown: Vec<[f64; 4]> = sc.file.unknown_obstacles.iter().map(|o| o.bbox).collect();
+        for b in &unknown {
+            truth.fill_box(b[0], b[1], b[2], b[3]);
+        }
+        let truth_distance = truth.distance_transform();
+        StaticMaps { known, inflated, truth, truth_distance, inflation, unknown }
+    }
+
+    /// True when these maps are the ones `sc` would give.
+    fn fits(&self, sc: &Scenario) -> bool {
+        let p = &sc.file.params;
+        self.inflation == p.footprint_radius + p.inflation_margin
+            && self.unknown.len() == sc.file.unknown_obstacles.len()
+            && self.unknown.iter().zip(&sc.file.unknown_obstacles).all(|(a, b)| *a == b.bbox)
+            && self.known == sc.known
+    }
+}
+
 /// The simulated world.
 #[derive(Clone, Debug)]
 pub struct World {
     /// Model parameters.
     pub params: Params,
-    known: Grid,
-    inflated: Grid,
-    truth: Grid,
-    truth_distance: Vec<f64>,
+    maps: Arc<StaticMaps>,
     /// Dynamic obstacles.
     pub dynamic: Vec<DynamicObstacle>,
     /// Robots.
@@ -92,15 +127,26 @@ impl World {
     /// Builds the world of a scenario and plans every robot's path (a robot
     /// whose planning fails stays put and reports why: see [`World::plan_errors`]).
     pub fn new(sc: &Scenario) -> World {
+        World::build(sc, None)
+    }
+
+    /// The world of `sc` at its start, like [`World::new`], reusing from
+    /// `previous` (a world of an earlier version of the scene) the maps and
+    /// the paths that the edit left unchanged. The result is the same as
+    /// [`World::new`]'s; only faster after small edits on big maps.
+    pub fn rebuilt(sc: &Scenario, previous: &World) -> World {
+        World::build(sc, Some(previous))
+    }
+
+    fn build(sc: &Scenario, previous: Option<&World>) -> World {
         let f = &sc.file;
         let params = f.params.clone();
-        let known = sc.known.clone();
-        let inflated = known.inflate(params.footprint_radius + params.inflation_margin);
-        let mut truth = known.clone();
-        for o in &f.unknown_obstacles {
-            truth.fill_box(o.bbox[0], o.bbox[1], o.bbox[2], o.bbox[3]);
-        }
-        let truth_distance = truth.distance_transform();
+        let reused = previous.filter(|w| w.maps.fits(sc));
+        let maps = match reused {
+            Some(w) => Arc::clone(&w.maps),
+            None => Arc::new(StaticMaps::new(sc)),
+        };
+        let inflated = &maps.inflated;
         let dynamic = f
             .dynamic_obstacles
             .iter()
@@ -119,9 +165,16 @@ impl World {
                     theta: crate::geometry::wrap_angle(r.start[2]),
                 };
                 let goal = Vec2::new(r.goal[0], r.goal[1]);
-                let (path, plan_error) = match plan_path(&mut astar, &inflated, start.position, goal) {
-                    Ok(p) => (Some(p), None),
-                    Err(e) => (None, Some(e)),
+                // A robot of the previous world with the same start and goal on
+                // the same maps has the very path A* would find again.
+                let same =
+                    reused.and_then(|w| w.robots.iter().find(|q| q.start.position == start.position && q.goal == goal));
+                let (path, plan_error) = match same {
+                    Some(q) => (q.path.clone(), q.plan_error.clone()),
+                    None => match plan_path(&mut astar, inflated, start.position, goal) {
+                        Ok(p) => (Some(p), None),
+                        Err(e) => (None, Some(e)),
+                    },
                 };
                 Robot {
                     controller: r.controller,
@@ -146,10 +199,7 @@ impl World {
         let angles = scan_angles(params.scan);
         World {
             params,
-            known,
-            inflated,
-            truth,
-            truth_distance,
+            maps,
             dynamic,
             robots,
             time: 0.0,
@@ -170,15 +220,15 @@ impl World {
     }
     /// The known map.
     pub fn known(&self) -> &Grid {
-        &self.known
+        &self.maps.known
     }
     /// The known map inflated by footprint and margin (what A* plans on).
     pub fn inflated(&self) -> &Grid {
-        &self.inflated
+        &self.maps.inflated
     }
     /// The true world's static cells (known map plus unknown obstacles).
     pub fn truth(&self) -> &Grid {
-        &self.truth
+        &self.maps.truth
     }
     /// Robots whose planning failed, with the reason.
     pub fn plan_errors(&self) -> Vec<(usize, PlanError)> {
@@ -202,7 +252,7 @@ impl World {
                 continue;
             }
             let ahead = back * (1.0 / back.norm());
-            let Some(d) = crate::lidar::cast_grid(&self.truth, r.goal, ahead, p.security_zone) else { continue };
+            let Some(d) = crate::lidar::cast_grid(&self.maps.truth, r.goal, ahead, p.security_zone) else { continue };
             let w = crate::lidar::ray_weight(p.scan);
             let gap = w * p.obstacle_stiffness * (p.security_zone - d) / (p.stiffness + w * p.obstacle_stiffness);
             if gap >= p.goal_tolerance {
@@ -245,13 +295,13 @@ impl World {
     /// Clearance of a robot disc at `p` to the true static world, m: the exact
     /// distance to the nearest blocked cell or the map border, minus the footprint.
     fn wall_clearance(&self, p: Vec2) -> f64 {
-        let g = &self.truth;
+        let g = &self.maps.truth;
         let res = g.resolution();
         let (o, e) = (g.origin(), g.extent());
         let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
         let (cx, cy) = cell(g, p);
         let approx =
-            if g.contains_cell(cx, cy) { self.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
+            if g.contains_cell(cx, cy) { self.maps.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
         let fp = self.params.footprint_radius;
         // Far from everything: the centre-to-centre distance less a cell is a
         // close enough lower bound, and no search is needed.
@@ -299,7 +349,7 @@ impl World {
                 continue;
             }
             // Sensing (§3).
-            cast_scan(&self.truth, &discs, Some(i), pose, (&self.angles, limits), &mut r.scan);
+            cast_scan(&self.maps.truth, &discs, Some(i), pose, (&self.angles, limits), &mut r.scan);
             if p.range_noise_std > 0.0 {
                 for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
                     let noisy = *d + p.range_noise_std * self.rng.gaussian();

@@ -49,3 +49,35 @@ fn a_cloned_world_continues_identically() {
         assert_eq!(a.pose, b.pose);
     }
 }
+
+#[test]
+fn a_world_rebuilt_after_an_edit_runs_as_a_new_one() {
+    // World::rebuilt reuses maps and paths; the run must not differ by a bit.
+    let mut a = common::preset("paper-multi");
+    let old = World::new(&a);
+    a.file.robots[1].goal = [1.5, 5.5];
+    a.file.params.stiffness = 3.5;
+    let fresh = World::new(&a);
+    let rebuilt = World::rebuilt(&a, &old);
+    for (x, y) in fresh.robots.iter().zip(&rebuilt.robots) {
+        assert_eq!(x.path, y.path);
+    }
+    let (mut fresh, mut rebuilt) = (fresh, rebuilt);
+    for _ in 0..800 {
+        fresh.step(0.02);
+        rebuilt.step(0.02);
+    }
+    for (x, y) in fresh.robots.iter().zip(&rebuilt.robots) {
+        assert_eq!(x.pose, y.pose);
+    }
+    // A map edit is not reused: the new wall changes the plan.
+    let mut b = a.clone();
+    for gy in 0..b.known.height() as i64 {
+        if gy > 20 {
+            b.known.set(60, gy, true);
+        }
+    }
+    let rebuilt = World::rebuilt(&b, &fresh);
+    assert_eq!(rebuilt.known(), &b.known);
+    assert_eq!(rebuilt.robots[0].path, World::new(&b).robots[0].path);
+}
