@@ -1,11 +1,11 @@
 //! A* against `pathfinding::directed::astar` on the same queries with the same
 //! costs: the Moving AI arena map and a seeded 1024x1024 random map.
 
-use avi_playground::astar::{octile, AStar};
-use avi_playground::geometry::Vec2;
-use avi_playground::grid::Grid;
-use avi_playground::movingai::parse_scen;
-use avi_playground::rng::Rng;
+use avi_playground::formats::movingai::parse_scen;
+use avi_playground::sim::astar::{octile, AStar};
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::grid::Grid;
+use avi_playground::sim::rng::Rng;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
 
@@ -74,7 +74,12 @@ type Bench = (Grid, Vec<((i64, i64), (i64, i64))>);
 
 fn arena() -> Bench {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/movingai");
-    let g = Grid::from_movingai(&std::fs::read_to_string(dir.join("arena.map")).unwrap(), 1.0, Vec2::ZERO).unwrap();
+    let g = avi_playground::formats::movingai::parse_map(
+        &std::fs::read_to_string(dir.join("arena.map")).unwrap(),
+        1.0,
+        Vec2::ZERO,
+    )
+    .unwrap();
     let h = g.height() as i64;
     let q = parse_scen(&std::fs::read_to_string(dir.join("arena.map.scen")).unwrap())
         .unwrap()

@@ -1,7 +1,7 @@
 //! `World::step` with 1, 10, 100 and 1000 robots on an open floor.
 
-use avi_playground::scenario::{NoFiles, Scenario};
-use avi_playground::world::World;
+use avi_playground::formats::scenario::{NoFiles, Scenario};
+use avi_playground::sim::world::World;
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 
 /// Robots on a 0.6 m lattice, each heading for the lattice point 3 m to its right.

@@ -9,23 +9,8 @@
 
 #![warn(missing_docs)]
 
-pub mod astar;
-pub mod controller;
-pub mod editor;
-pub mod geometry;
-pub mod grid;
-pub mod kinematics;
-pub mod lidar;
-pub mod metrics;
-pub mod movingai;
-pub mod obstacles;
-pub mod params;
-pub mod path;
-pub mod presets;
-pub mod rng;
-pub mod rosmap;
-pub mod scenario;
-pub mod share;
+pub mod edit;
+pub mod formats;
+pub mod sim;
 #[cfg(target_arch = "wasm32")]
-pub mod wasm;
-pub mod world;
+pub mod web;

@@ -1,10 +1,10 @@
 //! The three controllers (model.md §5) and the security constraint, on small scenes.
 mod common;
 
-use avi_playground::controller::ControllerKind;
-use avi_playground::world::World;
+use avi_playground::sim::controller::ControllerKind;
+use avi_playground::sim::world::World;
 
-fn open_room(controller: &str) -> avi_playground::scenario::Scenario {
+fn open_room(controller: &str) -> avi_playground::formats::scenario::Scenario {
     let rows = common::room(80, 60);
     let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
     let robots = format!(r#"[{{"start":[1.0,1.5,0.0],"goal":[3.0,1.5],"controller":"{controller}"}}]"#);
@@ -64,8 +64,8 @@ fn security_constraint_holds_a_robot_facing_a_close_wall() {
     let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
     let sc = common::inline(&rows, r#"[{"start":[0.5,1.0,0.0],"goal":[1.2,1.0],"controller":"goal_attracted"}]"#, "");
     let mut w = World::new(&sc);
-    w.robots[0].pose.position = avi_playground::geometry::Vec2::new(1.4, 1.0);
-    w.robots[0].goal = avi_playground::geometry::Vec2::new(2.5, 1.0);
+    w.robots[0].pose.position = avi_playground::sim::geometry::Vec2::new(1.4, 1.0);
+    w.robots[0].goal = avi_playground::sim::geometry::Vec2::new(2.5, 1.0);
     w.step(0.02);
     assert!(w.robots[0].held, "0.1 m ahead is closer than L_block = 0.155 m (Eq. 6)");
     assert_eq!(w.robots[0].cmd.v, 0.0);

@@ -1,9 +1,9 @@
 //! The same scenario and seed give bit-identical trajectories.
 mod common;
 
-use avi_playground::world::World;
+use avi_playground::sim::world::World;
 
-fn trace(sc: &avi_playground::scenario::Scenario, steps: usize) -> Vec<u64> {
+fn trace(sc: &avi_playground::formats::scenario::Scenario, steps: usize) -> Vec<u64> {
     let mut w = World::new(sc);
     let mut out = vec![];
     for _ in 0..steps {

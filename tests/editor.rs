@@ -1,10 +1,11 @@
 //! The scene editor: each edit command, validation, undo/redo, world rebuild.
 
-use avi_playground::controller::ControllerKind;
-use avi_playground::editor::{brush_cells, Editor, Layer};
-use avi_playground::geometry::Vec2;
-use avi_playground::obstacles::MotionMode;
-use avi_playground::presets;
+use avi_playground::edit::brush::brush_cells;
+use avi_playground::edit::editor::{Editor, Layer};
+use avi_playground::formats::presets;
+use avi_playground::sim::controller::ControllerKind;
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::obstacles::MotionMode;
 
 fn editor() -> Editor {
     Editor::new(presets::load("paper-sim1").unwrap())
@@ -195,7 +196,7 @@ fn params_set_and_restore_defaults() {
     ed.set_param("stiffness", 5.5).unwrap();
     assert_eq!(ed.build_world().params.stiffness, 5.5);
     ed.reset_params().unwrap();
-    assert_eq!(ed.scenario().file.params, avi_playground::params::Params::default());
+    assert_eq!(ed.scenario().file.params, avi_playground::sim::params::Params::default());
 }
 
 #[test]
@@ -204,7 +205,7 @@ fn undo_depth_is_bounded_and_redo_clears_on_edit() {
     for i in 0..150 {
         ed.set_robot_goal(0, 2.0 + 0.01 * i as f64, 2.0).unwrap();
     }
-    assert!(ed.undo_len() <= avi_playground::editor::MAX_UNDO);
+    assert!(ed.undo_len() <= avi_playground::edit::editor::MAX_UNDO);
     ed.undo();
     assert_eq!(ed.redo_len(), 1);
     ed.set_robot_goal(0, 3.0, 3.0).unwrap();
@@ -214,7 +215,7 @@ fn undo_depth_is_bounded_and_redo_clears_on_edit() {
 #[test]
 fn replace_map_keeps_fitting_robots_or_places_one() {
     let mut ed = editor();
-    let g = avi_playground::grid::Grid::new(40, 30, 0.1, Vec2::ZERO).unwrap();
+    let g = avi_playground::sim::grid::Grid::new(40, 30, 0.1, Vec2::ZERO).unwrap();
     ed.replace_map(g, "small").unwrap();
     let sc = ed.scenario();
     assert_eq!(sc.known.width(), 40);
@@ -222,7 +223,7 @@ fn replace_map_keeps_fitting_robots_or_places_one() {
     assert!(sc.file.unknown_obstacles.is_empty(), "the old scene's obstacles do not carry over");
     assert_eq!(sc.file.name, "small");
     assert!(ed.build_world().robots[0].path.is_some());
-    let tiny = avi_playground::grid::Grid::from_rows(&["##", "##"], 0.05, Vec2::ZERO).unwrap();
+    let tiny = avi_playground::sim::grid::Grid::from_rows(&["##", "##"], 0.05, Vec2::ZERO).unwrap();
     assert!(ed.replace_map(tiny, "tiny").unwrap_err().contains("no free cell"));
 }
 
@@ -246,11 +247,12 @@ fn regression_unknown_cells_on_an_odd_origin_block_exactly_one_cell() {
         "robots":[{{"start":[-50.9,-2.7,0],"goal":[-49.9,-2.7]}}]}}"#,
         serde_json::to_string(&rows).unwrap()
     );
-    let sc = avi_playground::scenario::Scenario::from_json(&text, &avi_playground::scenario::NoFiles).unwrap();
-    let mut ed = avi_playground::editor::Editor::new(sc);
+    let sc = avi_playground::formats::scenario::Scenario::from_json(&text, &avi_playground::formats::scenario::NoFiles)
+        .unwrap();
+    let mut ed = avi_playground::edit::editor::Editor::new(sc);
     let c = ed.scenario().known.cell_center(17, 9);
-    ed.paint(avi_playground::editor::Layer::Unknown, c.x, c.y, 0.0, true).unwrap();
-    let w = avi_playground::world::World::new(ed.scenario());
+    ed.paint(avi_playground::edit::editor::Layer::Unknown, c.x, c.y, 0.0, true).unwrap();
+    let w = avi_playground::sim::world::World::new(ed.scenario());
     assert_eq!(w.truth().blocked_count(), 1, "one painted cell, one blocked cell");
     assert!(w.truth().blocked(17, 9));
     ed.erase(c.x, c.y, 0.0).unwrap();
@@ -259,21 +261,23 @@ fn regression_unknown_cells_on_an_odd_origin_block_exactly_one_cell() {
 
 #[test]
 fn regression_a_huge_brush_is_refused_not_looped() {
-    let mut ed = avi_playground::editor::Editor::new(avi_playground::presets::load("paper-sim1").unwrap());
+    let mut ed =
+        avi_playground::edit::editor::Editor::new(avi_playground::formats::presets::load("paper-sim1").unwrap());
     for r in [f64::INFINITY, f64::NAN, 1e9, -1.0] {
-        let e = ed.paint(avi_playground::editor::Layer::Known, 1.0, 1.0, r, true).unwrap_err();
+        let e = ed.paint(avi_playground::edit::editor::Layer::Known, 1.0, 1.0, r, true).unwrap_err();
         assert!(e.contains("brush radius"), "{e}");
     }
 }
 
 #[test]
 fn regression_undo_during_a_stroke_keeps_the_scene_before_the_stroke_reachable() {
-    let mut ed = avi_playground::editor::Editor::new(avi_playground::presets::load("paper-sim1").unwrap());
+    let mut ed =
+        avi_playground::edit::editor::Editor::new(avi_playground::formats::presets::load("paper-sim1").unwrap());
     let before = ed.scenario().known.clone();
     ed.begin_stroke();
-    ed.paint(avi_playground::editor::Layer::Known, 4.0, 1.0, 1.0, true).unwrap();
+    ed.paint(avi_playground::edit::editor::Layer::Known, 4.0, 1.0, 1.0, true).unwrap();
     assert!(ed.undo());
-    ed.paint(avi_playground::editor::Layer::Known, 4.0, 2.0, 1.0, true).unwrap();
+    ed.paint(avi_playground::edit::editor::Layer::Known, 4.0, 2.0, 1.0, true).unwrap();
     ed.end_stroke();
     assert!(ed.undo(), "the edit after the undo is a step of its own");
     assert_eq!(ed.scenario().known, before);

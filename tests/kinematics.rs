@@ -1,8 +1,8 @@
 //! TurtleBot3 Burger differential drive (model.md §2, Eq. (7)-(9)) and the §5.3 tracking law.
 
-use avi_playground::geometry::Vec2;
-use avi_playground::kinematics::{integrate, saturate, track, Pose};
-use avi_playground::params::Params;
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::kinematics::{integrate, saturate, track, Pose};
+use avi_playground::sim::params::Params;
 use std::f64::consts::PI;
 
 #[test]

@@ -1,10 +1,10 @@
 //! LiDAR (model.md §3): exact grid traversal, ray-disc hits, envelope, layouts.
 
-use avi_playground::geometry::Vec2;
-use avi_playground::grid::Grid;
-use avi_playground::kinematics::Pose;
-use avi_playground::lidar::{cast_grid, cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
-use avi_playground::params::{Params, ScanKind};
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::grid::Grid;
+use avi_playground::sim::kinematics::Pose;
+use avi_playground::sim::lidar::{cast_grid, cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
+use avi_playground::sim::params::{Params, ScanKind};
 
 fn open(w: usize, h: usize) -> Grid {
     Grid::new(w, h, 0.05, Vec2::ZERO).unwrap()

@@ -1,9 +1,9 @@
 //! The paper's results (model.md §6) on the presets.
 mod common;
 
-use avi_playground::controller::ControllerKind;
-use avi_playground::metrics::RobotReport;
-use avi_playground::world::World;
+use avi_playground::sim::controller::ControllerKind;
+use avi_playground::sim::metrics::RobotReport;
+use avi_playground::sim::world::World;
 
 /// Goes round the unknown obstacle and comes back to the planned path.
 fn assert_leaves_and_returns(w: &World) {
@@ -34,14 +34,14 @@ fn simulation_1_sees_the_box_before_the_security_zone() {
     let sc = common::preset("paper-sim1");
     let b = sc.file.unknown_obstacles[0].bbox;
     let mut w = World::new(&sc);
-    let inside = |p: avi_playground::geometry::Vec2| {
+    let inside = |p: avi_playground::sim::geometry::Vec2| {
         p.x >= b[0] - 1e-9 && p.x <= b[2] + 1e-9 && p.y >= b[1] - 1e-9 && p.y <= b[3] + 1e-9
     };
     for _ in 0..5000 {
         w.step(sc.file.sim.dt);
         let r = &w.robots[0];
         for (&a, &d) in r.scan.angles.iter().zip(&r.scan.ranges) {
-            let hit = r.pose.position + avi_playground::geometry::Vec2::from_angle(r.pose.theta + a) * d;
+            let hit = r.pose.position + avi_playground::sim::geometry::Vec2::from_angle(r.pose.theta + a) * d;
             if d.is_finite() && inside(hit) {
                 assert!(d > 1.0 && d <= 2.0, "first seen at {d} m");
                 return;
@@ -60,7 +60,7 @@ fn simulation_2_avoids_the_crossing_person_and_recovers() {
     let closest = w.robots[0]
         .telemetry
         .iter()
-        .map(|r| avi_playground::geometry::Vec2::new(r.x, r.y).dist(person.position(r.t)) - person.radius)
+        .map(|r| avi_playground::sim::geometry::Vec2::new(r.x, r.y).dist(person.position(r.t)) - person.radius)
         .fold(f64::INFINITY, f64::min);
     assert!(closest < 1.0, "the person passed {closest} m from the robot");
     assert!(w.reports()[0].recovery_time_s.is_some(), "a recovery after the person left the security zone");
@@ -80,10 +80,10 @@ fn mean(rs: &[RobotReport], f: impl Fn(&RobotReport) -> f64) -> f64 {
 }
 
 fn with(name: &str, c: ControllerKind) -> Vec<RobotReport> {
-    with_scan(name, c, avi_playground::params::ScanKind::Paper7)
+    with_scan(name, c, avi_playground::sim::params::ScanKind::Paper7)
 }
 
-fn with_scan(name: &str, c: ControllerKind, scan: avi_playground::params::ScanKind) -> Vec<RobotReport> {
+fn with_scan(name: &str, c: ControllerKind, scan: avi_playground::sim::params::ScanKind) -> Vec<RobotReport> {
     let mut sc = common::preset(name);
     sc.file.params.scan = scan;
     sc.file.robots.iter_mut().for_each(|r| r.controller = c);
@@ -120,7 +120,7 @@ fn adaptive_oscillates_less_than_conventional_where_reproduced() {
 /// of sign reversals, which the test only prints).
 #[test]
 fn with_a_360_ray_scan_adaptive_oscillates_less_on_all_three() {
-    let full = avi_playground::params::ScanKind::Full360;
+    let full = avi_playground::sim::params::ScanKind::Full360;
     for name in ["paper-sim1", "paper-sim2", "paper-multi"] {
         let a = with_scan(name, ControllerKind::Adaptive, full);
         let c = with_scan(name, ControllerKind::Conventional, full);

@@ -1,11 +1,11 @@
 //! A* (model.md §4): hand cases, optimality against Dijkstra, and the Moving AI benchmark.
 mod common;
 
-use avi_playground::astar::{astar, octile, AStar, PlanError};
-use avi_playground::geometry::Vec2;
-use avi_playground::grid::Grid;
-use avi_playground::movingai::parse_scen;
-use avi_playground::rng::Rng;
+use avi_playground::formats::movingai::parse_scen;
+use avi_playground::sim::astar::{astar, octile, AStar, PlanError};
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::grid::Grid;
+use avi_playground::sim::rng::Rng;
 
 fn g(rows: &[&str]) -> Grid {
     Grid::from_rows(rows, 1.0, Vec2::ZERO).unwrap()
@@ -140,7 +140,7 @@ fn moving_ai_arena_matches_published_optima() {
     let dir = common::repo("../shared/data/movingai");
     let map = std::fs::read_to_string(dir.join("arena.map")).unwrap();
     let scen = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
-    let grid = Grid::from_movingai(&map, 1.0, Vec2::ZERO).unwrap();
+    let grid = avi_playground::formats::movingai::parse_map(&map, 1.0, Vec2::ZERO).unwrap();
     let queries = parse_scen(&scen).unwrap();
     assert!(queries.len() > 100);
     let h = grid.height() as i64;

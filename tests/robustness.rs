@@ -1,9 +1,9 @@
 //! No input panics: mutated scenario files either load with a message or run.
 mod common;
 
-use avi_playground::rng::Rng;
-use avi_playground::scenario::{NoFiles, Scenario};
-use avi_playground::world::World;
+use avi_playground::formats::scenario::{NoFiles, Scenario};
+use avi_playground::sim::rng::Rng;
+use avi_playground::sim::world::World;
 
 const BASE: &str = r#"{"version":1,"name":"r","map":{"resolution":0.05,"origin":[0.0,0.0],
 "rows":ROWS},
@@ -120,12 +120,12 @@ fn mutated_map_scen_and_link_texts_never_panic() {
     let dir = common::repo("../shared/data/movingai");
     let map = std::fs::read_to_string(dir.join("arena.map")).unwrap();
     let scen = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
-    let link = avi_playground::share::encode(&common::preset("paper-sim2"));
+    let link = avi_playground::formats::share::encode(&common::preset("paper-sim2"));
     let mut rng = Rng::new(7);
     for _ in 0..300 {
-        let _ = avi_playground::grid::Grid::from_movingai(&garble(&mut rng, &map), 0.05, Default::default());
-        let _ = avi_playground::movingai::parse_scen(&garble(&mut rng, &scen));
-        match avi_playground::share::decode(&garble(&mut rng, &link)) {
+        let _ = avi_playground::formats::movingai::parse_map(&garble(&mut rng, &map), 0.05, Default::default());
+        let _ = avi_playground::formats::movingai::parse_scen(&garble(&mut rng, &scen));
+        match avi_playground::formats::share::decode(&garble(&mut rng, &link)) {
             Ok(sc) => {
                 let mut w = World::new(&sc);
                 w.step(sc.file.sim.dt);
@@ -134,10 +134,10 @@ fn mutated_map_scen_and_link_texts_never_panic() {
         }
     }
     // Random characters as a link: a readable error (they are not a v1 link).
-    assert!(avi_playground::share::decode("").is_err());
+    assert!(avi_playground::formats::share::decode("").is_err());
     for n in [1usize, 5, 64, 700] {
         let junk: String = (0..n).map(|_| (b'!' + (rng.uniform() * 90.0) as u8) as char).collect();
-        let e = avi_playground::share::decode(&junk).unwrap_err();
+        let e = avi_playground::formats::share::decode(&junk).unwrap_err();
         assert!(!e.is_empty());
     }
 }

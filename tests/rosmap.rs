@@ -1,9 +1,9 @@
 //! Behaviour of the ROS map_server loader: modes, negate, both PGM kinds,
 //! 16-bit images, the y flip, export round trips, files on disk and bad input.
 
-use avi_playground::geometry::Vec2;
-use avi_playground::grid::Grid;
-use avi_playground::rosmap::*;
+use avi_playground::formats::ros::*;
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::grid::Grid;
 
 const FREE: RosMapOptions = RosMapOptions { unknown_as_free: true };
 const BLOCKED: RosMapOptions = RosMapOptions { unknown_as_free: false };

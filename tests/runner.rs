@@ -63,7 +63,7 @@ fn run_controller_override_and_csv() {
     assert!(out.contains("conventional"), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some(avi_playground::metrics::CSV_HEADER));
+    assert_eq!(lines.next(), Some(avi_playground::sim::metrics::CSV_HEADER));
     assert_eq!(lines.count(), 100, "2 s at dt = 0.02");
 }
 
@@ -132,11 +132,11 @@ fn ros_map_scenario_runs_to_the_goal_and_plans() {
     // The simulation 1 floor written as a ROS map_server map, then driven through the runner.
     let dir = tmp("ros");
     let sc = common::preset("paper-sim1");
-    let (yaml, pgm) = avi_playground::rosmap::encode_ros_map(&sc.known, "floor.pgm");
+    let (yaml, pgm) = avi_playground::formats::ros::encode_ros_map(&sc.known, "floor.pgm");
     std::fs::write(dir.join("floor.yaml"), yaml).unwrap();
     std::fs::write(dir.join("floor.pgm"), pgm).unwrap();
     let mut file = sc.file.clone();
-    file.map = avi_playground::scenario::MapSpec { file: Some("floor.yaml".into()), ..Default::default() };
+    file.map = avi_playground::formats::scenario::MapSpec { file: Some("floor.yaml".into()), ..Default::default() };
     file.unknown_obstacles.clear();
     std::fs::write(dir.join("ros.json"), serde_json::to_string(&file).unwrap()).unwrap();
     let (code, out, err) = avi(&["run", dir.join("ros.json").to_str().unwrap(), "--json"]);

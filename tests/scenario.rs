@@ -1,7 +1,7 @@
 //! Scenario files: every preset loads; bad files are rejected with a message naming the field.
 mod common;
 
-use avi_playground::scenario::{NoFiles, Scenario};
+use avi_playground::formats::scenario::{NoFiles, Scenario};
 
 const GOOD: &str = r#"{ "version": 1, "name": "t", "description": "d",
   "map": { "resolution": 0.05, "origin": [0.0, 0.0], "rows": ["..........", ".####.....", ".........."] },
@@ -30,7 +30,7 @@ fn every_preset_loads_and_plans() {
         if p.extension().is_some_and(|e| e == "json") {
             let name = p.file_stem().unwrap().to_string_lossy().into_owned();
             let sc = common::preset(&name);
-            let w = avi_playground::world::World::new(&sc);
+            let w = avi_playground::sim::world::World::new(&sc);
             assert!(w.plan_errors().is_empty(), "{name}: {:?}", w.plan_errors());
         }
     }
@@ -103,7 +103,7 @@ fn a_robot_inside_a_wall_is_reported_by_the_world() {
         &NoFiles,
     )
     .unwrap();
-    let w = avi_playground::world::World::new(&s);
+    let w = avi_playground::sim::world::World::new(&s);
     let errs = w.plan_errors();
     assert_eq!(errs.len(), 1);
     assert!(errs[0].1.to_string().contains("start is inside an obstacle"));
@@ -114,7 +114,7 @@ fn moving_ai_map_file_loads_relative_to_the_scenario() {
     let dir = common::repo("../shared/data/movingai");
     let text = r#"{"version":1,"name":"arena","map":{"file":"arena.map","resolution":0.1},
         "robots":[{"start":[1.55,3.55,0],"goal":[2.55,3.55]}]}"#;
-    let s = Scenario::from_json(text, &avi_playground::scenario::DirSource(dir)).unwrap();
+    let s = Scenario::from_json(text, &avi_playground::formats::scenario::DirSource(dir)).unwrap();
     assert_eq!((s.known.width(), s.known.height()), (49, 49));
     assert_eq!(s.known.resolution(), 0.1);
 }

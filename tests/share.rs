@@ -1,13 +1,15 @@
 //! Scene links: round trips, size of a typical scene, corrupt links.
 
-use avi_playground::controller::ControllerKind;
-use avi_playground::editor::{Editor, Layer};
-use avi_playground::geometry::Vec2;
-use avi_playground::grid::Grid;
-use avi_playground::obstacles::MotionMode;
-use avi_playground::scenario::{DynamicSpec, MapSpec, RobotSpec, Scenario, ScenarioFile, SimSpec, UnknownObstacle};
-use avi_playground::world::World;
-use avi_playground::{presets, share};
+use avi_playground::edit::editor::{Editor, Layer};
+use avi_playground::formats::scenario::{
+    DynamicSpec, MapSpec, RobotSpec, Scenario, ScenarioFile, SimSpec, UnknownObstacle,
+};
+use avi_playground::formats::{presets, share};
+use avi_playground::sim::controller::ControllerKind;
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::grid::Grid;
+use avi_playground::sim::obstacles::MotionMode;
+use avi_playground::sim::world::World;
 
 /// 200x200 cells (10 m at 5 cm), border and three walls, two unknown boxes,
 /// four robots, two dynamic obstacles, two changed parameters, a painted blob.
@@ -46,7 +48,7 @@ fn typical_scene() -> Scenario {
             waypoints: vec![[7.5, 1.0], [9.0, 1.0], [9.0, 3.0], [7.5, 3.0]],
         },
     ];
-    let params = avi_playground::params::Params { stiffness: 4.0, adaptation_rate: 0.8, ..Default::default() };
+    let params = avi_playground::sim::params::Params { stiffness: 4.0, adaptation_rate: 0.8, ..Default::default() };
     let file = ScenarioFile {
         version: 1,
         name: "typical".into(),
@@ -150,14 +152,14 @@ fn regression_huge_run_lengths_are_an_error_not_a_panic() {
     // `len + n` wrapped on wasm32 and the repeat then panicked with a capacity overflow.
     for n in ["4294967295", "18446744073709551615"] {
         let json = format!(r#"{{"grid":{{"w":2,"h":1,"res":0.05,"org":[0,0],"rle":"1,{n}"}}}}"#);
-        let e = avi_playground::share::from_link_json(&json).unwrap_err();
+        let e = avi_playground::formats::share::from_link_json(&json).unwrap_err();
         assert!(e.contains("grid.rle"), "{e}");
     }
 }
 
 #[test]
 fn regression_padding_in_the_middle_of_a_link_is_refused() {
-    let good = avi_playground::share::encode(&avi_playground::presets::load("paper-sim1").unwrap());
+    let good = avi_playground::formats::share::encode(&avi_playground::formats::presets::load("paper-sim1").unwrap());
     let bad = format!("{good}=garbage");
-    assert!(avi_playground::share::decode(&bad).is_err());
+    assert!(avi_playground::formats::share::decode(&bad).is_err());
 }

@@ -1,7 +1,7 @@
 //! The exported wasm API, in headless Chromium (`wasm-pack test --headless --chrome`).
 #![cfg(target_arch = "wasm32")]
 
-use avi_playground::wasm::{param_table, preset_names, Playground, ROBOT_STRIDE};
+use avi_playground::web::handle::{param_table, preset_names, Playground, ROBOT_STRIDE};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 

@@ -1,13 +1,13 @@
 //! `avi`: the headless runner. `avi run`, `avi plan`, `avi scen`; see `avi help`.
 
-use avi_playground::astar::{AStar, PlanError};
-use avi_playground::controller::ControllerKind;
-use avi_playground::geometry::Vec2;
-use avi_playground::grid::Grid;
-use avi_playground::metrics::{RobotReport, CSV_HEADER};
-use avi_playground::movingai::{parse_scen, ScenQuery};
-use avi_playground::scenario::{load_map, DirSource, MapSpec, Scenario};
-use avi_playground::world::World;
+use avi_playground::formats::movingai::{parse_scen, ScenQuery};
+use avi_playground::formats::scenario::{load_map, DirSource, MapSpec, Scenario};
+use avi_playground::sim::astar::{AStar, PlanError};
+use avi_playground::sim::controller::ControllerKind;
+use avi_playground::sim::geometry::Vec2;
+use avi_playground::sim::grid::Grid;
+use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
+use avi_playground::sim::world::World;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -227,7 +227,7 @@ fn load_any_map(path: &Path) -> Result<(Grid, f64), Fail> {
     let file = path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
     let spec = MapSpec { file: Some(file), ..Default::default() };
     let grid = load_map(&spec, &DirSource(dir_of(path))).map_err(bad)?;
-    let p = avi_playground::params::Params::default();
+    let p = avi_playground::sim::params::Params::default();
     Ok((grid, p.footprint_radius + p.inflation_margin))
 }
 
@@ -327,7 +327,7 @@ fn scen(args: &[String]) -> Result<(), Fail> {
             dir_of(&path).join(base)
         }
     };
-    let grid = Grid::from_movingai(&read_text(&map_path)?, 1.0, Vec2::ZERO)
+    let grid = avi_playground::formats::movingai::parse_map(&read_text(&map_path)?, 1.0, Vec2::ZERO)
         .map_err(|e| bad(format!("{}: {e}", map_path.display())))?;
     let h = grid.height() as i64;
     let mut astar = AStar::new();

@@ -1,8 +1,8 @@
 //! Shared helpers of the behaviour tests.
 #![allow(dead_code)]
 
-use avi_playground::scenario::{DirSource, Scenario};
-use avi_playground::world::World;
+use avi_playground::formats::scenario::{DirSource, Scenario};
+use avi_playground::sim::world::World;
 use std::path::PathBuf;
 
 /// Path of a file in the repository.
@@ -24,7 +24,7 @@ pub fn inline(rows: &[&str], robots: &str, extra: &str) -> Scenario {
         "{{\"version\":1,\"name\":\"t\",\"map\":{{\"resolution\":0.05,\"rows\":[{}]}},\"robots\":{robots}{extra}}}",
         rows.join(",")
     );
-    Scenario::from_json(&text, &avi_playground::scenario::NoFiles).unwrap()
+    Scenario::from_json(&text, &avi_playground::formats::scenario::NoFiles).unwrap()
 }
 
 /// An open room of `w` x `h` cells with a wall border.

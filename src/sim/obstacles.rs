@@ -1,6 +1,6 @@
 //! Dynamic obstacles (model.md §1): discs moving along waypoint polylines.
 
-use crate::geometry::Vec2;
+use crate::sim::geometry::Vec2;
 use serde::{Deserialize, Serialize};
 
 /// How a dynamic obstacle goes along its waypoints.

@@ -6,10 +6,10 @@
 //! `map` replaced by `grid: {w, h, res, org, rle}`; `rle` lists the lengths of
 //! alternating free/blocked runs over the rows, top row first, starting free.
 
-use crate::geometry::Vec2;
-use crate::grid::Grid;
-use crate::params::Params;
-use crate::scenario::{MapSpec, NoFiles, Scenario, ScenarioFile};
+use crate::formats::scenario::{MapSpec, NoFiles, Scenario, ScenarioFile};
+use crate::sim::geometry::Vec2;
+use crate::sim::grid::Grid;
+use crate::sim::params::Params;
 use serde_json::{json, Value};
 
 /// The prefix of every link this build writes.
@@ -169,7 +169,7 @@ pub fn from_link_json(text: &str) -> Result<Scenario, String> {
             .ok_or(format!("grid.{k}: missing or not a whole number"))
     };
     let (w, h) = (num("w")?, num("h")?);
-    if w == 0 || h == 0 || w > crate::grid::MAX_SIDE || h > crate::grid::MAX_SIDE {
+    if w == 0 || h == 0 || w > crate::sim::grid::MAX_SIDE || h > crate::sim::grid::MAX_SIDE {
         return Err(format!("grid: size {w}x{h} is out of range"));
     }
     let res = grid.get("res").and_then(Value::as_f64).ok_or("grid.res: missing")?;
@@ -180,8 +180,8 @@ pub fn from_link_json(text: &str) -> Result<Scenario, String> {
     let known = Grid::from_rows(&rows, res, Vec2::new(ox, oy))?;
     let map = MapSpec { resolution: Some(res), origin: Some([ox, oy]), rows: None, file: None, unknown_as_free: false };
     obj.insert("map".into(), serde_json::to_value(&map).map_err(|e| e.to_string())?);
-    let file: ScenarioFile = crate::scenario::parse_json(&v.to_string())?;
-    if file.version != crate::scenario::VERSION {
+    let file: ScenarioFile = crate::formats::scenario::parse_json(&v.to_string())?;
+    if file.version != crate::formats::scenario::VERSION {
         return Err(format!("version: {} is not supported", file.version));
     }
     let sc = Scenario { file, known };

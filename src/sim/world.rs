@@ -1,18 +1,18 @@
 //! The world: owns all state (maps, obstacles, robots, clock, RNG) and
 //! advances it with `step(dt)`; deterministic for a given scenario and seed.
 
-use crate::astar::{AStar, PlanError};
-use crate::controller::{attraction, repulsion, Adaptation, ControllerKind};
-use crate::geometry::{point_box_distance, Vec2};
-use crate::grid::Grid;
-use crate::kinematics::{integrate, track, DriveCommand, Pose};
-use crate::lidar::{cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
-use crate::metrics::{MetricsAcc, RobotReport, StepSample, TelemetryRow};
-use crate::obstacles::DynamicObstacle;
-use crate::params::Params;
-use crate::path::{Path, Reference, ReferenceState};
-use crate::rng::Rng;
-use crate::scenario::Scenario;
+use crate::formats::scenario::Scenario;
+use crate::sim::astar::{AStar, PlanError};
+use crate::sim::controller::{attraction, repulsion, Adaptation, ControllerKind};
+use crate::sim::geometry::{point_box_distance, Vec2};
+use crate::sim::grid::Grid;
+use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
+use crate::sim::lidar::{cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
+use crate::sim::metrics::{MetricsAcc, RobotReport, StepSample, TelemetryRow};
+use crate::sim::obstacles::DynamicObstacle;
+use crate::sim::params::Params;
+use crate::sim::path::{Path, Reference, ReferenceState};
+use crate::sim::rng::Rng;
 use std::sync::Arc;
 
 /// One simulated robot: its plan, controller state, sensing and metrics.
@@ -162,7 +162,7 @@ impl World {
             .map(|r| {
                 let start = Pose {
                     position: Vec2::new(r.start[0], r.start[1]),
-                    theta: crate::geometry::wrap_angle(r.start[2]),
+                    theta: crate::sim::geometry::wrap_angle(r.start[2]),
                 };
                 let goal = Vec2::new(r.goal[0], r.goal[1]);
                 // A robot of the previous world with the same start and goal on
@@ -252,8 +252,10 @@ impl World {
                 continue;
             }
             let ahead = back * (1.0 / back.norm());
-            let Some(d) = crate::lidar::cast_grid(&self.maps.truth, r.goal, ahead, p.security_zone) else { continue };
-            let w = crate::lidar::ray_weight(p.scan);
+            let Some(d) = crate::sim::lidar::cast_grid(&self.maps.truth, r.goal, ahead, p.security_zone) else {
+                continue;
+            };
+            let w = crate::sim::lidar::ray_weight(p.scan);
             let gap = w * p.obstacle_stiffness * (p.security_zone - d) / (p.stiffness + w * p.obstacle_stiffness);
             if gap >= p.goal_tolerance {
                 out.push((

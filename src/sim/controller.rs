@@ -2,9 +2,9 @@
 //! the path), goal-attracted conventional, and adaptive (reference model with
 //! gradient adaptation of K and D).
 
-use crate::geometry::Vec2;
-use crate::lidar::Scan;
-use crate::params::Params;
+use crate::sim::geometry::Vec2;
+use crate::sim::lidar::Scan;
+use crate::sim::params::Params;
 use serde::{Deserialize, Serialize};
 
 /// Which controller a robot runs.
@@ -55,7 +55,7 @@ pub fn attraction(k: f64, d: f64, x_d: Vec2, xdot_d: Vec2, x: Vec2, xdot: Vec2) 
 /// `+ D (xdot_i - xdot_j)` feeds energy in).
 pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: Vec2) -> Vec2 {
     let s = p.security_zone;
-    let weight = crate::lidar::ray_weight(p.scan);
+    let weight = crate::sim::lidar::ray_weight(p.scan);
     let mut f = Vec2::ZERO;
     for (j, (&a, &d)) in scan.angles.iter().zip(&scan.ranges).enumerate() {
         if d.is_nan() || d >= s {
@@ -114,7 +114,7 @@ impl Adaptation {
         // position part (Eq. 40-41).
         let e_pos = x - self.x_ref;
         let e_vel = xdot - self.v_ref;
-        let weight = crate::lidar::ray_weight(p.scan);
+        let weight = crate::sim::lidar::ray_weight(p.scan);
         let mut g_vel = e_vel;
         let mut obstacle_cost = 0.0;
         for (j, &d) in scan.ranges.iter().enumerate() {

@@ -1,8 +1,8 @@
 //! TurtleBot3 Burger differential drive (model.md §2, Eq. (7)-(9)) and the
 //! velocity tracking law of §5.3.
 
-use crate::geometry::{wrap_angle, Vec2};
-use crate::params::Params;
+use crate::sim::geometry::{wrap_angle, Vec2};
+use crate::sim::params::Params;
 
 /// A planar pose.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -1,7 +1,7 @@
 //! The planned path as a polyline in metres, with arc length, projection of a
 //! point onto it, and the reference point of model.md §5.
 
-use crate::geometry::{closest_on_segment, Vec2};
+use crate::sim::geometry::{closest_on_segment, Vec2};
 
 /// A polyline with cumulative arc length.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,15 +1,15 @@
 //! The built-in scenes: every `maps/*.json`, compiled in with its name.
 
-use crate::scenario::Scenario;
+use crate::formats::scenario::Scenario;
 
 /// (name, scenario JSON) of every preset, in menu order.
 pub const PRESETS: &[(&str, &str)] = &[
-    ("paper-sim1", include_str!("../maps/paper-sim1.json")),
-    ("paper-sim2", include_str!("../maps/paper-sim2.json")),
-    ("paper-multi", include_str!("../maps/paper-multi.json")),
-    ("corridor", include_str!("../maps/corridor.json")),
-    ("u-trap", include_str!("../maps/u-trap.json")),
-    ("circle-swap", include_str!("../maps/circle-swap.json")),
+    ("paper-sim1", include_str!("../../maps/paper-sim1.json")),
+    ("paper-sim2", include_str!("../../maps/paper-sim2.json")),
+    ("paper-multi", include_str!("../../maps/paper-multi.json")),
+    ("corridor", include_str!("../../maps/corridor.json")),
+    ("u-trap", include_str!("../../maps/u-trap.json")),
+    ("circle-swap", include_str!("../../maps/circle-swap.json")),
 ];
 
 /// The preset the page opens with.
@@ -25,10 +25,10 @@ pub fn json(name: &str) -> Option<&'static str> {
     PRESETS.iter().find(|(n, _)| *n == name).map(|(_, j)| *j)
 }
 
-/// Loads a preset as the editor keeps scenarios (see [`crate::share::normalized`]).
+/// Loads a preset as the editor keeps scenarios (see [`crate::formats::share::normalized`]).
 pub fn load(name: &str) -> Result<Scenario, String> {
     let text = json(name).ok_or_else(|| format!("no preset named {name:?} (have: {})", names().join(", ")))?;
-    crate::share::from_json(text).map_err(|e| format!("preset {name}: {e}"))
+    crate::formats::share::from_json(text).map_err(|e| format!("preset {name}: {e}"))
 }
 
 #[cfg(test)]

@@ -1,5 +1,55 @@
-//! Moving AI benchmark scenario files (`.scen`, version 1): each line is a
-//! query with its published optimal octile length.
+//! The Moving AI benchmark formats (Sturtevant, "Benchmarks for Grid-Based
+//! Pathfinding", 2012): octile `.map` files, and `.scen` files (version 1)
+//! whose lines are queries with their published optimal octile length.
+
+use crate::sim::geometry::Vec2;
+use crate::sim::grid::Grid;
+
+/// Parses a Moving AI `.map` file (`type octile`, `height`, `width`, `map`).
+pub fn parse_map(text: &str, resolution: f64, origin: Vec2) -> Result<Grid, String> {
+    let mut lines = text.lines();
+    let (mut h, mut w) = (None, None);
+    loop {
+        let line = lines.next().ok_or("Moving AI map: no `map` line before the end of the file")?;
+        let line = line.trim();
+        if line.is_empty() {
+            continue;
+        }
+        let mut parts = line.split_whitespace();
+        let key = parts.next().unwrap_or("");
+        let val = parts.next();
+        match key {
+            "type" => {
+                if val != Some("octile") {
+                    return Err(format!("Moving AI map: type {:?} is not supported (only octile)", val.unwrap_or("")));
+                }
+            }
+            "height" | "width" => {
+                let n: usize = val.and_then(|v| v.parse().ok()).ok_or_else(|| {
+                    format!("Moving AI map: `{key}` needs a whole number, got {:?}", val.unwrap_or(""))
+                })?;
+                if key == "height" {
+                    h = Some(n)
+                } else {
+                    w = Some(n)
+                }
+            }
+            "map" => break,
+            other => return Err(format!("Moving AI map: unexpected header line {other:?}")),
+        }
+    }
+    let h = h.ok_or("Moving AI map: missing `height`")?;
+    let w = w.ok_or("Moving AI map: missing `width`")?;
+    let rows: Vec<&str> = lines.map(|l| l.trim_end_matches('\r')).filter(|l| !l.is_empty()).collect();
+    if rows.len() != h {
+        return Err(format!("Moving AI map: header says height {h} but {} map rows follow", rows.len()));
+    }
+    let g = Grid::from_rows(&rows, resolution, origin).map_err(|e| format!("Moving AI map: {e}"))?;
+    if g.width() != w {
+        return Err(format!("Moving AI map: header says width {w} but rows have {} cells", g.width()));
+    }
+    Ok(g)
+}
 
 /// One benchmark query.
 #[derive(Clone, Debug, PartialEq)]

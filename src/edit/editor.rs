@@ -6,23 +6,19 @@
 //! and headings to 1 mrad so that every value survives a JSON round trip
 //! exactly (a shared link then replays the same run).
 
-use crate::controller::ControllerKind;
-use crate::geometry::Vec2;
-use crate::grid::Grid;
-use crate::obstacles::MotionMode;
-use crate::params::{Params, ScanKind};
-use crate::scenario::{DynamicSpec, RobotSpec, Scenario, UnknownObstacle};
-use crate::world::World;
+use super::brush::{add_unknown_cells, brush_cells, covered, remove_unknown_cells, snap};
+use crate::formats::scenario::{DynamicSpec, RobotSpec, Scenario};
+use crate::sim::controller::ControllerKind;
+use crate::sim::geometry::Vec2;
+use crate::sim::grid::Grid;
+use crate::sim::obstacles::MotionMode;
+use crate::sim::params::{Params, ScanKind};
+use crate::sim::world::World;
 
 /// Most undo steps kept, whatever the map size.
 pub const MAX_UNDO: usize = 100;
 /// Memory budget of the undo history, cells (snapshots of big maps keep fewer steps).
 pub const UNDO_CELL_BUDGET: usize = 32 * 1024 * 1024;
-
-/// Rounds metres to 1 mm (and radians to 1 mrad).
-pub fn snap(x: f64) -> f64 {
-    (x * 1000.0).round() / 1000.0
-}
 
 /// Which layer a brush paints.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,10 +41,10 @@ pub struct Editor {
 }
 
 impl Editor {
-    /// An editor over `scenario` (normalised: see [`crate::share::normalized`]).
+    /// An editor over `scenario` (normalised: see [`crate::formats::share::normalized`]).
     pub fn new(scenario: Scenario) -> Editor {
         Editor {
-            scenario: crate::share::normalized(scenario),
+            scenario: crate::formats::share::normalized(scenario),
             undo: Vec::new(),
             redo: Vec::new(),
             in_stroke: false,
@@ -113,7 +109,7 @@ impl Editor {
 
     /// Replaces the whole scenario (undoable).
     pub fn load(&mut self, sc: Scenario) -> Result<(), String> {
-        let sc = crate::share::normalized(sc);
+        let sc = crate::formats::share::normalized(sc);
         self.edit(|s| {
             *s = sc;
             Ok(())
@@ -241,7 +237,7 @@ impl Editor {
     pub fn set_robot_heading(&mut self, i: usize, theta: f64) -> Result<(), String> {
         let i = self.robot_index(i)?;
         self.edit(|s| {
-            s.file.robots[i].start[2] = snap(crate::geometry::wrap_angle(theta));
+            s.file.robots[i].start[2] = snap(crate::sim::geometry::wrap_angle(theta));
             Ok(())
         })
     }
@@ -258,7 +254,7 @@ impl Editor {
     /// Adds a robot; returns its index.
     pub fn add_robot(&mut self, start: [f64; 3], goal: [f64; 2], controller: ControllerKind) -> Result<usize, String> {
         self.edit(|s| {
-            let start = [snap(start[0]), snap(start[1]), snap(crate::geometry::wrap_angle(start[2]))];
+            let start = [snap(start[0]), snap(start[1]), snap(crate::sim::geometry::wrap_angle(start[2]))];
             s.file.robots.push(RobotSpec { start, goal: [snap(goal[0]), snap(goal[1])], controller });
             Ok(s.file.robots.len() - 1)
         })
@@ -487,84 +483,6 @@ impl Editor {
             s.file.name = name.to_string();
             Ok(())
         })
-    }
-}
-
-/// The cells of a brush disc of radius `r` cells centred on the cell under (x, y), clipped to the map.
-pub fn brush_cells(g: &Grid, x: f64, y: f64, r: f64) -> Vec<(i64, i64)> {
-    let p = Vec2::new(x, y);
-    if !p.is_finite() || !g.contains(p) {
-        return Vec::new();
-    }
-    let (cx, cy) = g.cell_of(p);
-    let r = r.max(0.0);
-    let ri = r.floor() as i64;
-    let mut out = Vec::new();
-    for dy in -ri..=ri {
-        for dx in -ri..=ri {
-            if ((dx * dx + dy * dy) as f64) <= r * r + 1e-9 && g.contains_cell(cx + dx, cy + dy) {
-                out.push((cx + dx, cy + dy));
-            }
-        }
-    }
-    out
-}
-
-fn covered(obs: &[UnknownObstacle], p: Vec2) -> bool {
-    obs.iter().any(|o| p.x > o.bbox[0] && p.x < o.bbox[2] && p.y > o.bbox[1] && p.y < o.bbox[3])
-}
-
-/// The box of one cell, exactly on its edges (not snapped: on an origin that
-/// is not a whole millimetre a snapped edge would reach into the next cell).
-fn cell_box(g: &Grid, gx: i64, gy: i64) -> [f64; 4] {
-    let (o, r) = (g.origin(), g.resolution());
-    [o.x + gx as f64 * r, o.y + gy as f64 * r, o.x + (gx + 1) as f64 * r, o.y + (gy + 1) as f64 * r]
-}
-
-/// Adds the uncovered cells as boxes, merging horizontal runs of a row.
-fn add_unknown_cells(s: &mut Scenario, cells: &[(i64, i64)]) {
-    let g = &s.known;
-    let mut todo: Vec<(i64, i64)> =
-        cells.iter().copied().filter(|&(gx, gy)| !covered(&s.file.unknown_obstacles, g.cell_center(gx, gy))).collect();
-    todo.sort_by_key(|&(gx, gy)| (gy, gx));
-    let mut i = 0;
-    while i < todo.len() {
-        let (x0, y) = todo[i];
-        let mut x1 = x0;
-        while i + 1 < todo.len() && todo[i + 1] == (x1 + 1, y) {
-            x1 += 1;
-            i += 1;
-        }
-        let a = cell_box(g, x0, y);
-        let b = cell_box(g, x1, y);
-        s.file.unknown_obstacles.push(UnknownObstacle { bbox: [a[0], a[1], b[2], b[3]] });
-        i += 1;
-    }
-}
-
-/// Cuts each cell out of the boxes that cover it (a box splits into up to four).
-fn remove_unknown_cells(s: &mut Scenario, cells: &[(i64, i64)]) {
-    for &(gx, gy) in cells {
-        let c = cell_box(&s.known, gx, gy);
-        let mut next = Vec::with_capacity(s.file.unknown_obstacles.len() + 3);
-        for o in &s.file.unknown_obstacles {
-            let b = o.bbox;
-            let overlaps = b[0] < c[2] && c[0] < b[2] && b[1] < c[3] && c[1] < b[3];
-            if !overlaps {
-                next.push(o.clone());
-                continue;
-            }
-            let mut push = |bb: [f64; 4]| {
-                if bb[0] < bb[2] && bb[1] < bb[3] {
-                    next.push(UnknownObstacle { bbox: bb });
-                }
-            };
-            push([b[0], b[1], b[2], c[1]]); // below the cell
-            push([b[0], c[3], b[2], b[3]]); // above
-            push([b[0], c[1].max(b[1]), c[0], c[3].min(b[3])]); // left
-            push([c[2], c[1].max(b[1]), b[2], c[3].min(b[3])]); // right
-        }
-        s.file.unknown_obstacles = next;
     }
 }
 

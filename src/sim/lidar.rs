@@ -2,9 +2,9 @@
 //! (Amanatides-Woo) for walls and unknown obstacles, exact ray-disc hits for
 //! dynamic obstacles and other robots.
 
-use crate::geometry::{ray_disc, Vec2};
-use crate::grid::Grid;
-use crate::params::{Params, ScanKind};
+use crate::sim::geometry::{ray_disc, Vec2};
+use crate::sim::grid::Grid;
+use crate::sim::params::{Params, ScanKind};
 use std::f64::consts::PI;
 
 /// Shortest range the LDS-01 reports, m (the 360-ray option).
@@ -19,9 +19,9 @@ pub fn scan_angles(kind: ScanKind) -> Vec<f64> {
     match kind {
         ScanKind::Paper7 => [PI, 5.0 * PI / 6.0, 2.0 * PI / 3.0, PI / 2.0, PI / 3.0, PI / 6.0, 2.0 * PI]
             .iter()
-            .map(|a| crate::geometry::wrap_angle(a - PI / 2.0))
+            .map(|a| crate::sim::geometry::wrap_angle(a - PI / 2.0))
             .collect(),
-        ScanKind::Full360 => (0..360).map(|i| crate::geometry::wrap_angle(i as f64 * PI / 180.0)).collect(),
+        ScanKind::Full360 => (0..360).map(|i| crate::sim::geometry::wrap_angle(i as f64 * PI / 180.0)).collect(),
     }
 }
 
@@ -191,7 +191,7 @@ pub fn cast_scan(
     truth: &Grid,
     discs: &DiscSet,
     own: Option<usize>,
-    pose: crate::kinematics::Pose,
+    pose: crate::sim::kinematics::Pose,
     rays: (&[f64], (f64, f64)),
     scan: &mut Scan,
 ) {

@@ -1,8 +1,8 @@
 //! Occupancy grids (model.md §1): the known map the planner sees and the true
-//! world the LiDAR sees, with text and Moving AI parsing, footprint inflation
+//! world the LiDAR sees, with text-row parsing, footprint inflation
 //! and a Euclidean distance transform.
 
-use crate::geometry::Vec2;
+use crate::sim::geometry::Vec2;
 
 /// A binary occupancy grid. Cell (gx, gy) has gx = column from the left and
 /// gy = row from the bottom, so world y grows with gy; row 0 of a text map or
@@ -64,55 +64,6 @@ impl Grid {
                 };
                 g.cells[gy * width + gx] = blocked;
             }
-        }
-        Ok(g)
-    }
-
-    /// Parses a Moving AI `.map` file (`type octile`, `height`, `width`, `map`).
-    pub fn from_movingai(text: &str, resolution: f64, origin: Vec2) -> Result<Grid, String> {
-        let mut lines = text.lines();
-        let (mut h, mut w) = (None, None);
-        loop {
-            let line = lines.next().ok_or("Moving AI map: no `map` line before the end of the file")?;
-            let line = line.trim();
-            if line.is_empty() {
-                continue;
-            }
-            let mut parts = line.split_whitespace();
-            let key = parts.next().unwrap_or("");
-            let val = parts.next();
-            match key {
-                "type" => {
-                    if val != Some("octile") {
-                        return Err(format!(
-                            "Moving AI map: type {:?} is not supported (only octile)",
-                            val.unwrap_or("")
-                        ));
-                    }
-                }
-                "height" | "width" => {
-                    let n: usize = val.and_then(|v| v.parse().ok()).ok_or_else(|| {
-                        format!("Moving AI map: `{key}` needs a whole number, got {:?}", val.unwrap_or(""))
-                    })?;
-                    if key == "height" {
-                        h = Some(n)
-                    } else {
-                        w = Some(n)
-                    }
-                }
-                "map" => break,
-                other => return Err(format!("Moving AI map: unexpected header line {other:?}")),
-            }
-        }
-        let h = h.ok_or("Moving AI map: missing `height`")?;
-        let w = w.ok_or("Moving AI map: missing `width`")?;
-        let rows: Vec<&str> = lines.map(|l| l.trim_end_matches('\r')).filter(|l| !l.is_empty()).collect();
-        if rows.len() != h {
-            return Err(format!("Moving AI map: header says height {h} but {} map rows follow", rows.len()));
-        }
-        let g = Grid::from_rows(&rows, resolution, origin).map_err(|e| format!("Moving AI map: {e}"))?;
-        if g.width != w {
-            return Err(format!("Moving AI map: header says width {w} but rows have {} cells", g.width));
         }
         Ok(g)
     }
@@ -330,7 +281,7 @@ mod tests {
     #[test]
     fn distance_transform_matches_brute_force() {
         let mut g = Grid::new(13, 9, 0.1, Vec2::ZERO).unwrap();
-        let mut r = crate::rng::Rng::new(5);
+        let mut r = crate::sim::rng::Rng::new(5);
         for i in 0..g.cells.len() {
             g.cells[i] = r.uniform() < 0.12;
         }

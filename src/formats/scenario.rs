@@ -2,11 +2,11 @@
 //! robots, parameters and sim settings; parsed with messages that name the
 //! field, validated, and written back.
 
-use crate::controller::ControllerKind;
-use crate::geometry::Vec2;
-use crate::grid::Grid;
-use crate::obstacles::MotionMode;
-use crate::params::Params;
+use crate::sim::controller::ControllerKind;
+use crate::sim::geometry::Vec2;
+use crate::sim::grid::Grid;
+use crate::sim::obstacles::MotionMode;
+use crate::sim::params::Params;
 use serde::{Deserialize, Serialize};
 
 /// The only scenario format version so far.
@@ -199,17 +199,17 @@ pub fn load_map(spec: &MapSpec, files: &dyn FileSource) -> Result<Grid, String> 
                 }
                 let yaml = files.read(name)?;
                 let yaml = String::from_utf8(yaml).map_err(|_| format!("map.file: {name} is not UTF-8 text"))?;
-                let meta = crate::rosmap::parse_ros_yaml(&yaml, name)?;
+                let meta = crate::formats::ros::parse_ros_yaml(&yaml, name)?;
                 let dir = std::path::Path::new(name).parent().map(|p| p.to_path_buf()).unwrap_or_default();
                 let img_name = dir.join(&meta.image);
                 let img = files.read(&img_name.to_string_lossy())?;
-                let pgm = crate::rosmap::decode_pgm(&img, &meta.image)?;
-                let opts = crate::rosmap::RosMapOptions { unknown_as_free: spec.unknown_as_free };
-                Ok(crate::rosmap::ros_map_from_parts(&meta, &pgm, opts, name)?.grid)
+                let pgm = crate::formats::ros::decode_pgm(&img, &meta.image)?;
+                let opts = crate::formats::ros::RosMapOptions { unknown_as_free: spec.unknown_as_free };
+                Ok(crate::formats::ros::ros_map_from_parts(&meta, &pgm, opts, name)?.grid)
             } else {
                 let bytes = files.read(name)?;
                 let text = String::from_utf8(bytes).map_err(|_| format!("map.file: {name} is not UTF-8 text"))?;
-                Grid::from_movingai(&text, res, origin).map_err(|e| format!("map.file {name}: {e}"))
+                crate::formats::movingai::parse_map(&text, res, origin).map_err(|e| format!("map.file {name}: {e}"))
             }
         }
     }

@@ -3,14 +3,14 @@
 //! `Float64Array` views of buffers the handle keeps (a view is invalid after
 //! the next call into the handle: read it at once). No simulation here.
 
-use crate::controller::ControllerKind;
-use crate::editor::{Editor, Layer};
-use crate::geometry::Vec2;
-use crate::grid::Grid;
-use crate::obstacles::MotionMode;
-use crate::params::{ScanKind, PARAM_TABLE};
-use crate::world::World;
-use crate::{metrics, presets, share};
+use crate::edit::editor::{Editor, Layer};
+use crate::formats::{presets, share};
+use crate::sim::controller::ControllerKind;
+use crate::sim::geometry::Vec2;
+use crate::sim::metrics;
+use crate::sim::obstacles::MotionMode;
+use crate::sim::params::{ScanKind, PARAM_TABLE};
+use crate::sim::world::World;
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
@@ -45,7 +45,7 @@ pub fn param_table() -> String {
 /// The default value of every parameter as JSON.
 #[wasm_bindgen]
 pub fn param_defaults() -> String {
-    serde_json::to_string(&crate::params::Params::default()).unwrap_or_default()
+    serde_json::to_string(&crate::sim::params::Params::default()).unwrap_or_default()
 }
 
 /// The preset names as a JSON array, in menu order.
@@ -98,7 +98,7 @@ pub const TELEMETRY_ROW_BUDGET: f64 = 1.0e6;
 
 /// Telemetry at every step for a few robots, thinner for crowds and long runs
 /// (memory), never more than [`TELEMETRY_ROW_BUDGET`] rows in a run.
-fn telemetry_every(sc: &crate::scenario::Scenario) -> u32 {
+fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
     let n = sc.file.robots.len().max(1) as f64;
     let base: f64 = if n <= 10.0 {
         1.0
@@ -189,8 +189,8 @@ impl Playground {
         image: &[u8],
         unknown_as_free: bool,
     ) -> Result<String, JsValue> {
-        let opts = crate::rosmap::RosMapOptions { unknown_as_free };
-        let m = crate::rosmap::load_ros_map(yaml_text, yaml_name, image, opts).map_err(err)?;
+        let opts = crate::formats::ros::RosMapOptions { unknown_as_free };
+        let m = crate::formats::ros::load_ros_map(yaml_text, yaml_name, image, opts).map_err(err)?;
         let summary = serde_json::json!({
             "free": m.free_cells, "occupied": m.occupied_cells, "unknown": m.unknown_cells,
             "unknown_as_free": unknown_as_free, "yaw": m.yaw,
@@ -204,7 +204,8 @@ impl Playground {
 
     /// Replaces the map by a Moving AI `.map` at `resolution` m per cell.
     pub fn load_movingai(&mut self, text: &str, name: &str, resolution: f64) -> Result<(), JsValue> {
-        let g = Grid::from_movingai(text, resolution, Vec2::ZERO).map_err(|e| err(format!("{name}: {e}")))?;
+        let g = crate::formats::movingai::parse_map(text, resolution, Vec2::ZERO)
+            .map_err(|e| err(format!("{name}: {e}")))?;
         let r = self.editor.replace_map(g, name.trim_end_matches(".map"));
         self.done(r)
     }
@@ -376,13 +377,13 @@ impl Playground {
 
     /// The LiDAR ray angles relative to the heading (a copy).
     pub fn ray_angles(&self) -> Vec<f64> {
-        crate::lidar::scan_angles(self.world.params.scan)
+        crate::sim::lidar::scan_angles(self.world.params.scan)
     }
 
     /// Latest ranges, `ray_angles().length` per robot (Infinity = no hit
     /// within the envelope, NaN = not scanned yet). A view: invalid after the next call.
     pub fn scans(&mut self) -> Float64Array {
-        let n = crate::lidar::scan_angles(self.world.params.scan).len();
+        let n = crate::sim::lidar::scan_angles(self.world.params.scan).len();
         self.scan_buf.clear();
         for r in &self.world.robots {
             if r.scan.ranges.len() == n {

@@ -1,0 +1,5 @@
+//! The page's layer (wasm32 only): the wasm-bindgen handle, the renderer that
+//! draws the scene through web-sys, and the conversions of values crossing
+//! the boundary.
+
+pub mod handle;
