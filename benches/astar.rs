@@ -3,10 +3,10 @@
 
 use avi_playground::formats::movingai::parse_scen;
 use avi_playground::sim::astar::{octile, AStar};
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::rng::Rng;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use glam::DVec2;
 use std::hint::black_box;
 
 /// f64 with a total order, so `pathfinding` can use the same octile costs.
@@ -73,11 +73,11 @@ fn their_astar(g: &Grid, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
 type Bench = (Grid, Vec<((i64, i64), (i64, i64))>);
 
 fn arena() -> Bench {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data/movingai");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/movingai");
     let g = avi_playground::formats::movingai::parse_map(
         &std::fs::read_to_string(dir.join("arena.map")).unwrap(),
         1.0,
-        Vec2::ZERO,
+        DVec2::ZERO,
     )
     .unwrap();
     let h = g.height() as i64;
@@ -92,7 +92,7 @@ fn arena() -> Bench {
 fn random_map() -> Bench {
     let mut rng = Rng::new(2024);
     let n = 1024;
-    let mut g = Grid::new(n, n, 1.0, Vec2::ZERO).unwrap();
+    let mut g = Grid::new(n, n, 1.0, DVec2::ZERO).unwrap();
     for y in 0..n as i64 {
         for x in 0..n as i64 {
             g.set(x, y, rng.uniform() < 0.2);

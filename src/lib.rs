@@ -4,7 +4,7 @@
 //! adaptive), TurtleBot3 Burger kinematics, LiDAR, dynamic obstacles and
 //! robots, as a pure-Rust core with a headless runner and a wasm page.
 //!
-//! The equations are those of `shared/docs/model.md` (the paper's numbering, with its
+//! The equations are those of `docs/model.md` (the paper's numbering, with its
 //! errors corrected); each module says which it implements.
 
 #![warn(missing_docs)]

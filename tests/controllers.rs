@@ -64,8 +64,8 @@ fn security_constraint_holds_a_robot_facing_a_close_wall() {
     let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
     let sc = common::inline(&rows, r#"[{"start":[0.5,1.0,0.0],"goal":[1.2,1.0],"controller":"goal_attracted"}]"#, "");
     let mut w = World::new(&sc);
-    w.robots[0].pose.position = avi_playground::sim::geometry::Vec2::new(1.4, 1.0);
-    w.robots[0].goal = avi_playground::sim::geometry::Vec2::new(2.5, 1.0);
+    w.robots[0].pose.position = glam::DVec2::new(1.4, 1.0);
+    w.robots[0].goal = glam::DVec2::new(2.5, 1.0);
     w.step(0.02);
     assert!(w.robots[0].held, "0.1 m ahead is closer than L_block = 0.155 m (Eq. 6)");
     assert_eq!(w.robots[0].cmd.v, 0.0);
@@ -101,7 +101,7 @@ fn a_goal_close_before_a_wall_is_warned_and_not_reached() {
     assert!(warnings[0].1.contains("0.50 m beyond the goal"), "{}", warnings[0].1);
     let r = &w.reports()[0];
     assert!(!r.reached_goal);
-    let short = w.robots[0].pose.position.dist(w.robots[0].goal);
+    let short = w.robots[0].pose.position.distance(w.robots[0].goal);
     assert!(short > 0.25 && short < 0.5, "stops about 0.38 m short as estimated: {short}");
     let w = goal_before_wall(1.0);
     assert!(w.goal_warnings().is_empty());

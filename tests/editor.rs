@@ -4,14 +4,14 @@ use avi_playground::edit::brush::brush_cells;
 use avi_playground::edit::editor::{Editor, Layer};
 use avi_playground::formats::presets;
 use avi_playground::sim::controller::ControllerKind;
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::obstacles::MotionMode;
+use glam::DVec2;
 
 fn editor() -> Editor {
     Editor::new(presets::load("paper-sim1").unwrap())
 }
 
-fn path_of(ed: &Editor) -> Vec<Vec2> {
+fn path_of(ed: &Editor) -> Vec<DVec2> {
     ed.build_world().robots[0].path.as_ref().expect("a path").points().to_vec()
 }
 
@@ -52,7 +52,7 @@ fn painting_unknown_cells_leaves_the_plan_but_changes_the_truth() {
 fn erasing_part_of_an_unknown_box_splits_it() {
     let mut ed = editor();
     let b = ed.scenario().file.unknown_obstacles[0].bbox;
-    let c = Vec2::new((b[0] + b[2]) / 2.0, (b[1] + b[3]) / 2.0);
+    let c = DVec2::new((b[0] + b[2]) / 2.0, (b[1] + b[3]) / 2.0);
     ed.erase(c.x, c.y, 0.0).unwrap();
     let w = ed.build_world();
     let (cx, cy) = w.truth().cell_of(c);
@@ -94,7 +94,7 @@ fn moving_start_heading_and_goal() {
     assert!(r.start[2].abs() <= std::f64::consts::PI);
     assert_eq!(r.goal, [6.0, 4.0]);
     let w = ed.build_world();
-    assert_eq!(w.robots[0].pose.position, Vec2::new(1.235, 1.5));
+    assert_eq!(w.robots[0].pose.position, DVec2::new(1.235, 1.5));
 }
 
 #[test]
@@ -163,7 +163,7 @@ fn dynamic_obstacle_placement_route_and_settings() {
     assert!(ed.set_dynamic(i, -1.0, 0.2, MotionMode::Loop, 0.0).unwrap_err().contains("radius"));
     ed.set_route(i, &[[1.0, 1.0], [2.0, 2.0]]).unwrap();
     let w = ed.build_world();
-    assert_eq!(w.dynamic[i].position(0.0), Vec2::new(1.0, 1.0));
+    assert_eq!(w.dynamic[i].position(0.0), DVec2::new(1.0, 1.0));
     ed.remove_dynamic(i).unwrap();
     assert_eq!(ed.scenario().file.dynamic_obstacles.len(), n);
 }
@@ -215,7 +215,7 @@ fn undo_depth_is_bounded_and_redo_clears_on_edit() {
 #[test]
 fn replace_map_keeps_fitting_robots_or_places_one() {
     let mut ed = editor();
-    let g = avi_playground::sim::grid::Grid::new(40, 30, 0.1, Vec2::ZERO).unwrap();
+    let g = avi_playground::sim::grid::Grid::new(40, 30, 0.1, DVec2::ZERO).unwrap();
     ed.replace_map(g, "small").unwrap();
     let sc = ed.scenario();
     assert_eq!(sc.known.width(), 40);
@@ -223,7 +223,7 @@ fn replace_map_keeps_fitting_robots_or_places_one() {
     assert!(sc.file.unknown_obstacles.is_empty(), "the old scene's obstacles do not carry over");
     assert_eq!(sc.file.name, "small");
     assert!(ed.build_world().robots[0].path.is_some());
-    let tiny = avi_playground::sim::grid::Grid::from_rows(&["##", "##"], 0.05, Vec2::ZERO).unwrap();
+    let tiny = avi_playground::sim::grid::Grid::from_rows(&["##", "##"], 0.05, DVec2::ZERO).unwrap();
     assert!(ed.replace_map(tiny, "tiny").unwrap_err().contains("no free cell"));
 }
 

@@ -1,14 +1,14 @@
 //! TurtleBot3 Burger differential drive (model.md §2, Eq. (7)-(9)) and the §5.3 tracking law.
 
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::kinematics::{integrate, saturate, track, Pose};
 use avi_playground::sim::params::Params;
+use glam::DVec2;
 use std::f64::consts::PI;
 
 #[test]
 fn straight_line_at_constant_speed() {
     let p = Params::default();
-    let mut pose = Pose { position: Vec2::ZERO, theta: 0.0 };
+    let mut pose = Pose { position: DVec2::ZERO, theta: 0.0 };
     let cmd = saturate(&p, 0.2, 0.0);
     for _ in 0..100 {
         pose = integrate(pose, &cmd, 0.01);
@@ -20,12 +20,12 @@ fn straight_line_at_constant_speed() {
 fn circle_of_radius_v_over_w() {
     let p = Params::default();
     let cmd = saturate(&p, 0.1, 0.5);
-    let mut pose = Pose { position: Vec2::ZERO, theta: 0.0 };
+    let mut pose = Pose { position: DVec2::ZERO, theta: 0.0 };
     let steps = (2.0 * PI / 0.5 / 0.001) as usize;
     for _ in 0..steps {
         pose = integrate(pose, &cmd, 0.001);
     }
-    assert!(pose.position.norm() < 2e-3, "back near the start after a full turn: {:?}", pose.position);
+    assert!(pose.position.length() < 2e-3, "back near the start after a full turn: {:?}", pose.position);
     let mut pose = Pose::default();
     for _ in 0..(PI / 0.5 / 0.001) as usize {
         pose = integrate(pose, &cmd, 0.001);
@@ -56,13 +56,13 @@ fn saturation_keeps_curvature_and_limits_wheels() {
 #[test]
 fn tracking_turns_towards_v_c_and_never_reverses() {
     let p = Params::default();
-    let ahead = track(&p, Vec2::new(0.2, 0.0), 0.0, true, 0.0);
+    let ahead = track(&p, DVec2::new(0.2, 0.0), 0.0, true, 0.0);
     assert!((ahead.v - 0.2).abs() < 1e-12 && ahead.w.abs() < 1e-12);
-    let left = track(&p, Vec2::new(0.0, 0.2), 0.0, true, 0.0);
+    let left = track(&p, DVec2::new(0.0, 0.2), 0.0, true, 0.0);
     assert!(left.w > 0.0 && left.v.abs() < 1e-12, "90 degrees off: turn left, V = |v_c| cos e = 0");
-    let behind = track(&p, Vec2::new(-0.2, 0.01), 0.0, true, 0.0);
+    let behind = track(&p, DVec2::new(-0.2, 0.01), 0.0, true, 0.0);
     assert!(behind.v == 0.0, "no reversing");
-    let held = track(&p, Vec2::new(0.2, 0.05), 0.0, false, 0.0);
+    let held = track(&p, DVec2::new(0.2, 0.05), 0.0, false, 0.0);
     assert!(held.v == 0.0 && held.w > 0.0, "Eq. (6) holds the position but lets it turn");
 }
 
@@ -70,8 +70,8 @@ fn tracking_turns_towards_v_c_and_never_reverses() {
 fn regression_no_turn_chatter_when_v_c_points_straight_behind() {
     // e crossing +-pi flipped the turn every step before the hysteresis.
     let p = Params::default();
-    let mut pose = Pose { position: Vec2::ZERO, theta: 0.0 };
-    let v_c = Vec2::new(-0.2, 0.0);
+    let mut pose = Pose { position: DVec2::ZERO, theta: 0.0 };
+    let v_c = DVec2::new(-0.2, 0.0);
     let mut w = 0.0;
     let mut flips = 0;
     for _ in 0..200 {

@@ -1,23 +1,23 @@
 //! LiDAR (model.md §3): exact grid traversal, ray-disc hits, envelope, layouts.
 
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::kinematics::Pose;
 use avi_playground::sim::lidar::{cast_grid, cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
 use avi_playground::sim::params::{Params, ScanKind};
+use glam::DVec2;
 
 fn open(w: usize, h: usize) -> Grid {
-    Grid::new(w, h, 0.05, Vec2::ZERO).unwrap()
+    Grid::new(w, h, 0.05, DVec2::ZERO).unwrap()
 }
 
 #[test]
 fn grid_ray_distance_is_exact_at_any_angle() {
     let mut g = open(100, 100);
     g.fill_box(3.0, 0.0, 3.05, 5.0); // a wall face at x = 3.0
-    let o = Vec2::new(1.01, 2.52);
+    let o = DVec2::new(1.01, 2.52);
     for deg in [-45.0f64, -33.3, 0.0, 12.5, 30.0, 44.0] {
         let a = deg.to_radians();
-        let d = cast_grid(&g, o, Vec2::from_angle(a), 10.0).unwrap();
+        let d = cast_grid(&g, o, DVec2::from_angle(a), 10.0).unwrap();
         let want = (3.0 - o.x) / a.cos();
         assert!((d - want).abs() < 1e-9, "{deg} deg: {d} vs {want}");
     }
@@ -26,7 +26,7 @@ fn grid_ray_distance_is_exact_at_any_angle() {
 #[test]
 fn map_border_stops_rays() {
     let g = open(20, 20); // 1 m square, no walls
-    let d = cast_grid(&g, Vec2::new(0.5, 0.5), Vec2::new(0.0, 1.0), 5.0).unwrap();
+    let d = cast_grid(&g, DVec2::new(0.5, 0.5), DVec2::new(0.0, 1.0), 5.0).unwrap();
     assert!((d - 0.5).abs() < 1e-9);
 }
 
@@ -36,7 +36,7 @@ fn envelope_ignores_far_hits() {
     let mut g = open(100, 20);
     g.fill_box(4.0, 0.0, 4.05, 1.0);
     let mut scan = Scan::default();
-    let pose = Pose { position: Vec2::new(0.5, 0.5), theta: 0.0 };
+    let pose = Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 };
     cast_scan(&g, &DiscSet::default(), None, pose, (&scan_angles(p.scan), range_limits(&p)), &mut scan);
     assert!(scan.ranges[3].is_infinite(), "3.5 m ahead is beyond R = 2 m");
 }
@@ -47,16 +47,16 @@ fn discs_are_hit_and_the_own_disc_skipped() {
     let g = open(200, 200);
     let discs = DiscSet::new(
         vec![
-            Disc { center: Vec2::new(5.0, 5.0), radius: 0.105, velocity: Vec2::ZERO },
-            Disc { center: Vec2::new(6.0, 5.0), radius: 0.2, velocity: Vec2::new(0.1, 0.0) },
+            Disc { center: DVec2::new(5.0, 5.0), radius: 0.105, velocity: DVec2::ZERO },
+            Disc { center: DVec2::new(6.0, 5.0), radius: 0.2, velocity: DVec2::new(0.1, 0.0) },
         ],
         2.5,
     );
     let mut scan = Scan::default();
-    let pose = Pose { position: Vec2::new(5.0, 5.0), theta: 0.0 };
+    let pose = Pose { position: DVec2::new(5.0, 5.0), theta: 0.0 };
     cast_scan(&g, &discs, Some(0), pose, (&scan_angles(p.scan), range_limits(&p)), &mut scan);
     assert!((scan.ranges[3] - 0.8).abs() < 1e-9, "straight ahead hits the disc's surface: {}", scan.ranges[3]);
-    assert_eq!(scan.hit_velocity[3], Vec2::new(0.1, 0.0));
+    assert_eq!(scan.hit_velocity[3], DVec2::new(0.1, 0.0));
 }
 
 #[test]
@@ -73,13 +73,13 @@ fn regression_far_discs_do_not_overflow_the_buckets() {
     // A waypoint 1e20 m away made the bucket count overflow.
     let set = DiscSet::new(
         vec![
-            Disc { center: Vec2::new(0.0, 0.0), radius: 0.1, velocity: Vec2::ZERO },
-            Disc { center: Vec2::new(1e20, -1e20), radius: 0.1, velocity: Vec2::ZERO },
+            Disc { center: DVec2::new(0.0, 0.0), radius: 0.1, velocity: DVec2::ZERO },
+            Disc { center: DVec2::new(1e20, -1e20), radius: 0.1, velocity: DVec2::ZERO },
         ],
         2.0,
     );
     let mut seen = vec![];
-    set.near(Vec2::new(0.5, 0.0), |i| seen.push(i));
+    set.near(DVec2::new(0.5, 0.0), |i| seen.push(i));
     assert!(seen.contains(&0));
 }
 
@@ -90,13 +90,13 @@ fn regression_wide_discs_are_seen_from_afar() {
     let g = open(400, 400);
     let discs = DiscSet::new(
         vec![
-            Disc { center: Vec2::new(5.0, 5.0), radius: 0.105, velocity: Vec2::ZERO },
-            Disc { center: Vec2::new(9.5, 5.0), radius: 3.0, velocity: Vec2::ZERO },
+            Disc { center: DVec2::new(5.0, 5.0), radius: 0.105, velocity: DVec2::ZERO },
+            Disc { center: DVec2::new(9.5, 5.0), radius: 3.0, velocity: DVec2::ZERO },
         ],
         2.0 + 3.0,
     );
     let mut scan = Scan::default();
-    let pose = Pose { position: Vec2::new(5.0, 5.0), theta: 0.0 };
+    let pose = Pose { position: DVec2::new(5.0, 5.0), theta: 0.0 };
     cast_scan(&g, &discs, Some(0), pose, (&scan_angles(p.scan), range_limits(&p)), &mut scan);
     assert!((scan.ranges[3] - 1.5).abs() < 1e-9, "{}", scan.ranges[3]);
 }

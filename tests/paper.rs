@@ -34,14 +34,12 @@ fn simulation_1_sees_the_box_before_the_security_zone() {
     let sc = common::preset("paper-sim1");
     let b = sc.file.unknown_obstacles[0].bbox;
     let mut w = World::new(&sc);
-    let inside = |p: avi_playground::sim::geometry::Vec2| {
-        p.x >= b[0] - 1e-9 && p.x <= b[2] + 1e-9 && p.y >= b[1] - 1e-9 && p.y <= b[3] + 1e-9
-    };
+    let inside = |p: glam::DVec2| p.x >= b[0] - 1e-9 && p.x <= b[2] + 1e-9 && p.y >= b[1] - 1e-9 && p.y <= b[3] + 1e-9;
     for _ in 0..5000 {
         w.step(sc.file.sim.dt);
         let r = &w.robots[0];
         for (&a, &d) in r.scan.angles.iter().zip(&r.scan.ranges) {
-            let hit = r.pose.position + avi_playground::sim::geometry::Vec2::from_angle(r.pose.theta + a) * d;
+            let hit = r.pose.position + glam::DVec2::from_angle(r.pose.theta + a) * d;
             if d.is_finite() && inside(hit) {
                 assert!(d > 1.0 && d <= 2.0, "first seen at {d} m");
                 return;
@@ -60,7 +58,7 @@ fn simulation_2_avoids_the_crossing_person_and_recovers() {
     let closest = w.robots[0]
         .telemetry
         .iter()
-        .map(|r| avi_playground::sim::geometry::Vec2::new(r.x, r.y).dist(person.position(r.t)) - person.radius)
+        .map(|r| glam::DVec2::new(r.x, r.y).distance(person.position(r.t)) - person.radius)
         .fold(f64::INFINITY, f64::min);
     assert!(closest < 1.0, "the person passed {closest} m from the robot");
     assert!(w.reports()[0].recovery_time_s.is_some(), "a recovery after the person left the security zone");

@@ -3,12 +3,12 @@ mod common;
 
 use avi_playground::formats::movingai::parse_scen;
 use avi_playground::sim::astar::{astar, octile, AStar, PlanError};
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::rng::Rng;
+use glam::DVec2;
 
 fn g(rows: &[&str]) -> Grid {
-    Grid::from_rows(rows, 1.0, Vec2::ZERO).unwrap()
+    Grid::from_rows(rows, 1.0, DVec2::ZERO).unwrap()
 }
 
 #[test]
@@ -20,7 +20,7 @@ fn one_cell_grid_plans_to_itself() {
 
 #[test]
 fn open_grid_cost_is_octile_distance() {
-    let grid = Grid::new(30, 20, 1.0, Vec2::ZERO).unwrap();
+    let grid = Grid::new(30, 20, 1.0, DVec2::ZERO).unwrap();
     for (s, t) in [((0, 0), (29, 19)), ((5, 3), (5, 17)), ((29, 0), (0, 7))] {
         let p = astar(&grid, s, t).unwrap();
         assert!((p.cost - octile(t.0 - s.0, t.1 - s.1)).abs() < 1e-9);
@@ -52,7 +52,7 @@ fn clear_errors_for_blocked_off_map_and_no_path() {
 #[test]
 fn paths_are_connected_and_avoid_walls() {
     let mut rng = Rng::new(11);
-    let mut grid = Grid::new(40, 40, 1.0, Vec2::ZERO).unwrap();
+    let mut grid = Grid::new(40, 40, 1.0, DVec2::ZERO).unwrap();
     for y in 0..40 {
         for x in 0..40 {
             grid.set(x, y, rng.uniform() < 0.25);
@@ -115,7 +115,7 @@ fn optimal_on_random_grids() {
     let mut rng = Rng::new(3);
     let mut a = AStar::new();
     for case in 0..30 {
-        let mut grid = Grid::new(17, 13, 1.0, Vec2::ZERO).unwrap();
+        let mut grid = Grid::new(17, 13, 1.0, DVec2::ZERO).unwrap();
         for y in 0..13 {
             for x in 0..17 {
                 grid.set(x, y, rng.uniform() < 0.3);
@@ -137,10 +137,10 @@ fn optimal_on_random_grids() {
 
 #[test]
 fn moving_ai_arena_matches_published_optima() {
-    let dir = common::repo("../shared/data/movingai");
+    let dir = common::repo("tests/data/movingai");
     let map = std::fs::read_to_string(dir.join("arena.map")).unwrap();
     let scen = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
-    let grid = avi_playground::formats::movingai::parse_map(&map, 1.0, Vec2::ZERO).unwrap();
+    let grid = avi_playground::formats::movingai::parse_map(&map, 1.0, DVec2::ZERO).unwrap();
     let queries = parse_scen(&scen).unwrap();
     assert!(queries.len() > 100);
     let h = grid.height() as i64;
@@ -154,7 +154,7 @@ fn moving_ai_arena_matches_published_optima() {
 #[test]
 fn inflation_keeps_the_footprint_off_walls() {
     let rows = common::room(40, 20);
-    let grid = Grid::from_rows(&rows, 0.05, Vec2::ZERO).unwrap();
+    let grid = Grid::from_rows(&rows, 0.05, DVec2::ZERO).unwrap();
     let inf = grid.inflate(0.155);
     // Border cells and the cells whose centres lie within 0.155 m + half a cell of it are blocked.
     for gy in 0..20 {
@@ -169,7 +169,7 @@ fn inflation_keeps_the_footprint_off_walls() {
 fn regression_the_map_edge_is_inflated_like_a_wall() {
     // Without a '#' border the plan ran along the edge row, where the LiDAR
     // (which sees off-map as blocked) then held the robot.
-    let grid = Grid::new(40, 20, 0.05, Vec2::ZERO).unwrap();
+    let grid = Grid::new(40, 20, 0.05, DVec2::ZERO).unwrap();
     let inf = grid.inflate(0.155);
     for gx in 0..40 {
         assert!(inf.blocked(gx, 0) && inf.blocked(gx, 2), "cell centres within 0.18 m of the edge");

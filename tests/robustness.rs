@@ -117,7 +117,7 @@ fn garble(rng: &mut Rng, text: &str) -> String {
 
 #[test]
 fn mutated_map_scen_and_link_texts_never_panic() {
-    let dir = common::repo("../shared/data/movingai");
+    let dir = common::repo("tests/data/movingai");
     let map = std::fs::read_to_string(dir.join("arena.map")).unwrap();
     let scen = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
     let link = avi_playground::formats::share::encode(&common::preset("paper-sim2"));

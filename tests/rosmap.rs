@@ -2,8 +2,8 @@
 //! 16-bit images, the y flip, export round trips, files on disk and bad input.
 
 use avi_playground::formats::ros::*;
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::grid::Grid;
+use glam::DVec2;
 
 const FREE: RosMapOptions = RosMapOptions { unknown_as_free: true };
 const BLOCKED: RosMapOptions = RosMapOptions { unknown_as_free: false };
@@ -72,9 +72,9 @@ fn bottom_left_pixel_sits_at_origin() {
     // 3x2 image: only the bottom-left pixel is black, the top-right grey.
     let m = load_ros_map(&yaml(""), "office.yaml", &p5(3, 2, 255, &[254, 254, 205, 0, 254, 254]), FREE).unwrap();
     let g = &m.grid;
-    assert_eq!(g.origin(), Vec2::new(-1.0, 2.0));
+    assert_eq!(g.origin(), DVec2::new(-1.0, 2.0));
     assert_eq!(g.resolution(), 0.05);
-    assert_eq!(g.cell_of(Vec2::new(-1.0 + 0.01, 2.0 + 0.01)), (0, 0));
+    assert_eq!(g.cell_of(DVec2::new(-1.0 + 0.01, 2.0 + 0.01)), (0, 0));
     assert!(g.blocked(0, 0));
     assert_eq!(g.blocked_count(), 1);
     assert_eq!(m.unknown_cells, 1);
@@ -183,13 +183,13 @@ fn yaml_tolerates_comments_quotes_crlf_and_unknown_keys() {
     assert_eq!(defaults.mode, RosMapMode::Trinary);
     // The yaw is reported, the grid stays axis-aligned.
     let m = load_ros_map(text, "office.yaml", &p5(1, 1, 255, &[0]), BLOCKED).unwrap();
-    assert_eq!((m.yaw, m.grid.origin(), m.image.as_str()), (0.25, Vec2::new(-1.5, 2.0), "my office.pgm"));
+    assert_eq!((m.yaw, m.grid.origin(), m.image.as_str()), (0.25, DVec2::new(-1.5, 2.0), "my office.pgm"));
 }
 
 #[test]
 fn encode_then_load_round_trips() {
     let rows = ["#######", "#..#..#", "#.....#", "#.##..#", "##...##"];
-    let grid = Grid::from_rows(&rows, 0.05, Vec2::new(-3.25, 1.5)).unwrap();
+    let grid = Grid::from_rows(&rows, 0.05, DVec2::new(-3.25, 1.5)).unwrap();
     for name in ["office.pgm", "my \"odd\" map #2.pgm"] {
         let (text, image) = encode_ros_map(&grid, name);
         let m = load_ros_map(&text, "office.yaml", &image, BLOCKED).unwrap();
@@ -198,7 +198,7 @@ fn encode_then_load_round_trips() {
         assert_eq!(m.free_cells, 35 - grid.blocked_count());
         assert_eq!(m.grid.to_rows(), rows);
     }
-    let one = Grid::new(1, 1, 0.1, Vec2::new(0.1, -0.3)).unwrap();
+    let one = Grid::new(1, 1, 0.1, DVec2::new(0.1, -0.3)).unwrap();
     let (text, image) = encode_ros_map(&one, "one.pgm");
     assert_eq!(load_ros_map(&text, "one.yaml", &image, BLOCKED).unwrap().grid, one);
 }
@@ -207,7 +207,7 @@ fn encode_then_load_round_trips() {
 fn load_ros_map_file_reads_the_image_beside_the_yaml() {
     let dir = std::env::temp_dir().join(format!("avi-rosmap-test-{}", std::process::id()));
     std::fs::create_dir_all(dir.join("maps")).unwrap();
-    let grid = Grid::from_rows(&["#..", "..#"], 0.1, Vec2::new(1.0, -2.0)).unwrap();
+    let grid = Grid::from_rows(&["#..", "..#"], 0.1, DVec2::new(1.0, -2.0)).unwrap();
     let (text, image) = encode_ros_map(&grid, "maps/office.pgm");
     std::fs::write(dir.join("office.yaml"), &text).unwrap();
     std::fs::write(dir.join("maps/office.pgm"), &image).unwrap();

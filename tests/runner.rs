@@ -107,7 +107,7 @@ fn plan_in_metres_and_in_cells() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["found"], true);
     assert!(v["cost"].as_f64().unwrap() > 6.0 && v["cost"].as_f64().unwrap() < 9.0, "{v}");
-    let arena = "../shared/data/movingai/arena.map";
+    let arena = "tests/data/movingai/arena.map";
     let (code, out, _) = avi(&["plan", "--map", arena, "--from", "1,13", "--to", "4,12", "--cells", "--json"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -119,7 +119,7 @@ fn plan_in_metres_and_in_cells() {
 
 #[test]
 fn scen_json_matches_all() {
-    let (code, out, err) = avi(&["scen", "../shared/data/movingai/arena.map.scen", "--json"]);
+    let (code, out, err) = avi(&["scen", "tests/data/movingai/arena.map.scen", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["queries"], v["matched"]);

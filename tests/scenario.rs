@@ -111,7 +111,7 @@ fn a_robot_inside_a_wall_is_reported_by_the_world() {
 
 #[test]
 fn moving_ai_map_file_loads_relative_to_the_scenario() {
-    let dir = common::repo("../shared/data/movingai");
+    let dir = common::repo("tests/data/movingai");
     let text = r#"{"version":1,"name":"arena","map":{"file":"arena.map","resolution":0.1},
         "robots":[{"start":[1.55,3.55,0],"goal":[2.55,3.55]}]}"#;
     let s = Scenario::from_json(text, &avi_playground::formats::scenario::DirSource(dir)).unwrap();

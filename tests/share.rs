@@ -6,15 +6,15 @@ use avi_playground::formats::scenario::{
 };
 use avi_playground::formats::{presets, share};
 use avi_playground::sim::controller::ControllerKind;
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::obstacles::MotionMode;
 use avi_playground::sim::world::World;
+use glam::DVec2;
 
 /// 200x200 cells (10 m at 5 cm), border and three walls, two unknown boxes,
 /// four robots, two dynamic obstacles, two changed parameters, a painted blob.
 fn typical_scene() -> Scenario {
-    let mut g = Grid::new(200, 200, 0.05, Vec2::ZERO).unwrap();
+    let mut g = Grid::new(200, 200, 0.05, DVec2::ZERO).unwrap();
     for i in 0..200 {
         for (x, y) in [(i, 0), (i, 199), (0, i), (199, i)] {
             g.set(x, y, true);

@@ -4,10 +4,10 @@ use avi_playground::formats::movingai::{parse_scen, ScenQuery};
 use avi_playground::formats::scenario::{load_map, DirSource, MapSpec, Scenario};
 use avi_playground::sim::astar::{AStar, PlanError};
 use avi_playground::sim::controller::ControllerKind;
-use avi_playground::sim::geometry::Vec2;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
 use avi_playground::sim::world::World;
+use glam::DVec2;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -207,13 +207,13 @@ fn print_table(name: &str, t: f64, reports: &[RobotReport]) {
     }
 }
 
-fn parse_xy(s: &str, what: &str) -> Result<Vec2, Fail> {
+fn parse_xy(s: &str, what: &str) -> Result<DVec2, Fail> {
     let parts: Vec<&str> = s.split(',').collect();
     let nums: Vec<f64> = parts.iter().filter_map(|p| p.trim().parse::<f64>().ok()).filter(|x| x.is_finite()).collect();
     if parts.len() != 2 || nums.len() != 2 {
         return Err(bad(format!("{what}: {s:?} must be two numbers X,Y")));
     }
-    Ok(Vec2::new(nums[0], nums[1]))
+    Ok(DVec2::new(nums[0], nums[1]))
 }
 
 /// Loads any map the runner knows: a scenario (.json), Moving AI (.map) or ROS (.yaml).
@@ -243,7 +243,7 @@ fn plan(args: &[String]) -> Result<(), Fail> {
     let cells_mode = o.flag("cells");
     let h = grid.height() as i64;
     // Moving AI cell convention: x = column, y = row from the top.
-    let to_cell = |p: Vec2| -> Result<(i64, i64), Fail> {
+    let to_cell = |p: DVec2| -> Result<(i64, i64), Fail> {
         if p.x.fract() != 0.0 || p.y.fract() != 0.0 {
             return Err(bad(format!("--cells: ({}, {}) must be whole cell coordinates", p.x, p.y)));
         }
@@ -327,7 +327,7 @@ fn scen(args: &[String]) -> Result<(), Fail> {
             dir_of(&path).join(base)
         }
     };
-    let grid = avi_playground::formats::movingai::parse_map(&read_text(&map_path)?, 1.0, Vec2::ZERO)
+    let grid = avi_playground::formats::movingai::parse_map(&read_text(&map_path)?, 1.0, DVec2::ZERO)
         .map_err(|e| bad(format!("{}: {e}", map_path.display())))?;
     let h = grid.height() as i64;
     let mut astar = AStar::new();

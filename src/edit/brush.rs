@@ -3,8 +3,8 @@
 //! 1 mm snapping every edited position goes through.
 
 use crate::formats::scenario::{Scenario, UnknownObstacle};
-use crate::sim::geometry::Vec2;
 use crate::sim::grid::Grid;
+use glam::DVec2;
 
 /// Rounds metres to 1 mm (and radians to 1 mrad).
 pub fn snap(x: f64) -> f64 {
@@ -13,7 +13,7 @@ pub fn snap(x: f64) -> f64 {
 
 /// The cells of a brush disc of radius `r` cells centred on the cell under (x, y), clipped to the map.
 pub fn brush_cells(g: &Grid, x: f64, y: f64, r: f64) -> Vec<(i64, i64)> {
-    let p = Vec2::new(x, y);
+    let p = DVec2::new(x, y);
     if !p.is_finite() || !g.contains(p) {
         return Vec::new();
     }
@@ -31,7 +31,7 @@ pub fn brush_cells(g: &Grid, x: f64, y: f64, r: f64) -> Vec<(i64, i64)> {
     out
 }
 
-pub(crate) fn covered(obs: &[UnknownObstacle], p: Vec2) -> bool {
+pub(crate) fn covered(obs: &[UnknownObstacle], p: DVec2) -> bool {
     obs.iter().any(|o| p.x > o.bbox[0] && p.x < o.bbox[2] && p.y > o.bbox[1] && p.y < o.bbox[3])
 }
 

@@ -9,11 +9,11 @@
 use super::brush::{add_unknown_cells, brush_cells, covered, remove_unknown_cells, snap};
 use crate::formats::scenario::{DynamicSpec, RobotSpec, Scenario};
 use crate::sim::controller::ControllerKind;
-use crate::sim::geometry::Vec2;
 use crate::sim::grid::Grid;
 use crate::sim::obstacles::MotionMode;
 use crate::sim::params::{Params, ScanKind};
 use crate::sim::world::World;
+use glam::DVec2;
 
 /// Most undo steps kept, whatever the map size.
 pub const MAX_UNDO: usize = 100;
@@ -395,13 +395,13 @@ impl Editor {
     pub fn replace_map(&mut self, grid: Grid, name: &str) -> Result<(), String> {
         let inflated =
             grid.inflate(self.scenario.file.params.footprint_radius + self.scenario.file.params.inflation_margin);
-        let free = |p: Vec2| grid.contains(p) && !inflated.blocked(inflated.cell_of(p).0, inflated.cell_of(p).1);
+        let free = |p: DVec2| grid.contains(p) && !inflated.blocked(inflated.cell_of(p).0, inflated.cell_of(p).1);
         let mut robots: Vec<RobotSpec> = self
             .scenario
             .file
             .robots
             .iter()
-            .filter(|r| free(Vec2::new(r.start[0], r.start[1])) && free(Vec2::new(r.goal[0], r.goal[1])))
+            .filter(|r| free(DVec2::new(r.start[0], r.start[1])) && free(DVec2::new(r.goal[0], r.goal[1])))
             .cloned()
             .collect();
         if robots.is_empty() {
@@ -487,7 +487,7 @@ impl Editor {
 }
 
 /// Two free cells of `inflated` far apart (the first free and the last free in scan order).
-fn far_free_cells(inflated: &Grid) -> Option<(Vec2, Vec2)> {
+fn far_free_cells(inflated: &Grid) -> Option<(DVec2, DVec2)> {
     let (w, h) = (inflated.width() as i64, inflated.height() as i64);
     let mut all = (0..h).flat_map(|gy| (0..w).map(move |gx| (gx, gy)));
     let first = all.find(|&(gx, gy)| !inflated.blocked(gx, gy))?;

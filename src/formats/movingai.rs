@@ -2,11 +2,11 @@
 //! Pathfinding", 2012): octile `.map` files, and `.scen` files (version 1)
 //! whose lines are queries with their published optimal octile length.
 
-use crate::sim::geometry::Vec2;
 use crate::sim::grid::Grid;
+use glam::DVec2;
 
 /// Parses a Moving AI `.map` file (`type octile`, `height`, `width`, `map`).
-pub fn parse_map(text: &str, resolution: f64, origin: Vec2) -> Result<Grid, String> {
+pub fn parse_map(text: &str, resolution: f64, origin: DVec2) -> Result<Grid, String> {
     let mut lines = text.lines();
     let (mut h, mut w) = (None, None);
     loop {

@@ -3,10 +3,10 @@
 //! field, validated, and written back.
 
 use crate::sim::controller::ControllerKind;
-use crate::sim::geometry::Vec2;
 use crate::sim::grid::Grid;
 use crate::sim::obstacles::MotionMode;
 use crate::sim::params::Params;
+use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// The only scenario format version so far.
@@ -180,7 +180,7 @@ pub fn load_map(spec: &MapSpec, files: &dyn FileSource) -> Result<Grid, String> 
     if !finite(&org) {
         return Err("map.origin: must be two finite numbers".into());
     }
-    let origin = Vec2::new(org[0], org[1]);
+    let origin = DVec2::new(org[0], org[1]);
     if !(res.is_finite() && res > 0.0) {
         return Err(format!("map.resolution: {res} must be a positive number of metres per cell"));
     }
@@ -302,11 +302,11 @@ impl Scenario {
             if !finite(&r.goal) {
                 return Err(format!("robots[{i}].goal: must be two finite numbers [x, y]"));
             }
-            let s = Vec2::new(r.start[0], r.start[1]);
+            let s = DVec2::new(r.start[0], r.start[1]);
             if !g.contains(s) {
                 return Err(format!("robots[{i}].start: ({}, {}) is off the map", r.start[0], r.start[1]));
             }
-            let t = Vec2::new(r.goal[0], r.goal[1]);
+            let t = DVec2::new(r.goal[0], r.goal[1]);
             if !g.contains(t) {
                 return Err(format!("robots[{i}].goal: ({}, {}) is off the map", r.goal[0], r.goal[1]));
             }

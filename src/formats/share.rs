@@ -7,9 +7,9 @@
 //! alternating free/blocked runs over the rows, top row first, starting free.
 
 use crate::formats::scenario::{MapSpec, NoFiles, Scenario, ScenarioFile};
-use crate::sim::geometry::Vec2;
 use crate::sim::grid::Grid;
 use crate::sim::params::Params;
+use glam::DVec2;
 use serde_json::{json, Value};
 
 /// The prefix of every link this build writes.
@@ -177,7 +177,7 @@ pub fn from_link_json(text: &str) -> Result<Scenario, String> {
     let ox = org.first().and_then(Value::as_f64).ok_or("grid.org: needs [x, y]")?;
     let oy = org.get(1).and_then(Value::as_f64).ok_or("grid.org: needs [x, y]")?;
     let rows = unrle(grid.get("rle").and_then(Value::as_str).ok_or("grid.rle: missing")?, w, h)?;
-    let known = Grid::from_rows(&rows, res, Vec2::new(ox, oy))?;
+    let known = Grid::from_rows(&rows, res, DVec2::new(ox, oy))?;
     let map = MapSpec { resolution: Some(res), origin: Some([ox, oy]), rows: None, file: None, unknown_as_free: false };
     obj.insert("map".into(), serde_json::to_value(&map).map_err(|e| e.to_string())?);
     let file: ScenarioFile = crate::formats::scenario::parse_json(&v.to_string())?;
@@ -223,7 +223,7 @@ mod tests {
     #[test]
     fn rle_round_trips() {
         let rows = vec!["#..#", "....", "####"];
-        let g = Grid::from_rows(&rows, 0.1, Vec2::ZERO).unwrap();
+        let g = Grid::from_rows(&rows, 0.1, DVec2::ZERO).unwrap();
         assert_eq!(unrle(&rle(&g), 4, 3).unwrap(), rows);
     }
 

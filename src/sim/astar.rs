@@ -93,8 +93,9 @@ impl AStar {
     /// Plans from `start` to `goal` (cells) on `grid`.
     ///
     /// ```
-    /// use avi_playground::sim::{astar::AStar, geometry::Vec2, grid::Grid};
-    /// let g = Grid::from_rows(&["...", ".#.", "..."], 1.0, Vec2::ZERO).unwrap();
+    /// use avi_playground::sim::{astar::AStar, grid::Grid};
+    /// use glam::DVec2;
+    /// let g = Grid::from_rows(&["...", ".#.", "..."], 1.0, DVec2::ZERO).unwrap();
     /// let plan = AStar::new().plan(&g, (0, 0), (2, 2)).unwrap();
     /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
     /// ```
@@ -211,7 +212,7 @@ mod tests {
 
     #[test]
     fn buffers_are_reused_across_queries() {
-        let g = Grid::from_rows(&["....", "....", "...."], 1.0, crate::sim::geometry::Vec2::ZERO).unwrap();
+        let g = Grid::from_rows(&["....", "....", "...."], 1.0, glam::DVec2::ZERO).unwrap();
         let mut a = AStar::new();
         for _ in 0..3 {
             assert_eq!(a.plan(&g, (0, 0), (3, 2)).unwrap().cells.len(), 4);

@@ -2,9 +2,9 @@
 //! the path), goal-attracted conventional, and adaptive (reference model with
 //! gradient adaptation of K and D).
 
-use crate::sim::geometry::Vec2;
 use crate::sim::lidar::Scan;
 use crate::sim::params::Params;
+use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// Which controller a robot runs.
@@ -40,7 +40,7 @@ impl ControllerKind {
 }
 
 /// Attraction U = K (x_d - x) + D (xdot_d - xdot), Eq. (2).
-pub fn attraction(k: f64, d: f64, x_d: Vec2, xdot_d: Vec2, x: Vec2, xdot: Vec2) -> Vec2 {
+pub fn attraction(k: f64, d: f64, x_d: DVec2, xdot_d: DVec2, x: DVec2, xdot: DVec2) -> DVec2 {
     (x_d - x) * k + (xdot_d - xdot) * d
 }
 
@@ -53,23 +53,23 @@ pub fn attraction(k: f64, d: f64, x_d: Vec2, xdot_d: Vec2, x: Vec2, xdot: Vec2) 
 /// the velocity of what the ray hit: V = sum K_e (S - d_j) n_j - D_e ddot_j n_j.
 /// *Correction*: the damping opposes the closing speed (the paper's
 /// `+ D (xdot_i - xdot_j)` feeds energy in).
-pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: Vec2) -> Vec2 {
+pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2) -> DVec2 {
     let s = p.security_zone;
     let weight = crate::sim::lidar::ray_weight(p.scan);
-    let mut f = Vec2::ZERO;
+    let mut f = DVec2::ZERO;
     for (j, (&a, &d)) in scan.angles.iter().zip(&scan.ranges).enumerate() {
         if d.is_nan() || d >= s {
             continue;
         }
-        let n = -Vec2::from_angle(theta + a);
-        let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(Vec2::ZERO));
+        let n = -DVec2::from_angle(theta + a);
+        let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO));
         let spring = weight * p.obstacle_stiffness * (s - d);
         f += n * (spring - weight * p.obstacle_damping * ddot);
         if p.keep_right_gain > 0.0 {
             // n turned a quarter turn left points to the robot's right when
             // the hit is dead ahead; weight by how frontal the hit is.
             let frontal = libm::cos(a).max(0.0);
-            f += Vec2::new(-n.y, n.x) * (p.keep_right_gain * spring * frontal);
+            f += DVec2::new(-n.y, n.x) * (p.keep_right_gain * spring * frontal);
         }
     }
     f
@@ -83,23 +83,23 @@ pub struct Adaptation {
     /// Adapted damping D.
     pub d: f64,
     /// Reference model position x_ref.
-    pub x_ref: Vec2,
+    pub x_ref: DVec2,
     /// Reference model velocity xdot_ref.
-    pub v_ref: Vec2,
+    pub v_ref: DVec2,
     /// Last value of the cost J, Eq. (27).
     pub cost: f64,
 }
 
 impl Adaptation {
     /// Starts at the parameters' K and D with the reference model at `start`, at rest.
-    pub fn new(p: &Params, start: Vec2) -> Self {
-        Adaptation { k: p.stiffness, d: p.damping, x_ref: start, v_ref: Vec2::ZERO, cost: 0.0 }
+    pub fn new(p: &Params, start: DVec2) -> Self {
+        Adaptation { k: p.stiffness, d: p.damping, x_ref: start, v_ref: DVec2::ZERO, cost: 0.0 }
     }
 
     /// One step of the reference model (Eq. 19-26) and of the gradient update
     /// of K and D (Eq. 27-42), for a robot at `x` with velocity `xdot` (v_c),
     /// reference point `x_d`, `xdot_d`, and the robot's latest `scan`.
-    pub fn update(&mut self, p: &Params, x: Vec2, xdot: Vec2, reference: (Vec2, Vec2), scan: &Scan, dt: f64) {
+    pub fn update(&mut self, p: &Params, x: DVec2, xdot: DVec2, reference: (DVec2, DVec2), scan: &Scan, dt: f64) {
         let (x_d, xdot_d) = reference;
         // Reference model, Eq. (19) corrected: xddot_ref = w_n^2 (x_d - x_ref) + 2 zeta w_n (xdot_d - xdot_ref).
         let wn = p.reference_omega();
@@ -119,13 +119,13 @@ impl Adaptation {
         let mut obstacle_cost = 0.0;
         for (j, &d) in scan.ranges.iter().enumerate() {
             if d < p.sensing_envelope {
-                let v_j = scan.hit_velocity.get(j).copied().unwrap_or(Vec2::ZERO);
-                g_vel = g_vel - (xdot - v_j) * (weight * p.obstacle_weight);
+                let v_j = scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO);
+                g_vel -= (xdot - v_j) * (weight * p.obstacle_weight);
                 let dsec = p.security_distance;
                 obstacle_cost += weight * p.obstacle_weight * (dsec * dsec - d * d);
             }
         }
-        self.cost = 0.5 * (e_pos.norm_sq() + e_vel.norm_sq()) + 0.5 * obstacle_cost;
+        self.cost = 0.5 * (e_pos.length_squared() + e_vel.length_squared()) + 0.5 * obstacle_cost;
 
         // Sensitivities, Eq. (40)-(41): dX/dK = [0, -(x - x_d)/M, 0, -(y - y_d)/M],
         // dX/dD = [0, -(xdot - xdot_d)/M, 0, -(ydot - ydot_d)/M].
@@ -149,36 +149,36 @@ mod tests {
     #[test]
     fn repulsion_is_zero_outside_security_zone() {
         let p = Params::default();
-        let scan = Scan { angles: vec![0.0], ranges: vec![1.5], hit_velocity: vec![Vec2::ZERO] };
-        assert_eq!(repulsion(&p, 0.0, &scan, Vec2::ZERO), Vec2::ZERO);
+        let scan = Scan { angles: vec![0.0], ranges: vec![1.5], hit_velocity: vec![DVec2::ZERO] };
+        assert_eq!(repulsion(&p, 0.0, &scan, DVec2::ZERO), DVec2::ZERO);
     }
 
     #[test]
     fn repulsion_pushes_away_and_damping_opposes_closing() {
         let p = Params { keep_right_gain: 0.0, ..Params::default() };
-        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![Vec2::ZERO] };
-        let still = repulsion(&p, 0.0, &scan, Vec2::ZERO);
+        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO] };
+        let still = repulsion(&p, 0.0, &scan, DVec2::ZERO);
         assert!(still.x < 0.0 && still.y.abs() < 1e-12);
-        let closing = repulsion(&p, 0.0, &scan, Vec2::new(0.2, 0.0));
+        let closing = repulsion(&p, 0.0, &scan, DVec2::new(0.2, 0.0));
         assert!(closing.x < still.x, "closing speed adds repulsion");
     }
 
     #[test]
     fn keep_right_turns_to_the_right() {
         let p = Params::default();
-        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![Vec2::ZERO] };
-        let f = repulsion(&p, 0.0, &scan, Vec2::ZERO);
+        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO] };
+        let f = repulsion(&p, 0.0, &scan, DVec2::ZERO);
         assert!(f.y < 0.0, "heading +x, the right is -y: {f:?}");
     }
 
     #[test]
     fn lagging_robot_stiffens() {
         let p = Params::default();
-        let mut a = Adaptation::new(&p, Vec2::ZERO);
-        a.x_ref = Vec2::new(1.0, 0.0);
-        a.v_ref = Vec2::new(0.2, 0.0);
+        let mut a = Adaptation::new(&p, DVec2::ZERO);
+        a.x_ref = DVec2::new(1.0, 0.0);
+        a.v_ref = DVec2::new(0.2, 0.0);
         let scan = Scan::default();
-        a.update(&p, Vec2::ZERO, Vec2::ZERO, (Vec2::new(1.0, 0.0), Vec2::new(0.15, 0.0)), &scan, 0.02);
+        a.update(&p, DVec2::ZERO, DVec2::ZERO, (DVec2::new(1.0, 0.0), DVec2::new(0.15, 0.0)), &scan, 0.02);
         assert!(a.k > p.stiffness, "K {}", a.k);
     }
 }

@@ -2,7 +2,7 @@
 //! world the LiDAR sees, with text-row parsing, footprint inflation
 //! and a Euclidean distance transform.
 
-use crate::sim::geometry::Vec2;
+use glam::DVec2;
 
 /// A binary occupancy grid. Cell (gx, gy) has gx = column from the left and
 /// gy = row from the bottom, so world y grows with gy; row 0 of a text map or
@@ -12,7 +12,7 @@ pub struct Grid {
     width: usize,
     height: usize,
     resolution: f64,
-    origin: Vec2,
+    origin: DVec2,
     cells: Vec<bool>,
 }
 
@@ -21,7 +21,7 @@ pub const MAX_SIDE: usize = 4096;
 
 impl Grid {
     /// An all-free grid; `origin` is the world position of the bottom-left corner.
-    pub fn new(width: usize, height: usize, resolution: f64, origin: Vec2) -> Result<Grid, String> {
+    pub fn new(width: usize, height: usize, resolution: f64, origin: DVec2) -> Result<Grid, String> {
         if width == 0 || height == 0 {
             return Err(format!("map size {width}x{height}: both sides must be at least 1 cell"));
         }
@@ -38,7 +38,7 @@ impl Grid {
     }
 
     /// Parses text rows, top row first: '.', 'G', 'S' free; '#', '@', 'O', 'T', 'W' blocked.
-    pub fn from_rows<S: AsRef<str>>(rows: &[S], resolution: f64, origin: Vec2) -> Result<Grid, String> {
+    pub fn from_rows<S: AsRef<str>>(rows: &[S], resolution: f64, origin: DVec2) -> Result<Grid, String> {
         let height = rows.len();
         if height == 0 {
             return Err("map has no rows".into());
@@ -89,7 +89,7 @@ impl Grid {
         self.resolution
     }
     /// World position of the bottom-left corner.
-    pub fn origin(&self) -> Vec2 {
+    pub fn origin(&self) -> DVec2 {
         self.origin
     }
     /// The cells, row by row from the bottom (true = blocked).
@@ -116,7 +116,7 @@ impl Grid {
         true
     }
     /// The cell holding world point `p` (possibly off the map).
-    pub fn cell_of(&self, p: Vec2) -> (i64, i64) {
+    pub fn cell_of(&self, p: DVec2) -> (i64, i64) {
         (
             libm::floor((p.x - self.origin.x) / self.resolution) as i64,
             libm::floor((p.y - self.origin.y) / self.resolution) as i64,
@@ -127,26 +127,26 @@ impl Grid {
         gx >= 0 && gy >= 0 && (gx as usize) < self.width && (gy as usize) < self.height
     }
     /// True when world point `p` lies on the map.
-    pub fn contains(&self, p: Vec2) -> bool {
+    pub fn contains(&self, p: DVec2) -> bool {
         let (gx, gy) = self.cell_of(p);
         p.is_finite() && self.contains_cell(gx, gy)
     }
     /// World position of the centre of cell (gx, gy).
-    pub fn cell_center(&self, gx: i64, gy: i64) -> Vec2 {
-        Vec2::new(
+    pub fn cell_center(&self, gx: i64, gy: i64) -> DVec2 {
+        DVec2::new(
             self.origin.x + (gx as f64 + 0.5) * self.resolution,
             self.origin.y + (gy as f64 + 0.5) * self.resolution,
         )
     }
     /// World size of the map (width, height) in metres.
-    pub fn extent(&self) -> Vec2 {
-        Vec2::new(self.width as f64 * self.resolution, self.height as f64 * self.resolution)
+    pub fn extent(&self) -> DVec2 {
+        DVec2::new(self.width as f64 * self.resolution, self.height as f64 * self.resolution)
     }
     /// Blocks every cell that overlaps the open box [x0, y0, x1, y1] (world metres).
     pub fn fill_box(&mut self, x0: f64, y0: f64, x1: f64, y1: f64) {
         let eps = 1e-9;
-        let (cx0, cy0) = self.cell_of(Vec2::new(x0 + eps, y0 + eps));
-        let (cx1, cy1) = self.cell_of(Vec2::new(x1 - eps, y1 - eps));
+        let (cx0, cy0) = self.cell_of(DVec2::new(x0 + eps, y0 + eps));
+        let (cx1, cy1) = self.cell_of(DVec2::new(x1 - eps, y1 - eps));
         for gy in cy0.max(0)..=cy1.min(self.height as i64 - 1) {
             for gx in cx0.max(0)..=cx1.min(self.width as i64 - 1) {
                 self.cells[gy as usize * self.width + gx as usize] = true;
@@ -280,7 +280,7 @@ mod tests {
 
     #[test]
     fn distance_transform_matches_brute_force() {
-        let mut g = Grid::new(13, 9, 0.1, Vec2::ZERO).unwrap();
+        let mut g = Grid::new(13, 9, 0.1, DVec2::ZERO).unwrap();
         let mut r = crate::sim::rng::Rng::new(5);
         for i in 0..g.cells.len() {
             g.cells[i] = r.uniform() < 0.12;
@@ -295,7 +295,7 @@ mod tests {
     #[test]
     fn rows_round_trip_top_first() {
         let rows = ["..#", "...", "#.."];
-        let g = Grid::from_rows(&rows, 0.05, Vec2::ZERO).unwrap();
+        let g = Grid::from_rows(&rows, 0.05, DVec2::ZERO).unwrap();
         assert!(g.blocked(2, 2));
         assert!(g.blocked(0, 0));
         assert!(!g.blocked(1, 1));
@@ -304,13 +304,13 @@ mod tests {
 
     #[test]
     fn ragged_rows_are_rejected() {
-        let e = Grid::from_rows(&["...", ".."], 0.05, Vec2::ZERO).unwrap_err();
+        let e = Grid::from_rows(&["...", ".."], 0.05, DVec2::ZERO).unwrap_err();
         assert!(e.contains("row 1"), "{e}");
     }
 
     #[test]
     fn fill_box_covers_overlapping_cells() {
-        let mut g = Grid::new(10, 10, 0.1, Vec2::ZERO).unwrap();
+        let mut g = Grid::new(10, 10, 0.1, DVec2::ZERO).unwrap();
         g.fill_box(0.2, 0.3, 0.4, 0.5);
         assert_eq!(g.blocked_count(), 4);
         assert!(g.blocked(2, 3) && g.blocked(3, 4) && !g.blocked(4, 4));

@@ -1,14 +1,15 @@
 //! TurtleBot3 Burger differential drive (model.md §2, Eq. (7)-(9)) and the
 //! velocity tracking law of §5.3.
 
-use crate::sim::geometry::{wrap_angle, Vec2};
+use crate::sim::geometry::wrap_angle;
 use crate::sim::params::Params;
+use glam::DVec2;
 
 /// A planar pose.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Pose {
     /// Position, m.
-    pub position: Vec2,
+    pub position: DVec2,
     /// Heading, rad (0 = +x).
     pub theta: f64,
 }
@@ -50,12 +51,12 @@ pub fn saturate(p: &Params, v: f64, w: f64) -> DriveCommand {
 /// (|e| > `turn_commit_angle`), a turn in progress keeps its direction
 /// instead of flipping every step as e crosses +-pi or as the rays sweep
 /// across an obstacle's edge (a chatter at the sample rate otherwise).
-pub fn track(p: &Params, v_c: Vec2, theta: f64, may_move: bool, last_w: f64) -> DriveCommand {
-    let speed = v_c.norm();
+pub fn track(p: &Params, v_c: DVec2, theta: f64, may_move: bool, last_w: f64) -> DriveCommand {
+    let speed = v_c.length();
     if speed == 0.0 {
         return saturate(p, 0.0, 0.0);
     }
-    let mut e = wrap_angle(v_c.angle() - theta);
+    let mut e = wrap_angle(v_c.to_angle() - theta);
     if e.abs() > p.turn_commit_angle && last_w * e < 0.0 {
         // Keep turning the way we were: go round the long way.
         e -= 2.0 * std::f64::consts::PI * e.signum();
@@ -73,7 +74,7 @@ pub fn track(p: &Params, v_c: Vec2, theta: f64, may_move: bool, last_w: f64) -> 
 
 /// Integrates the pose over `dt` (Eq. 7): x += V dt cos theta, y += V dt sin theta, theta += w dt.
 pub fn integrate(pose: Pose, cmd: &DriveCommand, dt: f64) -> Pose {
-    let dir = Vec2::from_angle(pose.theta);
+    let dir = DVec2::from_angle(pose.theta);
     Pose { position: pose.position + dir * (cmd.v * dt), theta: wrap_angle(pose.theta + cmd.w * dt) }
 }
 

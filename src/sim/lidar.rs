@@ -2,9 +2,10 @@
 //! (Amanatides-Woo) for walls and unknown obstacles, exact ray-disc hits for
 //! dynamic obstacles and other robots.
 
-use crate::sim::geometry::{ray_disc, Vec2};
+use crate::sim::geometry::ray_disc;
 use crate::sim::grid::Grid;
 use crate::sim::params::{Params, ScanKind};
+use glam::DVec2;
 use std::f64::consts::PI;
 
 /// Shortest range the LDS-01 reports, m (the 360-ray option).
@@ -47,7 +48,7 @@ pub fn range_limits(p: &Params) -> (f64, f64) {
 /// Distance from `o` along unit direction `d` to the first blocked cell of
 /// `grid` within `max` metres (0 when `o` is inside one). Off the map counts
 /// as blocked.
-pub fn cast_grid(grid: &Grid, o: Vec2, d: Vec2, max: f64) -> Option<f64> {
+pub fn cast_grid(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Option<f64> {
     let res = grid.resolution();
     let org = grid.origin();
     let (ux, uy) = ((o.x - org.x) / res, (o.y - org.y) / res);
@@ -100,11 +101,11 @@ pub fn cast_grid(grid: &Grid, o: Vec2, d: Vec2, max: f64) -> Option<f64> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Disc {
     /// Centre, m.
-    pub center: Vec2,
+    pub center: DVec2,
     /// Radius, m.
     pub radius: f64,
     /// Velocity, m/s.
-    pub velocity: Vec2,
+    pub velocity: DVec2,
 }
 
 /// The discs of one instant, bucketed on a coarse grid so a ray only tests
@@ -114,7 +115,7 @@ pub struct DiscSet {
     /// All discs; robots first (index = robot index), then dynamic obstacles.
     pub discs: Vec<Disc>,
     cell: f64,
-    min: Vec2,
+    min: DVec2,
     cols: usize,
     rows: usize,
     buckets: Vec<Vec<u32>>,
@@ -129,10 +130,10 @@ impl DiscSet {
             return set;
         }
         let (mut lo, mut hi) =
-            (Vec2::new(f64::INFINITY, f64::INFINITY), Vec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
+            (DVec2::new(f64::INFINITY, f64::INFINITY), DVec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
         for d in &set.discs {
-            lo = Vec2::new(lo.x.min(d.center.x), lo.y.min(d.center.y));
-            hi = Vec2::new(hi.x.max(d.center.x), hi.y.max(d.center.y));
+            lo = DVec2::new(lo.x.min(d.center.x), lo.y.min(d.center.y));
+            hi = DVec2::new(hi.x.max(d.center.x), hi.y.max(d.center.y));
         }
         // At most 1024 buckets a side, whatever the spread (far waypoints).
         let cols = ((hi.x - lo.x) / cell).clamp(0.0, 1023.0) as usize + 1;
@@ -148,7 +149,7 @@ impl DiscSet {
         set
     }
 
-    fn bucket_of(&self, p: Vec2) -> (usize, usize) {
+    fn bucket_of(&self, p: DVec2) -> (usize, usize) {
         let bx = ((p.x - self.min.x) / self.cell).max(0.0) as usize;
         let by = ((p.y - self.min.y) / self.cell).max(0.0) as usize;
         (bx.min(self.cols - 1), by.min(self.rows - 1))
@@ -157,13 +158,13 @@ impl DiscSet {
     /// Calls `f` with the index of every disc whose centre may lie within
     /// `reach` of `p` (the reach given to [`DiscSet::new`] plus the largest radius
     /// fits in the 3x3 neighbourhood when radii are below one bucket).
-    pub fn near(&self, p: Vec2, mut f: impl FnMut(usize)) {
+    pub fn near(&self, p: DVec2, mut f: impl FnMut(usize)) {
         if self.discs.is_empty() {
             return;
         }
         // Buckets clamp at the border, so points outside still see the edge buckets.
-        let lo = self.bucket_of(p - Vec2::new(self.cell * 1.5, self.cell * 1.5));
-        let hi = self.bucket_of(p + Vec2::new(self.cell * 1.5, self.cell * 1.5));
+        let lo = self.bucket_of(p - DVec2::new(self.cell * 1.5, self.cell * 1.5));
+        let hi = self.bucket_of(p + DVec2::new(self.cell * 1.5, self.cell * 1.5));
         for by in lo.1..=hi.1 {
             for bx in lo.0..=hi.0 {
                 for &i in &self.buckets[by * self.cols + bx] {
@@ -182,7 +183,7 @@ pub struct Scan {
     /// Measured range per ray, m; infinite when nothing is within range.
     pub ranges: Vec<f64>,
     /// Velocity of what each ray hit (zero for walls and when nothing was hit).
-    pub hit_velocity: Vec<Vec2>,
+    pub hit_velocity: Vec<DVec2>,
 }
 
 /// Casts every ray (`rays` = angles and range limits) from `pose`, skipping
@@ -207,9 +208,9 @@ pub fn cast_scan(
         }
     });
     for &a in angles {
-        let dir = Vec2::from_angle(theta + a);
+        let dir = DVec2::from_angle(theta + a);
         let mut best = cast_grid(truth, position, dir, limits.1).unwrap_or(f64::INFINITY);
-        let mut vel = Vec2::ZERO;
+        let mut vel = DVec2::ZERO;
         for &i in &near {
             let d = &discs.discs[i];
             if let Some(t) = ray_disc(position, dir, d.center, d.radius) {
@@ -221,7 +222,7 @@ pub fn cast_scan(
         }
         if best > limits.1 || best < limits.0 {
             best = f64::INFINITY;
-            vel = Vec2::ZERO;
+            vel = DVec2::ZERO;
         }
         scan.angles.push(a);
         scan.ranges.push(best);
@@ -244,9 +245,9 @@ mod tests {
 
     #[test]
     fn grid_cast_hits_cell_face() {
-        let g = Grid::from_rows(&["....#"], 1.0, Vec2::ZERO).unwrap();
-        let d = cast_grid(&g, Vec2::new(0.5, 0.5), Vec2::new(1.0, 0.0), 10.0).unwrap();
+        let g = Grid::from_rows(&["....#"], 1.0, DVec2::ZERO).unwrap();
+        let d = cast_grid(&g, DVec2::new(0.5, 0.5), DVec2::new(1.0, 0.0), 10.0).unwrap();
         assert!((d - 3.5).abs() < 1e-12, "{d}");
-        assert!(cast_grid(&g, Vec2::new(0.5, 0.5), Vec2::new(1.0, 0.0), 3.0).is_none());
+        assert!(cast_grid(&g, DVec2::new(0.5, 0.5), DVec2::new(1.0, 0.0), 3.0).is_none());
     }
 }

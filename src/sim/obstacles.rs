@@ -1,6 +1,6 @@
 //! Dynamic obstacles (model.md §1): discs moving along waypoint polylines.
 
-use crate::sim::geometry::Vec2;
+use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// How a dynamic obstacle goes along its waypoints.
@@ -28,32 +28,32 @@ pub struct DynamicObstacle {
     /// Time before it starts moving, s.
     pub start_delay: f64,
     /// Route vertices (at least one).
-    pub waypoints: Vec<Vec2>,
+    pub waypoints: Vec<DVec2>,
     cum: Vec<f64>,
 }
 
 impl DynamicObstacle {
     /// Builds an obstacle; the route is closed for `Loop`.
-    pub fn new(radius: f64, speed: f64, mode: MotionMode, start_delay: f64, waypoints: Vec<Vec2>) -> Self {
+    pub fn new(radius: f64, speed: f64, mode: MotionMode, start_delay: f64, waypoints: Vec<DVec2>) -> Self {
         let mut route = waypoints.clone();
         if mode == MotionMode::Loop && route.len() > 1 {
             route.push(route[0]);
         }
         let mut cum = vec![0.0];
         for i in 1..route.len() {
-            cum.push(cum[i - 1] + route[i].dist(route[i - 1]));
+            cum.push(cum[i - 1] + route[i].distance(route[i - 1]));
         }
         DynamicObstacle { radius, speed, mode, start_delay, waypoints, cum }
     }
 
-    fn route_point(&self, i: usize) -> Vec2 {
+    fn route_point(&self, i: usize) -> DVec2 {
         self.waypoints[i % self.waypoints.len()]
     }
 
-    fn at_arc(&self, s: f64) -> Vec2 {
+    fn at_arc(&self, s: f64) -> DVec2 {
         let n = self.cum.len();
         if n < 2 {
-            return self.waypoints.first().copied().unwrap_or(Vec2::ZERO);
+            return self.waypoints.first().copied().unwrap_or(DVec2::ZERO);
         }
         let i = match self.cum.binary_search_by(|c| c.total_cmp(&s)) {
             Ok(i) => i.min(n - 2),
@@ -69,7 +69,7 @@ impl DynamicObstacle {
     }
 
     /// Position at time `t`.
-    pub fn position(&self, t: f64) -> Vec2 {
+    pub fn position(&self, t: f64) -> DVec2 {
         let total = *self.cum.last().unwrap_or(&0.0);
         let travelled = self.speed * (t - self.start_delay).max(0.0);
         if total <= 0.0 {
@@ -92,7 +92,7 @@ impl DynamicObstacle {
     }
 
     /// Velocity at time `t` (finite difference over 1 ms, exact on straight parts).
-    pub fn velocity(&self, t: f64) -> Vec2 {
+    pub fn velocity(&self, t: f64) -> DVec2 {
         let h = 1e-3;
         (self.position(t + h) - self.position(t)) * (1.0 / h)
     }
@@ -105,20 +105,20 @@ mod tests {
     #[test]
     fn ping_pong_returns() {
         let o =
-            DynamicObstacle::new(0.2, 1.0, MotionMode::PingPong, 1.0, vec![Vec2::new(0.0, 0.0), Vec2::new(2.0, 0.0)]);
-        assert_eq!(o.position(0.5), Vec2::new(0.0, 0.0));
-        assert_eq!(o.position(2.0), Vec2::new(1.0, 0.0));
-        assert_eq!(o.position(3.0), Vec2::new(2.0, 0.0));
-        assert_eq!(o.position(4.0), Vec2::new(1.0, 0.0));
+            DynamicObstacle::new(0.2, 1.0, MotionMode::PingPong, 1.0, vec![DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0)]);
+        assert_eq!(o.position(0.5), DVec2::new(0.0, 0.0));
+        assert_eq!(o.position(2.0), DVec2::new(1.0, 0.0));
+        assert_eq!(o.position(3.0), DVec2::new(2.0, 0.0));
+        assert_eq!(o.position(4.0), DVec2::new(1.0, 0.0));
     }
 
     #[test]
     fn loop_closes_and_once_stops() {
-        let pts = vec![Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(1.0, 1.0)];
+        let pts = vec![DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(1.0, 1.0)];
         let l = DynamicObstacle::new(0.1, 1.0, MotionMode::Loop, 0.0, pts.clone());
         let per = 2.0 + std::f64::consts::SQRT_2;
-        assert!(l.position(per + 0.5).dist(Vec2::new(0.5, 0.0)) < 1e-9);
+        assert!(l.position(per + 0.5).distance(DVec2::new(0.5, 0.0)) < 1e-9);
         let o = DynamicObstacle::new(0.1, 1.0, MotionMode::Once, 0.0, pts);
-        assert_eq!(o.position(100.0), Vec2::new(1.0, 1.0));
+        assert_eq!(o.position(100.0), DVec2::new(1.0, 1.0));
     }
 }

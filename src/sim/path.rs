@@ -1,29 +1,30 @@
 //! The planned path as a polyline in metres, with arc length, projection of a
 //! point onto it, and the reference point of model.md §5.
 
-use crate::sim::geometry::{closest_on_segment, Vec2};
+use crate::sim::geometry::closest_on_segment;
+use glam::DVec2;
 
 /// A polyline with cumulative arc length.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Path {
-    points: Vec<Vec2>,
+    points: Vec<DVec2>,
     cum: Vec<f64>,
 }
 
 impl Path {
     /// A path through `points` (at least one); repeated points are dropped and
     /// collinear interior points merged.
-    pub fn new(points: Vec<Vec2>) -> Path {
-        let mut pts: Vec<Vec2> = Vec::with_capacity(points.len());
+    pub fn new(points: Vec<DVec2>) -> Path {
+        let mut pts: Vec<DVec2> = Vec::with_capacity(points.len());
         for p in points {
-            if pts.last().is_some_and(|&q: &Vec2| q.dist(p) < 1e-9) {
+            if pts.last().is_some_and(|&q: &DVec2| q.distance(p) < 1e-9) {
                 continue;
             }
             if pts.len() >= 2 {
                 let a = pts[pts.len() - 2];
                 let b = pts[pts.len() - 1];
                 let (u, v) = (b - a, p - b);
-                if u.cross(v).abs() < 1e-9 * u.norm() * v.norm() && u.dot(v) > 0.0 {
+                if u.perp_dot(v).abs() < 1e-9 * u.length() * v.length() && u.dot(v) > 0.0 {
                     pts.pop();
                 }
             }
@@ -33,14 +34,14 @@ impl Path {
         let mut s = 0.0;
         for (i, p) in pts.iter().enumerate() {
             if i > 0 {
-                s += p.dist(pts[i - 1]);
+                s += p.distance(pts[i - 1]);
             }
             cum.push(s);
         }
         Path { points: pts, cum }
     }
     /// The vertices.
-    pub fn points(&self) -> &[Vec2] {
+    pub fn points(&self) -> &[DVec2] {
         &self.points
     }
     /// Total length, m.
@@ -48,8 +49,8 @@ impl Path {
         *self.cum.last().unwrap_or(&0.0)
     }
     /// Last vertex (the goal).
-    pub fn end(&self) -> Vec2 {
-        *self.points.last().unwrap_or(&Vec2::ZERO)
+    pub fn end(&self) -> DVec2 {
+        *self.points.last().unwrap_or(&DVec2::ZERO)
     }
     fn segment_at(&self, s: f64) -> usize {
         // Index i of the segment [i, i+1] holding arc length s.
@@ -59,7 +60,7 @@ impl Path {
         }
     }
     /// Point at arc length `s` (clamped to the path).
-    pub fn point_at(&self, s: f64) -> Vec2 {
+    pub fn point_at(&self, s: f64) -> DVec2 {
         if self.points.len() < 2 {
             return self.end();
         }
@@ -73,24 +74,24 @@ impl Path {
         a + (b - a) * ((s - self.cum[i]) / l)
     }
     /// Unit tangent at arc length `s` (zero for a one-point path).
-    pub fn tangent_at(&self, s: f64) -> Vec2 {
+    pub fn tangent_at(&self, s: f64) -> DVec2 {
         if self.points.len() < 2 {
-            return Vec2::ZERO;
+            return DVec2::ZERO;
         }
         let i = self.segment_at(s.clamp(0.0, self.length()));
         let d = self.points[i + 1] - self.points[i];
-        let n = d.norm();
+        let n = d.length();
         if n > 0.0 {
             d * (1.0 / n)
         } else {
-            Vec2::ZERO
+            DVec2::ZERO
         }
     }
     /// Closest point of the path to `p` among arc lengths in [`s_lo`, `s_hi`]:
     /// returns (arc length, distance).
-    pub fn project(&self, p: Vec2, s_lo: f64, s_hi: f64) -> (f64, f64) {
+    pub fn project(&self, p: DVec2, s_lo: f64, s_hi: f64) -> (f64, f64) {
         if self.points.len() < 2 {
-            return (0.0, p.dist(self.end()));
+            return (0.0, p.distance(self.end()));
         }
         let (lo, hi) = (s_lo.max(0.0), s_hi.min(self.length()));
         let (i0, i1) = (self.segment_at(lo), self.segment_at(hi.max(lo)));
@@ -100,9 +101,9 @@ impl Path {
             let (q, t) = closest_on_segment(p, a, b);
             let s = (self.cum[i] + t * (self.cum[i + 1] - self.cum[i])).clamp(lo, hi.max(lo));
             let d = if s == self.cum[i] + t * (self.cum[i + 1] - self.cum[i]) {
-                p.dist(q)
+                p.distance(q)
             } else {
-                p.dist(self.point_at(s))
+                p.distance(self.point_at(s))
             };
             if d < best.1 {
                 best = (s, d);
@@ -111,7 +112,7 @@ impl Path {
         best
     }
     /// Distance from `p` to the whole path.
-    pub fn distance(&self, p: Vec2) -> f64 {
+    pub fn distance(&self, p: DVec2) -> f64 {
         self.project(p, 0.0, self.length()).1
     }
 }
@@ -134,9 +135,9 @@ pub struct Reference {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReferenceState {
     /// Reference position x_d.
-    pub position: Vec2,
+    pub position: DVec2,
     /// Reference velocity xdot_d.
-    pub velocity: Vec2,
+    pub velocity: DVec2,
     /// Distance from the robot to the path near its projection.
     pub cross_track: f64,
 }
@@ -150,7 +151,7 @@ impl Reference {
     /// Advances by `dt` for a robot at `p`.
     /// `motion` is (nominal speed, look-ahead, deceleration): the point slows
     /// to zero at the goal at that deceleration (0: it stops at once).
-    pub fn advance(&mut self, path: &Path, p: Vec2, motion: (f64, f64, f64), dt: f64) -> ReferenceState {
+    pub fn advance(&mut self, path: &Path, p: DVec2, motion: (f64, f64, f64), dt: f64) -> ReferenceState {
         let (nominal_speed, lookahead, decel) = motion;
         // The robot's projection is searched near the previous one (so a
         // path passing close to itself cannot make it jump), and may move
@@ -183,7 +184,7 @@ mod tests {
     use super::*;
 
     fn l_path() -> Path {
-        Path::new(vec![Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(2.0, 0.0), Vec2::new(2.0, 1.0)])
+        Path::new(vec![DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(2.0, 1.0)])
     }
 
     #[test]
@@ -195,8 +196,8 @@ mod tests {
     #[test]
     fn point_and_projection() {
         let p = l_path();
-        assert_eq!(p.point_at(2.5), Vec2::new(2.0, 0.5));
-        let (s, d) = p.project(Vec2::new(1.0, 0.3), 0.0, 3.0);
+        assert_eq!(p.point_at(2.5), DVec2::new(2.0, 0.5));
+        let (s, d) = p.project(DVec2::new(1.0, 0.3), 0.0, 3.0);
         assert!((s - 1.0).abs() < 1e-12 && (d - 0.3).abs() < 1e-12);
     }
 
@@ -205,14 +206,14 @@ mod tests {
         let p = l_path();
         let mut r = Reference::new();
         for _ in 0..1000 {
-            r.advance(&p, Vec2::ZERO, (0.15, 1.5, 0.0), 0.02);
+            r.advance(&p, DVec2::ZERO, (0.15, 1.5, 0.0), 0.02);
         }
         assert!((r.s - 1.5).abs() < 1e-9, "held at the look-ahead: {}", r.s);
         for _ in 0..1000 {
-            r.advance(&p, Vec2::new(2.0, 1.0), (0.15, 1.5, 0.05), 0.02);
+            r.advance(&p, DVec2::new(2.0, 1.0), (0.15, 1.5, 0.05), 0.02);
         }
-        let st = r.advance(&p, Vec2::new(2.0, 1.0), (0.15, 1.5, 0.05), 0.02);
-        assert_eq!(st.velocity, Vec2::ZERO);
-        assert_eq!(st.position, Vec2::new(2.0, 1.0));
+        let st = r.advance(&p, DVec2::new(2.0, 1.0), (0.15, 1.5, 0.05), 0.02);
+        assert_eq!(st.velocity, DVec2::ZERO);
+        assert_eq!(st.position, DVec2::new(2.0, 1.0));
     }
 }

@@ -4,7 +4,7 @@
 use crate::formats::scenario::Scenario;
 use crate::sim::astar::{AStar, PlanError};
 use crate::sim::controller::{attraction, repulsion, Adaptation, ControllerKind};
-use crate::sim::geometry::{point_box_distance, Vec2};
+use crate::sim::geometry::point_box_distance;
 use crate::sim::grid::Grid;
 use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
 use crate::sim::lidar::{cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
@@ -13,6 +13,7 @@ use crate::sim::obstacles::DynamicObstacle;
 use crate::sim::params::Params;
 use crate::sim::path::{Path, Reference, ReferenceState};
 use crate::sim::rng::Rng;
+use glam::DVec2;
 use std::sync::Arc;
 
 /// One simulated robot: its plan, controller state, sensing and metrics.
@@ -23,11 +24,11 @@ pub struct Robot {
     /// Start pose.
     pub start: Pose,
     /// Goal position.
-    pub goal: Vec2,
+    pub goal: DVec2,
     /// Current pose.
     pub pose: Pose,
     /// The controller's planar velocity v_c (§5.3).
-    pub v_c: Vec2,
+    pub v_c: DVec2,
     /// Last drive command after saturation.
     pub cmd: DriveCommand,
     /// The A* path planned at the start (None when planning failed).
@@ -119,7 +120,7 @@ pub struct World {
 }
 
 /// The cell coordinates of world point `p` on `g`.
-fn cell(g: &Grid, p: Vec2) -> (i64, i64) {
+fn cell(g: &Grid, p: DVec2) -> (i64, i64) {
     g.cell_of(p)
 }
 
@@ -151,7 +152,7 @@ impl World {
             .dynamic_obstacles
             .iter()
             .map(|d| {
-                let wp = d.waypoints.iter().map(|w| Vec2::new(w[0], w[1])).collect();
+                let wp = d.waypoints.iter().map(|w| DVec2::new(w[0], w[1])).collect();
                 DynamicObstacle::new(d.radius, d.speed, d.mode, d.start_delay_s, wp)
             })
             .collect();
@@ -161,10 +162,10 @@ impl World {
             .iter()
             .map(|r| {
                 let start = Pose {
-                    position: Vec2::new(r.start[0], r.start[1]),
+                    position: DVec2::new(r.start[0], r.start[1]),
                     theta: crate::sim::geometry::wrap_angle(r.start[2]),
                 };
-                let goal = Vec2::new(r.goal[0], r.goal[1]);
+                let goal = DVec2::new(r.goal[0], r.goal[1]);
                 // A robot of the previous world with the same start and goal on
                 // the same maps has the very path A* would find again.
                 let same =
@@ -181,12 +182,12 @@ impl World {
                     start,
                     goal,
                     pose: start,
-                    v_c: Vec2::ZERO,
+                    v_c: DVec2::ZERO,
                     cmd: DriveCommand::default(),
                     path,
                     plan_error,
                     reference: Reference::new(),
-                    ref_state: ReferenceState { position: start.position, velocity: Vec2::ZERO, cross_track: 0.0 },
+                    ref_state: ReferenceState { position: start.position, velocity: DVec2::ZERO, cross_track: 0.0 },
                     adaptation: Adaptation::new(&params, start.position),
                     scan: Scan::default(),
                     reached: false,
@@ -248,10 +249,10 @@ impl World {
             // The arrival direction over the last half metre (the very last
             // segment, from a cell centre to the exact goal, may be skewed).
             let back = r.goal - path.point_at(path.length() - 0.5);
-            if back.norm() < 1e-6 {
+            if back.length() < 1e-6 {
                 continue;
             }
-            let ahead = back * (1.0 / back.norm());
+            let ahead = back * (1.0 / back.length());
             let Some(d) = crate::sim::lidar::cast_grid(&self.maps.truth, r.goal, ahead, p.security_zone) else {
                 continue;
             };
@@ -283,7 +284,7 @@ impl World {
             .map(|r| Disc {
                 center: r.pose.position,
                 radius: self.params.footprint_radius,
-                velocity: Vec2::from_angle(r.pose.theta) * r.cmd.v,
+                velocity: DVec2::from_angle(r.pose.theta) * r.cmd.v,
             })
             .collect();
         v.extend(self.dynamic.iter().map(|d| Disc {
@@ -296,7 +297,7 @@ impl World {
 
     /// Clearance of a robot disc at `p` to the true static world, m: the exact
     /// distance to the nearest blocked cell or the map border, minus the footprint.
-    fn wall_clearance(&self, p: Vec2) -> f64 {
+    fn wall_clearance(&self, p: DVec2) -> f64 {
         let g = &self.maps.truth;
         let res = g.resolution();
         let (o, e) = (g.origin(), g.extent());
@@ -317,7 +318,7 @@ impl World {
         for gy in cy - r..=cy + r {
             for gx in cx - r..=cx + r {
                 if g.contains_cell(gx, gy) && g.blocked(gx, gy) {
-                    let c0 = g.cell_center(gx, gy) - Vec2::new(res / 2.0, res / 2.0);
+                    let c0 = g.cell_center(gx, gy) - DVec2::new(res / 2.0, res / 2.0);
                     best = best.min(point_box_distance(p, c0.x, c0.y, c0.x + res, c0.y + res));
                 }
             }
@@ -346,7 +347,7 @@ impl World {
             };
             if r.reached {
                 r.cmd = DriveCommand::default();
-                r.v_c = Vec2::ZERO;
+                r.v_c = DVec2::ZERO;
                 next.push(pose);
                 continue;
             }
@@ -363,7 +364,7 @@ impl World {
             let motion = (p.nominal_speed, p.lookahead, p.goal_deceleration);
             r.ref_state = r.reference.advance(path, pose.position, motion, dt);
             let (x_d, xdot_d) = match r.controller {
-                ControllerKind::GoalAttracted => (r.goal, Vec2::ZERO),
+                ControllerKind::GoalAttracted => (r.goal, DVec2::ZERO),
                 _ => (r.ref_state.position, r.ref_state.velocity),
             };
             if r.controller == ControllerKind::Adaptive {
@@ -373,7 +374,7 @@ impl World {
             // M xddot = U + V, Eq. (1)-(5), integrated into v_c (§5.3).
             let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
             let v = repulsion(&p, pose.theta, &r.scan, r.v_c);
-            r.v_c = (r.v_c + (u + v) * (dt / p.virtual_mass)).clamp_norm(p.max_linear_speed);
+            r.v_c = (r.v_c + (u + v) * (dt / p.virtual_mass)).clamp_length_max(p.max_linear_speed);
             // Security constraint, Eq. (6): hold position while something is
             // closer than L_block in the sector ahead.
             r.held = r
@@ -388,11 +389,11 @@ impl World {
         self.time += dt;
         self.steps += 1;
         let t = self.time;
-        let obstacles: Vec<(Vec2, f64)> = self.dynamic.iter().map(|d| (d.position(t), d.radius)).collect();
+        let obstacles: Vec<(DVec2, f64)> = self.dynamic.iter().map(|d| (d.position(t), d.radius)).collect();
         let record = self.telemetry_every > 0 && self.steps.is_multiple_of(self.telemetry_every as u64);
         let fp = p.footprint_radius;
         let near = DiscSet::new(
-            next.iter().map(|q| Disc { center: q.position, radius: fp, velocity: Vec2::ZERO }).collect(),
+            next.iter().map(|q| Disc { center: q.position, radius: fp, velocity: DVec2::ZERO }).collect(),
             2.0 * fp + 0.5,
         );
         for i in 0..self.robots.len() {
@@ -402,21 +403,21 @@ impl World {
             }
             let mut clearance = self.wall_clearance(q.position);
             for &(c, rad) in &obstacles {
-                clearance = clearance.min(q.position.dist(c) - rad - fp);
+                clearance = clearance.min(q.position.distance(c) - rad - fp);
             }
             near.near(q.position, |j| {
                 if j != i {
-                    clearance = clearance.min(q.position.dist(next[j].position) - 2.0 * fp);
+                    clearance = clearance.min(q.position.distance(next[j].position) - 2.0 * fp);
                 }
             });
             let r = &mut self.robots[i];
-            let moved = q.position.dist(r.pose.position);
+            let moved = q.position.distance(r.pose.position);
             r.pose = q;
             let nearest = r.nearest();
             let sample =
                 StepSample { t, dt, moved, cross_track: r.ref_state.cross_track, clearance, nearest, w: r.cmd.w };
             r.metrics.add(&sample, p.security_zone, p.omega_dead_band, p.recovery_tolerance);
-            if q.position.dist(r.goal) < p.goal_tolerance {
+            if q.position.distance(r.goal) < p.goal_tolerance {
                 r.reached = true;
                 r.metrics.time_to_goal = Some(t);
             }
@@ -488,7 +489,7 @@ impl World {
 /// Plans a path in metres on the inflated map: A* between the cells of
 /// `start` and `goal`, through cell centres, with the exact start and goal at
 /// its ends.
-pub fn plan_path(astar: &mut AStar, inflated: &Grid, start: Vec2, goal: Vec2) -> Result<Path, PlanError> {
+pub fn plan_path(astar: &mut AStar, inflated: &Grid, start: DVec2, goal: DVec2) -> Result<Path, PlanError> {
     if !inflated.contains(start) {
         return Err(PlanError::StartOffMap);
     }

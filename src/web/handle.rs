@@ -6,11 +6,11 @@
 use crate::edit::editor::{Editor, Layer};
 use crate::formats::{presets, share};
 use crate::sim::controller::ControllerKind;
-use crate::sim::geometry::Vec2;
 use crate::sim::metrics;
 use crate::sim::obstacles::MotionMode;
 use crate::sim::params::{ScanKind, PARAM_TABLE};
 use crate::sim::world::World;
+use glam::DVec2;
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
@@ -204,7 +204,7 @@ impl Playground {
 
     /// Replaces the map by a Moving AI `.map` at `resolution` m per cell.
     pub fn load_movingai(&mut self, text: &str, name: &str, resolution: f64) -> Result<(), JsValue> {
-        let g = crate::formats::movingai::parse_map(text, resolution, Vec2::ZERO)
+        let g = crate::formats::movingai::parse_map(text, resolution, DVec2::ZERO)
             .map_err(|e| err(format!("{name}: {e}")))?;
         let r = self.editor.replace_map(g, name.trim_end_matches(".map"));
         self.done(r)

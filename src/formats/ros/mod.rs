@@ -18,8 +18,8 @@ pub mod yaml;
 pub use pgm::{decode_pgm, encode_pgm, Pgm};
 pub use yaml::{parse_ros_yaml, RosMapMeta, RosMapMode};
 
-use crate::sim::geometry::Vec2;
 use crate::sim::grid::Grid;
+use glam::DVec2;
 use std::path::Path;
 use yaml::{check_meta, yaml_string};
 
@@ -63,7 +63,7 @@ pub fn ros_map_from_parts(
     if w.checked_mul(h) != Some(pgm.pixels.len()) {
         return Err(format!("{img}: {} pixels do not fill a {w}x{h} image", pgm.pixels.len()));
     }
-    let origin = Vec2::new(meta.origin[0], meta.origin[1]);
+    let origin = DVec2::new(meta.origin[0], meta.origin[1]);
     let mut grid = Grid::new(w, h, meta.resolution, origin).map_err(|e| format!("{yaml_name}: {e}"))?;
     let mut counts = [0usize; 3]; // free, occupied, unknown: indexed by class
     for (i, &p) in pgm.pixels.iter().enumerate() {
