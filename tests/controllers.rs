@@ -39,12 +39,12 @@ fn adaptive_reaches_and_adapts_k_and_d() {
     // Round an obstacle the adaptation has work to do (Eq. 42), within its band.
     let w = common::run(&common::preset("paper-sim1"));
     let robot = &w.robots[0];
-    let (k0, d0) = (w.params.stiffness, w.params.damping);
+    let (k0, d0) = (w.params.conventional.stiffness, w.params.conventional.damping);
     let spread = robot.telemetry.iter().map(|row| (row.k - k0).abs().max((row.d - d0).abs())).fold(0.0, f64::max);
     assert!(spread > 0.5, "K and D adapt online: largest change {spread}");
     for row in &robot.telemetry {
-        assert!((w.params.stiffness_min..=w.params.stiffness_max).contains(&row.k));
-        assert!((w.params.damping_min..=w.params.damping_max).contains(&row.d));
+        assert!((w.params.adaptive.stiffness_min..=w.params.adaptive.stiffness_max).contains(&row.k));
+        assert!((w.params.adaptive.damping_min..=w.params.adaptive.damping_max).contains(&row.d));
     }
 }
 

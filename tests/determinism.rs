@@ -18,7 +18,7 @@ fn trace(sc: &avi_playground::formats::scenario::Scenario, steps: usize) -> Vec<
 #[test]
 fn same_scenario_same_seed_bit_identical() {
     let mut sc = common::preset("paper-sim2");
-    sc.file.params.range_noise_std = 0.01;
+    sc.file.params.sensing.range_noise_std = 0.01;
     assert_eq!(trace(&sc, 1500), trace(&sc, 1500));
     let multi = common::preset("paper-multi");
     assert_eq!(trace(&multi, 1000), trace(&multi, 1000));
@@ -27,7 +27,7 @@ fn same_scenario_same_seed_bit_identical() {
 #[test]
 fn noise_follows_the_seed() {
     let mut a = common::preset("paper-sim1");
-    a.file.params.range_noise_std = 0.02;
+    a.file.params.sensing.range_noise_std = 0.02;
     let mut b = a.clone();
     b.file.sim.seed = 2;
     assert_ne!(trace(&a, 1500), trace(&b, 1500), "a different seed gives different noise");
@@ -56,7 +56,7 @@ fn a_world_rebuilt_after_an_edit_runs_as_a_new_one() {
     let mut a = common::preset("paper-multi");
     let old = World::new(&a);
     a.file.robots[1].goal = [1.5, 5.5];
-    a.file.params.stiffness = 3.5;
+    a.file.params.conventional.stiffness = 3.5;
     let fresh = World::new(&a);
     let rebuilt = World::rebuilt(&a, &old);
     for (x, y) in fresh.robots.iter().zip(&rebuilt.robots) {

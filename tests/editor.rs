@@ -194,7 +194,7 @@ fn clear_map_removes_walls_and_unknown_obstacles() {
 fn params_set_and_restore_defaults() {
     let mut ed = editor();
     ed.set_param("stiffness", 5.5).unwrap();
-    assert_eq!(ed.build_world().params.stiffness, 5.5);
+    assert_eq!(ed.build_world().params.conventional.stiffness, 5.5);
     ed.reset_params().unwrap();
     assert_eq!(ed.scenario().file.params, avi_playground::sim::params::Params::default());
 }

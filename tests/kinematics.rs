@@ -37,8 +37,8 @@ fn circle_of_radius_v_over_w() {
 fn wheel_speeds_follow_eq_8_9() {
     let p = Params::default();
     let c = saturate(&p, 0.1, 0.5);
-    assert!((p.wheel_radius * (c.wheel_right + c.wheel_left) / 2.0 - 0.1).abs() < 1e-12);
-    assert!((p.wheel_radius * (c.wheel_right - c.wheel_left) / p.wheel_separation - 0.5).abs() < 1e-12);
+    assert!((p.robot.wheel_radius * (c.wheel_right + c.wheel_left) / 2.0 - 0.1).abs() < 1e-12);
+    assert!((p.robot.wheel_radius * (c.wheel_right - c.wheel_left) / p.robot.wheel_separation - 0.5).abs() < 1e-12);
 }
 
 #[test]
@@ -50,7 +50,7 @@ fn saturation_keeps_curvature_and_limits_wheels() {
     assert!(c.v < 0.22, "the outer wheel saturates, so V drops");
     assert!((c.w / c.v - 2.0 / 0.22).abs() < 1e-9, "curvature kept");
     let spin = saturate(&p, 0.0, 10.0);
-    assert!((spin.w - p.max_angular_speed).abs() < 1e-9, "turning in place reaches the vendor's 2.84 rad/s");
+    assert!((spin.w - p.robot.max_angular_speed).abs() < 1e-9, "turning in place reaches the vendor's 2.84 rad/s");
 }
 
 #[test]

@@ -37,7 +37,7 @@ fn envelope_ignores_far_hits() {
     g.fill_box(4.0, 0.0, 4.05, 1.0);
     let mut scan = Scan::default();
     let pose = Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 };
-    cast_scan(&g, &DiscSet::default(), None, pose, (&scan_angles(p.scan), range_limits(&p)), &mut scan);
+    cast_scan(&g, &DiscSet::default(), None, pose, (&scan_angles(p.sensing.scan), range_limits(&p)), &mut scan);
     assert!(scan.ranges[3].is_infinite(), "3.5 m ahead is beyond R = 2 m");
 }
 
@@ -54,17 +54,19 @@ fn discs_are_hit_and_the_own_disc_skipped() {
     );
     let mut scan = Scan::default();
     let pose = Pose { position: DVec2::new(5.0, 5.0), theta: 0.0 };
-    cast_scan(&g, &discs, Some(0), pose, (&scan_angles(p.scan), range_limits(&p)), &mut scan);
+    cast_scan(&g, &discs, Some(0), pose, (&scan_angles(p.sensing.scan), range_limits(&p)), &mut scan);
     assert!((scan.ranges[3] - 0.8).abs() < 1e-9, "straight ahead hits the disc's surface: {}", scan.ranges[3]);
     assert_eq!(scan.hit_velocity[3], DVec2::new(0.1, 0.0));
 }
 
 #[test]
 fn full_scan_has_360_rays_and_lds01_limits() {
-    let p = Params { scan: ScanKind::Full360, ..Params::default() };
-    assert_eq!(scan_angles(p.scan).len(), 360);
+    let mut p = Params::default();
+    p.sensing.scan = ScanKind::Full360;
+    assert_eq!(scan_angles(p.sensing.scan).len(), 360);
     assert_eq!(range_limits(&p), (0.12, 2.0));
-    let far = Params { sensing_envelope: 5.0, security_zone: 1.0, ..p };
+    let mut far = p.clone();
+    (far.sensing.sensing_envelope, far.sensing.security_zone) = (5.0, 1.0);
     assert_eq!(range_limits(&far).1, 3.5);
 }
 
@@ -97,6 +99,6 @@ fn regression_wide_discs_are_seen_from_afar() {
     );
     let mut scan = Scan::default();
     let pose = Pose { position: DVec2::new(5.0, 5.0), theta: 0.0 };
-    cast_scan(&g, &discs, Some(0), pose, (&scan_angles(p.scan), range_limits(&p)), &mut scan);
+    cast_scan(&g, &discs, Some(0), pose, (&scan_angles(p.sensing.scan), range_limits(&p)), &mut scan);
     assert!((scan.ranges[3] - 1.5).abs() < 1e-9, "{}", scan.ranges[3]);
 }

@@ -83,7 +83,7 @@ fn with(name: &str, c: ControllerKind) -> Vec<RobotReport> {
 
 fn with_scan(name: &str, c: ControllerKind, scan: avi_playground::sim::params::ScanKind) -> Vec<RobotReport> {
     let mut sc = common::preset(name);
-    sc.file.params.scan = scan;
+    sc.file.params.sensing.scan = scan;
     sc.file.robots.iter_mut().for_each(|r| r.controller = c);
     common::run(&sc).reports()
 }

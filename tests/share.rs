@@ -48,7 +48,8 @@ fn typical_scene() -> Scenario {
             waypoints: vec![[7.5, 1.0], [9.0, 1.0], [9.0, 3.0], [7.5, 3.0]],
         },
     ];
-    let params = avi_playground::sim::params::Params { stiffness: 4.0, adaptation_rate: 0.8, ..Default::default() };
+    let mut params = avi_playground::sim::params::Params::default();
+    (params.conventional.stiffness, params.adaptive.adaptation_rate) = (4.0, 0.8);
     let file = ScenarioFile {
         version: 1,
         name: "typical".into(),

@@ -2,7 +2,7 @@
 
 use avi_playground::formats::movingai::{parse_scen, ScenQuery};
 use avi_playground::formats::scenario::{load_map, DirSource, MapSpec, Scenario};
-use avi_playground::sim::astar::{AStar, PlanError};
+use avi_playground::sim::astar::AStar;
 use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
@@ -222,13 +222,13 @@ fn load_any_map(path: &Path) -> Result<(Grid, f64), Fail> {
     if name.ends_with(".json") {
         let sc = load_scenario(path)?;
         let p = &sc.file.params;
-        return Ok((sc.known, p.footprint_radius + p.inflation_margin));
+        return Ok((sc.known, p.inflation_radius()));
     }
     let file = path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
     let spec = MapSpec { file: Some(file), ..Default::default() };
     let grid = load_map(&spec, &DirSource(dir_of(path))).map_err(bad)?;
     let p = avi_playground::sim::params::Params::default();
-    Ok((grid, p.footprint_radius + p.inflation_margin))
+    Ok((grid, p.inflation_radius()))
 }
 
 fn plan(args: &[String]) -> Result<(), Fail> {
@@ -308,7 +308,6 @@ fn plan(args: &[String]) -> Result<(), Fail> {
             } else {
                 println!("no path: {e}");
             }
-            let _: PlanError = e;
             Err(Fail(1, "no path found".into()))
         }
     }

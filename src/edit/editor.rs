@@ -393,8 +393,7 @@ impl Editor {
     /// the new map or on a wall are dropped, and if none is left one robot is
     /// placed on free cells far apart.
     pub fn replace_map(&mut self, grid: Grid, name: &str) -> Result<(), String> {
-        let inflated =
-            grid.inflate(self.scenario.file.params.footprint_radius + self.scenario.file.params.inflation_margin);
+        let inflated = grid.inflate(self.scenario.file.params.inflation_radius());
         let free = |p: DVec2| grid.contains(p) && !inflated.blocked(inflated.cell_of(p).0, inflated.cell_of(p).1);
         let mut robots: Vec<RobotSpec> = self
             .scenario
@@ -454,7 +453,7 @@ impl Editor {
     /// Sets the LiDAR layout.
     pub fn set_scan(&mut self, kind: ScanKind) -> Result<(), String> {
         self.edit(|s| {
-            s.file.params.scan = kind;
+            s.file.params.sensing.scan = kind;
             Ok(())
         })
     }

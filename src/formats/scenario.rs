@@ -260,8 +260,13 @@ impl Scenario {
         let p = &f.params;
         let checks = [
             ("reference_natural_frequency", p.reference_omega() * sim.dt, 0.5, "w_n dt (w_n = sqrt(K/M) when 0)"),
-            ("damping_max", p.damping_max.max(p.damping) * sim.dt / p.virtual_mass, 1.0, "D_max dt / M"),
-            ("heading_gain", p.heading_gain * sim.dt, 1.0, "k_theta dt"),
+            (
+                "damping_max",
+                p.adaptive.damping_max.max(p.conventional.damping) * sim.dt / p.conventional.virtual_mass,
+                1.0,
+                "D_max dt / M",
+            ),
+            ("heading_gain", p.tracking.heading_gain * sim.dt, 1.0, "k_theta dt"),
         ];
         for (name, value, max, what) in checks {
             if value > max {

@@ -54,8 +54,8 @@ pub fn attraction(k: f64, d: f64, x_d: DVec2, xdot_d: DVec2, x: DVec2, xdot: DVe
 /// *Correction*: the damping opposes the closing speed (the paper's
 /// `+ D (xdot_i - xdot_j)` feeds energy in).
 pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2) -> DVec2 {
-    let s = p.security_zone;
-    let weight = crate::sim::lidar::ray_weight(p.scan);
+    let s = p.sensing.security_zone;
+    let weight = crate::sim::lidar::ray_weight(p.sensing.scan);
     let mut f = DVec2::ZERO;
     for (j, (&a, &d)) in scan.angles.iter().zip(&scan.ranges).enumerate() {
         if d.is_nan() || d >= s {
@@ -63,13 +63,13 @@ pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2) -> DVec2 {
         }
         let n = -DVec2::from_angle(theta + a);
         let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO));
-        let spring = weight * p.obstacle_stiffness * (s - d);
-        f += n * (spring - weight * p.obstacle_damping * ddot);
-        if p.keep_right_gain > 0.0 {
+        let spring = weight * p.conventional.obstacle_stiffness * (s - d);
+        f += n * (spring - weight * p.conventional.obstacle_damping * ddot);
+        if p.beyond_paper.keep_right_gain > 0.0 {
             // n turned a quarter turn left points to the robot's right when
             // the hit is dead ahead; weight by how frontal the hit is.
             let frontal = libm::cos(a).max(0.0);
-            f += DVec2::new(-n.y, n.x) * (p.keep_right_gain * spring * frontal);
+            f += DVec2::new(-n.y, n.x) * (p.beyond_paper.keep_right_gain * spring * frontal);
         }
     }
     f
@@ -93,7 +93,13 @@ pub struct Adaptation {
 impl Adaptation {
     /// Starts at the parameters' K and D with the reference model at `start`, at rest.
     pub fn new(p: &Params, start: DVec2) -> Self {
-        Adaptation { k: p.stiffness, d: p.damping, x_ref: start, v_ref: DVec2::ZERO, cost: 0.0 }
+        Adaptation {
+            k: p.conventional.stiffness,
+            d: p.conventional.damping,
+            x_ref: start,
+            v_ref: DVec2::ZERO,
+            cost: 0.0,
+        }
     }
 
     /// One step of the reference model (Eq. 19-26) and of the gradient update
@@ -103,7 +109,8 @@ impl Adaptation {
         let (x_d, xdot_d) = reference;
         // Reference model, Eq. (19) corrected: xddot_ref = w_n^2 (x_d - x_ref) + 2 zeta w_n (xdot_d - xdot_ref).
         let wn = p.reference_omega();
-        let a_ref = (x_d - self.x_ref) * (wn * wn) + (xdot_d - self.v_ref) * (2.0 * p.reference_damping_ratio * wn);
+        let a_ref =
+            (x_d - self.x_ref) * (wn * wn) + (xdot_d - self.v_ref) * (2.0 * p.adaptive.reference_damping_ratio * wn);
         self.v_ref += a_ref * dt;
         self.x_ref += self.v_ref * dt;
 
@@ -114,30 +121,30 @@ impl Adaptation {
         // position part (Eq. 40-41).
         let e_pos = x - self.x_ref;
         let e_vel = xdot - self.v_ref;
-        let weight = crate::sim::lidar::ray_weight(p.scan);
+        let weight = crate::sim::lidar::ray_weight(p.sensing.scan);
         let mut g_vel = e_vel;
         let mut obstacle_cost = 0.0;
         for (j, &d) in scan.ranges.iter().enumerate() {
-            if d < p.sensing_envelope {
+            if d < p.sensing.sensing_envelope {
                 let v_j = scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO);
-                g_vel -= (xdot - v_j) * (weight * p.obstacle_weight);
-                let dsec = p.security_distance;
-                obstacle_cost += weight * p.obstacle_weight * (dsec * dsec - d * d);
+                g_vel -= (xdot - v_j) * (weight * p.adaptive.obstacle_weight);
+                let dsec = p.adaptive.security_distance;
+                obstacle_cost += weight * p.adaptive.obstacle_weight * (dsec * dsec - d * d);
             }
         }
         self.cost = 0.5 * (e_pos.length_squared() + e_vel.length_squared()) + 0.5 * obstacle_cost;
 
         // Sensitivities, Eq. (40)-(41): dX/dK = [0, -(x - x_d)/M, 0, -(y - y_d)/M],
         // dX/dD = [0, -(xdot - xdot_d)/M, 0, -(ydot - ydot_d)/M].
-        let m = p.virtual_mass;
+        let m = p.conventional.virtual_mass;
         let dj_dk = g_vel.dot((x - x_d) * (-1.0 / m));
         let dj_dd = g_vel.dot((xdot - xdot_d) * (-1.0 / m));
         // Update, Eq. (42), clamped to the positive band.
-        let (k, d) = (self.k - p.adaptation_rate * dj_dk, self.d - p.adaptation_rate * dj_dd);
+        let (k, d) = (self.k - p.adaptive.adaptation_rate * dj_dk, self.d - p.adaptive.adaptation_rate * dj_dd);
         // A non-finite step (a diverging input) keeps the previous gains.
         if k.is_finite() && d.is_finite() {
-            self.k = k.clamp(p.stiffness_min, p.stiffness_max);
-            self.d = d.clamp(p.damping_min, p.damping_max);
+            self.k = k.clamp(p.adaptive.stiffness_min, p.adaptive.stiffness_max);
+            self.d = d.clamp(p.adaptive.damping_min, p.adaptive.damping_max);
         }
     }
 }
@@ -155,7 +162,8 @@ mod tests {
 
     #[test]
     fn repulsion_pushes_away_and_damping_opposes_closing() {
-        let p = Params { keep_right_gain: 0.0, ..Params::default() };
+        let mut p = Params::default();
+        p.beyond_paper.keep_right_gain = 0.0;
         let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO] };
         let still = repulsion(&p, 0.0, &scan, DVec2::ZERO);
         assert!(still.x < 0.0 && still.y.abs() < 1e-12);
@@ -179,6 +187,6 @@ mod tests {
         a.v_ref = DVec2::new(0.2, 0.0);
         let scan = Scan::default();
         a.update(&p, DVec2::ZERO, DVec2::ZERO, (DVec2::new(1.0, 0.0), DVec2::new(0.15, 0.0)), &scan, 0.02);
-        assert!(a.k > p.stiffness, "K {}", a.k);
+        assert!(a.k > p.conventional.stiffness, "K {}", a.k);
     }
 }

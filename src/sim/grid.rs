@@ -153,14 +153,6 @@ impl Grid {
             }
         }
     }
-    /// The union of this grid and another of the same size.
-    pub fn union(&self, other: &Grid) -> Grid {
-        let mut g = self.clone();
-        for (a, b) in g.cells.iter_mut().zip(&other.cells) {
-            *a |= *b;
-        }
-        g
-    }
 
     /// Distance in metres from each cell centre to the nearest blocked cell
     /// centre (exact Euclidean transform, Felzenszwalb-Huttenlocher); infinite

@@ -31,7 +31,7 @@ pub struct DriveCommand {
 /// (keeping the ratio, so the curvature is kept) and turns them back:
 /// V = r (wR + wL) / 2, w = r (wR - wL) / L (Eq. 8-9).
 pub fn saturate(p: &Params, v: f64, w: f64) -> DriveCommand {
-    let (r, l) = (p.wheel_radius, p.wheel_separation);
+    let (r, l) = (p.robot.wheel_radius, p.robot.wheel_separation);
     let mut wr = (2.0 * v + w * l) / (2.0 * r);
     let mut wl = (2.0 * v - w * l) / (2.0 * r);
     let peak = wr.abs().max(wl.abs());
@@ -57,18 +57,18 @@ pub fn track(p: &Params, v_c: DVec2, theta: f64, may_move: bool, last_w: f64) ->
         return saturate(p, 0.0, 0.0);
     }
     let mut e = wrap_angle(v_c.to_angle() - theta);
-    if e.abs() > p.turn_commit_angle && last_w * e < 0.0 {
+    if e.abs() > p.beyond_paper.turn_commit_angle && last_w * e < 0.0 {
         // Keep turning the way we were: go round the long way.
         e -= 2.0 * std::f64::consts::PI * e.signum();
     }
     // Below `min_tracked_speed` the command's direction is noise (forces in
     // balance): creep along it without turning rather than spin after it.
-    let w = if speed < p.min_tracked_speed {
+    let w = if speed < p.beyond_paper.min_tracked_speed {
         0.0
     } else {
-        (p.heading_gain * e).clamp(-p.max_angular_speed, p.max_angular_speed)
+        (p.tracking.heading_gain * e).clamp(-p.robot.max_angular_speed, p.robot.max_angular_speed)
     };
-    let v = if may_move { (speed * libm::cos(e)).clamp(0.0, p.max_linear_speed) } else { 0.0 };
+    let v = if may_move { (speed * libm::cos(e)).clamp(0.0, p.robot.max_linear_speed) } else { 0.0 };
     saturate(p, v, w)
 }
 

@@ -39,9 +39,9 @@ pub fn ray_weight(kind: ScanKind) -> f64 {
 
 /// Range limits (min, max) of a scan kind under the given sensing envelope.
 pub fn range_limits(p: &Params) -> (f64, f64) {
-    match p.scan {
-        ScanKind::Paper7 => (0.0, p.sensing_envelope),
-        ScanKind::Full360 => (LDS01_MIN_RANGE, p.sensing_envelope.min(LDS01_MAX_RANGE)),
+    match p.sensing.scan {
+        ScanKind::Paper7 => (0.0, p.sensing.sensing_envelope),
+        ScanKind::Full360 => (LDS01_MIN_RANGE, p.sensing.sensing_envelope.min(LDS01_MAX_RANGE)),
     }
 }
 

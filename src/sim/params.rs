@@ -13,10 +13,31 @@ pub enum ScanKind {
     Full360,
 }
 
-/// All model parameters; `Default` gives model.md's defaults.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+/// All model parameters, grouped as the model is; `Default` gives the
+/// defaults of docs/model.md. In scenario files they are one flat object
+/// (`params.stiffness`, not `params.conventional.stiffness`): see [`FlatParams`].
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(from = "FlatParams", into = "FlatParams")]
 pub struct Params {
+    /// The robot: TurtleBot3 Burger drive (Table 1, Eq. 7-9) and its footprint.
+    pub robot: RobotParams,
+    /// The LiDAR (§3): layout, envelope, security zone, noise.
+    pub sensing: SensingParams,
+    /// The conventional impedance law, Eq. (1)-(5), and the security constraint, Eq. (6).
+    pub conventional: ConventionalParams,
+    /// The adaptive law: reference model (Eq. 19), cost (Eq. 27) and gradient descent (Eq. 42).
+    pub adaptive: AdaptiveParams,
+    /// The reference point along the path (§5) and the force-to-wheels law (§5.3).
+    pub tracking: TrackingParams,
+    /// Additions beyond the paper, each off at 0 (or, for the turn commit, at pi or more), which gives the paper's law.
+    pub beyond_paper: BeyondPaperParams,
+    /// What the §7 metrics count: reaching the goal, sign reversals, recovery.
+    pub evaluation: EvaluationParams,
+}
+
+/// The robot: TurtleBot3 Burger drive (Table 1, Eq. 7-9) and its footprint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotParams {
     /// Wheel radius r, m (Table 1).
     pub wheel_radius: f64,
     /// Wheel separation L, m (Table 1).
@@ -27,6 +48,45 @@ pub struct Params {
     pub max_linear_speed: f64,
     /// Maximum angular speed, rad/s.
     pub max_angular_speed: f64,
+    /// Extra clearance added to the footprint when inflating the known map, m.
+    pub inflation_margin: f64,
+}
+
+impl Default for RobotParams {
+    fn default() -> Self {
+        RobotParams {
+            wheel_radius: 0.033,
+            wheel_separation: 0.160,
+            footprint_radius: 0.105,
+            max_linear_speed: 0.22,
+            max_angular_speed: 2.84,
+            inflation_margin: 0.05,
+        }
+    }
+}
+
+/// The LiDAR (§3): layout, envelope, security zone, noise.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SensingParams {
+    /// Sensing envelope R: hits farther away are ignored, m (Table 1).
+    pub sensing_envelope: f64,
+    /// Security zone S: repulsion acts only inside it, m (Table 1).
+    pub security_zone: f64,
+    /// LiDAR layout.
+    pub scan: ScanKind,
+    /// Standard deviation of Gaussian range noise, m (0 = none).
+    pub range_noise_std: f64,
+}
+
+impl Default for SensingParams {
+    fn default() -> Self {
+        SensingParams { sensing_envelope: 2.0, security_zone: 1.0, scan: ScanKind::Paper7, range_noise_std: 0.0 }
+    }
+}
+
+/// The conventional impedance law, Eq. (1)-(5), and the security constraint, Eq. (6).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConventionalParams {
     /// Virtual mass M, kg (Table 1).
     pub virtual_mass: f64,
     /// Stiffness K of the attraction to the path, N/m (Table 1).
@@ -37,16 +97,77 @@ pub struct Params {
     pub obstacle_stiffness: f64,
     /// Repulsion damping D_e on the closing speed, N s/m (Eq. 5).
     pub obstacle_damping: f64,
-    /// Sensing envelope R: hits farther away are ignored, m (Table 1).
-    pub sensing_envelope: f64,
-    /// Security zone S: repulsion acts only inside it, m (Table 1).
-    pub security_zone: f64,
-    /// LiDAR layout.
-    pub scan: ScanKind,
-    /// Standard deviation of Gaussian range noise, m (0 = none).
-    pub range_noise_std: f64,
-    /// Extra clearance added to the footprint when inflating the known map, m.
-    pub inflation_margin: f64,
+    /// Security constraint distance L_block, m (Eq. 6).
+    pub block_distance: f64,
+    /// Half-angle of the sector ahead checked by Eq. (6), rad.
+    pub block_half_angle: f64,
+}
+
+impl Default for ConventionalParams {
+    fn default() -> Self {
+        ConventionalParams {
+            virtual_mass: 1.0,
+            stiffness: 3.0,
+            damping: 4.0,
+            // Chosen so that repulsion inside S dominates attraction, as the
+            // paper asks: one ray 0.4 m from a wall already pushes with
+            // 10 * (1 - 0.4) = 6 N, twice the spring's pull at 1 m (K = 3).
+            obstacle_stiffness: 10.0,
+            obstacle_damping: 2.0,
+            block_distance: 0.155,
+            block_half_angle: std::f64::consts::FRAC_PI_3,
+        }
+    }
+}
+
+/// The adaptive law: reference model (Eq. 19), cost (Eq. 27) and gradient descent (Eq. 42).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AdaptiveParams {
+    /// Adaptation rate eta of the gradient descent (Eq. 42).
+    pub adaptation_rate: f64,
+    /// Weight lambda of the obstacle term of the cost (Eq. 27).
+    pub obstacle_weight: f64,
+    /// Security distance d_sec of the cost (Eq. 27), m.
+    pub security_distance: f64,
+    /// Damping ratio zeta of the reference model (Eq. 19).
+    pub reference_damping_ratio: f64,
+    /// Natural frequency w_n of the reference model, rad/s; 0 means sqrt(K/M).
+    pub reference_natural_frequency: f64,
+    /// Lower bound of the adapted stiffness K.
+    pub stiffness_min: f64,
+    /// Upper bound of the adapted stiffness K.
+    pub stiffness_max: f64,
+    /// Lower bound of the adapted damping D.
+    pub damping_min: f64,
+    /// Upper bound of the adapted damping D.
+    pub damping_max: f64,
+}
+
+impl Default for AdaptiveParams {
+    fn default() -> Self {
+        AdaptiveParams {
+            // eta and lambda (Eq. 42, 27), from a sweep on paper-sim1: eta = 0.5
+            // reached the goal first (50.9 s) with the fewest omega reversals
+            // of the adaptive runs; 2 and 8 drove K, D to their bounds, passed
+            // closer to the box and arrived later (README, "Model"). lambda = 0.05
+            // keeps the obstacle term (up to 7 rays inside R) below the
+            // tracking term, so it cannot flip the gradient's sign.
+            adaptation_rate: 0.5,
+            obstacle_weight: 0.05,
+            security_distance: 1.0,
+            reference_damping_ratio: 1.0,
+            reference_natural_frequency: 0.0,
+            stiffness_min: 0.5,
+            stiffness_max: 20.0,
+            damping_min: 0.5,
+            damping_max: 20.0,
+        }
+    }
+}
+
+/// The reference point along the path (§5) and the force-to-wheels law (§5.3).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrackingParams {
     /// Speed of the reference point along the path, m/s.
     pub nominal_speed: f64,
     /// Deceleration of the reference point into the goal, m/s^2 (0: it stops at once).
@@ -55,12 +176,104 @@ pub struct Params {
     pub lookahead: f64,
     /// Heading gain k_theta of the drive's tracking law, 1/s (§5.3).
     pub heading_gain: f64,
+}
+
+impl Default for TrackingParams {
+    fn default() -> Self {
+        TrackingParams {
+            nominal_speed: 0.15,
+            // "Slow it to zero at the goal" (model.md §5): from 0.15 m/s over
+            // the last 0.22 m, without the force step of a sudden stop.
+            goal_deceleration: 0.05,
+            lookahead: 1.5,
+            heading_gain: 3.0,
+        }
+    }
+}
+
+/// Additions beyond the paper, each off at 0 (or, for the turn commit, at pi or more), which gives the paper's law.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BeyondPaperParams {
     /// Beyond this heading error a turn in progress keeps its direction, rad (>= pi: the plain §5.3 law).
     pub turn_commit_angle: f64,
     /// Commands slower than this do not turn the robot, m/s (0: the plain §5.3 law).
     pub min_tracked_speed: f64,
     /// Symmetry-breaking gain: share of the frontal repulsion turned to the robot's right (0 = the paper's radial repulsion).
     pub keep_right_gain: f64,
+}
+
+impl Default for BeyondPaperParams {
+    fn default() -> Self {
+        BeyondPaperParams {
+            // Two additions to the §5.3 law, for every controller alike; both
+            // can be switched off. Without the first the turn flipped every
+            // step when v_c pointed behind the robot (e crossing +-pi, or rays
+            // sweeping an obstacle's edge); without the second a robot whose
+            // forces balance spun after the noise-level direction of v_c (it
+            // still creeps along v_c, so a slow approach to the goal goes on).
+            turn_commit_angle: 0.6 * std::f64::consts::PI,
+            min_tracked_speed: 0.005,
+            // Beyond the paper (model.md 5.1): at 0 the conventional controller
+            // stalls in front of simulation 1's box; 1 and 2 helped the circle
+            // swap but broke the U-trap's adaptive run; 0.5 serves every preset
+            // it can (README, "Measured").
+            keep_right_gain: 0.5,
+        }
+    }
+}
+
+/// What the §7 metrics count: reaching the goal, sign reversals, recovery.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EvaluationParams {
+    /// Distance to the goal that counts as reached, m (§7).
+    pub goal_tolerance: f64,
+    /// Angular speeds below this do not count as a sign reversal, rad/s (§7).
+    pub omega_dead_band: f64,
+    /// Cross-track error under which the robot counts as back on its path, m (§7).
+    pub recovery_tolerance: f64,
+}
+
+impl Default for EvaluationParams {
+    fn default() -> Self {
+        EvaluationParams { goal_tolerance: 0.1, omega_dead_band: 0.05, recovery_tolerance: 0.05 }
+    }
+}
+
+/// The parameters as scenario files write them: one flat object, every
+/// field optional (defaults fill the rest), unknown names rejected.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlatParams {
+    /// Wheel radius r, m (Table 1).
+    pub wheel_radius: f64,
+    /// Wheel separation L, m (Table 1).
+    pub wheel_separation: f64,
+    /// Footprint radius of the robot disc, m.
+    pub footprint_radius: f64,
+    /// Maximum linear speed, m/s.
+    pub max_linear_speed: f64,
+    /// Maximum angular speed, rad/s.
+    pub max_angular_speed: f64,
+    /// Extra clearance added to the footprint when inflating the known map, m.
+    pub inflation_margin: f64,
+    /// Sensing envelope R: hits farther away are ignored, m (Table 1).
+    pub sensing_envelope: f64,
+    /// Security zone S: repulsion acts only inside it, m (Table 1).
+    pub security_zone: f64,
+    /// LiDAR layout.
+    pub scan: ScanKind,
+    /// Standard deviation of Gaussian range noise, m (0 = none).
+    pub range_noise_std: f64,
+    /// Virtual mass M, kg (Table 1).
+    pub virtual_mass: f64,
+    /// Stiffness K of the attraction to the path, N/m (Table 1).
+    pub stiffness: f64,
+    /// Damping D of the attraction to the path, N s/m (Table 1).
+    pub damping: f64,
+    /// Repulsion stiffness K_e inside the security zone, N/m (Eq. 4).
+    pub obstacle_stiffness: f64,
+    /// Repulsion damping D_e on the closing speed, N s/m (Eq. 5).
+    pub obstacle_damping: f64,
     /// Security constraint distance L_block, m (Eq. 6).
     pub block_distance: f64,
     /// Half-angle of the sector ahead checked by Eq. (6), rad.
@@ -83,6 +296,20 @@ pub struct Params {
     pub damping_min: f64,
     /// Upper bound of the adapted damping D.
     pub damping_max: f64,
+    /// Speed of the reference point along the path, m/s.
+    pub nominal_speed: f64,
+    /// Deceleration of the reference point into the goal, m/s^2 (0: it stops at once).
+    pub goal_deceleration: f64,
+    /// Farthest the reference point may run ahead of the robot's projection, m.
+    pub lookahead: f64,
+    /// Heading gain k_theta of the drive's tracking law, 1/s (§5.3).
+    pub heading_gain: f64,
+    /// Beyond this heading error a turn in progress keeps its direction, rad (>= pi: the plain §5.3 law).
+    pub turn_commit_angle: f64,
+    /// Commands slower than this do not turn the robot, m/s (0: the plain §5.3 law).
+    pub min_tracked_speed: f64,
+    /// Symmetry-breaking gain: share of the frontal repulsion turned to the robot's right (0 = the paper's radial repulsion).
+    pub keep_right_gain: f64,
     /// Distance to the goal that counts as reached, m (§7).
     pub goal_tolerance: f64,
     /// Angular speeds below this do not count as a sign reversal, rad/s (§7).
@@ -91,66 +318,140 @@ pub struct Params {
     pub recovery_tolerance: f64,
 }
 
-impl Default for Params {
+impl Default for FlatParams {
     fn default() -> Self {
+        Params::default().into()
+    }
+}
+
+impl From<FlatParams> for Params {
+    fn from(f: FlatParams) -> Self {
         Params {
-            wheel_radius: 0.033,
-            wheel_separation: 0.160,
-            footprint_radius: 0.105,
-            max_linear_speed: 0.22,
-            max_angular_speed: 2.84,
-            virtual_mass: 1.0,
-            stiffness: 3.0,
-            damping: 4.0,
-            // Chosen so that repulsion inside S dominates attraction, as the
-            // paper asks: one ray 0.4 m from a wall already pushes with
-            // 10 * (1 - 0.4) = 6 N, twice the spring's pull at 1 m (K = 3).
-            obstacle_stiffness: 10.0,
-            obstacle_damping: 2.0,
-            sensing_envelope: 2.0,
-            security_zone: 1.0,
-            scan: ScanKind::Paper7,
-            range_noise_std: 0.0,
-            inflation_margin: 0.05,
-            nominal_speed: 0.15,
-            // "Slow it to zero at the goal" (model.md §5): from 0.15 m/s over
-            // the last 0.22 m, without the force step of a sudden stop.
-            goal_deceleration: 0.05,
-            lookahead: 1.5,
-            heading_gain: 3.0,
-            // Two additions to the §5.3 law, for every controller alike; both
-            // can be switched off. Without the first the turn flipped every
-            // step when v_c pointed behind the robot (e crossing +-pi, or rays
-            // sweeping an obstacle's edge); without the second a robot whose
-            // forces balance spun after the noise-level direction of v_c (it
-            // still creeps along v_c, so a slow approach to the goal goes on).
-            turn_commit_angle: 0.6 * std::f64::consts::PI,
-            min_tracked_speed: 0.005,
-            // Beyond the paper (model.md 5.1): at 0 the conventional controller
-            // stalls in front of simulation 1's box; 1 and 2 helped the circle
-            // swap but broke the U-trap's adaptive run; 0.5 serves every preset
-            // it can (README, "Measured").
-            keep_right_gain: 0.5,
-            block_distance: 0.155,
-            block_half_angle: std::f64::consts::FRAC_PI_3,
-            // eta and lambda (Eq. 42, 27), from a sweep on paper-sim1: eta = 0.5
-            // reached the goal first (50.9 s) with the fewest omega reversals
-            // of the adaptive runs; 2 and 8 drove K, D to their bounds, passed
-            // closer to the box and arrived later (README, "Model"). lambda = 0.05
-            // keeps the obstacle term (up to 7 rays inside R) below the
-            // tracking term, so it cannot flip the gradient's sign.
-            adaptation_rate: 0.5,
-            obstacle_weight: 0.05,
-            security_distance: 1.0,
-            reference_damping_ratio: 1.0,
-            reference_natural_frequency: 0.0,
-            stiffness_min: 0.5,
-            stiffness_max: 20.0,
-            damping_min: 0.5,
-            damping_max: 20.0,
-            goal_tolerance: 0.1,
-            omega_dead_band: 0.05,
-            recovery_tolerance: 0.05,
+            robot: RobotParams {
+                wheel_radius: f.wheel_radius,
+                wheel_separation: f.wheel_separation,
+                footprint_radius: f.footprint_radius,
+                max_linear_speed: f.max_linear_speed,
+                max_angular_speed: f.max_angular_speed,
+                inflation_margin: f.inflation_margin,
+            },
+            sensing: SensingParams {
+                sensing_envelope: f.sensing_envelope,
+                security_zone: f.security_zone,
+                scan: f.scan,
+                range_noise_std: f.range_noise_std,
+            },
+            conventional: ConventionalParams {
+                virtual_mass: f.virtual_mass,
+                stiffness: f.stiffness,
+                damping: f.damping,
+                obstacle_stiffness: f.obstacle_stiffness,
+                obstacle_damping: f.obstacle_damping,
+                block_distance: f.block_distance,
+                block_half_angle: f.block_half_angle,
+            },
+            adaptive: AdaptiveParams {
+                adaptation_rate: f.adaptation_rate,
+                obstacle_weight: f.obstacle_weight,
+                security_distance: f.security_distance,
+                reference_damping_ratio: f.reference_damping_ratio,
+                reference_natural_frequency: f.reference_natural_frequency,
+                stiffness_min: f.stiffness_min,
+                stiffness_max: f.stiffness_max,
+                damping_min: f.damping_min,
+                damping_max: f.damping_max,
+            },
+            tracking: TrackingParams {
+                nominal_speed: f.nominal_speed,
+                goal_deceleration: f.goal_deceleration,
+                lookahead: f.lookahead,
+                heading_gain: f.heading_gain,
+            },
+            beyond_paper: BeyondPaperParams {
+                turn_commit_angle: f.turn_commit_angle,
+                min_tracked_speed: f.min_tracked_speed,
+                keep_right_gain: f.keep_right_gain,
+            },
+            evaluation: EvaluationParams {
+                goal_tolerance: f.goal_tolerance,
+                omega_dead_band: f.omega_dead_band,
+                recovery_tolerance: f.recovery_tolerance,
+            },
+        }
+    }
+}
+
+impl From<Params> for FlatParams {
+    fn from(p: Params) -> Self {
+        let RobotParams {
+            wheel_radius,
+            wheel_separation,
+            footprint_radius,
+            max_linear_speed,
+            max_angular_speed,
+            inflation_margin,
+        } = p.robot;
+        let SensingParams { sensing_envelope, security_zone, scan, range_noise_std } = p.sensing;
+        let ConventionalParams {
+            virtual_mass,
+            stiffness,
+            damping,
+            obstacle_stiffness,
+            obstacle_damping,
+            block_distance,
+            block_half_angle,
+        } = p.conventional;
+        let AdaptiveParams {
+            adaptation_rate,
+            obstacle_weight,
+            security_distance,
+            reference_damping_ratio,
+            reference_natural_frequency,
+            stiffness_min,
+            stiffness_max,
+            damping_min,
+            damping_max,
+        } = p.adaptive;
+        let TrackingParams { nominal_speed, goal_deceleration, lookahead, heading_gain } = p.tracking;
+        let BeyondPaperParams { turn_commit_angle, min_tracked_speed, keep_right_gain } = p.beyond_paper;
+        let EvaluationParams { goal_tolerance, omega_dead_band, recovery_tolerance } = p.evaluation;
+        FlatParams {
+            wheel_radius,
+            wheel_separation,
+            footprint_radius,
+            max_linear_speed,
+            max_angular_speed,
+            inflation_margin,
+            sensing_envelope,
+            security_zone,
+            scan,
+            range_noise_std,
+            virtual_mass,
+            stiffness,
+            damping,
+            obstacle_stiffness,
+            obstacle_damping,
+            block_distance,
+            block_half_angle,
+            adaptation_rate,
+            obstacle_weight,
+            security_distance,
+            reference_damping_ratio,
+            reference_natural_frequency,
+            stiffness_min,
+            stiffness_max,
+            damping_min,
+            damping_max,
+            nominal_speed,
+            goal_deceleration,
+            lookahead,
+            heading_gain,
+            turn_commit_angle,
+            min_tracked_speed,
+            keep_right_gain,
+            goal_tolerance,
+            omega_dead_band,
+            recovery_tolerance,
         }
     }
 }
@@ -168,71 +469,90 @@ pub struct ParamInfo {
     pub max: f64,
     /// True when the minimum itself is excluded.
     pub min_exclusive: bool,
+    /// The group it belongs to (a field of [`Params`]), for the page's panel.
+    pub group: &'static str,
+    /// Reads it.
+    #[serde(skip)]
+    pub get: fn(&Params) -> f64,
+    /// Writes it (unchecked: [`Params::with`] validates).
+    #[serde(skip)]
+    pub set: fn(&mut Params, f64),
 }
 
-const fn info(name: &'static str, label: &'static str, min: f64, max: f64, min_exclusive: bool) -> ParamInfo {
-    ParamInfo { name, label, min, max, min_exclusive }
+/// One [`PARAM_TABLE`] row: `info!(group.field, label, min, max, min_exclusive)`.
+macro_rules! info {
+    ($g:ident . $f:ident, $label:expr, $min:expr, $max:expr, $excl:expr) => {
+        ParamInfo {
+            name: stringify!($f),
+            label: $label,
+            min: $min,
+            max: $max,
+            min_exclusive: $excl,
+            group: stringify!($g),
+            get: |p| p.$g.$f,
+            set: |p, v| p.$g.$f = v,
+        }
+    };
 }
 
 /// The numeric parameters with their accepted ranges (all but `scan`).
 pub const PARAM_TABLE: &[ParamInfo] = &[
-    info("wheel_radius", "wheel radius r (m)", 0.001, 1.0, false),
-    info("wheel_separation", "wheel separation L (m)", 0.01, 2.0, false),
-    info("footprint_radius", "footprint radius (m)", 0.01, 2.0, false),
-    info("max_linear_speed", "max linear speed (m/s)", 0.0, 10.0, true),
-    info("max_angular_speed", "max angular speed (rad/s)", 0.0, 20.0, true),
-    info("virtual_mass", "virtual mass M (kg)", 0.01, 100.0, false),
-    info("stiffness", "stiffness K (N/m)", 0.0, 100.0, true),
-    info("damping", "damping D (N s/m)", 0.0, 100.0, true),
-    info("obstacle_stiffness", "repulsion stiffness K_e (N/m)", 0.0, 1000.0, false),
-    info("obstacle_damping", "repulsion damping D_e (N s/m)", 0.0, 1000.0, false),
-    info("sensing_envelope", "sensing envelope R (m)", 0.0, 10.0, true),
-    info("security_zone", "security zone S (m)", 0.0, 10.0, true),
-    info("range_noise_std", "LiDAR range noise std (m)", 0.0, 1.0, false),
-    info("inflation_margin", "inflation margin (m)", 0.0, 2.0, false),
-    info("nominal_speed", "reference point speed (m/s)", 0.0, 10.0, true),
-    info("goal_deceleration", "reference deceleration at the goal (m/s^2, 0: stop at once)", 0.0, 10.0, false),
-    info("lookahead", "reference look-ahead (m)", 0.0, 20.0, true),
-    info("heading_gain", "heading gain k_theta (1/s)", 0.0, 100.0, true),
-    info("turn_commit_angle", "turn commit angle (rad, >= pi: off)", 0.0, 4.0, false),
-    info("min_tracked_speed", "slowest command that turns (m/s, 0: off)", 0.0, 0.1, false),
-    info("keep_right_gain", "keep-right gain", 0.0, 5.0, false),
-    info("block_distance", "security constraint L_block (m)", 0.0, 5.0, false),
-    info("block_half_angle", "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
-    info("adaptation_rate", "adaptation rate eta", 0.0, 1000.0, false),
-    info("obstacle_weight", "cost obstacle weight lambda", 0.0, 10.0, false),
-    info("security_distance", "cost security distance d_sec (m)", 0.0, 10.0, false),
-    info("reference_damping_ratio", "reference model zeta", 0.0, 10.0, true),
-    info("reference_natural_frequency", "reference model w_n (rad/s, 0 = sqrt(K/M))", 0.0, 100.0, false),
-    info("stiffness_min", "adapted K lower bound", 0.0, 100.0, true),
-    info("stiffness_max", "adapted K upper bound", 0.0, 100.0, true),
-    info("damping_min", "adapted D lower bound", 0.0, 100.0, true),
-    info("damping_max", "adapted D upper bound", 0.0, 100.0, true),
-    info("goal_tolerance", "goal tolerance (m)", 0.0, 10.0, true),
-    info("omega_dead_band", "omega dead band (rad/s)", 0.0, 10.0, false),
-    info("recovery_tolerance", "recovery tolerance (m)", 0.0, 10.0, true),
+    info!(robot.wheel_radius, "wheel radius r (m)", 0.001, 1.0, false),
+    info!(robot.wheel_separation, "wheel separation L (m)", 0.01, 2.0, false),
+    info!(robot.footprint_radius, "footprint radius (m)", 0.01, 2.0, false),
+    info!(robot.max_linear_speed, "max linear speed (m/s)", 0.0, 10.0, true),
+    info!(robot.max_angular_speed, "max angular speed (rad/s)", 0.0, 20.0, true),
+    info!(conventional.virtual_mass, "virtual mass M (kg)", 0.01, 100.0, false),
+    info!(conventional.stiffness, "stiffness K (N/m)", 0.0, 100.0, true),
+    info!(conventional.damping, "damping D (N s/m)", 0.0, 100.0, true),
+    info!(conventional.obstacle_stiffness, "repulsion stiffness K_e (N/m)", 0.0, 1000.0, false),
+    info!(conventional.obstacle_damping, "repulsion damping D_e (N s/m)", 0.0, 1000.0, false),
+    info!(sensing.sensing_envelope, "sensing envelope R (m)", 0.0, 10.0, true),
+    info!(sensing.security_zone, "security zone S (m)", 0.0, 10.0, true),
+    info!(sensing.range_noise_std, "LiDAR range noise std (m)", 0.0, 1.0, false),
+    info!(robot.inflation_margin, "inflation margin (m)", 0.0, 2.0, false),
+    info!(tracking.nominal_speed, "reference point speed (m/s)", 0.0, 10.0, true),
+    info!(tracking.goal_deceleration, "reference deceleration at the goal (m/s^2, 0: stop at once)", 0.0, 10.0, false),
+    info!(tracking.lookahead, "reference look-ahead (m)", 0.0, 20.0, true),
+    info!(tracking.heading_gain, "heading gain k_theta (1/s)", 0.0, 100.0, true),
+    info!(beyond_paper.turn_commit_angle, "turn commit angle (rad, >= pi: off)", 0.0, 4.0, false),
+    info!(beyond_paper.min_tracked_speed, "slowest command that turns (m/s, 0: off)", 0.0, 0.1, false),
+    info!(beyond_paper.keep_right_gain, "keep-right gain", 0.0, 5.0, false),
+    info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
+    info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
+    info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
+    info!(adaptive.obstacle_weight, "cost obstacle weight lambda", 0.0, 10.0, false),
+    info!(adaptive.security_distance, "cost security distance d_sec (m)", 0.0, 10.0, false),
+    info!(adaptive.reference_damping_ratio, "reference model zeta", 0.0, 10.0, true),
+    info!(adaptive.reference_natural_frequency, "reference model w_n (rad/s, 0 = sqrt(K/M))", 0.0, 100.0, false),
+    info!(adaptive.stiffness_min, "adapted K lower bound", 0.0, 100.0, true),
+    info!(adaptive.stiffness_max, "adapted K upper bound", 0.0, 100.0, true),
+    info!(adaptive.damping_min, "adapted D lower bound", 0.0, 100.0, true),
+    info!(adaptive.damping_max, "adapted D upper bound", 0.0, 100.0, true),
+    info!(evaluation.goal_tolerance, "goal tolerance (m)", 0.0, 10.0, true),
+    info!(evaluation.omega_dead_band, "omega dead band (rad/s)", 0.0, 10.0, false),
+    info!(evaluation.recovery_tolerance, "recovery tolerance (m)", 0.0, 10.0, true),
 ];
 
 impl Params {
     /// Checks every value against its range and the cross-field rules; the
     /// message names the field as `params.NAME`.
     pub fn validate(&self) -> Result<(), String> {
-        let v = serde_json::to_value(self).map_err(|e| e.to_string())?;
         for p in PARAM_TABLE {
-            let x = v.get(p.name).and_then(|x| x.as_f64()).unwrap_or(f64::NAN);
+            let x = (p.get)(self);
             let low_ok = if p.min_exclusive { x > p.min } else { x >= p.min };
             if !(x.is_finite() && low_ok && x <= p.max) {
                 let op = if p.min_exclusive { "above" } else { "at least" };
                 return Err(format!("params.{}: {x} is out of range ({op} {} and at most {})", p.name, p.min, p.max));
             }
         }
-        if self.stiffness_min > self.stiffness_max {
+        if self.adaptive.stiffness_min > self.adaptive.stiffness_max {
             return Err("params.stiffness_min: must not exceed stiffness_max".into());
         }
-        if self.damping_min > self.damping_max {
+        if self.adaptive.damping_min > self.adaptive.damping_max {
             return Err("params.damping_min: must not exceed damping_max".into());
         }
-        if self.security_zone > self.sensing_envelope {
+        if self.sensing.security_zone > self.sensing.sensing_envelope {
             return Err("params.security_zone: must not exceed sensing_envelope".into());
         }
         Ok(())
@@ -240,36 +560,40 @@ impl Params {
 
     /// Returns a copy with one parameter set from a typed value (validated).
     pub fn with(&self, name: &str, value: f64) -> Result<Params, String> {
-        if !PARAM_TABLE.iter().any(|p| p.name == name) {
-            return Err(format!("params.{name}: no such parameter"));
+        let info = PARAM_TABLE.iter().find(|p| p.name == name).ok_or(format!("params.{name}: no such parameter"))?;
+        if !value.is_finite() {
+            return Err(format!("params.{name}: {value} is not a finite number"));
         }
-        let mut v = serde_json::to_value(self).map_err(|e| e.to_string())?;
-        let num = serde_json::Number::from_f64(value)
-            .ok_or_else(|| format!("params.{name}: {value} is not a finite number"))?;
-        v[name] = serde_json::Value::Number(num);
-        let p: Params = serde_json::from_value(v).map_err(|e| format!("params.{name}: {e}"))?;
+        let mut p = self.clone();
+        (info.set)(&mut p, value);
         p.validate()?;
         Ok(p)
     }
 
     /// Reads one numeric parameter by name.
     pub fn get(&self, name: &str) -> Option<f64> {
-        serde_json::to_value(self).ok()?.get(name)?.as_f64()
+        PARAM_TABLE.iter().find(|p| p.name == name).map(|p| (p.get)(self))
+    }
+
+    /// The radius by which the known map is inflated for planning: the
+    /// footprint plus the margin (§4).
+    pub fn inflation_radius(&self) -> f64 {
+        self.robot.footprint_radius + self.robot.inflation_margin
     }
 
     /// Largest wheel speed, rad/s: enough for both the top linear speed and
     /// turning in place at the top angular speed (Eq. 7-9).
     pub fn max_wheel_speed(&self) -> f64 {
-        (self.max_linear_speed / self.wheel_radius)
-            .max(self.max_angular_speed * self.wheel_separation / (2.0 * self.wheel_radius))
+        (self.robot.max_linear_speed / self.robot.wheel_radius)
+            .max(self.robot.max_angular_speed * self.robot.wheel_separation / (2.0 * self.robot.wheel_radius))
     }
 
     /// Natural frequency of the reference model (Eq. 19): w_n, or sqrt(K/M) when 0.
     pub fn reference_omega(&self) -> f64 {
-        if self.reference_natural_frequency > 0.0 {
-            self.reference_natural_frequency
+        if self.adaptive.reference_natural_frequency > 0.0 {
+            self.adaptive.reference_natural_frequency
         } else {
-            libm::sqrt(self.stiffness / self.virtual_mass)
+            libm::sqrt(self.conventional.stiffness / self.conventional.virtual_mass)
         }
     }
 }
@@ -292,6 +616,6 @@ mod tests {
         let p = Params::default();
         assert!(p.with("stiffness", -1.0).unwrap_err().contains("params.stiffness"));
         assert!(p.with("nope", 1.0).unwrap_err().contains("no such parameter"));
-        assert_eq!(p.with("stiffness", 5.0).unwrap().stiffness, 5.0);
+        assert_eq!(p.with("stiffness", 5.0).unwrap().conventional.stiffness, 5.0);
     }
 }

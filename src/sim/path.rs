@@ -111,10 +111,6 @@ impl Path {
         }
         best
     }
-    /// Distance from `p` to the whole path.
-    pub fn distance(&self, p: DVec2) -> f64 {
-        self.project(p, 0.0, self.length()).1
-    }
 }
 
 /// How far (m) the robot's projection onto the path may move in one step.

@@ -79,7 +79,7 @@ struct StaticMaps {
 impl StaticMaps {
     fn new(sc: &Scenario) -> StaticMaps {
         let p = &sc.file.params;
-        let inflation = p.footprint_radius + p.inflation_margin;
+        let inflation = p.inflation_radius();
         let known = sc.known.clone();
         let inflated = known.inflate(inflation);
         let mut truth = known.clone();
@@ -94,7 +94,7 @@ impl StaticMaps {
     /// True when these maps are the ones `sc` would give.
     fn fits(&self, sc: &Scenario) -> bool {
         let p = &sc.file.params;
-        self.inflation == p.footprint_radius + p.inflation_margin
+        self.inflation == p.inflation_radius()
             && self.unknown.len() == sc.file.unknown_obstacles.len()
             && self.unknown.iter().zip(&sc.file.unknown_obstacles).all(|(a, b)| *a == b.bbox)
             && self.known == sc.known
@@ -197,7 +197,7 @@ impl World {
                 }
             })
             .collect();
-        let angles = scan_angles(params.scan);
+        let angles = scan_angles(params.sensing.scan);
         World {
             params,
             maps,
@@ -253,17 +253,18 @@ impl World {
                 continue;
             }
             let ahead = back * (1.0 / back.length());
-            let Some(d) = crate::sim::lidar::cast_grid(&self.maps.truth, r.goal, ahead, p.security_zone) else {
+            let Some(d) = crate::sim::lidar::cast_grid(&self.maps.truth, r.goal, ahead, p.sensing.security_zone) else {
                 continue;
             };
-            let w = crate::sim::lidar::ray_weight(p.scan);
-            let gap = w * p.obstacle_stiffness * (p.security_zone - d) / (p.stiffness + w * p.obstacle_stiffness);
-            if gap >= p.goal_tolerance {
+            let w = crate::sim::lidar::ray_weight(p.sensing.scan);
+            let gap = w * p.conventional.obstacle_stiffness * (p.sensing.security_zone - d)
+                / (p.conventional.stiffness + w * p.conventional.obstacle_stiffness);
+            if gap >= p.evaluation.goal_tolerance {
                 out.push((
                     i,
                     format!(
                         "a wall {d:.2} m beyond the goal, inside the {:.1} m security zone, may hold the robot about {gap:.2} m short (move the goal into the open, or lower security_zone)",
-                        p.security_zone
+                        p.sensing.security_zone
                     ),
                 ));
             }
@@ -283,7 +284,7 @@ impl World {
             .iter()
             .map(|r| Disc {
                 center: r.pose.position,
-                radius: self.params.footprint_radius,
+                radius: self.params.robot.footprint_radius,
                 velocity: DVec2::from_angle(r.pose.theta) * r.cmd.v,
             })
             .collect();
@@ -305,7 +306,7 @@ impl World {
         let (cx, cy) = cell(g, p);
         let approx =
             if g.contains_cell(cx, cy) { self.maps.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
-        let fp = self.params.footprint_radius;
+        let fp = self.params.robot.footprint_radius;
         // Far from everything: the centre-to-centre distance less a cell is a
         // close enough lower bound, and no search is needed.
         if approx - res > fp + 0.5 {
@@ -353,15 +354,15 @@ impl World {
             }
             // Sensing (§3).
             cast_scan(&self.maps.truth, &discs, Some(i), pose, (&self.angles, limits), &mut r.scan);
-            if p.range_noise_std > 0.0 {
+            if p.sensing.range_noise_std > 0.0 {
                 for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
-                    let noisy = *d + p.range_noise_std * self.rng.gaussian();
+                    let noisy = *d + p.sensing.range_noise_std * self.rng.gaussian();
                     // A reading pushed outside the sensor's range is no reading.
                     *d = if noisy < limits.0 || noisy > limits.1 { f64::INFINITY } else { noisy.max(0.0) };
                 }
             }
             // Reference point (§5) and the controller's x_d, xdot_d.
-            let motion = (p.nominal_speed, p.lookahead, p.goal_deceleration);
+            let motion = (p.tracking.nominal_speed, p.tracking.lookahead, p.tracking.goal_deceleration);
             r.ref_state = r.reference.advance(path, pose.position, motion, dt);
             let (x_d, xdot_d) = match r.controller {
                 ControllerKind::GoalAttracted => (r.goal, DVec2::ZERO),
@@ -374,15 +375,12 @@ impl World {
             // M xddot = U + V, Eq. (1)-(5), integrated into v_c (§5.3).
             let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
             let v = repulsion(&p, pose.theta, &r.scan, r.v_c);
-            r.v_c = (r.v_c + (u + v) * (dt / p.virtual_mass)).clamp_length_max(p.max_linear_speed);
+            r.v_c = (r.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
             // Security constraint, Eq. (6): hold position while something is
             // closer than L_block in the sector ahead.
-            r.held = r
-                .scan
-                .angles
-                .iter()
-                .zip(&r.scan.ranges)
-                .any(|(&a, &dist)| a.abs() <= p.block_half_angle + 1e-12 && dist <= p.block_distance);
+            r.held = r.scan.angles.iter().zip(&r.scan.ranges).any(|(&a, &dist)| {
+                a.abs() <= p.conventional.block_half_angle + 1e-12 && dist <= p.conventional.block_distance
+            });
             r.cmd = track(&p, r.v_c, pose.theta, !r.held, r.cmd.w);
             next.push(integrate(pose, &r.cmd, dt));
         }
@@ -391,7 +389,7 @@ impl World {
         let t = self.time;
         let obstacles: Vec<(DVec2, f64)> = self.dynamic.iter().map(|d| (d.position(t), d.radius)).collect();
         let record = self.telemetry_every > 0 && self.steps.is_multiple_of(self.telemetry_every as u64);
-        let fp = p.footprint_radius;
+        let fp = p.robot.footprint_radius;
         let near = DiscSet::new(
             next.iter().map(|q| Disc { center: q.position, radius: fp, velocity: DVec2::ZERO }).collect(),
             2.0 * fp + 0.5,
@@ -416,8 +414,13 @@ impl World {
             let nearest = r.nearest();
             let sample =
                 StepSample { t, dt, moved, cross_track: r.ref_state.cross_track, clearance, nearest, w: r.cmd.w };
-            r.metrics.add(&sample, p.security_zone, p.omega_dead_band, p.recovery_tolerance);
-            if q.position.distance(r.goal) < p.goal_tolerance {
+            r.metrics.add(
+                &sample,
+                p.sensing.security_zone,
+                p.evaluation.omega_dead_band,
+                p.evaluation.recovery_tolerance,
+            );
+            if q.position.distance(r.goal) < p.evaluation.goal_tolerance {
                 r.reached = true;
                 r.metrics.time_to_goal = Some(t);
             }

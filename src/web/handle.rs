@@ -377,13 +377,13 @@ impl Playground {
 
     /// The LiDAR ray angles relative to the heading (a copy).
     pub fn ray_angles(&self) -> Vec<f64> {
-        crate::sim::lidar::scan_angles(self.world.params.scan)
+        crate::sim::lidar::scan_angles(self.world.params.sensing.scan)
     }
 
     /// Latest ranges, `ray_angles().length` per robot (Infinity = no hit
     /// within the envelope, NaN = not scanned yet). A view: invalid after the next call.
     pub fn scans(&mut self) -> Float64Array {
-        let n = crate::sim::lidar::scan_angles(self.world.params.scan).len();
+        let n = crate::sim::lidar::scan_angles(self.world.params.sensing.scan).len();
         self.scan_buf.clear();
         for r in &self.world.robots {
             if r.scan.ranges.len() == n {
