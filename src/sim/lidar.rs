@@ -109,7 +109,9 @@ pub struct Disc {
 }
 
 /// The discs of one instant, bucketed on a coarse grid so a ray only tests
-/// the discs near its origin.
+/// the discs near its origin. The buckets are a counting sort (one index
+/// array and each bucket's start), and [`DiscSet::rebuild`] reuses them, so a
+/// world that rebuilds its set every step allocates nothing once running.
 #[derive(Clone, Debug, Default)]
 pub struct DiscSet {
     /// All discs; robots first (index = robot index), then dynamic obstacles.
@@ -118,41 +120,88 @@ pub struct DiscSet {
     min: DVec2,
     cols: usize,
     rows: usize,
-    buckets: Vec<Vec<u32>>,
+    /// Bucket b holds `items[starts[b]..starts[b + 1]]`.
+    starts: Vec<u32>,
+    items: Vec<u32>,
 }
 
 impl DiscSet {
     /// Buckets `discs` for queries of radius up to `reach` metres.
     pub fn new(discs: Vec<Disc>, reach: f64) -> DiscSet {
-        let cell = reach.max(0.25);
-        let mut set = DiscSet { discs, cell, ..Default::default() };
-        if set.discs.is_empty() {
-            return set;
+        let mut set = DiscSet { discs, ..Default::default() };
+        set.bucket(reach);
+        set
+    }
+
+    /// Replaces the discs with `discs` and buckets them for `reach`, reusing
+    /// the set's memory.
+    pub fn rebuild(&mut self, discs: impl IntoIterator<Item = Disc>, reach: f64) {
+        self.discs.clear();
+        self.discs.extend(discs);
+        self.bucket(reach);
+    }
+
+    fn bucket(&mut self, reach: f64) {
+        self.cell = reach.max(0.25);
+        self.starts.clear();
+        self.items.clear();
+        if self.discs.is_empty() {
+            (self.cols, self.rows) = (0, 0);
+            return;
         }
         let (mut lo, mut hi) =
             (DVec2::new(f64::INFINITY, f64::INFINITY), DVec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
-        for d in &set.discs {
-            lo = DVec2::new(lo.x.min(d.center.x), lo.y.min(d.center.y));
-            hi = DVec2::new(hi.x.max(d.center.x), hi.y.max(d.center.y));
+        for d in &self.discs {
+            lo = lo.min(d.center);
+            hi = hi.max(d.center);
         }
-        // At most 1024 buckets a side, whatever the spread (far waypoints).
-        let cols = ((hi.x - lo.x) / cell).clamp(0.0, 1023.0) as usize + 1;
-        let rows = ((hi.y - lo.y) / cell).clamp(0.0, 1023.0) as usize + 1;
-        set.min = lo;
-        set.cols = cols;
-        set.rows = rows;
-        set.buckets = vec![Vec::new(); cols * rows];
-        for (i, d) in set.discs.iter().enumerate() {
-            let b = set.bucket_of(d.center);
-            set.buckets[b.1 * cols + b.0].push(i as u32);
+        // At most 4 buckets a disc (and 64 more): a sparse, far-spread set gets
+        // wider buckets instead of more of them. Wider buckets only add
+        // candidates, and the bucket count stays put over a run, so the
+        // buffers stop growing after the first step.
+        let spread = hi - lo;
+        let limit = (4 * self.discs.len() + 64) as f64;
+        let fine = (spread.x / self.cell + 1.0) * (spread.y / self.cell + 1.0);
+        if fine > limit {
+            self.cell *= libm::sqrt(fine / limit);
         }
-        set
+        self.cols = (spread.x / self.cell).clamp(0.0, 1023.0) as usize + 1;
+        self.rows = (spread.y / self.cell).clamp(0.0, 1023.0) as usize + 1;
+        self.min = lo;
+        let n = self.cols * self.rows;
+        // Room for the most buckets this many discs may get, once.
+        self.starts.reserve((limit as usize + 1).max(n + 1));
+        // Count per bucket, turn the counts into starts, then place each disc.
+        self.starts.resize(n + 1, 0);
+        for i in 0..self.discs.len() {
+            let b = self.bucket_index(self.discs[i].center);
+            self.starts[b + 1] += 1;
+        }
+        for b in 0..n {
+            self.starts[b + 1] += self.starts[b];
+        }
+        self.items.resize(self.discs.len(), 0);
+        for i in 0..self.discs.len() {
+            let b = self.bucket_index(self.discs[i].center);
+            // starts[b] serves as bucket b's fill cursor here; it is shifted back below.
+            self.items[self.starts[b] as usize] = i as u32;
+            self.starts[b] += 1;
+        }
+        for b in (1..=n).rev() {
+            self.starts[b] = self.starts[b - 1];
+        }
+        self.starts[0] = 0;
     }
 
     fn bucket_of(&self, p: DVec2) -> (usize, usize) {
         let bx = ((p.x - self.min.x) / self.cell).max(0.0) as usize;
         let by = ((p.y - self.min.y) / self.cell).max(0.0) as usize;
         (bx.min(self.cols - 1), by.min(self.rows - 1))
+    }
+
+    fn bucket_index(&self, p: DVec2) -> usize {
+        let (bx, by) = self.bucket_of(p);
+        by * self.cols + bx
     }
 
     /// Calls `f` with the index of every disc whose centre may lie within
@@ -166,10 +215,11 @@ impl DiscSet {
         let lo = self.bucket_of(p - DVec2::new(self.cell * 1.5, self.cell * 1.5));
         let hi = self.bucket_of(p + DVec2::new(self.cell * 1.5, self.cell * 1.5));
         for by in lo.1..=hi.1 {
-            for bx in lo.0..=hi.0 {
-                for &i in &self.buckets[by * self.cols + bx] {
-                    f(i as usize);
-                }
+            let row = by * self.cols;
+            // The buckets of one row are contiguous in `items`.
+            let (a, b) = (self.starts[row + lo.0] as usize, self.starts[row + hi.0 + 1] as usize);
+            for &i in &self.items[a..b] {
+                f(i as usize);
             }
         }
     }
@@ -188,6 +238,7 @@ pub struct Scan {
 
 /// Casts every ray (`rays` = angles and range limits) from `pose`, skipping
 /// disc `own` (the robot itself). Noise, if any, is added by the caller.
+/// A convenience over [`RayCaster::cast`] with a caster of its own.
 pub fn cast_scan(
     truth: &Grid,
     discs: &DiscSet,
@@ -196,37 +247,61 @@ pub fn cast_scan(
     rays: (&[f64], (f64, f64)),
     scan: &mut Scan,
 ) {
-    let (position, theta) = (pose.position, pose.theta);
-    let (angles, limits) = rays;
-    scan.angles.clear();
-    scan.ranges.clear();
-    scan.hit_velocity.clear();
-    let mut near: Vec<usize> = Vec::new();
-    discs.near(position, |i| {
-        if Some(i) != own {
-            near.push(i)
-        }
-    });
-    for &a in angles {
-        let dir = DVec2::from_angle(theta + a);
-        let mut best = cast_grid(truth, position, dir, limits.1).unwrap_or(f64::INFINITY);
-        let mut vel = DVec2::ZERO;
-        for &i in &near {
-            let d = &discs.discs[i];
-            if let Some(t) = ray_disc(position, dir, d.center, d.radius) {
-                if t < best {
-                    best = t;
-                    vel = d.velocity;
+    RayCaster::default().cast(truth, discs, own, pose, rays, scan);
+}
+
+/// Casts scans with a scratch list it keeps, so that casting allocates
+/// nothing once warmed up.
+#[derive(Clone, Debug, Default)]
+pub struct RayCaster {
+    near: Vec<usize>,
+}
+
+impl RayCaster {
+    /// As [`cast_scan`]: every ray of `rays` from `pose` against the static
+    /// world `truth` and the discs near the robot but its own.
+    pub fn cast(
+        &mut self,
+        truth: &Grid,
+        discs: &DiscSet,
+        own: Option<usize>,
+        pose: crate::sim::kinematics::Pose,
+        rays: (&[f64], (f64, f64)),
+        scan: &mut Scan,
+    ) {
+        let (position, theta) = (pose.position, pose.theta);
+        let (angles, limits) = rays;
+        scan.angles.clear();
+        scan.ranges.clear();
+        scan.hit_velocity.clear();
+        let near = &mut self.near;
+        near.clear();
+        discs.near(position, |i| {
+            if Some(i) != own {
+                near.push(i)
+            }
+        });
+        for &a in angles {
+            let dir = DVec2::from_angle(theta + a);
+            let mut best = cast_grid(truth, position, dir, limits.1).unwrap_or(f64::INFINITY);
+            let mut vel = DVec2::ZERO;
+            for &i in near.iter() {
+                let d = &discs.discs[i];
+                if let Some(t) = ray_disc(position, dir, d.center, d.radius) {
+                    if t < best {
+                        best = t;
+                        vel = d.velocity;
+                    }
                 }
             }
+            if best > limits.1 || best < limits.0 {
+                best = f64::INFINITY;
+                vel = DVec2::ZERO;
+            }
+            scan.angles.push(a);
+            scan.ranges.push(best);
+            scan.hit_velocity.push(vel);
         }
-        if best > limits.1 || best < limits.0 {
-            best = f64::INFINITY;
-            vel = DVec2::ZERO;
-        }
-        scan.angles.push(a);
-        scan.ranges.push(best);
-        scan.hit_velocity.push(vel);
     }
 }
 

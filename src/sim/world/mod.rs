@@ -1,20 +1,26 @@
 //! The world: owns all state (maps, obstacles, robots, clock, RNG) and
 //! advances it with `step(dt)`; deterministic for a given scenario and seed.
 
+mod maps;
+mod step;
+
+pub use maps::plan_path;
+
 use crate::formats::scenario::Scenario;
 use crate::sim::astar::{AStar, PlanError};
-use crate::sim::controller::{attraction, repulsion, Adaptation, ControllerKind};
-use crate::sim::geometry::point_box_distance;
+use crate::sim::controller::{Adaptation, ControllerKind};
 use crate::sim::grid::Grid;
-use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
-use crate::sim::lidar::{cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
-use crate::sim::metrics::{MetricsAcc, RobotReport, StepSample, TelemetryRow};
+use crate::sim::kinematics::{DriveCommand, Pose};
+use crate::sim::lidar::{scan_angles, Scan};
+use crate::sim::metrics::{MetricsAcc, RobotReport, TelemetryRow};
 use crate::sim::obstacles::DynamicObstacle;
 use crate::sim::params::Params;
 use crate::sim::path::{Path, Reference, ReferenceState};
 use crate::sim::rng::Rng;
 use glam::DVec2;
+use maps::StaticMaps;
 use std::sync::Arc;
+use step::Scratch;
 
 /// One simulated robot: its plan, controller state, sensing and metrics.
 #[derive(Clone, Debug)]
@@ -64,43 +70,6 @@ impl Robot {
     }
 }
 
-/// The static maps a world derives from its scenario; worlds rebuilt after
-/// an edit that left the map alone share them instead of recomputing them.
-#[derive(Debug)]
-struct StaticMaps {
-    known: Grid,
-    inflated: Grid,
-    truth: Grid,
-    truth_distance: Vec<f64>,
-    inflation: f64,
-    unknown: Vec<[f64; 4]>,
-}
-
-impl StaticMaps {
-    fn new(sc: &Scenario) -> StaticMaps {
-        let p = &sc.file.params;
-        let inflation = p.inflation_radius();
-        let known = sc.known.clone();
-        let inflated = known.inflate(inflation);
-        let mut truth = known.clone();
-        let unknown: Vec<[f64; 4]> = sc.file.unknown_obstacles.iter().map(|o| o.bbox).collect();
-        for b in &unknown {
-            truth.fill_box(b[0], b[1], b[2], b[3]);
-        }
-        let truth_distance = truth.distance_transform();
-        StaticMaps { known, inflated, truth, truth_distance, inflation, unknown }
-    }
-
-    /// True when these maps are the ones `sc` would give.
-    fn fits(&self, sc: &Scenario) -> bool {
-        let p = &sc.file.params;
-        self.inflation == p.inflation_radius()
-            && self.unknown.len() == sc.file.unknown_obstacles.len()
-            && self.unknown.iter().zip(&sc.file.unknown_obstacles).all(|(a, b)| *a == b.bbox)
-            && self.known == sc.known
-    }
-}
-
 /// The simulated world.
 #[derive(Clone, Debug)]
 pub struct World {
@@ -117,11 +86,7 @@ pub struct World {
     angles: Vec<f64>,
     /// Record a telemetry row every this many steps (0 = never).
     pub telemetry_every: u32,
-}
-
-/// The cell coordinates of world point `p` on `g`.
-fn cell(g: &Grid, p: DVec2) -> (i64, i64) {
-    g.cell_of(p)
+    scratch: Scratch,
 }
 
 impl World {
@@ -208,6 +173,7 @@ impl World {
             rng: Rng::new(f.sim.seed),
             angles,
             telemetry_every: 1,
+            scratch: Scratch::default(),
         }
     }
 
@@ -277,173 +243,6 @@ impl World {
         self.robots.iter().all(|r| r.reached || r.path.is_none())
     }
 
-    /// The discs rays can hit at the current instant: robots first, then dynamic obstacles.
-    pub fn discs(&self) -> Vec<Disc> {
-        let mut v: Vec<Disc> = self
-            .robots
-            .iter()
-            .map(|r| Disc {
-                center: r.pose.position,
-                radius: self.params.robot.footprint_radius,
-                velocity: DVec2::from_angle(r.pose.theta) * r.cmd.v,
-            })
-            .collect();
-        v.extend(self.dynamic.iter().map(|d| Disc {
-            center: d.position(self.time),
-            radius: d.radius,
-            velocity: d.velocity(self.time),
-        }));
-        v
-    }
-
-    /// Clearance of a robot disc at `p` to the true static world, m: the exact
-    /// distance to the nearest blocked cell or the map border, minus the footprint.
-    fn wall_clearance(&self, p: DVec2) -> f64 {
-        let g = &self.maps.truth;
-        let res = g.resolution();
-        let (o, e) = (g.origin(), g.extent());
-        let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
-        let (cx, cy) = cell(g, p);
-        let approx =
-            if g.contains_cell(cx, cy) { self.maps.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
-        let fp = self.params.robot.footprint_radius;
-        // Far from everything: the centre-to-centre distance less a cell is a
-        // close enough lower bound, and no search is needed.
-        if approx - res > fp + 0.5 {
-            return (approx - res).min(border) - fp;
-        }
-        let wanted = libm::ceil(approx / res) as i64 + 2;
-        let r = wanted.min(64);
-        // A window cut short may miss the nearest cell: the transform's lower bound stands in.
-        let mut best = if wanted > r { border.min(approx - std::f64::consts::SQRT_2 * res) } else { border };
-        for gy in cy - r..=cy + r {
-            for gx in cx - r..=cx + r {
-                if g.contains_cell(gx, gy) && g.blocked(gx, gy) {
-                    let c0 = g.cell_center(gx, gy) - DVec2::new(res / 2.0, res / 2.0);
-                    best = best.min(point_box_distance(p, c0.x, c0.y, c0.x + res, c0.y + res));
-                }
-            }
-        }
-        best - fp
-    }
-
-    /// Advances the world by `dt` seconds: every robot senses the world as it
-    /// was at the start of the step, then all move at once.
-    pub fn step(&mut self, dt: f64) {
-        if !(dt.is_finite() && dt > 0.0) {
-            return;
-        }
-        let p = self.params.clone();
-        let limits = range_limits(&p);
-        let all = self.discs();
-        let widest = all.iter().map(|d| d.radius).fold(0.0, f64::max);
-        let discs = DiscSet::new(all, limits.1 + widest);
-        let mut next: Vec<Pose> = Vec::with_capacity(self.robots.len());
-        for i in 0..self.robots.len() {
-            let pose = self.robots[i].pose;
-            let r = &mut self.robots[i];
-            let Some(path) = r.path.as_ref() else {
-                next.push(pose);
-                continue;
-            };
-            if r.reached {
-                r.cmd = DriveCommand::default();
-                r.v_c = DVec2::ZERO;
-                next.push(pose);
-                continue;
-            }
-            // Sensing (§3).
-            cast_scan(&self.maps.truth, &discs, Some(i), pose, (&self.angles, limits), &mut r.scan);
-            if p.sensing.range_noise_std > 0.0 {
-                for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
-                    let noisy = *d + p.sensing.range_noise_std * self.rng.gaussian();
-                    // A reading pushed outside the sensor's range is no reading.
-                    *d = if noisy < limits.0 || noisy > limits.1 { f64::INFINITY } else { noisy.max(0.0) };
-                }
-            }
-            // Reference point (§5) and the controller's x_d, xdot_d.
-            let motion = (p.tracking.nominal_speed, p.tracking.lookahead, p.tracking.goal_deceleration);
-            r.ref_state = r.reference.advance(path, pose.position, motion, dt);
-            let (x_d, xdot_d) = match r.controller {
-                ControllerKind::GoalAttracted => (r.goal, DVec2::ZERO),
-                _ => (r.ref_state.position, r.ref_state.velocity),
-            };
-            if r.controller == ControllerKind::Adaptive {
-                r.adaptation.update(&p, pose.position, r.v_c, (x_d, xdot_d), &r.scan, dt);
-            }
-            let (k, d) = r.gains();
-            // M xddot = U + V, Eq. (1)-(5), integrated into v_c (§5.3).
-            let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
-            let v = repulsion(&p, pose.theta, &r.scan, r.v_c);
-            r.v_c = (r.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
-            // Security constraint, Eq. (6): hold position while something is
-            // closer than L_block in the sector ahead.
-            r.held = r.scan.angles.iter().zip(&r.scan.ranges).any(|(&a, &dist)| {
-                a.abs() <= p.conventional.block_half_angle + 1e-12 && dist <= p.conventional.block_distance
-            });
-            r.cmd = track(&p, r.v_c, pose.theta, !r.held, r.cmd.w);
-            next.push(integrate(pose, &r.cmd, dt));
-        }
-        self.time += dt;
-        self.steps += 1;
-        let t = self.time;
-        let obstacles: Vec<(DVec2, f64)> = self.dynamic.iter().map(|d| (d.position(t), d.radius)).collect();
-        let record = self.telemetry_every > 0 && self.steps.is_multiple_of(self.telemetry_every as u64);
-        let fp = p.robot.footprint_radius;
-        let near = DiscSet::new(
-            next.iter().map(|q| Disc { center: q.position, radius: fp, velocity: DVec2::ZERO }).collect(),
-            2.0 * fp + 0.5,
-        );
-        for i in 0..self.robots.len() {
-            let q = next[i];
-            if self.robots[i].path.is_none() || self.robots[i].reached {
-                continue;
-            }
-            let mut clearance = self.wall_clearance(q.position);
-            for &(c, rad) in &obstacles {
-                clearance = clearance.min(q.position.distance(c) - rad - fp);
-            }
-            near.near(q.position, |j| {
-                if j != i {
-                    clearance = clearance.min(q.position.distance(next[j].position) - 2.0 * fp);
-                }
-            });
-            let r = &mut self.robots[i];
-            let moved = q.position.distance(r.pose.position);
-            r.pose = q;
-            let nearest = r.nearest();
-            let sample =
-                StepSample { t, dt, moved, cross_track: r.ref_state.cross_track, clearance, nearest, w: r.cmd.w };
-            r.metrics.add(
-                &sample,
-                p.sensing.security_zone,
-                p.evaluation.omega_dead_band,
-                p.evaluation.recovery_tolerance,
-            );
-            if q.position.distance(r.goal) < p.evaluation.goal_tolerance {
-                r.reached = true;
-                r.metrics.time_to_goal = Some(t);
-            }
-            if record {
-                r.telemetry.push(TelemetryRow {
-                    t,
-                    x: q.position.x,
-                    y: q.position.y,
-                    theta: q.theta,
-                    v: r.cmd.v,
-                    w: r.cmd.w,
-                    wheel_right: r.cmd.wheel_right,
-                    wheel_left: r.cmd.wheel_left,
-                    k: r.adaptation.k,
-                    d: r.adaptation.d,
-                    j: r.adaptation.cost,
-                    cross_track: r.ref_state.cross_track,
-                    nearest,
-                });
-            }
-        }
-    }
-
     /// Runs until every robot is at its goal or `duration` seconds have passed.
     pub fn run(&mut self, dt: f64, duration: f64) {
         while !self.finished(dt, duration) {
@@ -487,29 +286,4 @@ impl World {
             })
             .collect()
     }
-}
-
-/// Plans a path in metres on the inflated map: A* between the cells of
-/// `start` and `goal`, through cell centres, with the exact start and goal at
-/// its ends.
-pub fn plan_path(astar: &mut AStar, inflated: &Grid, start: DVec2, goal: DVec2) -> Result<Path, PlanError> {
-    if !inflated.contains(start) {
-        return Err(PlanError::StartOffMap);
-    }
-    if !inflated.contains(goal) {
-        return Err(PlanError::GoalOffMap);
-    }
-    let plan = astar.plan(inflated, cell(inflated, start), cell(inflated, goal))?;
-    let mut pts = Vec::with_capacity(plan.cells.len() + 2);
-    pts.push(start);
-    let n = plan.cells.len();
-    for (k, &(gx, gy)) in plan.cells.iter().enumerate() {
-        // The first and last cell centres are replaced by the exact points.
-        if k == 0 || k + 1 == n {
-            continue;
-        }
-        pts.push(inflated.cell_center(gx, gy));
-    }
-    pts.push(goal);
-    Ok(Path::new(pts))
 }

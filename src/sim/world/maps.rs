@@ -1,0 +1,103 @@
+//! The static maps a world derives from its scenario (known, inflated, true
+//! world and its distance transform), the exact wall clearance of a robot
+//! disc, and planning a path on the inflated map (§4).
+
+use crate::formats::scenario::Scenario;
+use crate::sim::astar::{AStar, PlanError};
+use crate::sim::geometry::point_box_distance;
+use crate::sim::grid::Grid;
+use crate::sim::path::Path;
+use glam::DVec2;
+
+/// The static maps a world derives from its scenario; worlds rebuilt after
+/// an edit that left the map alone share them instead of recomputing them.
+#[derive(Debug)]
+pub(super) struct StaticMaps {
+    pub(super) known: Grid,
+    pub(super) inflated: Grid,
+    pub(super) truth: Grid,
+    truth_distance: Vec<f64>,
+    inflation: f64,
+    unknown: Vec<[f64; 4]>,
+}
+
+impl StaticMaps {
+    pub(super) fn new(sc: &Scenario) -> StaticMaps {
+        let p = &sc.file.params;
+        let inflation = p.inflation_radius();
+        let known = sc.known.clone();
+        let inflated = known.inflate(inflation);
+        let mut truth = known.clone();
+        let unknown: Vec<[f64; 4]> = sc.file.unknown_obstacles.iter().map(|o| o.bbox).collect();
+        for b in &unknown {
+            truth.fill_box(b[0], b[1], b[2], b[3]);
+        }
+        let truth_distance = truth.distance_transform();
+        StaticMaps { known, inflated, truth, truth_distance, inflation, unknown }
+    }
+
+    /// True when these maps are the ones `sc` would give.
+    pub(super) fn fits(&self, sc: &Scenario) -> bool {
+        let p = &sc.file.params;
+        self.inflation == p.inflation_radius()
+            && self.unknown.len() == sc.file.unknown_obstacles.len()
+            && self.unknown.iter().zip(&sc.file.unknown_obstacles).all(|(a, b)| *a == b.bbox)
+            && self.known == sc.known
+    }
+
+    /// Clearance of a robot disc at `p` to the true static world, m: the exact
+    /// distance to the nearest blocked cell or the map border, minus the footprint.
+    pub(super) fn wall_clearance(&self, p: DVec2, footprint: f64) -> f64 {
+        let g = &self.truth;
+        let res = g.resolution();
+        let (o, e) = (g.origin(), g.extent());
+        let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
+        let (cx, cy) = g.cell_of(p);
+        let approx =
+            if g.contains_cell(cx, cy) { self.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
+        let fp = footprint;
+        // Far from everything: the centre-to-centre distance less a cell is a
+        // close enough lower bound, and no search is needed.
+        if approx - res > fp + 0.5 {
+            return (approx - res).min(border) - fp;
+        }
+        let wanted = libm::ceil(approx / res) as i64 + 2;
+        let r = wanted.min(64);
+        // A window cut short may miss the nearest cell: the transform's lower bound stands in.
+        let mut best = if wanted > r { border.min(approx - std::f64::consts::SQRT_2 * res) } else { border };
+        for gy in cy - r..=cy + r {
+            for gx in cx - r..=cx + r {
+                if g.contains_cell(gx, gy) && g.blocked(gx, gy) {
+                    let c0 = g.cell_center(gx, gy) - DVec2::new(res / 2.0, res / 2.0);
+                    best = best.min(point_box_distance(p, c0.x, c0.y, c0.x + res, c0.y + res));
+                }
+            }
+        }
+        best - fp
+    }
+}
+
+/// Plans a path in metres on the inflated map: A* between the cells of
+/// `start` and `goal`, through cell centres, with the exact start and goal at
+/// its ends.
+pub fn plan_path(astar: &mut AStar, inflated: &Grid, start: DVec2, goal: DVec2) -> Result<Path, PlanError> {
+    if !inflated.contains(start) {
+        return Err(PlanError::StartOffMap);
+    }
+    if !inflated.contains(goal) {
+        return Err(PlanError::GoalOffMap);
+    }
+    let plan = astar.plan(inflated, inflated.cell_of(start), inflated.cell_of(goal))?;
+    let mut pts = Vec::with_capacity(plan.cells.len() + 2);
+    pts.push(start);
+    let n = plan.cells.len();
+    for (k, &(gx, gy)) in plan.cells.iter().enumerate() {
+        // The first and last cell centres are replaced by the exact points.
+        if k == 0 || k + 1 == n {
+            continue;
+        }
+        pts.push(inflated.cell_center(gx, gy));
+    }
+    pts.push(goal);
+    Ok(Path::new(pts))
+}

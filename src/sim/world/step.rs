@@ -1,0 +1,195 @@
+//! One step of the world, in named phases: every robot senses the world as
+//! it was at the start of the step, then all compute their commands, then all
+//! move at once; the clock advances, the new state is evaluated (clearance,
+//! metrics, goals) and recorded. The buffers the phases need are kept in
+//! [`Scratch`], so that a running world allocates nothing per step (beyond
+//! the telemetry it is asked to record).
+
+use super::World;
+use crate::sim::controller::{attraction, repulsion, ControllerKind};
+use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
+use crate::sim::lidar::{range_limits, Disc, DiscSet, RayCaster};
+use crate::sim::metrics::{StepSample, TelemetryRow};
+use glam::DVec2;
+
+/// The buffers a step reuses.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Scratch {
+    /// Which robots act this step: planned and not yet at the goal.
+    active: Vec<bool>,
+    /// What the LiDAR can hit at the start of the step: robots, then dynamic obstacles.
+    sensed: DiscSet,
+    /// The ray caster's own scratch.
+    caster: RayCaster,
+    /// Every robot's pose after this step's move.
+    next: Vec<Pose>,
+    /// The robots' bodies after the move, for the robot-robot clearance.
+    bodies: DiscSet,
+    /// Dynamic obstacles (centre, radius) at the end of the step.
+    obstacles: Vec<(DVec2, f64)>,
+}
+
+impl World {
+    /// Advances the world by `dt` seconds (ignored unless finite and positive).
+    pub fn step(&mut self, dt: f64) {
+        if !(dt.is_finite() && dt > 0.0) {
+            return;
+        }
+        self.sense();
+        self.control(dt);
+        self.integrate(dt);
+        self.time += dt;
+        self.steps += 1;
+        self.evaluate(dt);
+        self.record();
+    }
+
+    /// Sensing (§3): marks the robots that act, then each casts its scan
+    /// against the static world and every other disc, with seeded range noise.
+    fn sense(&mut self) {
+        let World { params: p, maps, robots, dynamic, scratch, rng, angles, time, .. } = self;
+        scratch.active.clear();
+        scratch.active.extend(robots.iter().map(|r| r.path.is_some() && !r.reached));
+        let limits = range_limits(p);
+        let fp = p.robot.footprint_radius;
+        let widest = dynamic.iter().map(|d| d.radius).fold(if robots.is_empty() { 0.0 } else { fp }, f64::max);
+        let discs = robots
+            .iter()
+            .map(|r| Disc { center: r.pose.position, radius: fp, velocity: DVec2::from_angle(r.pose.theta) * r.cmd.v })
+            .chain(dynamic.iter().map(|d| Disc {
+                center: d.position(*time),
+                radius: d.radius,
+                velocity: d.velocity(*time),
+            }));
+        scratch.sensed.rebuild(discs, limits.1 + widest);
+        for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
+            scratch.caster.cast(&maps.truth, &scratch.sensed, Some(i), r.pose, (angles, limits), &mut r.scan);
+            let noise = p.sensing.range_noise_std;
+            if noise > 0.0 {
+                for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
+                    let noisy = *d + noise * rng.gaussian();
+                    // A reading pushed outside the sensor's range is no reading.
+                    *d = if noisy < limits.0 || noisy > limits.1 { f64::INFINITY } else { noisy.max(0.0) };
+                }
+            }
+        }
+    }
+
+    /// Control: the reference point (§5), the adaptation (Eq. 19-42), the
+    /// impedance law M xddot = U + V (Eq. 1-5) integrated into v_c, the
+    /// security constraint (Eq. 6) and the tracking law (§5.3). A robot at
+    /// its goal stops.
+    fn control(&mut self, dt: f64) {
+        let World { params: p, robots, scratch, .. } = self;
+        for (r, &active) in robots.iter_mut().zip(&scratch.active) {
+            if r.reached {
+                r.cmd = DriveCommand::default();
+                r.v_c = DVec2::ZERO;
+            }
+            let (true, Some(path)) = (active, r.path.as_ref()) else { continue };
+            let pose = r.pose;
+            let t = &p.tracking;
+            r.ref_state =
+                r.reference.advance(path, pose.position, (t.nominal_speed, t.lookahead, t.goal_deceleration), dt);
+            let (x_d, xdot_d) = match r.controller {
+                ControllerKind::GoalAttracted => (r.goal, DVec2::ZERO),
+                _ => (r.ref_state.position, r.ref_state.velocity),
+            };
+            if r.controller == ControllerKind::Adaptive {
+                r.adaptation.update(p, pose.position, r.v_c, (x_d, xdot_d), &r.scan, dt);
+            }
+            let (k, d) = r.gains();
+            // M xddot = U + V, Eq. (1)-(5), integrated into v_c (§5.3).
+            let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
+            let v = repulsion(p, pose.theta, &r.scan, r.v_c);
+            r.v_c = (r.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
+            // Security constraint, Eq. (6): hold position while something is
+            // closer than L_block in the sector ahead.
+            let c = &p.conventional;
+            r.held = r
+                .scan
+                .angles
+                .iter()
+                .zip(&r.scan.ranges)
+                .any(|(&a, &dist)| a.abs() <= c.block_half_angle + 1e-12 && dist <= c.block_distance);
+            r.cmd = track(p, r.v_c, pose.theta, !r.held, r.cmd.w);
+        }
+    }
+
+    /// Integration, Eq. (7)-(9): each acting robot's next pose from its
+    /// command; the others stay.
+    fn integrate(&mut self, dt: f64) {
+        let World { robots, scratch, .. } = self;
+        scratch.next.clear();
+        scratch.next.extend(robots.iter().zip(&scratch.active).map(|(r, &a)| {
+            if a {
+                integrate(r.pose, &r.cmd, dt)
+            } else {
+                r.pose
+            }
+        }));
+    }
+
+    /// Evaluation (§7) at the end of the step: each acting robot's clearance
+    /// to walls, obstacles and the other robots, its metrics, and whether it
+    /// reached its goal; the robots take their new poses.
+    fn evaluate(&mut self, dt: f64) {
+        let World { params: p, maps, robots, dynamic, scratch, time, .. } = self;
+        let (t, fp) = (*time, p.robot.footprint_radius);
+        scratch.obstacles.clear();
+        scratch.obstacles.extend(dynamic.iter().map(|d| (d.position(t), d.radius)));
+        let bodies = scratch.next.iter().map(|q| Disc { center: q.position, radius: fp, velocity: DVec2::ZERO });
+        scratch.bodies.rebuild(bodies, 2.0 * fp + 0.5);
+        for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
+            let q = scratch.next[i];
+            let mut clearance = maps.wall_clearance(q.position, fp);
+            for &(c, rad) in &scratch.obstacles {
+                clearance = clearance.min(q.position.distance(c) - rad - fp);
+            }
+            scratch.bodies.near(q.position, |j| {
+                if j != i {
+                    clearance = clearance.min(q.position.distance(scratch.next[j].position) - 2.0 * fp);
+                }
+            });
+            let moved = q.position.distance(r.pose.position);
+            r.pose = q;
+            let nearest = r.nearest();
+            let sample =
+                StepSample { t, dt, moved, cross_track: r.ref_state.cross_track, clearance, nearest, w: r.cmd.w };
+            let e = &p.evaluation;
+            r.metrics.add(&sample, p.sensing.security_zone, e.omega_dead_band, e.recovery_tolerance);
+            if q.position.distance(r.goal) < e.goal_tolerance {
+                r.reached = true;
+                r.metrics.time_to_goal = Some(t);
+            }
+        }
+    }
+
+    /// Recording: a telemetry row for each robot that acted, every
+    /// `telemetry_every` steps.
+    fn record(&mut self) {
+        let every = u64::from(self.telemetry_every);
+        if every == 0 || !self.steps.is_multiple_of(every) {
+            return;
+        }
+        let World { robots, scratch, time, .. } = self;
+        for (r, _) in robots.iter_mut().zip(&scratch.active).filter(|(_, &a)| a) {
+            let (q, nearest) = (r.pose, r.nearest());
+            r.telemetry.push(TelemetryRow {
+                t: *time,
+                x: q.position.x,
+                y: q.position.y,
+                theta: q.theta,
+                v: r.cmd.v,
+                w: r.cmd.w,
+                wheel_right: r.cmd.wheel_right,
+                wheel_left: r.cmd.wheel_left,
+                k: r.adaptation.k,
+                d: r.adaptation.d,
+                j: r.adaptation.cost,
+                cross_track: r.ref_state.cross_track,
+                nearest,
+            });
+        }
+    }
+}

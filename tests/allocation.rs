@@ -1,0 +1,75 @@
+//! A running world allocates nothing per step: the step's phases reuse the
+//! buffers the world keeps. Counted with a global allocator that tallies the
+//! allocations of the calling thread only (tests run on several threads).
+
+mod common;
+
+use avi_playground::sim::params::ScanKind;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> u64 {
+    ALLOCATIONS.with(Cell::get)
+}
+
+/// Allocations over `steps` steps of `sc` after a few warm-up steps, with no telemetry.
+fn allocations_while_running(sc: &avi_playground::formats::scenario::Scenario, steps: usize) -> u64 {
+    let mut w = avi_playground::sim::world::World::new(sc);
+    w.telemetry_every = 0;
+    let dt = sc.file.sim.dt;
+    for _ in 0..10 {
+        w.step(dt);
+    }
+    let before = allocations();
+    for _ in 0..steps {
+        w.step(dt);
+    }
+    allocations() - before
+}
+
+#[test]
+fn stepping_allocates_nothing_once_running() {
+    for name in ["paper-sim2", "paper-multi", "circle-swap"] {
+        let n = allocations_while_running(&common::preset(name), 1000);
+        assert_eq!(n, 0, "{name}: {n} allocations in 1000 steps");
+    }
+}
+
+#[test]
+fn stepping_allocates_nothing_with_the_full_scan_and_noise() {
+    let mut sc = common::preset("paper-multi");
+    sc.file.params.sensing.scan = ScanKind::Full360;
+    sc.file.params.sensing.range_noise_std = 0.01;
+    let n = allocations_while_running(&sc, 500);
+    assert_eq!(n, 0, "{n} allocations in 500 steps");
+}
+
+#[test]
+fn the_counter_sees_allocations() {
+    let before = allocations();
+    let v: Vec<u64> = std::hint::black_box((0..100).collect());
+    assert!(allocations() > before && v.len() == 100);
+}
