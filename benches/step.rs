@@ -1,5 +1,8 @@
 //! `World::step` with 1, 10, 100 and 1000 robots on an open floor.
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use avi_playground::formats::scenario::{NoFiles, Scenario};
 use avi_playground::sim::world::World;
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
@@ -10,8 +13,7 @@ pub fn lattice_scenario(n: usize) -> Scenario {
     let w_m = side as f64 * 0.6 + 5.0;
     let h_m = side as f64 * 0.6 + 2.0;
     let (w, h) = ((w_m / 0.05) as usize, (h_m / 0.05) as usize);
-    let rows: Vec<String> =
-        (0..h).map(|y| if y == 0 || y == h - 1 { "#".repeat(w) } else { format!("#{}#", ".".repeat(w - 2)) }).collect();
+    let rows = common::room(w, h);
     let robots: Vec<String> = (0..n)
         .map(|i| {
             let (x, y) = (1.0 + (i % side) as f64 * 0.6, 1.0 + (i / side) as f64 * 0.6);

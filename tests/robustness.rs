@@ -1,5 +1,21 @@
-//! No input panics: mutated scenario files either load with a message or run.
+//! No input panics: mutated scenario files, maps, .scen files and links
+//! either load or give a message, and what loads runs. Every attempt runs
+//! under `catch_unwind`, so a panic anywhere fails the test with the input
+//! that caused it.
 mod common;
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Runs `f` on `input`; a panic becomes an error naming the input.
+fn no_panic<T>(what: &str, input: &str, f: impl FnOnce() -> T) -> T {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(v) => v,
+        Err(e) => {
+            let msg = e.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| e.downcast_ref::<String>().cloned());
+            panic!("{what} panicked ({}) on input:\n{input}", msg.unwrap_or_default())
+        }
+    }
+}
 
 use avi_playground::formats::scenario::{NoFiles, Scenario};
 use avi_playground::sim::rng::Rng;
@@ -86,20 +102,24 @@ fn mutated_scenarios_never_panic() {
         for _ in 0..1 + (rng.uniform() * 1.5) as usize {
             text = mutate(&mut rng, &text);
         }
-        match Scenario::from_json(&text.replace("ROWS", ROWS), &NoFiles) {
+        let full = text.replace("ROWS", ROWS);
+        match no_panic("loading a scenario", &text, || Scenario::from_json(&full, &NoFiles)) {
             Ok(sc) => {
                 loaded += 1;
-                let mut w = World::new(&sc);
-                for _ in 0..50 {
-                    w.step(sc.file.sim.dt);
-                }
-                let _ = w.reports();
-                assert!(Scenario::from_json(&sc.to_json(), &NoFiles).is_ok(), "export of a loaded scene reloads");
+                let reloads = no_panic("running a loaded scenario", &text, || {
+                    let mut w = World::new(&sc);
+                    for _ in 0..50 {
+                        w.step(sc.file.sim.dt);
+                    }
+                    let _ = w.reports();
+                    let _ = w.goal_warnings();
+                    Scenario::from_json(&sc.to_json(), &NoFiles).is_ok()
+                });
+                assert!(reloads, "export of a loaded scene reloads: {text}");
             }
             Err(e) => {
                 rejected += 1;
                 assert!(!e.is_empty());
-                assert!(!e.contains("panicked"), "{e}");
             }
         }
     }
@@ -123,13 +143,17 @@ fn mutated_map_scen_and_link_texts_never_panic() {
     let link = avi_playground::formats::share::encode(&common::preset("paper-sim2"));
     let mut rng = Rng::new(7);
     for _ in 0..300 {
-        let _ = avi_playground::formats::movingai::parse_map(&garble(&mut rng, &map), 0.05, Default::default());
-        let _ = avi_playground::formats::movingai::parse_scen(&garble(&mut rng, &scen));
-        match avi_playground::formats::share::decode(&garble(&mut rng, &link)) {
-            Ok(sc) => {
+        let m = garble(&mut rng, &map);
+        no_panic("parsing a .map", &m, || avi_playground::formats::movingai::parse_map(&m, 0.05, Default::default()))
+            .ok();
+        let q = garble(&mut rng, &scen);
+        no_panic("parsing a .scen", &q, || avi_playground::formats::movingai::parse_scen(&q)).ok();
+        let l = garble(&mut rng, &link);
+        match no_panic("decoding a link", &l, || avi_playground::formats::share::decode(&l)) {
+            Ok(sc) => no_panic("running a decoded link", &l, || {
                 let mut w = World::new(&sc);
                 w.step(sc.file.sim.dt);
-            }
+            }),
             Err(e) => assert!(!e.is_empty()),
         }
     }
@@ -137,7 +161,14 @@ fn mutated_map_scen_and_link_texts_never_panic() {
     assert!(avi_playground::formats::share::decode("").is_err());
     for n in [1usize, 5, 64, 700] {
         let junk: String = (0..n).map(|_| (b'!' + (rng.uniform() * 90.0) as u8) as char).collect();
-        let e = avi_playground::formats::share::decode(&junk).unwrap_err();
+        let e = no_panic("decoding junk", &junk, || avi_playground::formats::share::decode(&junk)).unwrap_err();
         assert!(!e.is_empty());
     }
+}
+
+#[test]
+fn a_panic_in_the_checked_code_fails_the_test() {
+    // The guard itself: a panicking closure must not pass silently.
+    let caught = catch_unwind(|| no_panic("a deliberate panic", "input", || panic!("boom")));
+    assert!(caught.is_err());
 }

@@ -13,22 +13,14 @@ fn yaml(extra: &str) -> String {
     format!("image: office.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\n{extra}")
 }
 
-fn p5(w: usize, h: usize, maxval: u32, px: &[u16]) -> Vec<u8> {
-    let mut out = format!("P5\n# CREATOR: map_saver.cpp 0.050 m/pix\n{w} {h}\n{maxval}\n").into_bytes();
-    for &p in px {
-        if maxval > 255 {
-            out.extend(p.to_be_bytes());
-        } else {
-            out.push(p as u8);
-        }
-    }
-    out
+/// A P5 image (16-bit when `maxval` is above 255), as map_saver writes it.
+fn p5(w: usize, h: usize, maxval: u16, px: &[u16]) -> Vec<u8> {
+    Pgm { width: w, height: h, maxval, pixels: px.to_vec() }.encode(false, "CREATOR: map_saver.cpp 0.050 m/pix")
 }
 
-fn p2(w: usize, h: usize, maxval: u32, px: &[u16]) -> Vec<u8> {
-    let rows: Vec<String> =
-        px.chunks(w).map(|r| r.iter().map(|p| p.to_string()).collect::<Vec<_>>().join(" ")).collect();
-    format!("P2\n# plain\n{w} {h}\n{maxval}\n{}\n", rows.join("\n")).into_bytes()
+/// The same image as plain P2 text.
+fn p2(w: usize, h: usize, maxval: u16, px: &[u16]) -> Vec<u8> {
+    Pgm { width: w, height: h, maxval, pixels: px.to_vec() }.encode(true, "plain")
 }
 
 /// Pixels from text rows, top row first: '#' black (0), '.' white (254), '?' grey (205).
@@ -345,13 +337,8 @@ fn every_prefix_and_random_bytes_never_panic() {
     for cut in (0..=text.len()).filter(|&i| text.is_char_boundary(i)) {
         let _ = parse_ros_yaml(&text[..cut], "cut.yaml");
     }
-    let mut state = 0x2545_f491_4f6c_dd1d_u64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        state
-    };
+    let mut rng = avi_playground::sim::rng::Rng::new(0x2545_f491_4f6c_dd1d);
+    let mut next = move || rng.next_u64();
     let alphabet = b"P25 \n#0123456789:[],'\"\\-.xyzimageorigin";
     for _ in 0..3000 {
         let len = (next() % 40) as usize;

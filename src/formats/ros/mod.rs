@@ -115,7 +115,7 @@ pub fn encode_ros_map(grid: &Grid, image_name: &str) -> (String, Vec<u8>) {
         o.x,
         o.y
     );
-    (yaml, encode_pgm(grid, &format!("avi-playground {res} m/pix")))
+    (yaml, encode_pgm(grid, &format!("CREATOR: avi-playground {res} m/pix")))
 }
 
 /// Some(true) occupied, Some(false) free, None unknown (the rule in the module doc).

@@ -1,5 +1,5 @@
 //! The image half of a ROS map: PGM (Netpbm greymap) decoding, P5 binary and
-//! P2 plain, 8- or 16-bit, and 8-bit P5 encoding.
+//! P2 plain, 8- or 16-bit, and encoding either.
 
 use crate::sim::grid::{Grid, MAX_SIDE};
 
@@ -57,12 +57,31 @@ pub fn decode_pgm(bytes: &[u8], image_name: &str) -> Result<Pgm, String> {
 /// A grid as an 8-bit P5 image, top row first: 0 (black) for blocked cells,
 /// 254 for free ones, with `comment` in the header.
 pub fn encode_pgm(grid: &Grid, comment: &str) -> Vec<u8> {
-    let (w, h) = (grid.width(), grid.height());
-    let mut pgm = format!("P5\n# CREATOR: {comment}\n{w} {h}\n255\n").into_bytes();
-    for row in grid.cells().chunks(w.max(1)).rev() {
-        pgm.extend(row.iter().map(|&b| if b { 0u8 } else { 254 }));
+    let w = grid.width();
+    let pixels = grid.cells().chunks(w.max(1)).rev().flatten().map(|&b| if b { 0 } else { 254 }).collect();
+    Pgm { width: w, height: grid.height(), maxval: 255, pixels }.encode(false, comment)
+}
+
+impl Pgm {
+    /// The image as a file: plain P2 text or binary P5 (16-bit big-endian
+    /// when maxval is above 255), with `comment` as a `#` header line.
+    pub fn encode(&self, plain: bool, comment: &str) -> Vec<u8> {
+        let (w, h, maxval) = (self.width, self.height, self.maxval);
+        let magic = if plain { "P2" } else { "P5" };
+        let mut out = format!("{magic}\n# {comment}\n{w} {h}\n{maxval}\n").into_bytes();
+        if plain {
+            for row in self.pixels.chunks(w.max(1)) {
+                let text: Vec<String> = row.iter().map(u16::to_string).collect();
+                out.extend(text.join(" ").bytes());
+                out.push(b'\n');
+            }
+        } else if maxval > 255 {
+            out.extend(self.pixels.iter().flat_map(|p| p.to_be_bytes()));
+        } else {
+            out.extend(self.pixels.iter().map(|&p| p as u8));
+        }
+        out
     }
-    pgm
 }
 
 /// The error for pixel `i` (row-major) holding `v` > `maxval`.
