@@ -65,6 +65,23 @@ fn simulation_2_avoids_the_crossing_person_and_recovers() {
 }
 
 #[test]
+fn recovery_is_measured_in_both_paper_simulations_for_both_controllers() {
+    // Known walls stay inside the security zone all along these paths; the
+    // recovery starts at the push of what the planner did not know (the box,
+    // the person) and ends back within 5 cm of the path.
+    for name in ["paper-sim1", "paper-sim2"] {
+        for c in [ControllerKind::Conventional, ControllerKind::Adaptive] {
+            let mut sc = common::preset(name);
+            sc.file.robots.iter_mut().for_each(|r| r.controller = c);
+            let r = &common::run(&sc).reports()[0];
+            assert!(r.reached_goal, "{name} {c:?}: {r:?}");
+            let t = r.recovery_time_s.unwrap_or_else(|| panic!("{name} {c:?}: no recovery measured: {r:?}"));
+            assert!(t > 1.0 && t < 60.0 && r.excursions >= 1 && !r.recovery_unfinished, "{name} {c:?}: {r:?}");
+        }
+    }
+}
+
+#[test]
 fn multi_robot_no_collision_and_all_reach() {
     let w = common::run(&common::preset("paper-multi"));
     for r in w.reports() {

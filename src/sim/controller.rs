@@ -44,8 +44,28 @@ pub fn attraction(k: f64, d: f64, x_d: DVec2, xdot_d: DVec2, x: DVec2, xdot: DVe
     (x_d - x) * k + (xdot_d - xdot) * d
 }
 
+/// How much of the repulsion from static obstacles is left at `to_goal`
+/// metres from the robot's own goal: `min(1, to_goal / rho)^2` within the
+/// radius rho = `goal_repulsion_radius`, 1 everywhere when it is 0 (the
+/// paper's law). Beyond the paper: the remedy of Ge and Cui ("New potential
+/// functions for mobile robot path planning", IEEE Trans. Robotics and
+/// Automation 16(5), 2000) for goals next to obstacles, whose repulsion is
+/// multiplied by a power of the distance to the goal so that the goal stays
+/// the equilibrium. Here it fades only what stays put (walls, unknown boxes);
+/// robots and moving obstacles push as before, and Eq. (6) still holds.
+pub fn goal_fade(p: &Params, to_goal: f64) -> f64 {
+    let rho = p.beyond_paper.goal_repulsion_radius;
+    if rho > 0.0 && to_goal < rho {
+        let x = to_goal / rho;
+        x * x
+    } else {
+        1.0
+    }
+}
+
 /// Repulsion of Eq. (4)-(5) from every ray hit inside the security zone S,
 /// plus the optional keep-right term (beyond the paper, model.md §5.1).
+/// Hits on static obstacles count `fade` of their force ([`goal_fade`]).
 ///
 /// For hit j at distance d_j along unit ray u_j, n_j = -u_j points from the
 /// hit to the robot and ddot_j = n_j . (xdot - xdot_j) is the rate of change
@@ -53,7 +73,7 @@ pub fn attraction(k: f64, d: f64, x_d: DVec2, xdot_d: DVec2, x: DVec2, xdot: DVe
 /// the velocity of what the ray hit: V = sum K_e (S - d_j) n_j - D_e ddot_j n_j.
 /// *Correction*: the damping opposes the closing speed (the paper's
 /// `+ D (xdot_i - xdot_j)` feeds energy in).
-pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2) -> DVec2 {
+pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2, fade: f64) -> DVec2 {
     let s = p.sensing.security_zone;
     let weight = crate::sim::lidar::ray_weight(p.sensing.scan);
     let mut f = DVec2::ZERO;
@@ -63,8 +83,9 @@ pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2) -> DVec2 {
         }
         let n = -DVec2::from_angle(theta + a);
         let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO));
-        let spring = weight * p.conventional.obstacle_stiffness * (s - d);
-        f += n * (spring - weight * p.conventional.obstacle_damping * ddot);
+        let w = if scan.hit(j).is_static() { weight * fade } else { weight };
+        let spring = w * p.conventional.obstacle_stiffness * (s - d);
+        f += n * (spring - w * p.conventional.obstacle_damping * ddot);
         if p.beyond_paper.keep_right_gain > 0.0 {
             // n turned a quarter turn left points to the robot's right when
             // the hit is dead ahead; weight by how frontal the hit is.
@@ -152,30 +173,34 @@ impl Adaptation {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::lidar::Hit;
 
     #[test]
     fn repulsion_is_zero_outside_security_zone() {
         let p = Params::default();
-        let scan = Scan { angles: vec![0.0], ranges: vec![1.5], hit_velocity: vec![DVec2::ZERO] };
-        assert_eq!(repulsion(&p, 0.0, &scan, DVec2::ZERO), DVec2::ZERO);
+        let scan =
+            Scan { angles: vec![0.0], ranges: vec![1.5], hit_velocity: vec![DVec2::ZERO], hits: vec![Hit::Known] };
+        assert_eq!(repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0), DVec2::ZERO);
     }
 
     #[test]
     fn repulsion_pushes_away_and_damping_opposes_closing() {
         let mut p = Params::default();
         p.beyond_paper.keep_right_gain = 0.0;
-        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO] };
-        let still = repulsion(&p, 0.0, &scan, DVec2::ZERO);
+        let scan =
+            Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO], hits: vec![Hit::Known] };
+        let still = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(still.x < 0.0 && still.y.abs() < 1e-12);
-        let closing = repulsion(&p, 0.0, &scan, DVec2::new(0.2, 0.0));
+        let closing = repulsion(&p, 0.0, &scan, DVec2::new(0.2, 0.0), 1.0);
         assert!(closing.x < still.x, "closing speed adds repulsion");
     }
 
     #[test]
     fn keep_right_turns_to_the_right() {
         let p = Params::default();
-        let scan = Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO] };
-        let f = repulsion(&p, 0.0, &scan, DVec2::ZERO);
+        let scan =
+            Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO], hits: vec![Hit::Known] };
+        let f = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(f.y < 0.0, "heading +x, the right is -y: {f:?}");
     }
 

@@ -49,12 +49,17 @@ pub fn range_limits(p: &Params) -> (f64, f64) {
 /// `grid` within `max` metres (0 when `o` is inside one). Off the map counts
 /// as blocked.
 pub fn cast_grid(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Option<f64> {
+    cast_grid_cell(grid, o, d, max).map(|(t, _)| t)
+}
+
+/// As [`cast_grid`], with the cell that was hit.
+fn cast_grid_cell(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Option<(f64, (i64, i64))> {
     let res = grid.resolution();
     let org = grid.origin();
     let (ux, uy) = ((o.x - org.x) / res, (o.y - org.y) / res);
     let (mut cx, mut cy) = (libm::floor(ux) as i64, libm::floor(uy) as i64);
     if grid.blocked(cx, cy) {
-        return Some(0.0);
+        return Some((0.0, (cx, cy)));
     }
     let step_x: i64 = if d.x > 0.0 { 1 } else { -1 };
     let step_y: i64 = if d.y > 0.0 { 1 } else { -1 };
@@ -92,7 +97,7 @@ pub fn cast_grid(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Option<f64> {
             return None;
         }
         if grid.blocked(cx, cy) {
-            return Some(t * res);
+            return Some((t * res, (cx, cy)));
         }
     }
 }
@@ -225,6 +230,35 @@ impl DiscSet {
     }
 }
 
+/// What a ray hit. The robot cannot tell these apart; the simulation knows,
+/// for the metrics (a recovery starts at a push from something the planner
+/// did not know) and for the remedies beyond the paper.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Hit {
+    /// Nothing within range.
+    #[default]
+    Nothing,
+    /// A wall of the known map (or the map's edge).
+    Known,
+    /// An unknown static obstacle.
+    Unknown,
+    /// Another robot.
+    Robot,
+    /// A dynamic obstacle.
+    Moving,
+}
+
+impl Hit {
+    /// True for what stays put: walls and unknown static obstacles.
+    pub fn is_static(self) -> bool {
+        matches!(self, Hit::Known | Hit::Unknown)
+    }
+    /// True for what the planner did not know: unknown obstacles, dynamic ones and robots.
+    pub fn is_unforeseen(self) -> bool {
+        matches!(self, Hit::Unknown | Hit::Robot | Hit::Moving)
+    }
+}
+
 /// One LiDAR reading.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scan {
@@ -234,11 +268,36 @@ pub struct Scan {
     pub ranges: Vec<f64>,
     /// Velocity of what each ray hit (zero for walls and when nothing was hit).
     pub hit_velocity: Vec<DVec2>,
+    /// What each ray hit (empty for hand-built scans: read as [`Hit::Nothing`]).
+    pub hits: Vec<Hit>,
+}
+
+impl Scan {
+    /// What ray `j` hit.
+    pub fn hit(&self, j: usize) -> Hit {
+        self.hits.get(j).copied().unwrap_or_default()
+    }
+}
+
+/// What a scan is cast against: the true static world, the known map (to
+/// tell known walls from unknown obstacles), and the discs, of which the
+/// first `robots` are robots.
+#[derive(Clone, Copy, Debug)]
+pub struct SensedWorld<'a> {
+    /// The true static world.
+    pub truth: &'a Grid,
+    /// The known map.
+    pub known: &'a Grid,
+    /// Robots, then dynamic obstacles.
+    pub discs: &'a DiscSet,
+    /// How many of the discs are robots.
+    pub robots: usize,
 }
 
 /// Casts every ray (`rays` = angles and range limits) from `pose`, skipping
 /// disc `own` (the robot itself). Noise, if any, is added by the caller.
-/// A convenience over [`RayCaster::cast`] with a caster of its own.
+/// A convenience over [`RayCaster::cast`] with a caster of its own, where
+/// every wall counts as known and every disc as a robot.
 pub fn cast_scan(
     truth: &Grid,
     discs: &DiscSet,
@@ -247,7 +306,8 @@ pub fn cast_scan(
     rays: (&[f64], (f64, f64)),
     scan: &mut Scan,
 ) {
-    RayCaster::default().cast(truth, discs, own, pose, rays, scan);
+    let world = SensedWorld { truth, known: truth, discs, robots: discs.discs.len() };
+    RayCaster::default().cast(&world, own, pose, rays, scan);
 }
 
 /// Casts scans with a scratch list it keeps, so that casting allocates
@@ -259,11 +319,10 @@ pub struct RayCaster {
 
 impl RayCaster {
     /// As [`cast_scan`]: every ray of `rays` from `pose` against the static
-    /// world `truth` and the discs near the robot but its own.
+    /// world and the discs near the robot but its own.
     pub fn cast(
         &mut self,
-        truth: &Grid,
-        discs: &DiscSet,
+        world: &SensedWorld,
         own: Option<usize>,
         pose: crate::sim::kinematics::Pose,
         rays: (&[f64], (f64, f64)),
@@ -274,33 +333,40 @@ impl RayCaster {
         scan.angles.clear();
         scan.ranges.clear();
         scan.hit_velocity.clear();
+        scan.hits.clear();
         let near = &mut self.near;
         near.clear();
-        discs.near(position, |i| {
+        world.discs.near(position, |i| {
             if Some(i) != own {
                 near.push(i)
             }
         });
         for &a in angles {
             let dir = DVec2::from_angle(theta + a);
-            let mut best = cast_grid(truth, position, dir, limits.1).unwrap_or(f64::INFINITY);
+            let (mut best, mut hit) = match cast_grid_cell(world.truth, position, dir, limits.1) {
+                Some((t, (cx, cy))) => (t, if world.known.blocked(cx, cy) { Hit::Known } else { Hit::Unknown }),
+                None => (f64::INFINITY, Hit::Nothing),
+            };
             let mut vel = DVec2::ZERO;
             for &i in near.iter() {
-                let d = &discs.discs[i];
+                let d = &world.discs.discs[i];
                 if let Some(t) = ray_disc(position, dir, d.center, d.radius) {
                     if t < best {
                         best = t;
                         vel = d.velocity;
+                        hit = if i < world.robots { Hit::Robot } else { Hit::Moving };
                     }
                 }
             }
             if best > limits.1 || best < limits.0 {
                 best = f64::INFINITY;
                 vel = DVec2::ZERO;
+                hit = Hit::Nothing;
             }
             scan.angles.push(a);
             scan.ranges.push(best);
             scan.hit_velocity.push(vel);
+            scan.hits.push(hit);
         }
     }
 }

@@ -1,5 +1,6 @@
 //! Per-robot metrics (model.md §7) and the telemetry time series.
 
+use crate::sim::params::EvaluationParams;
 use serde::Serialize;
 
 /// One telemetry sample of one robot.
@@ -76,10 +77,13 @@ pub struct MetricsAcc {
     in_collision: bool,
     /// Time with something sensed inside the security zone, s.
     pub security_zone_time: f64,
-    in_zone: bool,
-    recovering_since: Option<f64>,
-    /// Longest completed recovery, s (None if none was completed).
+    in_excursion: bool,
+    last_push: Option<f64>,
+    /// Longest completed recovery, s (None if none was completed): from the
+    /// last push by something the planner did not know to back on the path.
     pub recovery_time: Option<f64>,
+    /// Completed excursions (avoidances the robot came back from).
+    pub excursions: u32,
     /// Angular speed sign reversals above the dead band.
     pub omega_sign_reversals: u32,
     last_sign: i8,
@@ -101,9 +105,10 @@ impl Default for MetricsAcc {
             collisions: 0,
             in_collision: false,
             security_zone_time: 0.0,
-            in_zone: false,
-            recovering_since: None,
+            in_excursion: false,
+            last_push: None,
             recovery_time: None,
+            excursions: 0,
             omega_sign_reversals: 0,
             last_sign: 0,
             omega_dot_sq: 0.0,
@@ -129,13 +134,16 @@ pub struct StepSample {
     pub clearance: f64,
     /// Nearest sensed distance, m.
     pub nearest: f64,
+    /// True when something the planner did not know (an unknown obstacle, a
+    /// dynamic one, a robot) is inside the security zone and so pushes the robot.
+    pub pushed: bool,
     /// Angular speed, rad/s.
     pub w: f64,
 }
 
 impl MetricsAcc {
-    /// Adds one step (`security_zone`, `dead_band` and `recovery_tol` from the params).
-    pub fn add(&mut self, s: &StepSample, security_zone: f64, dead_band: f64, recovery_tol: f64) {
+    /// Adds one step (`security_zone` and what to count, `e`, from the params).
+    pub fn add(&mut self, s: &StepSample, security_zone: f64, e: &EvaluationParams) {
         self.path_length += s.moved;
         self.cross_sq += s.cross_track * s.cross_track;
         self.samples += 1;
@@ -146,21 +154,25 @@ impl MetricsAcc {
             self.collisions += 1;
         }
         self.in_collision = colliding;
-        let in_zone = s.nearest < security_zone;
-        if in_zone {
+        if s.nearest < security_zone {
             self.security_zone_time += s.dt;
-            self.recovering_since = None;
-        } else if self.in_zone && s.cross_track >= recovery_tol {
-            self.recovering_since = Some(s.t - s.dt);
         }
-        self.in_zone = in_zone;
-        if let Some(t0) = self.recovering_since {
-            if s.cross_track < recovery_tol {
-                self.note_recovery(s.t - t0);
-                self.recovering_since = None;
-            }
+        // Recovery (§7, our definition): an excursion starts when the
+        // cross-track error passes the threshold while something the planner
+        // did not know pushes the robot; known walls alone never start one.
+        // It ends when the error is back under the tolerance, and its
+        // recovery time runs from the last such push to that moment.
+        if s.pushed {
+            self.last_push = Some(s.t);
+            self.in_excursion |= s.cross_track > e.excursion_threshold;
         }
-        if s.w.abs() > dead_band {
+        if self.in_excursion && s.cross_track < e.recovery_tolerance {
+            let t0 = self.last_push.unwrap_or(s.t);
+            self.recovery_time = Some(self.recovery_time.map_or(s.t - t0, |r: f64| r.max(s.t - t0)));
+            self.excursions += 1;
+            self.in_excursion = false;
+        }
+        if s.w.abs() > e.omega_dead_band {
             let sign = if s.w > 0.0 { 1 } else { -1 };
             if self.last_sign != 0 && sign != self.last_sign {
                 self.omega_sign_reversals += 1;
@@ -174,13 +186,9 @@ impl MetricsAcc {
         self.net_turn += s.w * s.dt;
     }
 
-    fn note_recovery(&mut self, d: f64) {
-        self.recovery_time = Some(self.recovery_time.map_or(d, |r: f64| r.max(d)));
-    }
-
-    /// True when a recovery was still under way at the end of the run (or at the goal).
+    /// True when an excursion was still under way at the end of the run (or at the goal).
     pub fn recovery_unfinished(&self) -> bool {
-        self.recovering_since.is_some()
+        self.in_excursion
     }
 
     /// RMS cross-track error, m.
@@ -232,6 +240,8 @@ pub struct RobotReport {
     pub recovery_time_s: Option<f64>,
     /// A recovery was still under way when the run ended or the goal was reached.
     pub recovery_unfinished: bool,
+    /// Completed excursions (avoidances of something unforeseen, and back on the path).
+    pub excursions: u32,
     /// Angular speed sign reversals above the dead band.
     pub omega_sign_reversals: u32,
     /// RMS angular acceleration, rad/s^2.
@@ -247,33 +257,57 @@ mod tests {
     use super::*;
 
     fn sample(t: f64, w: f64, cross: f64, nearest: f64) -> StepSample {
-        StepSample { t, dt: 0.1, moved: 0.01, cross_track: cross, clearance: 1.0, nearest, w }
+        let pushed = nearest < 1.0;
+        StepSample { t, dt: 0.1, moved: 0.01, cross_track: cross, clearance: 1.0, nearest, w, pushed }
+    }
+
+    fn add(m: &mut MetricsAcc, s: StepSample) {
+        m.add(&s, 1.0, &EvaluationParams::default());
     }
 
     #[test]
     fn reversals_ignore_the_dead_band() {
         let mut m = MetricsAcc::default();
         for (i, w) in [0.2, 0.01, -0.01, 0.3, -0.2, 0.04, 0.3].iter().enumerate() {
-            m.add(&sample(i as f64 * 0.1, *w, 0.0, 5.0), 1.0, 0.05, 0.05);
+            add(&mut m, sample(i as f64 * 0.1, *w, 0.0, 5.0));
         }
         assert_eq!(m.omega_sign_reversals, 2);
     }
 
     #[test]
-    fn recovery_runs_from_leaving_the_zone_to_back_on_path() {
+    fn recovery_runs_from_the_last_push_to_back_on_path() {
         let mut m = MetricsAcc::default();
-        m.add(&sample(0.1, 0.0, 0.3, 0.5), 1.0, 0.05, 0.05);
-        m.add(&sample(0.2, 0.0, 0.3, 1.5), 1.0, 0.05, 0.05);
-        m.add(&sample(0.3, 0.0, 0.1, 1.5), 1.0, 0.05, 0.05);
-        m.add(&sample(0.4, 0.0, 0.01, 1.5), 1.0, 0.05, 0.05);
+        add(&mut m, sample(0.1, 0.0, 0.3, 0.5));
+        add(&mut m, sample(0.2, 0.0, 0.3, 1.5));
+        add(&mut m, sample(0.3, 0.0, 0.1, 1.5));
+        add(&mut m, sample(0.4, 0.0, 0.01, 1.5));
         assert!((m.recovery_time.unwrap() - 0.3).abs() < 1e-9);
+        assert_eq!(m.excursions, 1);
+    }
+
+    #[test]
+    fn known_walls_alone_start_no_excursion() {
+        let mut m = MetricsAcc::default();
+        let mut s = sample(0.1, 0.0, 0.3, 0.5);
+        s.pushed = false; // a wall in the zone, nothing unforeseen
+        add(&mut m, s);
+        add(&mut m, sample(0.2, 0.0, 0.01, 1.5));
+        assert_eq!((m.recovery_time, m.excursions), (None, 0));
+    }
+
+    #[test]
+    fn a_push_below_the_threshold_starts_no_excursion() {
+        let mut m = MetricsAcc::default();
+        add(&mut m, sample(0.1, 0.0, 0.08, 0.5));
+        add(&mut m, sample(0.2, 0.0, 0.01, 1.5));
+        assert_eq!((m.recovery_time, m.excursions), (None, 0));
     }
 
     #[test]
     fn regression_an_unfinished_recovery_is_not_reported_as_done() {
         let mut m = MetricsAcc::default();
-        m.add(&sample(0.1, 0.0, 0.3, 0.5), 1.0, 0.05, 0.05);
-        m.add(&sample(0.2, 0.0, 0.3, 1.5), 1.0, 0.05, 0.05);
+        add(&mut m, sample(0.1, 0.0, 0.3, 0.5));
+        add(&mut m, sample(0.2, 0.0, 0.3, 1.5));
         assert_eq!(m.recovery_time, None);
         assert!(m.recovery_unfinished());
     }
@@ -281,8 +315,8 @@ mod tests {
     #[test]
     fn excess_turning_of_a_wiggle() {
         let mut m = MetricsAcc::default();
-        m.add(&sample(0.1, 1.0, 0.0, 5.0), 1.0, 0.05, 0.05);
-        m.add(&sample(0.2, -1.0, 0.0, 5.0), 1.0, 0.05, 0.05);
+        add(&mut m, sample(0.1, 1.0, 0.0, 5.0));
+        add(&mut m, sample(0.2, -1.0, 0.0, 5.0));
         assert!((m.excess_turning() - 0.2).abs() < 1e-12);
     }
 }

@@ -200,6 +200,8 @@ pub struct BeyondPaperParams {
     pub min_tracked_speed: f64,
     /// Symmetry-breaking gain: share of the frontal repulsion turned to the robot's right (0 = the paper's radial repulsion).
     pub keep_right_gain: f64,
+    /// Within this distance of its own goal, repulsion from static obstacles fades as (distance / radius)^2, so the goal stays the equilibrium (after Ge and Cui 2000), m (0: off, the paper's law).
+    pub goal_repulsion_radius: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -218,6 +220,8 @@ impl Default for BeyondPaperParams {
             // swap but broke the U-trap's adaptive run; 0.5 serves every preset
             // it can (README, "Measured").
             keep_right_gain: 0.5,
+            // Ge and Cui (IEEE T-RA 16(5), 2000): repulsion that vanishes at the goal. Measured in README, Beyond the paper.
+            goal_repulsion_radius: 0.0,
         }
     }
 }
@@ -231,11 +235,18 @@ pub struct EvaluationParams {
     pub omega_dead_band: f64,
     /// Cross-track error under which the robot counts as back on its path, m (§7).
     pub recovery_tolerance: f64,
+    /// Cross-track error past which a push from something the planner did not know starts an excursion, m (§7 recovery).
+    pub excursion_threshold: f64,
 }
 
 impl Default for EvaluationParams {
     fn default() -> Self {
-        EvaluationParams { goal_tolerance: 0.1, omega_dead_band: 0.05, recovery_tolerance: 0.05 }
+        EvaluationParams {
+            goal_tolerance: 0.1,
+            omega_dead_band: 0.05,
+            recovery_tolerance: 0.05,
+            excursion_threshold: 0.1,
+        }
     }
 }
 
@@ -316,6 +327,10 @@ pub struct FlatParams {
     pub omega_dead_band: f64,
     /// Cross-track error under which the robot counts as back on its path, m (§7).
     pub recovery_tolerance: f64,
+    /// Within this distance of its own goal, repulsion from static obstacles fades as (distance / radius)^2, so the goal stays the equilibrium (after Ge and Cui 2000), m (0: off, the paper's law).
+    pub goal_repulsion_radius: f64,
+    /// Cross-track error past which a push from something the planner did not know starts an excursion, m (§7 recovery).
+    pub excursion_threshold: f64,
 }
 
 impl Default for FlatParams {
@@ -371,11 +386,13 @@ impl From<FlatParams> for Params {
                 turn_commit_angle: f.turn_commit_angle,
                 min_tracked_speed: f.min_tracked_speed,
                 keep_right_gain: f.keep_right_gain,
+                goal_repulsion_radius: f.goal_repulsion_radius,
             },
             evaluation: EvaluationParams {
                 goal_tolerance: f.goal_tolerance,
                 omega_dead_band: f.omega_dead_band,
                 recovery_tolerance: f.recovery_tolerance,
+                excursion_threshold: f.excursion_threshold,
             },
         }
     }
@@ -413,8 +430,10 @@ impl From<Params> for FlatParams {
             damping_max,
         } = p.adaptive;
         let TrackingParams { nominal_speed, goal_deceleration, lookahead, heading_gain } = p.tracking;
-        let BeyondPaperParams { turn_commit_angle, min_tracked_speed, keep_right_gain } = p.beyond_paper;
-        let EvaluationParams { goal_tolerance, omega_dead_band, recovery_tolerance } = p.evaluation;
+        let BeyondPaperParams { turn_commit_angle, min_tracked_speed, keep_right_gain, goal_repulsion_radius } =
+            p.beyond_paper;
+        let EvaluationParams { goal_tolerance, omega_dead_band, recovery_tolerance, excursion_threshold } =
+            p.evaluation;
         FlatParams {
             wheel_radius,
             wheel_separation,
@@ -449,9 +468,11 @@ impl From<Params> for FlatParams {
             turn_commit_angle,
             min_tracked_speed,
             keep_right_gain,
+            goal_repulsion_radius,
             goal_tolerance,
             omega_dead_band,
             recovery_tolerance,
+            excursion_threshold,
         }
     }
 }
@@ -518,6 +539,7 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(beyond_paper.turn_commit_angle, "turn commit angle (rad, >= pi: off)", 0.0, 4.0, false),
     info!(beyond_paper.min_tracked_speed, "slowest command that turns (m/s, 0: off)", 0.0, 0.1, false),
     info!(beyond_paper.keep_right_gain, "keep-right gain", 0.0, 5.0, false),
+    info!(beyond_paper.goal_repulsion_radius, "goal-near-obstacle fade radius (m, 0: off)", 0.0, 5.0, false),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
@@ -532,6 +554,7 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(evaluation.goal_tolerance, "goal tolerance (m)", 0.0, 10.0, true),
     info!(evaluation.omega_dead_band, "omega dead band (rad/s)", 0.0, 10.0, false),
     info!(evaluation.recovery_tolerance, "recovery tolerance (m)", 0.0, 10.0, true),
+    info!(evaluation.excursion_threshold, "excursion threshold (m)", 0.0, 10.0, true),
 ];
 
 impl Params {

@@ -278,6 +278,7 @@ impl World {
                     security_zone_time_s: m.security_zone_time,
                     recovery_time_s: m.recovery_time,
                     recovery_unfinished: m.recovery_unfinished(),
+                    excursions: m.excursions,
                     omega_sign_reversals: m.omega_sign_reversals,
                     omega_dot_rms: m.omega_dot_rms(),
                     excess_turning_rad: m.excess_turning(),

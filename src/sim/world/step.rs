@@ -6,9 +6,9 @@
 //! the telemetry it is asked to record).
 
 use super::World;
-use crate::sim::controller::{attraction, repulsion, ControllerKind};
+use crate::sim::controller::{attraction, goal_fade, repulsion, ControllerKind};
 use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
-use crate::sim::lidar::{range_limits, Disc, DiscSet, RayCaster};
+use crate::sim::lidar::{range_limits, Disc, DiscSet, RayCaster, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
 
@@ -62,8 +62,10 @@ impl World {
                 velocity: d.velocity(*time),
             }));
         scratch.sensed.rebuild(discs, limits.1 + widest);
+        let n = robots.len();
         for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
-            scratch.caster.cast(&maps.truth, &scratch.sensed, Some(i), r.pose, (angles, limits), &mut r.scan);
+            let world = SensedWorld { truth: &maps.truth, known: &maps.known, discs: &scratch.sensed, robots: n };
+            scratch.caster.cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
             let noise = p.sensing.range_noise_std;
             if noise > 0.0 {
                 for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
@@ -101,7 +103,8 @@ impl World {
             let (k, d) = r.gains();
             // M xddot = U + V, Eq. (1)-(5), integrated into v_c (§5.3).
             let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
-            let v = repulsion(p, pose.theta, &r.scan, r.v_c);
+            let fade = goal_fade(p, pose.position.distance(r.goal));
+            let v = repulsion(p, pose.theta, &r.scan, r.v_c, fade);
             r.v_c = (r.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
             // Security constraint, Eq. (6): hold position while something is
             // closer than L_block in the sector ahead.
@@ -154,10 +157,12 @@ impl World {
             let moved = q.position.distance(r.pose.position);
             r.pose = q;
             let nearest = r.nearest();
-            let sample =
-                StepSample { t, dt, moved, cross_track: r.ref_state.cross_track, clearance, nearest, w: r.cmd.w };
+            let zone = p.sensing.security_zone;
+            let pushed = r.scan.ranges.iter().enumerate().any(|(j, &d)| d < zone && r.scan.hit(j).is_unforeseen());
+            let cross_track = r.ref_state.cross_track;
+            let sample = StepSample { t, dt, moved, cross_track, clearance, nearest, w: r.cmd.w, pushed };
             let e = &p.evaluation;
-            r.metrics.add(&sample, p.sensing.security_zone, e.omega_dead_band, e.recovery_tolerance);
+            r.metrics.add(&sample, zone, e);
             if q.position.distance(r.goal) < e.goal_tolerance {
                 r.reached = true;
                 r.metrics.time_to_goal = Some(t);
