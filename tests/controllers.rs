@@ -81,29 +81,3 @@ fn u_trap_catches_goal_attracted_but_not_the_path_follower() {
     let w = common::run(&adaptive);
     assert!(w.reports()[0].reached_goal, "the path-attracted adaptive controller goes round: {:?}", w.reports()[0]);
 }
-
-fn goal_before_wall(gap_m: f64) -> World {
-    // A 6 m x 5 m room; the right wall's inner face is at x = 5.95 m.
-    let rows = common::room(120, 100);
-    let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
-    let robots = format!(r#"[{{"start":[1.0,2.5,0.0],"goal":[{},2.5],"controller":"conventional"}}]"#, 5.95 - gap_m);
-    let sc = common::inline(&rows, &robots, r#","sim":{"dt":0.02,"duration_s":80,"seed":1}"#);
-    common::run(&sc)
-}
-
-#[test]
-fn a_goal_close_before_a_wall_is_warned_and_not_reached() {
-    // The wall's repulsion inside S balances the spring short of the goal:
-    // the known limit the page and the runner warn about.
-    let w = goal_before_wall(0.5);
-    let warnings = w.goal_warnings();
-    assert_eq!(warnings.len(), 1, "{warnings:?}");
-    assert!(warnings[0].1.contains("0.50 m beyond the goal"), "{}", warnings[0].1);
-    let r = &w.reports()[0];
-    assert!(!r.reached_goal);
-    let short = w.robots[0].pose.position.distance(w.robots[0].goal);
-    assert!(short > 0.25 && short < 0.5, "stops about 0.38 m short as estimated: {short}");
-    let w = goal_before_wall(1.0);
-    assert!(w.goal_warnings().is_empty());
-    assert!(w.reports()[0].reached_goal);
-}

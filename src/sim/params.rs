@@ -220,8 +220,11 @@ impl Default for BeyondPaperParams {
             // swap but broke the U-trap's adaptive run; 0.5 serves every preset
             // it can (README, "Measured").
             keep_right_gain: 0.5,
-            // Ge and Cui (IEEE T-RA 16(5), 2000): repulsion that vanishes at the goal. Measured in README, Beyond the paper.
-            goal_repulsion_radius: 0.0,
+            // Ge and Cui (IEEE T-RA 16(5), 2000): repulsion that vanishes at
+            // the goal. Head-on towards a wall 0.25-0.7 m beyond the goal, or a
+            // pillar's face, 1.5 m was the smallest radius tried (0.5, 1, 1.5)
+            // with which every controller arrived (README, "Beyond the paper").
+            goal_repulsion_radius: 1.5,
         }
     }
 }

@@ -201,14 +201,17 @@ impl World {
     pub fn plan_errors(&self) -> Vec<(usize, PlanError)> {
         self.robots.iter().enumerate().filter_map(|(i, r)| r.plan_error.clone().map(|e| (i, e))).collect()
     }
-    /// Goals that the robot will likely stop short of: a wall inside the
-    /// security zone S ahead of the goal, in the direction the path arrives
-    /// in, pushes back. With that ray's repulsion balancing the spring,
-    /// Eq. (2) and (4) give a gap of e = K_e (S - d) / (K + K_e) for a wall d
-    /// beyond the goal; a warning names the robots where e reaches the goal
-    /// tolerance.
+    /// Goals that the robot will likely stop short of: walls within the
+    /// security zone S beyond the goal, in the direction the path arrives
+    /// in, push back. For a robot `e` metres short of its goal, facing along
+    /// the arrival, the scan's rays give the repulsion of Eq. (4) along the
+    /// path (with the goal fade of `goal_repulsion_radius`, if on) and the
+    /// spring of Eq. (2) pulls with K e; coming from afar, the robot stops
+    /// at the largest e where the push reaches the pull. A warning names the
+    /// robots where that e reaches the goal tolerance.
     pub fn goal_warnings(&self) -> Vec<(usize, String)> {
         let p = &self.params;
+        let zone = p.sensing.security_zone;
         let mut out = vec![];
         for (i, r) in self.robots.iter().enumerate() {
             let Some(path) = &r.path else { continue };
@@ -219,23 +222,49 @@ impl World {
                 continue;
             }
             let ahead = back * (1.0 / back.length());
-            let Some(d) = crate::sim::lidar::cast_grid(&self.maps.truth, r.goal, ahead, p.sensing.security_zone) else {
+            let Some(d) = crate::sim::lidar::cast_grid(&self.maps.truth, r.goal, ahead, zone) else {
                 continue;
             };
-            let w = crate::sim::lidar::ray_weight(p.sensing.scan);
-            let gap = w * p.conventional.obstacle_stiffness * (p.sensing.security_zone - d)
-                / (p.conventional.stiffness + w * p.conventional.obstacle_stiffness);
+            let gap = self.stop_short(r.goal, ahead);
             if gap >= p.evaluation.goal_tolerance {
                 out.push((
                     i,
                     format!(
-                        "a wall {d:.2} m beyond the goal, inside the {:.1} m security zone, may hold the robot about {gap:.2} m short (move the goal into the open, or lower security_zone)",
-                        p.sensing.security_zone
+                        "a wall {d:.2} m beyond the goal, inside the {zone:.1} m security zone, may hold the robot about {gap:.2} m short (move the goal into the open, turn on goal_repulsion_radius, or lower security_zone)"
                     ),
                 ));
             }
         }
         out
+    }
+
+    /// How far short of `goal` a robot arriving along unit `ahead` comes to
+    /// rest against the static world (see [`World::goal_warnings`]), m.
+    fn stop_short(&self, goal: DVec2, ahead: DVec2) -> f64 {
+        let p = &self.params;
+        let (zone, heading) = (p.sensing.security_zone, ahead.to_angle());
+        let w = crate::sim::lidar::ray_weight(p.sensing.scan);
+        let (k, k_e) = (p.conventional.stiffness, p.conventional.obstacle_stiffness);
+        // From the edge of the zone in, 5 mm at a time.
+        let steps = libm::ceil(zone / 0.005) as i64;
+        for n in (1..=steps).rev() {
+            let e = n as f64 * 0.005;
+            let at = goal - ahead * e;
+            let push: f64 = self
+                .angles
+                .iter()
+                .filter_map(|&a| {
+                    let dir = DVec2::from_angle(heading + a);
+                    let d = crate::sim::lidar::cast_grid(&self.maps.truth, at, dir, zone)?;
+                    // The repulsion n_j = -dir, along -ahead: dir . ahead.
+                    Some(w * k_e * (zone - d) * dir.dot(ahead).max(0.0))
+                })
+                .sum();
+            if push * crate::sim::controller::goal_fade(p, e) >= k * e {
+                return e;
+            }
+        }
+        0.0
     }
 
     /// True when every robot with a plan has reached its goal.
