@@ -38,6 +38,12 @@ def scenario(name, desc, m, robots, unknown=(), dynamic=(), params=None, duratio
         json.dump(s, f, indent=1)
         f.write("\n")
 
+# The paper's presets switch off every remedy beyond the paper (README,
+# "Beyond the paper") and keep the keep-right gain their tables were
+# measured with, so they reproduce the paper's controller.
+PAPER = {"goal_repulsion_radius": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
+         "repulsion_filter_time": 0.0, "keep_right_gain": 0.5}
+
 def robot(x, y, th, gx, gy, c="adaptive"):
     return {"start": [x, y, th], "goal": [gx, gy], "controller": c}
 
@@ -57,7 +63,7 @@ scenario("paper-sim1",
          "an unknown box (red) sits on it. The robot sees the box 2 m out, is repelled inside 1 m, "
          "goes round it, returns to the path and reaches the goal.",
          sim1_map(), [robot(1.0, 1.2, 0.0, 7.0, 4.6)],
-         unknown=[(SIM1_BOX)])
+         unknown=[(SIM1_BOX)], params=PAPER)
 
 # Simulation 2 (model.md §6.2): as 1, with a person crossing in front of the
 # robot after it has passed the box, walking away.
@@ -67,7 +73,7 @@ scenario("paper-sim2",
          sim1_map(), [robot(1.0, 1.2, 0.0, 7.0, 4.6)],
          unknown=[(SIM1_BOX)],
          dynamic=[{"radius": 0.25, "speed": 0.4, "mode": "once", "start_delay_s": 24.0,
-                   "waypoints": [[4.1, 0.3], [4.1, 3.8]]}])
+                   "waypoints": [[4.1, 0.3], [4.1, 3.8]]}], params=PAPER)
 
 # Multi-robot (model.md §6.3): four robots whose planned paths cross.
 m = Map(8.0, 8.0)
@@ -77,7 +83,7 @@ scenario("paper-multi",
          "round a central pillar; no supervisor, each avoids the others from its own LiDAR.",
          m, [robot(1.0, 2.5, 0.0, 7.0, 5.5), robot(7.0, 2.0, math.pi, 1.0, 5.0),
              robot(2.5, 7.0, -math.pi / 2, 5.5, 1.0), robot(5.0, 1.0, math.pi / 2, 2.0, 7.0)],
-         duration=150.0)
+         params=PAPER, duration=150.0)
 
 # U-shaped trap: the goal lies behind a U opening towards the robot.
 m = Map(7.0, 5.0)
@@ -97,24 +103,53 @@ m.box(0.0, 2.1, 8.0, 3.0)
 m.box(0.0, 0.0, 1.0, 3.0)
 m.box(7.0, 0.0, 8.0, 3.0)
 scenario("corridor",
-         "A 1.2 m corridor with two robots meeting head-on: the known limit of radial repulsion "
-         "(model.md 5.1). Dead ahead it has no sideways part, and the walls push back harder than the "
-         "keep-right term pushes aside, so both robots stall facing each other. Try a wider corridor or "
-         "a larger keep_right_gain.",
+         "A 1.2 m corridor with two robots meeting head-on. With the paper's law both walls sit inside "
+         "the 1 m security zone and push a robot back to the middle harder than anything pushes it "
+         "aside, so the two stall nose to nose. With the remedies beyond the paper (the defaults) the "
+         "known walls push only when close, each robot keeps right, and they pass.",
          m, [robot(2.0, 1.5, 0.0, 6.0, 1.5), robot(6.0, 1.5, math.pi, 2.0, 1.5)], duration=120.0)
 
-# Eight robots swapping places across a circle.
-m = Map(8.0, 8.0)  # goals 1.35 m from the walls, outside the security zone
-robots = []
-for i in range(8):
-    a = 2 * math.pi * i / 8
-    x, y = 4.0 + 2.6 * math.cos(a), 4.0 + 2.6 * math.sin(a)
-    gx, gy = 4.0 - 2.6 * math.cos(a), 4.0 - 2.6 * math.sin(a)
-    robots.append(robot(round(x, 3), round(y, 3), round(a + math.pi, 4), round(gx, 3), round(gy, 3)))
-scenario("circle-swap",
-         "Eight robots on a 2.6 m circle swap with the robot opposite: all planned paths meet in the "
-         "centre, the hardest case for radial repulsion. With the defaults every adaptive robot gets "
-         "through, slowly, while the conventional ones deadlock in a ring round the centre; try both, "
-         "and keep_right_gain 1.",
-         m, robots, duration=180.0)
+# Robots swapping places across a 4 m circle, as in RVO2's Circle example
+# (the ORCA comparison of the README uses the same circle).
+def circle_swap(name, n, desc):
+    m = Map(11.0, 11.0)  # goals 1.5 m from the walls, outside the security zone
+    robots = []
+    for i in range(n):
+        a = 2 * math.pi * i / n
+        x, y = 5.5 + 4.0 * math.cos(a), 5.5 + 4.0 * math.sin(a)
+        gx, gy = 5.5 - 4.0 * math.cos(a), 5.5 - 4.0 * math.sin(a)
+        robots.append(robot(round(x, 3), round(y, 3), round(a + math.pi, 4), round(gx, 3), round(gy, 3)))
+    scenario(name, desc, m, robots, duration=300.0)
+
+circle_swap("circle-swap", 8,
+            "Eight robots on a 4 m circle swap with the robot opposite: all planned paths meet in the "
+            "centre, the hardest case for radial repulsion. With the paper's law the conventional robots "
+            "deadlock round the centre; with the remedies beyond the paper (the defaults) they keep right, "
+            "replan round a stall and get through, like a roundabout.")
+circle_swap("circle-swap-16", 16,
+            "Sixteen robots on a 4 m circle swap with the robot opposite: a crowd at the centre that only "
+            "the stall replans (stall_time) untangle for the conventional controller.")
+
+# A small arena like the TurtleBot3 world: an outer wall 4.5 m across and a
+# 3x3 grid of 0.3 m pillars 1.1 m apart; three robots cross it between the
+# pillars to goals 0.5 m from the wall.
+m = Map(5.0, 5.0)
+m.box(0.0, 0.0, 5.0, 0.25)
+m.box(0.0, 4.75, 5.0, 5.0)
+m.box(0.0, 0.0, 0.25, 5.0)
+m.box(4.75, 0.0, 5.0, 5.0)
+m.disc = None
+for i in (-1, 0, 1):
+    for j in (-1, 0, 1):
+        cx, cy = 2.5 + 1.1 * i, 2.5 + 1.1 * j
+        for gy in range(m.h):
+            for gx in range(m.w):
+                if math.hypot((gx + 0.5) * RES - cx, (gy + 0.5) * RES - cy) <= 0.15:
+                    m.cells[gy][gx] = True
+scenario("arena",
+         "A small arena like the TurtleBot3 world: a 4.5 m outer wall and a 3x3 grid of 0.3 m pillars "
+         "1.1 m apart. Three robots cross between the pillars to goals 0.5 m from the wall, where both "
+         "sides of a passage are inside the 1 m security zone.",
+         m, [robot(0.75, 0.75, math.pi / 4, 4.25, 4.25), robot(4.25, 0.75, 3 * math.pi / 4, 0.75, 4.25),
+             robot(0.75, 3.05, 0.0, 4.25, 1.95)], duration=300.0)
 print("wrote", sorted(os.listdir("maps")))

@@ -35,7 +35,9 @@ fn allocations() -> u64 {
     ALLOCATIONS.with(Cell::get)
 }
 
-/// Allocations over `steps` steps of `sc` after a few warm-up steps, with no telemetry.
+/// Allocations over `steps` steps of `sc` after a few warm-up steps, with
+/// no telemetry, leaving out the steps in which a robot replanned round a
+/// stall (a replan is an event: a new path, a map copy the first time).
 fn allocations_while_running(sc: &avi_playground::formats::scenario::Scenario, steps: usize) -> u64 {
     let mut w = avi_playground::sim::world::World::new(sc);
     w.telemetry_every = 0;
@@ -43,16 +45,21 @@ fn allocations_while_running(sc: &avi_playground::formats::scenario::Scenario, s
     for _ in 0..10 {
         w.step(dt);
     }
-    let before = allocations();
+    let replans = |w: &avi_playground::sim::world::World| w.robots.iter().map(|r| r.stall.stalls).sum::<u32>();
+    let mut total = 0;
     for _ in 0..steps {
+        let (before, planned) = (allocations(), replans(&w));
         w.step(dt);
+        if replans(&w) == planned {
+            total += allocations() - before;
+        }
     }
-    allocations() - before
+    total
 }
 
 #[test]
 fn stepping_allocates_nothing_once_running() {
-    for name in ["paper-sim2", "paper-multi", "circle-swap"] {
+    for name in ["paper-sim2", "paper-multi", "circle-swap", "arena"] {
         let n = allocations_while_running(&common::preset(name), 1000);
         assert_eq!(n, 0, "{name}: {n} allocations in 1000 steps");
     }

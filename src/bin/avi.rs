@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const USAGE: &str = "usage:
-  avi run SCENARIO.json [--controller adaptive|conventional|goal_attracted] [--duration S] [--json] [--csv FILE]
+  avi run SCENARIO.json [--controller adaptive|conventional|goal_attracted] [--set NAME=VALUE]... [--duration S] [--json] [--csv FILE]
   avi plan --map FILE --from X,Y --to X,Y [--cells] [--json]
   avi scen FILE.map.scen [--map FILE.map] [--json]
   avi help";
@@ -114,9 +114,15 @@ fn load_scenario(path: &Path) -> Result<Scenario, Fail> {
 }
 
 fn run(args: &[String]) -> Result<(), Fail> {
-    let o = parse_opts(args, &["json"], &["controller", "duration", "csv"])?;
+    let o = parse_opts(args, &["json"], &["controller", "duration", "csv", "set"])?;
     let path = PathBuf::from(o.one_positional("scenario file")?);
     let mut sc = load_scenario(&path)?;
+    for (k, v) in o.values.iter().filter(|(k, _)| k == "set") {
+        let (name, value) = v.split_once('=').ok_or_else(|| bad(format!("--{k} {v:?}: expected NAME=VALUE")))?;
+        let x: f64 = value.trim().parse().map_err(|_| bad(format!("--set {name}: {value:?} is not a number")))?;
+        sc.file.params = sc.file.params.with(name.trim(), x).map_err(bad)?;
+        sc.validate().map_err(|e| bad(format!("--set {name}: {e}")))?;
+    }
     if let Some(c) = o.value("controller") {
         let kind = ControllerKind::parse(c).map_err(|e| bad(format!("--controller: {e}")))?;
         sc.file.robots.iter_mut().for_each(|r| r.controller = kind);

@@ -10,6 +10,8 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("corridor", include_str!("../../maps/corridor.json")),
     ("u-trap", include_str!("../../maps/u-trap.json")),
     ("circle-swap", include_str!("../../maps/circle-swap.json")),
+    ("circle-swap-16", include_str!("../../maps/circle-swap-16.json")),
+    ("arena", include_str!("../../maps/arena.json")),
 ];
 
 /// The preset the page opens with.

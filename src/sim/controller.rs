@@ -2,7 +2,7 @@
 //! the path), goal-attracted conventional, and adaptive (reference model with
 //! gradient adaptation of K and D).
 
-use crate::sim::lidar::Scan;
+use crate::sim::lidar::{Hit, Scan};
 use crate::sim::params::Params;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -78,12 +78,17 @@ pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2, fade: f64) -> 
     let weight = crate::sim::lidar::ray_weight(p.sensing.scan);
     let mut f = DVec2::ZERO;
     for (j, (&a, &d)) in scan.angles.iter().zip(&scan.ranges).enumerate() {
+        // Beyond the paper (`known_wall_zone`): a known wall pushes only
+        // inside its own, smaller zone; the planner already kept the path off it.
+        let hit = scan.hit(j);
+        let kz = p.beyond_paper.known_wall_zone;
+        let s = if kz > 0.0 && hit == Hit::Known { s.min(kz) } else { s };
         if d.is_nan() || d >= s {
             continue;
         }
         let n = -DVec2::from_angle(theta + a);
         let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO));
-        let w = if scan.hit(j).is_static() { weight * fade } else { weight };
+        let w = if hit.is_static() { weight * fade } else { weight };
         let spring = w * p.conventional.obstacle_stiffness * (s - d);
         f += n * (spring - w * p.conventional.obstacle_damping * ddot);
         if p.beyond_paper.keep_right_gain > 0.0 {
@@ -161,7 +166,15 @@ impl Adaptation {
         let dj_dk = g_vel.dot((x - x_d) * (-1.0 / m));
         let dj_dd = g_vel.dot((xdot - xdot_d) * (-1.0 / m));
         // Update, Eq. (42), clamped to the positive band.
-        let (k, d) = (self.k - p.adaptive.adaptation_rate * dj_dk, self.d - p.adaptive.adaptation_rate * dj_dd);
+        let (mut k, mut d) = (self.k - p.adaptive.adaptation_rate * dj_dk, self.d - p.adaptive.adaptation_rate * dj_dd);
+        // Beyond the paper (`gain_leakage`): sigma-modification pulls the
+        // gains back towards the nominal K, D, so they cannot drift to a
+        // bound and stay there once the error that drove them is gone.
+        let sigma = p.beyond_paper.gain_leakage;
+        if sigma > 0.0 {
+            k -= sigma * dt * (k - p.conventional.stiffness);
+            d -= sigma * dt * (d - p.conventional.damping);
+        }
         // A non-finite step (a diverging input) keeps the previous gains.
         if k.is_finite() && d.is_finite() {
             self.k = k.clamp(p.adaptive.stiffness_min, p.adaptive.stiffness_max);
@@ -173,13 +186,55 @@ impl Adaptation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::lidar::Hit;
+
+    /// A scan of one ray straight ahead that hit `hit` at `range`.
+    fn one_ray(range: f64, hit: Hit) -> Scan {
+        Scan { angles: vec![0.0], ranges: vec![range], hit_velocity: vec![DVec2::ZERO], hits: vec![hit] }
+    }
+
+    #[test]
+    fn a_known_wall_pushes_only_inside_its_zone_when_that_is_on() {
+        let mut p = Params::default();
+        p.beyond_paper.known_wall_zone = 0.5;
+        assert_eq!(repulsion(&p, 0.0, &one_ray(0.6, Hit::Known), DVec2::ZERO, 1.0), DVec2::ZERO);
+        assert!(repulsion(&p, 0.0, &one_ray(0.6, Hit::Unknown), DVec2::ZERO, 1.0).x < 0.0, "unknown: all of S");
+        assert!(repulsion(&p, 0.0, &one_ray(0.4, Hit::Known), DVec2::ZERO, 1.0).x < 0.0);
+        p.beyond_paper.known_wall_zone = 0.0; // the paper: every wall inside S
+        assert!(repulsion(&p, 0.0, &one_ray(0.6, Hit::Known), DVec2::ZERO, 1.0).x < 0.0);
+    }
+
+    #[test]
+    fn the_goal_fade_is_one_when_off_and_far_and_zero_at_the_goal() {
+        let mut p = Params::default();
+        p.beyond_paper.goal_repulsion_radius = 1.5;
+        assert_eq!((goal_fade(&p, 2.0), goal_fade(&p, 0.0)), (1.0, 0.0));
+        assert!((goal_fade(&p, 0.75) - 0.25).abs() < 1e-12);
+        let static_push = repulsion(&p, 0.0, &one_ray(0.5, Hit::Known), DVec2::ZERO, 0.25);
+        let robot_push = repulsion(&p, 0.0, &one_ray(0.5, Hit::Robot), DVec2::ZERO, 0.25);
+        assert!(static_push.x > robot_push.x, "the fade spares robots: {static_push:?} {robot_push:?}");
+        p.beyond_paper.goal_repulsion_radius = 0.0;
+        assert_eq!(goal_fade(&p, 0.0), 1.0);
+    }
+
+    #[test]
+    fn leakage_pulls_the_gains_back_and_is_nothing_when_off() {
+        let mut p = Params::default();
+        let run = |p: &Params| {
+            let mut a = Adaptation::new(p, DVec2::ZERO);
+            a.k = 10.0;
+            a.update(p, DVec2::ZERO, DVec2::ZERO, (DVec2::ZERO, DVec2::ZERO), &Scan::default(), 0.02);
+            a.k
+        };
+        p.beyond_paper.gain_leakage = 0.0;
+        assert_eq!(run(&p), 10.0, "no error, no gradient, no leak: K stays");
+        p.beyond_paper.gain_leakage = 1.0;
+        assert!((run(&p) - (10.0 - 0.02 * 7.0)).abs() < 1e-12);
+    }
 
     #[test]
     fn repulsion_is_zero_outside_security_zone() {
         let p = Params::default();
-        let scan =
-            Scan { angles: vec![0.0], ranges: vec![1.5], hit_velocity: vec![DVec2::ZERO], hits: vec![Hit::Known] };
+        let scan = one_ray(1.5, Hit::Known);
         assert_eq!(repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0), DVec2::ZERO);
     }
 
@@ -187,8 +242,7 @@ mod tests {
     fn repulsion_pushes_away_and_damping_opposes_closing() {
         let mut p = Params::default();
         p.beyond_paper.keep_right_gain = 0.0;
-        let scan =
-            Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO], hits: vec![Hit::Known] };
+        let scan = one_ray(0.5, Hit::Unknown);
         let still = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(still.x < 0.0 && still.y.abs() < 1e-12);
         let closing = repulsion(&p, 0.0, &scan, DVec2::new(0.2, 0.0), 1.0);
@@ -198,8 +252,7 @@ mod tests {
     #[test]
     fn keep_right_turns_to_the_right() {
         let p = Params::default();
-        let scan =
-            Scan { angles: vec![0.0], ranges: vec![0.5], hit_velocity: vec![DVec2::ZERO], hits: vec![Hit::Known] };
+        let scan = one_ray(0.5, Hit::Unknown);
         let f = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(f.y < 0.0, "heading +x, the right is -y: {f:?}");
     }

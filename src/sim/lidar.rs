@@ -336,6 +336,8 @@ impl RayCaster {
         scan.hits.clear();
         let near = &mut self.near;
         near.clear();
+        // Room for every disc once, so that a crowd gathering later does not grow it.
+        near.reserve(world.discs.discs.len());
         world.discs.near(position, |i| {
             if Some(i) != own {
                 near.push(i)

@@ -15,9 +15,9 @@ pub enum ScanKind {
 
 /// All model parameters, grouped as the model is; `Default` gives the
 /// defaults of docs/model.md. In scenario files they are one flat object
-/// (`params.stiffness`, not `params.conventional.stiffness`): see [`FlatParams`].
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(from = "FlatParams", into = "FlatParams")]
+/// (`params.stiffness`, not `params.conventional.stiffness`), read and
+/// written through [`PARAM_TABLE`].
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Params {
     /// The robot: TurtleBot3 Burger drive (Table 1, Eq. 7-9) and its footprint.
     pub robot: RobotParams,
@@ -202,6 +202,14 @@ pub struct BeyondPaperParams {
     pub keep_right_gain: f64,
     /// Within this distance of its own goal, repulsion from static obstacles fades as (distance / radius)^2, so the goal stays the equilibrium (after Ge and Cui 2000), m (0: off, the paper's law).
     pub goal_repulsion_radius: f64,
+    /// Rays whose hit lies on the known map (walls the planner already kept the path clear of) repel only inside this distance instead of the security zone S, m (0: off, the paper's law).
+    pub known_wall_zone: f64,
+    /// A robot that has moved less than 0.1 m in this long while something the planner did not know is inside its security zone is stalled: it replans around what it sees, on a copy of the inflated known map, s (0: off, the paper's controller).
+    pub stall_time: f64,
+    /// Leakage sigma of the adapted gains towards the nominal K and D (sigma-modification, Ioannou and Kokotovic 1984), 1/s (0: off, the paper's Eq. 42).
+    pub gain_leakage: f64,
+    /// Time constant of a first-order low-pass on the repulsion V, s (0: off, the paper's Eq. 4-5 as sensed).
+    pub repulsion_filter_time: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -216,15 +224,24 @@ impl Default for BeyondPaperParams {
             turn_commit_angle: 0.6 * std::f64::consts::PI,
             min_tracked_speed: 0.005,
             // Beyond the paper (model.md 5.1): at 0 the conventional controller
-            // stalls in front of simulation 1's box; 1 and 2 helped the circle
-            // swap but broke the U-trap's adaptive run; 0.5 serves every preset
-            // it can (README, "Measured").
-            keep_right_gain: 0.5,
+            // stalls in front of simulation 1's box. With the paper's radial
+            // wall repulsion, 1 and 2 broke the U-trap's adaptive run, so 0.5
+            // was the default; with known_wall_zone on, 1 serves every preset
+            // and is what gets the circle swaps through (README, "Beyond the
+            // paper"). The paper presets keep 0.5.
+            keep_right_gain: 1.0,
             // Ge and Cui (IEEE T-RA 16(5), 2000): repulsion that vanishes at
             // the goal. Head-on towards a wall 0.25-0.7 m beyond the goal, or a
             // pillar's face, 1.5 m was the smallest radius tried (0.5, 1, 1.5)
             // with which every controller arrived (README, "Beyond the paper").
             goal_repulsion_radius: 1.5,
+            // The rest from the sweep in README, "Beyond the paper": the
+            // smallest settings with which the corridor, both circle swaps and
+            // the arena all arrive, for both path-following controllers.
+            known_wall_zone: 0.5,
+            stall_time: 6.0,
+            gain_leakage: 0.2,
+            repulsion_filter_time: 0.6,
         }
     }
 }
@@ -253,230 +270,64 @@ impl Default for EvaluationParams {
     }
 }
 
-/// The parameters as scenario files write them: one flat object, every
-/// field optional (defaults fill the rest), unknown names rejected.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct FlatParams {
-    /// Wheel radius r, m (Table 1).
-    pub wheel_radius: f64,
-    /// Wheel separation L, m (Table 1).
-    pub wheel_separation: f64,
-    /// Footprint radius of the robot disc, m.
-    pub footprint_radius: f64,
-    /// Maximum linear speed, m/s.
-    pub max_linear_speed: f64,
-    /// Maximum angular speed, rad/s.
-    pub max_angular_speed: f64,
-    /// Extra clearance added to the footprint when inflating the known map, m.
-    pub inflation_margin: f64,
-    /// Sensing envelope R: hits farther away are ignored, m (Table 1).
-    pub sensing_envelope: f64,
-    /// Security zone S: repulsion acts only inside it, m (Table 1).
-    pub security_zone: f64,
-    /// LiDAR layout.
-    pub scan: ScanKind,
-    /// Standard deviation of Gaussian range noise, m (0 = none).
-    pub range_noise_std: f64,
-    /// Virtual mass M, kg (Table 1).
-    pub virtual_mass: f64,
-    /// Stiffness K of the attraction to the path, N/m (Table 1).
-    pub stiffness: f64,
-    /// Damping D of the attraction to the path, N s/m (Table 1).
-    pub damping: f64,
-    /// Repulsion stiffness K_e inside the security zone, N/m (Eq. 4).
-    pub obstacle_stiffness: f64,
-    /// Repulsion damping D_e on the closing speed, N s/m (Eq. 5).
-    pub obstacle_damping: f64,
-    /// Security constraint distance L_block, m (Eq. 6).
-    pub block_distance: f64,
-    /// Half-angle of the sector ahead checked by Eq. (6), rad.
-    pub block_half_angle: f64,
-    /// Adaptation rate eta of the gradient descent (Eq. 42).
-    pub adaptation_rate: f64,
-    /// Weight lambda of the obstacle term of the cost (Eq. 27).
-    pub obstacle_weight: f64,
-    /// Security distance d_sec of the cost (Eq. 27), m.
-    pub security_distance: f64,
-    /// Damping ratio zeta of the reference model (Eq. 19).
-    pub reference_damping_ratio: f64,
-    /// Natural frequency w_n of the reference model, rad/s; 0 means sqrt(K/M).
-    pub reference_natural_frequency: f64,
-    /// Lower bound of the adapted stiffness K.
-    pub stiffness_min: f64,
-    /// Upper bound of the adapted stiffness K.
-    pub stiffness_max: f64,
-    /// Lower bound of the adapted damping D.
-    pub damping_min: f64,
-    /// Upper bound of the adapted damping D.
-    pub damping_max: f64,
-    /// Speed of the reference point along the path, m/s.
-    pub nominal_speed: f64,
-    /// Deceleration of the reference point into the goal, m/s^2 (0: it stops at once).
-    pub goal_deceleration: f64,
-    /// Farthest the reference point may run ahead of the robot's projection, m.
-    pub lookahead: f64,
-    /// Heading gain k_theta of the drive's tracking law, 1/s (§5.3).
-    pub heading_gain: f64,
-    /// Beyond this heading error a turn in progress keeps its direction, rad (>= pi: the plain §5.3 law).
-    pub turn_commit_angle: f64,
-    /// Commands slower than this do not turn the robot, m/s (0: the plain §5.3 law).
-    pub min_tracked_speed: f64,
-    /// Symmetry-breaking gain: share of the frontal repulsion turned to the robot's right (0 = the paper's radial repulsion).
-    pub keep_right_gain: f64,
-    /// Distance to the goal that counts as reached, m (§7).
-    pub goal_tolerance: f64,
-    /// Angular speeds below this do not count as a sign reversal, rad/s (§7).
-    pub omega_dead_band: f64,
-    /// Cross-track error under which the robot counts as back on its path, m (§7).
-    pub recovery_tolerance: f64,
-    /// Within this distance of its own goal, repulsion from static obstacles fades as (distance / radius)^2, so the goal stays the equilibrium (after Ge and Cui 2000), m (0: off, the paper's law).
-    pub goal_repulsion_radius: f64,
-    /// Cross-track error past which a push from something the planner did not know starts an excursion, m (§7 recovery).
-    pub excursion_threshold: f64,
-}
-
-impl Default for FlatParams {
-    fn default() -> Self {
-        Params::default().into()
+impl Serialize for Params {
+    /// One flat object: `scan` and every [`PARAM_TABLE`] entry by name.
+    fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = ser.serialize_map(Some(PARAM_TABLE.len() + 1))?;
+        for p in PARAM_TABLE {
+            m.serialize_entry(p.name, &(p.get)(self))?;
+        }
+        m.serialize_entry("scan", &self.sensing.scan)?;
+        m.end()
     }
 }
 
-impl From<FlatParams> for Params {
-    fn from(f: FlatParams) -> Self {
-        Params {
-            robot: RobotParams {
-                wheel_radius: f.wheel_radius,
-                wheel_separation: f.wheel_separation,
-                footprint_radius: f.footprint_radius,
-                max_linear_speed: f.max_linear_speed,
-                max_angular_speed: f.max_angular_speed,
-                inflation_margin: f.inflation_margin,
-            },
-            sensing: SensingParams {
-                sensing_envelope: f.sensing_envelope,
-                security_zone: f.security_zone,
-                scan: f.scan,
-                range_noise_std: f.range_noise_std,
-            },
-            conventional: ConventionalParams {
-                virtual_mass: f.virtual_mass,
-                stiffness: f.stiffness,
-                damping: f.damping,
-                obstacle_stiffness: f.obstacle_stiffness,
-                obstacle_damping: f.obstacle_damping,
-                block_distance: f.block_distance,
-                block_half_angle: f.block_half_angle,
-            },
-            adaptive: AdaptiveParams {
-                adaptation_rate: f.adaptation_rate,
-                obstacle_weight: f.obstacle_weight,
-                security_distance: f.security_distance,
-                reference_damping_ratio: f.reference_damping_ratio,
-                reference_natural_frequency: f.reference_natural_frequency,
-                stiffness_min: f.stiffness_min,
-                stiffness_max: f.stiffness_max,
-                damping_min: f.damping_min,
-                damping_max: f.damping_max,
-            },
-            tracking: TrackingParams {
-                nominal_speed: f.nominal_speed,
-                goal_deceleration: f.goal_deceleration,
-                lookahead: f.lookahead,
-                heading_gain: f.heading_gain,
-            },
-            beyond_paper: BeyondPaperParams {
-                turn_commit_angle: f.turn_commit_angle,
-                min_tracked_speed: f.min_tracked_speed,
-                keep_right_gain: f.keep_right_gain,
-                goal_repulsion_radius: f.goal_repulsion_radius,
-            },
-            evaluation: EvaluationParams {
-                goal_tolerance: f.goal_tolerance,
-                omega_dead_band: f.omega_dead_band,
-                recovery_tolerance: f.recovery_tolerance,
-                excursion_threshold: f.excursion_threshold,
-            },
+impl<'de> Deserialize<'de> for Params {
+    /// One flat object; any field may be left out (the default stands), an
+    /// unknown or repeated one is an error naming it.
+    fn deserialize<D: serde::Deserializer<'de>>(de: D) -> Result<Params, D::Error> {
+        /// A key of the object: its index in [`PARAM_NAMES`]. An unknown
+        /// name fails while the key is read, so the error's path names it.
+        struct Name;
+        impl<'de> serde::de::DeserializeSeed<'de> for Name {
+            type Value = usize;
+            fn deserialize<D: serde::Deserializer<'de>>(self, de: D) -> Result<usize, D::Error> {
+                de.deserialize_str(self)
+            }
         }
-    }
-}
-
-impl From<Params> for FlatParams {
-    fn from(p: Params) -> Self {
-        let RobotParams {
-            wheel_radius,
-            wheel_separation,
-            footprint_radius,
-            max_linear_speed,
-            max_angular_speed,
-            inflation_margin,
-        } = p.robot;
-        let SensingParams { sensing_envelope, security_zone, scan, range_noise_std } = p.sensing;
-        let ConventionalParams {
-            virtual_mass,
-            stiffness,
-            damping,
-            obstacle_stiffness,
-            obstacle_damping,
-            block_distance,
-            block_half_angle,
-        } = p.conventional;
-        let AdaptiveParams {
-            adaptation_rate,
-            obstacle_weight,
-            security_distance,
-            reference_damping_ratio,
-            reference_natural_frequency,
-            stiffness_min,
-            stiffness_max,
-            damping_min,
-            damping_max,
-        } = p.adaptive;
-        let TrackingParams { nominal_speed, goal_deceleration, lookahead, heading_gain } = p.tracking;
-        let BeyondPaperParams { turn_commit_angle, min_tracked_speed, keep_right_gain, goal_repulsion_radius } =
-            p.beyond_paper;
-        let EvaluationParams { goal_tolerance, omega_dead_band, recovery_tolerance, excursion_threshold } =
-            p.evaluation;
-        FlatParams {
-            wheel_radius,
-            wheel_separation,
-            footprint_radius,
-            max_linear_speed,
-            max_angular_speed,
-            inflation_margin,
-            sensing_envelope,
-            security_zone,
-            scan,
-            range_noise_std,
-            virtual_mass,
-            stiffness,
-            damping,
-            obstacle_stiffness,
-            obstacle_damping,
-            block_distance,
-            block_half_angle,
-            adaptation_rate,
-            obstacle_weight,
-            security_distance,
-            reference_damping_ratio,
-            reference_natural_frequency,
-            stiffness_min,
-            stiffness_max,
-            damping_min,
-            damping_max,
-            nominal_speed,
-            goal_deceleration,
-            lookahead,
-            heading_gain,
-            turn_commit_angle,
-            min_tracked_speed,
-            keep_right_gain,
-            goal_repulsion_radius,
-            goal_tolerance,
-            omega_dead_band,
-            recovery_tolerance,
-            excursion_threshold,
+        impl serde::de::Visitor<'_> for Name {
+            type Value = usize;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a parameter name")
+            }
+            fn visit_str<E: serde::de::Error>(self, key: &str) -> Result<usize, E> {
+                PARAM_NAMES.iter().position(|n| *n == key).ok_or_else(|| E::unknown_field(key, PARAM_NAMES))
+            }
         }
+        struct Flat;
+        impl<'de> serde::de::Visitor<'de> for Flat {
+            type Value = Params;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("an object of parameters")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Params, A::Error> {
+                use serde::de::Error;
+                let mut p = Params::default();
+                let mut seen = [false; PARAM_NAMES.len()];
+                while let Some(i) = map.next_key_seed(Name)? {
+                    if std::mem::replace(&mut seen[i], true) {
+                        return Err(A::Error::duplicate_field(PARAM_NAMES[i]));
+                    }
+                    match PARAM_TABLE.get(i) {
+                        Some(info) => (info.set)(&mut p, map.next_value()?),
+                        None => p.sensing.scan = map.next_value()?,
+                    }
+                }
+                Ok(p)
+            }
+        }
+        de.deserialize_map(Flat)
     }
 }
 
@@ -543,6 +394,10 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(beyond_paper.min_tracked_speed, "slowest command that turns (m/s, 0: off)", 0.0, 0.1, false),
     info!(beyond_paper.keep_right_gain, "keep-right gain", 0.0, 5.0, false),
     info!(beyond_paper.goal_repulsion_radius, "goal-near-obstacle fade radius (m, 0: off)", 0.0, 5.0, false),
+    info!(beyond_paper.known_wall_zone, "known-wall zone (m, 0: off)", 0.0, 10.0, false),
+    info!(beyond_paper.stall_time, "stall time before a replan around blockers (s, 0: off)", 0.0, 600.0, false),
+    info!(beyond_paper.gain_leakage, "adapted gains' leakage to K, D (1/s, 0: off)", 0.0, 100.0, false),
+    info!(beyond_paper.repulsion_filter_time, "repulsion low-pass time constant (s, 0: off)", 0.0, 10.0, false),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
@@ -559,6 +414,18 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(evaluation.recovery_tolerance, "recovery tolerance (m)", 0.0, 10.0, true),
     info!(evaluation.excursion_threshold, "excursion threshold (m)", 0.0, 10.0, true),
 ];
+
+/// Every name a scenario's `params` may hold: the table's, in its order, then `scan`.
+pub const PARAM_NAMES: &[&str] = &{
+    let mut names = [""; PARAM_TABLE.len() + 1];
+    let mut i = 0;
+    while i < PARAM_TABLE.len() {
+        names[i] = PARAM_TABLE[i].name;
+        i += 1;
+    }
+    names[i] = "scan";
+    names
+};
 
 impl Params {
     /// Checks every value against its range and the cross-field rules; the
@@ -635,6 +502,20 @@ mod tests {
         for i in PARAM_TABLE {
             assert!(p.get(i.name).is_some(), "{}", i.name);
         }
+    }
+
+    #[test]
+    fn the_flat_object_round_trips_and_names_are_unique() {
+        let mut p = Params::default();
+        (p.conventional.stiffness, p.sensing.scan, p.beyond_paper.stall_time) = (4.5, ScanKind::Full360, 3.0);
+        let text = serde_json::to_string(&p).unwrap();
+        assert_eq!(serde_json::from_str::<Params>(&text).unwrap(), p);
+        assert_eq!(serde_json::from_str::<Params>("{}").unwrap(), Params::default());
+        for (i, n) in PARAM_NAMES.iter().enumerate() {
+            assert!(!PARAM_NAMES[..i].contains(n), "{n} twice");
+        }
+        assert!(serde_json::from_str::<Params>(r#"{"stiffness": 1, "stiffness": 2}"#).is_err());
+        assert!(serde_json::from_str::<Params>(r#"{"stiffnes": 1}"#).unwrap_err().to_string().contains("stiffnes"));
     }
 
     #[test]

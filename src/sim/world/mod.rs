@@ -2,9 +2,11 @@
 //! advances it with `step(dt)`; deterministic for a given scenario and seed.
 
 mod maps;
+mod stall;
 mod step;
 
 pub use maps::plan_path;
+pub use stall::{StallWatch, STALL_DISTANCE};
 
 use crate::formats::scenario::Scenario;
 use crate::sim::astar::{AStar, PlanError};
@@ -35,9 +37,13 @@ pub struct Robot {
     pub pose: Pose,
     /// The controller's planar velocity v_c (§5.3).
     pub v_c: DVec2,
+    /// The repulsion V last applied (low-passed when `repulsion_filter_time` is on).
+    pub repulsion: DVec2,
     /// Last drive command after saturation.
     pub cmd: DriveCommand,
     /// The A* path planned at the start (None when planning failed).
+    pub planned: Option<Path>,
+    /// The path followed now: the planned one, or a replan around a stall.
     pub path: Option<Path>,
     /// Why planning failed, if it did.
     pub plan_error: Option<PlanError>,
@@ -57,6 +63,8 @@ pub struct Robot {
     pub metrics: MetricsAcc,
     /// Telemetry samples (when recording).
     pub telemetry: Vec<TelemetryRow>,
+    /// The watch for stalls (beyond the paper, `stall_time`).
+    pub stall: StallWatch,
 }
 
 impl Robot {
@@ -136,7 +144,7 @@ impl World {
                 let same =
                     reused.and_then(|w| w.robots.iter().find(|q| q.start.position == start.position && q.goal == goal));
                 let (path, plan_error) = match same {
-                    Some(q) => (q.path.clone(), q.plan_error.clone()),
+                    Some(q) => (q.planned.clone(), q.plan_error.clone()),
                     None => match plan_path(&mut astar, inflated, start.position, goal) {
                         Ok(p) => (Some(p), None),
                         Err(e) => (None, Some(e)),
@@ -148,7 +156,9 @@ impl World {
                     goal,
                     pose: start,
                     v_c: DVec2::ZERO,
+                    repulsion: DVec2::ZERO,
                     cmd: DriveCommand::default(),
+                    planned: path.clone(),
                     path,
                     plan_error,
                     reference: Reference::new(),
@@ -159,6 +169,7 @@ impl World {
                     held: false,
                     metrics: MetricsAcc::default(),
                     telemetry: Vec::new(),
+                    stall: StallWatch::new(start.position, params.beyond_paper.stall_time > 0.0),
                 }
             })
             .collect();

@@ -16,7 +16,7 @@ use glam::DVec2;
 #[derive(Clone, Debug, Default)]
 pub(super) struct Scratch {
     /// Which robots act this step: planned and not yet at the goal.
-    active: Vec<bool>,
+    pub(super) active: Vec<bool>,
     /// What the LiDAR can hit at the start of the step: robots, then dynamic obstacles.
     sensed: DiscSet,
     /// The ray caster's own scratch.
@@ -27,6 +27,8 @@ pub(super) struct Scratch {
     bodies: DiscSet,
     /// Dynamic obstacles (centre, radius) at the end of the step.
     obstacles: Vec<(DVec2, f64)>,
+    /// The map copy and planner of stall replans.
+    pub(super) replanner: super::stall::Replanner,
 }
 
 impl World {
@@ -41,6 +43,7 @@ impl World {
         self.time += dt;
         self.steps += 1;
         self.evaluate(dt);
+        self.resolve_stalls();
         self.record();
     }
 
@@ -105,6 +108,12 @@ impl World {
             let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
             let fade = goal_fade(p, pose.position.distance(r.goal));
             let v = repulsion(p, pose.theta, &r.scan, r.v_c, fade);
+            // Beyond the paper (`repulsion_filter_time`): a first-order
+            // low-pass smooths the jumps of a sparse scan's rays sliding on
+            // and off an obstacle's edge.
+            let tau = p.beyond_paper.repulsion_filter_time;
+            r.repulsion = if tau > 0.0 { r.repulsion + (v - r.repulsion) * (dt / tau).min(1.0) } else { v };
+            let v = r.repulsion;
             r.v_c = (r.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
             // Security constraint, Eq. (6): hold position while something is
             // closer than L_block in the sector ahead.
@@ -136,7 +145,7 @@ impl World {
     /// Evaluation (§7) at the end of the step: each acting robot's clearance
     /// to walls, obstacles and the other robots, its metrics, and whether it
     /// reached its goal; the robots take their new poses.
-    fn evaluate(&mut self, dt: f64) {
+    pub(super) fn evaluate(&mut self, dt: f64) {
         let World { params: p, maps, robots, dynamic, scratch, time, .. } = self;
         let (t, fp) = (*time, p.robot.footprint_radius);
         scratch.obstacles.clear();
