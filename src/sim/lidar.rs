@@ -53,7 +53,7 @@ pub fn cast_grid(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Option<f64> {
 }
 
 /// As [`cast_grid`], with the cell that was hit.
-fn cast_grid_cell(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Option<(f64, (i64, i64))> {
+pub(crate) fn cast_grid_cell(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Option<(f64, (i64, i64))> {
     let res = grid.resolution();
     let org = grid.origin();
     let (ux, uy) = ((o.x - org.x) / res, (o.y - org.y) / res);

@@ -266,9 +266,12 @@ impl World {
                 .iter()
                 .filter_map(|&a| {
                     let dir = DVec2::from_angle(heading + a);
-                    let d = crate::sim::lidar::cast_grid(&self.maps.truth, at, dir, zone)?;
+                    let (d, (cx, cy)) = crate::sim::lidar::cast_grid_cell(&self.maps.truth, at, dir, zone)?;
+                    // A known wall pushes inside its own zone when known_wall_zone is on.
+                    let kz = p.beyond_paper.known_wall_zone;
+                    let s = if kz > 0.0 && self.maps.known.blocked(cx, cy) { zone.min(kz) } else { zone };
                     // The repulsion n_j = -dir, along -ahead: dir . ahead.
-                    Some(w * k_e * (zone - d) * dir.dot(ahead).max(0.0))
+                    Some(w * k_e * (s - d).max(0.0) * dir.dot(ahead).max(0.0))
                 })
                 .sum();
             if push * crate::sim::controller::goal_fade(p, e) >= k * e {
