@@ -20,8 +20,8 @@ step "native tests"
 cargo test
 step "runner: paper simulation 1 headless"
 cargo run --release --quiet --bin avi -- run maps/paper-sim1.json
-step "page build"
-bash scripts/build-web.sh
+step "page build (with the test hooks)"
+bash scripts/build-web.sh --test-hooks
 step "wasm-bindgen tests in headless Chromium"
 wasm-pack test --headless --chrome -- --test wasm
 step "page tests in headless Chromium"

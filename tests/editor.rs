@@ -282,3 +282,37 @@ fn regression_undo_during_a_stroke_keeps_the_scene_before_the_stroke_reachable()
     assert!(ed.undo(), "the edit after the undo is a step of its own");
     assert_eq!(ed.scenario().known, before);
 }
+
+#[test]
+fn map_version_moves_with_the_map_only() {
+    let mut ed = editor();
+    let (v0, m0) = (ed.version(), ed.map_version());
+    // A goal drag (several moves in one stroke) and a parameter change leave the map alone.
+    ed.begin_stroke();
+    for k in 0..5 {
+        ed.set_robot_goal(0, 6.8 + 0.05 * f64::from(k), 4.6).unwrap();
+    }
+    ed.end_stroke();
+    ed.set_param("stiffness", 5.0).unwrap();
+    assert!(ed.version() > v0, "the scene version moves");
+    assert_eq!(ed.map_version(), m0, "a goal drag and a parameter do not move map_version");
+    // A paint does, and so do its undo and redo; undoing the goal drag does not.
+    let n = ed.paint(Layer::Known, 1.0, 3.0, 2.0, true).unwrap();
+    assert!(n > 0);
+    let m1 = ed.map_version();
+    assert!(m1 > m0, "a paint moves map_version");
+    assert!(ed.undo());
+    let m2 = ed.map_version();
+    assert!(m2 > m1, "undoing a paint moves it");
+    assert!(ed.undo());
+    assert_eq!(ed.map_version(), m2, "undoing a parameter change does not");
+    assert!(ed.redo());
+    assert!(ed.redo());
+    assert!(ed.map_version() > m2, "redoing the paint moves it");
+    // Painting what is already there changes nothing.
+    let m3 = ed.map_version();
+    assert_eq!(ed.paint(Layer::Known, 1.0, 3.0, 2.0, true).unwrap(), 0);
+    assert_eq!(ed.map_version(), m3);
+    ed.resize(170, 130).unwrap();
+    assert!(ed.map_version() > m3, "a resize moves it");
+}

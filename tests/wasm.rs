@@ -1,7 +1,8 @@
 //! The exported wasm API, in headless Chromium (`wasm-pack test --headless --chrome`).
 #![cfg(target_arch = "wasm32")]
 
-use avi_playground::web::handle::{param_table, preset_names, Playground, ROBOT_STRIDE};
+use avi_playground::web::handle::{param_defaults, param_table, preset_names, Playground};
+use serde::Deserialize;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
@@ -11,36 +12,75 @@ fn message(e: JsValue) -> String {
     js_sys::Error::from(e).message().into()
 }
 
+fn s(v: &str) -> JsValue {
+    JsValue::from_str(v)
+}
+
+/// A plain object, as the page would pass it.
+fn obj(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).unwrap()
+}
+
+fn get(v: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(v, &s(key)).unwrap()
+}
+
+/// One row of `param_table()`, as the page reads it.
+#[derive(Deserialize)]
+struct ParamRow {
+    name: String,
+    label: String,
+    min: f64,
+    max: f64,
+    min_exclusive: bool,
+    group: String,
+}
+
 #[wasm_bindgen_test]
 fn opens_the_default_preset_and_steps() {
     let mut pg = Playground::new().unwrap();
     assert_eq!(pg.robot_count(), 1);
-    let start = pg.robots().to_vec();
-    assert_eq!(start.len(), ROBOT_STRIDE);
+    let start = pg.poses();
+    assert_eq!(start.len(), 3);
     let t = pg.step(100);
     assert!((t - 2.0).abs() < 1e-9, "{t}");
-    let now = pg.robots().to_vec();
+    let now = pg.poses();
     assert_ne!(now[..2], start[..2], "the robot moved");
-    assert_eq!(pg.scans().length() as usize, pg.ray_angles().len());
+    assert_eq!(pg.ray_angles().len(), 7);
     assert!(pg.path(0).len() >= 4);
     assert_eq!(pg.map_layers().len(), pg.map_width() * pg.map_height());
     assert_eq!(pg.telemetry_len(0), 100);
     assert_eq!(pg.track(0, 90).len(), 20);
     assert!(pg.telemetry_csv().starts_with("robot,t,x"));
-    assert!(pg.reports_json().contains("\"controller\":\"adaptive\""));
+    // The reports are typed objects: the §7 report plus the gains now.
+    let reports = js_sys::Array::from(&pg.reports().unwrap());
+    assert_eq!(reports.length(), 1);
+    let r0 = reports.get(0);
+    assert_eq!(get(&r0, "controller").as_string().as_deref(), Some("adaptive"));
+    assert_eq!(get(&r0, "reached_goal").as_bool(), Some(false));
+    assert!(get(&r0, "time_to_goal_s").is_null(), "None crosses as null");
+    assert!(get(&r0, "k").as_f64().unwrap() > 0.0);
+    assert_eq!(js_sys::Array::from(&get(&r0, "final_pose")).length(), 3);
 }
 
 #[wasm_bindgen_test]
 fn every_preset_loads() {
-    let names: Vec<String> = serde_json::from_str(&preset_names()).unwrap();
-    assert_eq!(names.len(), 6);
+    let names: Vec<String> = serde_wasm_bindgen::from_value(preset_names().unwrap()).unwrap();
+    assert_eq!(names, avi_playground::formats::presets::names(), "the names, in menu order");
+    assert!(names.len() >= 6);
     let mut pg = Playground::new().unwrap();
     for n in names {
         pg.load_preset(&n).unwrap();
         pg.step(5);
     }
-    let table: serde_json::Value = serde_json::from_str(&param_table()).unwrap();
-    assert!(table.as_array().unwrap().iter().any(|p| p["name"] == "adaptation_rate"));
+    let table: Vec<ParamRow> = serde_wasm_bindgen::from_value(param_table().unwrap()).unwrap();
+    let eta = table.iter().find(|p| p.name == "adaptation_rate").expect("adaptation_rate is in the table");
+    assert_eq!(eta.group, "adaptive");
+    assert!(!eta.label.is_empty() && eta.min <= eta.max && !eta.min_exclusive);
+    assert!(table.iter().any(|p| p.group == "robot" && p.name == "footprint_radius"));
+    let defaults = param_defaults().unwrap();
+    assert_eq!(get(&defaults, "stiffness").as_f64(), Some(3.0));
+    assert_eq!(get(&defaults, "scan").as_string().as_deref(), Some("paper7"));
 }
 
 #[wasm_bindgen_test]
@@ -50,7 +90,7 @@ fn editing_resets_the_run_and_changes_the_plan() {
     let before = pg.path(0);
     let k = (before.len() / 2) & !1;
     let (x, y) = (before[k], before[k + 1]);
-    assert!(pg.paint("known", x, y, 3.0, true).unwrap() > 0);
+    assert!(pg.paint(s("known"), x, y, 3.0, true).unwrap() > 0);
     assert_eq!(pg.time(), 0.0);
     assert_ne!(pg.path(0), before);
     assert!(pg.undo());
@@ -59,18 +99,23 @@ fn editing_resets_the_run_and_changes_the_plan() {
     // In a stroke the world catches up once, at sync or end_stroke.
     let planned = pg.path(0);
     pg.begin_stroke();
-    assert!(pg.paint("known", x + 0.5, y, 2.0, true).unwrap() > 0);
+    assert!(pg.paint(s("known"), x + 0.5, y, 2.0, true).unwrap() > 0);
     assert_eq!(pg.path(0), planned, "not rebuilt mid-stroke");
     assert!(pg.sync());
     assert!(!pg.sync());
     pg.end_stroke();
-    let i = pg.add_robot(1.0, 1.0, 0.0, 2.0, 1.0, "conventional").unwrap();
+    let i = pg.add_robot(1.0, 1.0, 0.0, 2.0, 1.0, s("conventional")).unwrap();
     assert_eq!(i, 1);
-    pg.set_controller(-1.0, "goal_attracted").unwrap();
-    assert_eq!(pg.robots().to_vec()[ROBOT_STRIDE + 18], 2.0);
-    let d = pg.add_dynamic(3.0, 1.0, 0.2, 0.1, "loop").unwrap();
+    pg.set_controller(-1.0, s("goal_attracted")).unwrap();
+    let robots = js_sys::Array::from(&get(&pg.scene_info().unwrap(), "robots"));
+    assert_eq!(get(&robots.get(1), "controller").as_string().as_deref(), Some("goal_attracted"));
+    let d = pg.add_dynamic(3.0, 1.0, 0.2, 0.1, s("loop")).unwrap();
     pg.add_waypoint(d as f64, 3.0, 3.0).unwrap();
-    assert_eq!(pg.dynamic().length(), 3 * (d as u32 + 1));
+    let dynamic = js_sys::Array::from(&get(&pg.scene_info().unwrap(), "dynamic_obstacles"));
+    assert_eq!(dynamic.length(), d as u32 + 1);
+    assert_eq!(get(&dynamic.get(d as u32), "mode").as_string().as_deref(), Some("loop"));
+    pg.set_scan(s("full360")).unwrap();
+    assert_eq!(pg.ray_angles().len(), 360);
 }
 
 #[wasm_bindgen_test]
@@ -80,7 +125,17 @@ fn errors_are_readable_and_change_nothing() {
     assert!(message(pg.load_json("{not json").unwrap_err()).contains("not a valid scene"));
     assert!(message(pg.load_link("v1.@@").unwrap_err()).contains("not base64url"));
     assert!(message(pg.set_param("stiffness", -1.0).unwrap_err()).contains("params.stiffness"));
-    assert!(message(pg.set_controller(0.0, "fast").unwrap_err()).contains("unknown controller"));
+    assert_eq!(
+        message(pg.set_controller(0.0, s("fast")).unwrap_err()),
+        "unknown controller \"fast\" (expected adaptive, conventional or goal_attracted)"
+    );
+    assert!(message(pg.set_controller(0.0, JsValue::from_f64(1.0)).unwrap_err()).contains("not a name"));
+    assert!(message(pg.add_dynamic(3.0, 1.0, 0.2, 0.1, s("zigzag")).unwrap_err()).contains("unknown mode \"zigzag\""));
+    assert!(message(pg.set_scan(s("radar")).unwrap_err()).contains("unknown scan \"radar\""));
+    assert!(message(pg.paint(s("sky"), 1.0, 1.0, 1.0, true).unwrap_err()).contains("unknown layer \"sky\""));
+    assert!(message(pg.set_tool(s("lasso")).unwrap_err()).contains("unknown tool \"lasso\""));
+    assert!(message(pg.select(s("robot")).unwrap_err()).contains("selection"));
+    assert!(message(pg.render(false).unwrap_err()).contains("no canvas"));
     assert!(message(pg.set_robot_goal(0.0, 99.0, 0.5).unwrap_err()).contains("off the map"));
     assert!(message(pg.remove_robot(0.0).unwrap_err()).contains("at least one robot"));
     // NaN, negative or fractional indices are refused, not read as robot 0.
@@ -88,7 +143,7 @@ fn errors_are_readable_and_change_nothing() {
         assert!(message(pg.remove_robot(bad).unwrap_err()).contains("whole number"));
         assert!(message(pg.set_robot_goal(bad, 1.0, 1.0).unwrap_err()).contains("whole number"));
     }
-    assert!(message(pg.paint("known", 1.0, 1.0, f64::INFINITY, true).unwrap_err()).contains("brush radius"));
+    assert!(message(pg.paint(s("known"), 1.0, 1.0, f64::INFINITY, true).unwrap_err()).contains("brush radius"));
     assert!(pg.check_param("stiffness", 5.0).is_ok());
     assert_eq!(pg.to_json(), json);
     assert_eq!(pg.undo_len(), 0);
@@ -98,7 +153,7 @@ fn errors_are_readable_and_change_nothing() {
 fn a_link_round_trip_gives_the_same_scene_and_run() {
     let mut a = Playground::new().unwrap();
     a.load_preset("paper-multi").unwrap();
-    a.paint("unknown", 4.0, 4.0, 2.0, true).unwrap();
+    a.paint(s("unknown"), 4.0, 4.0, 2.0, true).unwrap();
     let link = a.link();
     assert!(link.starts_with("v1.") && link.len() < 2000, "{}", link.len());
     let mut b = Playground::new().unwrap();
@@ -106,7 +161,7 @@ fn a_link_round_trip_gives_the_same_scene_and_run() {
     assert_eq!(b.to_json(), a.to_json());
     a.step(400);
     b.step(400);
-    assert_eq!(a.robots().to_vec(), b.robots().to_vec());
+    assert_eq!(a.poses(), b.poses());
 }
 
 #[wasm_bindgen_test]
@@ -120,12 +175,69 @@ fn a_ros_map_loads_and_plans() {
         }
     }
     let yaml = "image: room.pgm\nresolution: 0.1\norigin: [-1.0, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-    let summary: serde_json::Value =
-        serde_json::from_str(&pg.load_ros_map(yaml, "room.yaml", &pgm, false).unwrap()).unwrap();
-    assert_eq!(summary["occupied"], 2 * (w + h) - 4);
+    let summary = pg.load_ros_map(yaml, "room.yaml", &pgm, false).unwrap();
+    assert_eq!(get(&summary, "occupied").as_f64(), Some((2 * (w + h) - 4) as f64));
+    assert_eq!(get(&summary, "unknown_as_free").as_bool(), Some(false));
     assert_eq!((pg.map_width(), pg.map_height()), (w, h));
     assert_eq!(pg.origin_x(), -1.0);
     assert!(pg.path(0).len() >= 4, "the robot has a path on the new map");
     let e = message(pg.load_ros_map(yaml, "room.yaml", &pgm[..40], false).unwrap_err());
     assert!(e.contains("room.pgm"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn the_view_draws_hits_handles_and_rebuilds_the_raster_only_for_map_edits() {
+    use wasm_bindgen::JsCast;
+    let doc = web_sys::window().unwrap().document().unwrap();
+    let canvas: web_sys::HtmlCanvasElement = doc.create_element("canvas").unwrap().dyn_into().unwrap();
+    canvas.set_attribute("style", "width: 800px; height: 600px").unwrap();
+    doc.body().unwrap().append_child(&canvas).unwrap();
+    let mut pg = Playground::new().unwrap();
+    pg.attach_canvas(canvas).unwrap();
+    assert!(pg.render(false).unwrap(), "the first frame draws");
+    assert!(!pg.render(false).unwrap(), "nothing changed: no redraw");
+    assert_eq!(pg.raster_builds(), 1.0);
+    // The goal of simulation 1 is at (7.0, 4.6): a typed hit there, then a drag.
+    let at = |pg: &Playground, x: f64, y: f64| -> (f64, f64) {
+        let p = js_sys::Array::from(&pg.to_screen(x, y).unwrap());
+        (p.get(0).as_f64().unwrap(), p.get(1).as_f64().unwrap())
+    };
+    let (gx, gy) = at(&pg, 7.0, 4.6);
+    let hit = pg.hit_test(gx, gy).unwrap();
+    assert_eq!(get(&hit, "kind").as_string().as_deref(), Some("goal"));
+    assert_eq!(get(&hit, "robot").as_f64(), Some(0.0));
+    let (tx, ty) = at(&pg, 6.5, 4.0);
+    let map_version = pg.map_version();
+    pg.begin_stroke();
+    pg.drag_handle(hit, tx, ty).unwrap();
+    pg.end_stroke();
+    let info = pg.scene_info().unwrap();
+    let goal = js_sys::Array::from(&get(&js_sys::Array::from(&get(&info, "robots")).get(0), "goal"));
+    assert!((goal.get(0).as_f64().unwrap() - 6.5).abs() < 0.05, "goal moved");
+    assert!(pg.render(false).unwrap());
+    assert_eq!(pg.map_version(), map_version);
+    assert_eq!(pg.raster_builds(), 1.0, "a goal drag does not rebuild the raster");
+    pg.paint(s("known"), 2.0, 4.0, 1.0, true).unwrap();
+    assert!(pg.render(false).unwrap());
+    assert_eq!(pg.raster_builds(), 2.0, "a paint does");
+    // Off the map, NaN: nothing hit, no panic; a bad drag is an error.
+    assert!(pg.hit_test(-1.0e9, 1.0e9).unwrap().is_null());
+    assert!(pg.hit_test(f64::NAN, 0.0).unwrap().is_null());
+    let bad = obj(r#"{"kind": "goal", "robot": 9}"#);
+    assert!(message(pg.drag_handle(bad, 10.0, 10.0).unwrap_err()).contains("no such robot"));
+    // Selection crosses as a typed value and is dropped when its robot goes.
+    pg.select(obj(r#"{"kind": "robot", "index": 0}"#)).unwrap();
+    let sel = pg.selection().unwrap();
+    assert_eq!(get(&sel, "kind").as_string().as_deref(), Some("robot"));
+    assert_eq!(get(&sel, "controller").as_string().as_deref(), Some("adaptive"));
+    let bad = obj(r#"{"kind": "robot", "index": 4}"#);
+    assert!(message(pg.select(bad).unwrap_err()).contains("no robot 4"));
+    // Zoom and pan move the view; bad input is ignored.
+    let before = at(&pg, 1.0, 1.0);
+    pg.zoom_at(400.0, 300.0, f64::NAN);
+    pg.pan_by(f64::INFINITY, 0.0);
+    assert_eq!(at(&pg, 1.0, 1.0), before);
+    pg.zoom_at(400.0, 300.0, 2.0);
+    assert_ne!(at(&pg, 1.0, 1.0), before);
+    assert!(pg.render(false).unwrap());
 }

@@ -1,9 +1,10 @@
 // The page: boots the wasm handle, runs the frame loop (fixed dt, speed =
-// more steps per frame), wires the buttons, files, links, autosave and
-// keyboard. Planning, sensing and control all happen in the Rust core.
+// more steps per frame, then one `render` call: the handle draws the canvas
+// in Rust), wires the buttons, files, links, autosave and keyboard.
+// Planning, sensing, control, drawing and hit-testing all happen in Rust;
+// the values coming back are typed objects, not JSON text.
 
 import init, * as avi from './pkg/avi_playground.js';
-import { createView } from './view.js';
 import { createPlots } from './plots.js';
 import { createPanels } from './panels.js';
 import { attachInput } from './input.js';
@@ -17,24 +18,18 @@ const SPEEDS = [0.25, 0.5, 1, 2, 4, 8];
 
 const S = {
   pg: null,
-  stride: 20,
   playing: false,
   speed: 1,
   tool: 'select',
   brush: 2,
-  selected: null,
+  selected: null, // the handle's selection(): {kind, index, ...} or null
   info: null,
-  paths: [],
-  trails: [],
-  rayAngles: [],
   planErrors: [],
   worldEpoch: 0,
-  headingHandle: 0.45,
-  hover: null,
   placing: null,
   routeDraft: null,
   dead: false,
-  plotRobot: () => (S.selected && S.selected.kind === 'robot' ? S.selected.i : S.pg && S.pg.robot_count() > 0 ? 0 : -1),
+  plotRobot: () => (S.selected && S.selected.kind === 'robot' ? S.selected.index : S.pg && S.pg.robot_count() > 0 ? 0 : -1),
 };
 
 // ----- messages and failures -----
@@ -123,24 +118,15 @@ function act(fn, quiet) {
 
 // ----- scene state -----
 
-let view, plots, panels, files;
+let plots, panels, files;
 let autosaveTimer = null;
 
 function changed(fromPreset = false) {
   const pg = S.pg;
-  S.info = JSON.parse(pg.scene_info());
-  const n = pg.robot_count();
-  S.paths = Array.from({ length: n }, (_, i) => pg.path(i));
-  S.rayAngles = Array.from(pg.ray_angles());
-  S.planErrors = JSON.parse(pg.plan_errors_json());
-  S.trails = Array.from({ length: n }, () => []);
-  S.trailRows = new Array(n).fill(0);
+  S.info = pg.scene_info();
+  S.planErrors = pg.plan_errors();
   S.worldEpoch++;
-  if (S.selected) {
-    const list = S.selected.kind === 'robot' ? S.info.robots : S.info.dynamic_obstacles;
-    if (S.selected.i >= list.length) S.selected = null;
-  }
-  view.rebuildMap();
+  S.selected = pg.selection(); // the handle drops a selection the edit removed
   $('map-w').value = S.info.map.width;
   $('map-h').value = S.info.map.height;
   $('map-info').textContent = `${S.info.map.width} × ${S.info.map.height} cells at ${S.info.map.resolution} m · `
@@ -154,9 +140,9 @@ function changed(fromPreset = false) {
   panels.updateSelection();
   panels.updateMetrics();
   const planFails = S.planErrors.length;
-  const warnings = JSON.parse(pg.goal_warnings_json());
-  if (planFails) message(`${planFails} robot${planFails > 1 ? 's have' : ' has'} no path: ${S.planErrors.map((e) => `robot ${e[0]}: ${e[1]}`).slice(0, 3).join('; ')}`, 'error', undefined, 'plan');
-  else if (warnings.length) message(warnings.map((w) => `Robot ${w[0]}: ${w[1]}.`).slice(0, 3).join(' '), 'info', undefined, 'plan');
+  const warnings = pg.goal_warnings();
+  if (planFails) message(`${planFails} robot${planFails > 1 ? 's have' : ' has'} no path: ${S.planErrors.map((e) => `robot ${e.robot}: ${e.message}`).slice(0, 3).join('; ')}`, 'error', undefined, 'plan');
+  else if (warnings.length) message(warnings.map((w) => `Robot ${w.robot}: ${w.message}.`).slice(0, 3).join(' '), 'info', undefined, 'plan');
   else clearTopic('plan');
   clearTimeout(autosaveTimer);
   autosaveTimer = setTimeout(autosave, 300);
@@ -195,8 +181,6 @@ document.addEventListener('visibilitychange', () => { if (document.visibilitySta
 function resetRun() {
   if (S.dead) return;
   S.pg.reset();
-  S.trails = S.trails.map(() => []);
-  S.trailRows = S.trails.map(() => 0);
   S.worldEpoch++;
 }
 
@@ -214,15 +198,25 @@ function setSpeed(v) {
   if ([...sel.options].some((o) => Number(o.value) === v)) sel.value = String(v);
 }
 
+// `sel` is {kind: 'robot' | 'dynamic', index} or null; the handle keeps it (the canvas shows it).
 function select(sel) {
-  S.selected = sel;
+  try { S.pg.select(sel); } catch (e) { guard(e); }
+  S.selected = S.pg.selection();
   panels.updateSelection();
   $('plot-robot').textContent = `(robot ${S.plotRobot()})`;
+}
+
+function setBrush(n) {
+  S.brush = n;
+  S.pg.set_brush(n);
+  $('brush').value = n;
+  $('brush-out').textContent = n;
 }
 
 function setTool(t) {
   if (S.tool === 'dynamic' && t !== 'dynamic' && inputApi.finishRoute) inputApi.finishRoute();
   S.tool = t;
+  S.pg.set_tool(t);
   for (const b of document.querySelectorAll('#tools button')) b.classList.toggle('active', b.dataset.tool === t);
   hint();
 }
@@ -242,9 +236,9 @@ function hint(t) {
 function removeSelected() {
   const sel = S.selected;
   if (!sel) return;
-  if (sel.kind === 'robot') act(() => S.pg.remove_robot(sel.i));
-  else act(() => S.pg.remove_dynamic(sel.i));
-  if (S.routeDraft === sel.i && sel.kind === 'dynamic') S.routeDraft = null;
+  if (sel.kind === 'robot') act(() => S.pg.remove_robot(sel.index));
+  else act(() => S.pg.remove_dynamic(sel.index));
+  if (S.routeDraft === sel.index && sel.kind === 'dynamic') S.routeDraft = null;
   select(null);
 }
 
@@ -267,10 +261,10 @@ const inputApi = {
 // ----- loading -----
 
 function afterLoad(fromPreset = false) {
-  S.selected = null;
+  S.pg.select(null);
   S.routeDraft = null;
   changed(fromPreset);
-  view.fit();
+  S.pg.fit_view();
 }
 
 function loadLink(link, quiet) {
@@ -290,34 +284,14 @@ function loadLink(link, quiet) {
 let last = performance.now();
 let acc = 0;
 let lastPlots = 0, lastMetrics = 0;
-let lastSig = '', plotsDue = true, metricsDue = true;
-const frameStats = { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 };
+let plotsDue = true, metricsDue = true;
 
-// Trails come from the recorded telemetry, fetched incrementally (new rows only).
-function updateTrails() {
-  const pg = S.pg;
-  const n = pg.robot_count();
-  const steps = pg.steps();
-  if (!S.trailRows || S.trailRows.length !== n || steps < (S.trailSteps || 0)) {
-    S.trailRows = new Array(n).fill(0);
-    S.trails = Array.from({ length: n }, () => []);
-  }
-  S.trailSteps = steps;
-  for (let i = 0; i < n; i++) {
-    const have = S.trailRows[i];
-    const total = pg.telemetry_len(i);
-    if (total < have || !S.trails[i]) { S.trails[i] = []; S.trailRows[i] = 0; }
-    if (total <= S.trailRows[i]) continue;
-    const fresh = pg.track(i, S.trailRows[i]);
-    S.trailRows[i] = total;
-    let t = S.trails[i];
-    for (let k = 0; k < fresh.length; k += 2) {
-      const m = t.length;
-      if (m === 0 || Math.hypot(t[m - 2] - fresh[k], t[m - 1] - fresh[k + 1]) > 0.02) t.push(fresh[k], fresh[k + 1]);
-    }
-    if (t.length > 4000) t = S.trails[i] = t.filter((_, j) => (j >> 1) % 2 === 0 || j >= t.length - 2);
-  }
+// After a drawn frame: the clock now, the plots and metrics soon (throttled).
+function readoutsDue() {
+  $('clock').textContent = `t = ${S.pg.time().toFixed(2)} s / ${S.pg.duration()} s`;
+  plotsDue = metricsDue = true;
 }
+const frameStats = { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 };
 
 function frame(now) {
   if (S.dead) return;
@@ -343,22 +317,12 @@ function frame(now) {
       }
       if (pg.finished()) {
         setPlaying(false);
-        const reached = JSON.parse(pg.reports_json()).filter((r) => r.reached_goal).length;
+        const reached = pg.reports().filter((r) => r.reached_goal).length;
         message(`Run finished at t = ${pg.time().toFixed(2)} s: ${reached} of ${pg.robot_count()} robots at their goals.`, 'ok');
       }
     }
-    // Redraw only when something visible changed (an idle page costs no CPU).
-    const c = view.cam;
-    const sig = [pg.steps(), S.worldEpoch, pg.version(), c.cx, c.cy, c.scale, view.canvas.width, view.canvas.height,
-      S.hover && S.hover.join(), S.placing && S.placing.goal.join(), S.selected && `${S.selected.kind}${S.selected.i}`,
-      S.tool, S.brush, S.routeDraft].join('|');
-    if (sig !== lastSig) {
-      lastSig = sig;
-      updateTrails();
-      view.draw();
-      $('clock').textContent = `t = ${pg.time().toFixed(2)} s / ${pg.duration()} s`;
-      plotsDue = metricsDue = true;
-    }
+    // The handle redraws only when something it shows changed (an idle page costs no CPU).
+    if (pg.render(false)) readoutsDue();
     if (plotsDue && now - lastPlots > 100) { plots.draw(); lastPlots = now; plotsDue = false; }
     if (metricsDue && now - lastMetrics > 500) { panels.updateMetrics(); lastMetrics = now; metricsDue = false; }
   } catch (e) {
@@ -383,15 +347,15 @@ function wire() {
   $('redo').addEventListener('click', () => { if (S.pg.redo()) changed(); });
   $('copy-link').addEventListener('click', () => files.copyLink());
   for (const b of document.querySelectorAll('#tools button')) b.addEventListener('click', () => setTool(b.dataset.tool));
-  $('brush').addEventListener('input', (e) => { S.brush = Number(e.target.value); $('brush-out').textContent = e.target.value; });
+  $('brush').addEventListener('input', (e) => setBrush(Number(e.target.value)));
   $('resize').addEventListener('click', () => {
     const w = Number($('map-w').value), h = Number($('map-h').value);
     if (!Number.isInteger(w) || !Number.isInteger(h) || w < 1 || h < 1) { message('Map size: whole numbers of cells, at least 1', 'error'); return; }
     act(() => S.pg.resize(w, h));
-    view.fit();
+    S.pg.fit_view();
   });
   $('clear-map').addEventListener('click', () => act(() => S.pg.clear_map()));
-  $('fit').addEventListener('click', () => view.fit());
+  $('fit').addEventListener('click', () => S.pg.fit_view());
   $('open-map').addEventListener('click', () => $('map-file').click());
   $('map-file').addEventListener('change', (e) => { files.openFiles(e.target.files); e.target.value = ''; });
   $('import-json').addEventListener('click', () => $('json-file').click());
@@ -402,13 +366,13 @@ function wire() {
   $('ctrl-all').addEventListener('click', () => act(() => S.pg.set_controller(-1, $('controller').value)));
   $('ctrl-one').addEventListener('click', () => {
     if (!S.selected || S.selected.kind !== 'robot') { message('Select a robot first (Select tool, click a robot).', 'info'); return; }
-    act(() => S.pg.set_controller(S.selected.i, $('controller').value));
+    act(() => S.pg.set_controller(S.selected.index, $('controller').value));
   });
   $('panic-reload').addEventListener('click', () => location.reload());
 
   const presetSel = $('preset');
   presetSel.add(new Option('(custom scene)', ''));
-  for (const name of JSON.parse(avi.preset_names())) presetSel.add(new Option(name, name));
+  for (const name of avi.preset_names()) presetSel.add(new Option(name, name));
   presetSel.addEventListener('change', () => {
     if (!presetSel.value) return;
     try {
@@ -450,16 +414,16 @@ function wire() {
     else if (k === '+' || k === '=') setSpeed(SPEEDS[Math.min(SPEEDS.length - 1, SPEEDS.indexOf(S.speed) + 1)] || 1);
     else if (k === '-' || k === '_') setSpeed(SPEEDS[Math.max(0, SPEEDS.indexOf(S.speed) - 1)] || 1);
     else if (tools[k.toLowerCase()]) setTool(tools[k.toLowerCase()]);
-    else if (k === '[') { S.brush = Math.max(0, S.brush - 1); $('brush').value = S.brush; $('brush-out').textContent = S.brush; }
-    else if (k === ']') { S.brush = Math.min(12, S.brush + 1); $('brush').value = S.brush; $('brush-out').textContent = S.brush; }
+    else if (k === '[') setBrush(Math.max(0, S.brush - 1));
+    else if (k === ']') setBrush(Math.min(12, S.brush + 1));
     else if (k === 'Delete' || k === 'Backspace') removeSelected();
-    else if (k === 'f' || k === 'F') view.fit();
+    else if (k === 'f' || k === 'F') S.pg.fit_view();
     else if (k === 'l' || k === 'L') files.copyLink();
     else if (k === 'Enter' || k === 'Escape') { if (inputApi.finishRoute) inputApi.finishRoute(); if (k === 'Escape') select(null); }
   });
 
-  new ResizeObserver(() => { view.resize(); lastSig = ''; }).observe($('stage'));
-  window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener?.('change', () => view.resize());
+  new ResizeObserver(() => S.pg.resize_view()).observe($('stage'));
+  window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener?.('change', () => S.pg.resize_view());
 }
 
 // ----- boot -----
@@ -472,15 +436,19 @@ async function boot() {
     showPanic(`The simulation could not start: ${text(e)}`);
     return;
   }
-  S.stride = avi.robot_stride();
-  view = createView($('view'), S);
-  S.info = JSON.parse(S.pg.scene_info());
+  try {
+    S.pg.attach_canvas($('view'));
+  } catch (e) {
+    showPanic(`The canvas could not be set up: ${text(e)}`);
+    return;
+  }
+  S.info = S.pg.scene_info();
   panels = createPanels(S, avi, inputApi);
   plots = createPlots(S, { vw: $('plot-vw'), kd: $('plot-kd'), ct: $('plot-ct') });
-  attachInput($('view'), S, view, inputApi);
+  attachInput($('view'), S, inputApi);
   files = createFiles({ S, avi, message, guard, afterLoad });
   wire();
-  view.resize();
+  S.pg.resize_view();
 
   // Link first, then the autosave, then the default preset (already open).
   const hash = location.hash.slice(1);
@@ -525,18 +493,18 @@ async function boot() {
     play: () => setPlaying(true),
     pause: () => setPlaying(false),
     setSpeed: (v) => { S.speed = v; },
-    stepN: (n) => { S.pg.step(n); updateTrails(); view.draw(); panels.updateMetrics(); return S.pg.time(); },
-    positions: () => Array.from(S.pg.robots()).filter((_, k) => k % S.stride < 3),
+    stepN: (n) => { S.pg.step(n); S.pg.render(true); readoutsDue(); panels.updateMetrics(); return S.pg.time(); },
+    positions: () => Array.from(S.pg.poses()),
     link: () => files.linkUrl(),
     copyLink: () => files.copyLink(),
     openFiles: (f) => files.openFiles(f),
     loadJson: (t) => { S.pg.load_json(t); afterLoad(); },
     frameStats,
     resetFrameStats: () => Object.assign(frameStats, { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 }),
-    redraw: () => view.draw(),
-    toScreen: (x, y) => view.toScreen(x, y),
+    redraw: () => S.pg.render(true),
+    toScreen: (x, y) => S.pg.to_screen(x, y),
     reset: () => resetRun(),
-    fit: () => view.fit(),
+    fit: () => S.pg.fit_view(),
     ready: true,
   };
   requestAnimationFrame((t) => { last = t; frame(t); });

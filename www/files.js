@@ -29,7 +29,7 @@ export function createFiles({ S, avi, message, guard, afterLoad }) {
         const img = files.find((f) => f.name === want) || files.find((f) => lower(f).endsWith('.pgm'));
         if (!img) throw new Error(`${yaml.name}: also choose or drop its image${want ? ` (${want})` : ''} together with the .yaml`);
         const bytes = new Uint8Array(await img.arrayBuffer());
-        const sum = JSON.parse(await busy(() => S.pg.load_ros_map(yamlText, yaml.name, bytes, $('unknown-free').checked), heavy));
+        const sum = await busy(() => S.pg.load_ros_map(yamlText, yaml.name, bytes, $('unknown-free').checked), heavy);
         afterLoad();
         const unknown = sum.unknown ? ` ${sum.unknown} unknown cells count as ${sum.unknown_as_free ? 'free' : 'blocked (tick "unknown = free" and open it again to change that)'}.` : '';
         const yaw = sum.yaw ? ` Its origin yaw (${sum.yaw} rad) is not applied: the map is drawn axis-aligned.` : '';

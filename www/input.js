@@ -1,8 +1,10 @@
 // Pointer input (mouse, pen and touch through pointer events): the editing
 // tools, dragging start / heading / goal / waypoints, pan and zoom, pinch.
-// Every change goes to the handle as a command; nothing is simulated here.
+// Positions go to the handle as canvas CSS pixels; the handle converts them,
+// finds the handle under the pointer (`hit_test`) and drags it
+// (`drag_handle`). Nothing is simulated or measured here.
 
-export function attachInput(canvas, S, view, api) {
+export function attachInput(canvas, S, api) {
   const pointers = new Map();
   let drag = null; // {mode, ...}
   let pinch = null;
@@ -11,43 +13,7 @@ export function attachInput(canvas, S, view, api) {
     const r = canvas.getBoundingClientRect();
     return [e.clientX - r.left, e.clientY - r.top];
   };
-
-  function robotAt(sx, sy) {
-    const pg = S.pg;
-    const R = pg.robots().slice();
-    const st = S.stride;
-    const n = pg.robot_count();
-    const fp = Math.max(6, S.info.params.footprint_radius * view.cam.scale) + 3;
-    const near = (x, y, r) => {
-      const [px, py] = view.toScreen(x, y);
-      return Math.hypot(px - sx, py - sy) <= r;
-    };
-    for (let i = n - 1; i >= 0; i--) {
-      const o = i * st;
-      const th = R[o + 17];
-      const hx = R[o + 15] + Math.cos(th) * S.headingHandle, hy = R[o + 16] + Math.sin(th) * S.headingHandle;
-      if (near(hx, hy, 9)) return { mode: 'heading', i };
-    }
-    for (let i = n - 1; i >= 0; i--) {
-      if (near(R[i * st + 12], R[i * st + 13], 10)) return { mode: 'goal', i };
-    }
-    for (let i = n - 1; i >= 0; i--) {
-      const o = i * st;
-      if (near(R[o + 15], R[o + 16], fp) || near(R[o], R[o + 1], fp)) return { mode: 'start', i };
-    }
-    const dyn = S.info.dynamic_obstacles;
-    for (let i = dyn.length - 1; i >= 0; i--) {
-      for (let j = dyn[i].waypoints.length - 1; j >= 0; j--) {
-        const [x, y] = dyn[i].waypoints[j];
-        if (near(x, y, 8)) return { mode: 'waypoint', i, j };
-      }
-    }
-    const now = pg.dynamic().slice();
-    for (let k = 0; k < now.length; k += 3) {
-      if (near(now[k], now[k + 1], Math.max(8, now[k + 2] * view.cam.scale))) return { mode: 'dynamic', i: k / 3 };
-    }
-    return null;
-  }
+  const toWorld = (sx, sy) => S.pg.to_world(sx, sy);
 
   function paintAt(x, y) {
     const pg = S.pg;
@@ -75,6 +41,12 @@ export function attachInput(canvas, S, view, api) {
   }
   api.finishRoute = finishRoute;
 
+  function showPlacing() {
+    const p = S.placing;
+    if (p) S.pg.set_placing(p.start[0], p.start[1], p.goal[0], p.goal[1]);
+    else S.pg.clear_placing();
+  }
+
   function down(e) {
     try { canvas.setPointerCapture(e.pointerId); } catch (_) { /* synthetic pointers cannot be captured */ }
     const [sx, sy] = local(e);
@@ -86,7 +58,7 @@ export function attachInput(canvas, S, view, api) {
       return;
     }
     if (pointers.size > 2) return;
-    const w = view.toWorld(sx, sy);
+    const w = toWorld(sx, sy);
     if (e.button === 1 || e.button === 2) {
       drag = { mode: 'pan', last: [sx, sy], moved: 0 };
       return;
@@ -94,13 +66,13 @@ export function attachInput(canvas, S, view, api) {
     const pg = S.pg;
     switch (S.tool) {
       case 'select': {
-        const hit = robotAt(sx, sy);
-        if (hit && hit.mode !== 'dynamic') {
-          api.select(hit.mode === 'waypoint' ? { kind: 'dynamic', i: hit.i } : { kind: 'robot', i: hit.i });
+        const hit = pg.hit_test(sx, sy);
+        if (hit && hit.kind !== 'dynamic') {
+          api.select(hit.kind === 'waypoint' ? { kind: 'dynamic', index: hit.obstacle } : { kind: 'robot', index: hit.robot });
           pg.begin_stroke();
-          drag = { ...hit, moved: 0 };
+          drag = { mode: 'handle', hit, moved: 0 };
         } else {
-          if (hit) api.select({ kind: 'dynamic', i: hit.i });
+          if (hit) api.select({ kind: 'dynamic', index: hit.obstacle });
           drag = { mode: 'pan', last: [sx, sy], moved: 0, deselect: !hit };
         }
         break;
@@ -114,6 +86,7 @@ export function attachInput(canvas, S, view, api) {
         break;
       case 'robot':
         S.placing = { start: w, goal: w };
+        showPlacing();
         drag = { mode: 'place' };
         break;
       case 'dynamic': {
@@ -121,19 +94,12 @@ export function attachInput(canvas, S, view, api) {
           const i = api.act(() => pg.add_dynamic(w[0], w[1], 0.2, 0.15, 'ping_pong'));
           if (i !== undefined) {
             S.routeDraft = i;
-            api.select({ kind: 'dynamic', i });
+            api.select({ kind: 'dynamic', index: i });
             api.hint('Click to add route points; click the last point again, double-click or press Enter to finish.');
           }
+        } else if (pg.near_route_end(S.routeDraft, sx, sy)) {
+          finishRoute();
         } else {
-          const d = S.info.dynamic_obstacles[S.routeDraft];
-          const last = d && d.waypoints[d.waypoints.length - 1];
-          if (last) {
-            const [lx, ly] = view.toScreen(last[0], last[1]);
-            if (Math.hypot(lx - sx, ly - sy) < 6) {
-              finishRoute();
-              break;
-            }
-          }
           api.act(() => pg.add_waypoint(S.routeDraft, w[0], w[1]));
         }
         break;
@@ -144,51 +110,40 @@ export function attachInput(canvas, S, view, api) {
   function move(e) {
     const [sx, sy] = local(e);
     if (pointers.has(e.pointerId)) pointers.set(e.pointerId, [sx, sy]);
-    S.hover = view.toWorld(sx, sy);
+    S.pg.set_hover(sx, sy);
     if (pinch && pointers.size === 2) {
       const [a, b] = [...pointers.values()];
       const dist = Math.hypot(a[0] - b[0], a[1] - b[1]);
       const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
-      view.panBy(mid[0] - pinch.mid[0], mid[1] - pinch.mid[1]);
-      if (pinch.dist > 0) view.zoomAt(mid[0], mid[1], dist / pinch.dist);
+      S.pg.pan_by(mid[0] - pinch.mid[0], mid[1] - pinch.mid[1]);
+      if (pinch.dist > 0) S.pg.zoom_at(mid[0], mid[1], dist / pinch.dist);
       pinch = { dist, mid };
       return;
     }
     if (!drag) return;
-    const w = view.toWorld(sx, sy);
     const pg = S.pg;
     switch (drag.mode) {
       case 'pan':
         drag.moved += Math.abs(sx - drag.last[0]) + Math.abs(sy - drag.last[1]);
-        view.panBy(sx - drag.last[0], sy - drag.last[1]);
+        pg.pan_by(sx - drag.last[0], sy - drag.last[1]);
         drag.last = [sx, sy];
         break;
-      case 'paint':
+      case 'paint': {
+        const w = toWorld(sx, sy);
         paintSegment(drag.last, w);
         drag.last = w;
         break;
+      }
       case 'place':
-        S.placing.goal = w;
+        S.placing.goal = toWorld(sx, sy);
+        showPlacing();
         break;
-      case 'start':
+      case 'handle': {
         drag.moved = 1;
-        api.act(() => pg.set_robot_start(drag.i, w[0], w[1]), true);
-        break;
-      case 'goal':
-        drag.moved = 1;
-        api.act(() => pg.set_robot_goal(drag.i, w[0], w[1]), true);
-        break;
-      case 'heading': {
-        drag.moved = 1;
-        const R = pg.robots().slice();
-        const o = drag.i * S.stride;
-        api.act(() => pg.set_robot_heading(drag.i, Math.atan2(w[1] - R[o + 16], w[0] - R[o + 15])), true);
+        const hit = drag.hit;
+        api.act(() => pg.drag_handle(hit, sx, sy), true);
         break;
       }
-      case 'waypoint':
-        drag.moved = 1;
-        api.act(() => pg.move_waypoint(drag.i, drag.j, w[0], w[1]), true);
-        break;
     }
   }
 
@@ -197,7 +152,7 @@ export function attachInput(canvas, S, view, api) {
     const pg = S.pg;
     const d = drag;
     drag = null;
-    if (['start', 'goal', 'heading', 'waypoint', 'paint'].includes(d.mode)) {
+    if (d.mode === 'handle' || d.mode === 'paint') {
       pg.end_stroke();
       S.strokeDirty = false;
       api.changed();
@@ -206,6 +161,7 @@ export function attachInput(canvas, S, view, api) {
     if (d.mode === 'place') {
       const p = S.placing;
       S.placing = null;
+      showPlacing();
       if (!commit) return;
       let [gx, gy] = p.goal;
       if (Math.hypot(gx - p.start[0], gy - p.start[1]) < 0.15) {
@@ -214,7 +170,7 @@ export function attachInput(canvas, S, view, api) {
       }
       const th = Math.atan2(gy - p.start[1], gx - p.start[0]);
       const i = api.act(() => pg.add_robot(p.start[0], p.start[1], th, gx, gy, api.controllerKind()));
-      if (i !== undefined) api.select({ kind: 'robot', i });
+      if (i !== undefined) api.select({ kind: 'robot', index: i });
     }
   }
 
@@ -231,12 +187,12 @@ export function attachInput(canvas, S, view, api) {
   canvas.addEventListener('pointermove', move);
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', up);
-  canvas.addEventListener('pointerleave', () => { S.hover = null; });
+  canvas.addEventListener('pointerleave', () => S.pg.clear_hover());
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   canvas.addEventListener('dblclick', () => { if (S.tool === 'dynamic') finishRoute(); });
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
     const [sx, sy] = local(e);
-    view.zoomAt(sx, sy, Math.exp(-e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015)));
+    S.pg.zoom_at(sx, sy, Math.exp(-e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015)));
   }, { passive: false });
 }

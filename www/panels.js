@@ -1,7 +1,7 @@
 // Side panels: the parameter panel (generated from the core's PARAM_TABLE,
-// validated by the core as typed), the selection panel and the metrics table.
-
-import { robotColor } from './view.js';
+// grouped by its `group` field, validated by the core as typed), the
+// selection panel and the metrics table. Every value comes from the handle
+// as a typed object.
 
 const $ = (id) => document.getElementById(id);
 const CTRL = ['adaptive', 'conventional', 'goal_attracted'];
@@ -44,30 +44,33 @@ function numberField(container, { id, label, title, value, check, apply }) {
   return { input, set(v) { if (document.activeElement !== input && !input.classList.contains('bad')) input.value = v; } };
 }
 
+// Panel titles of the parameter groups (the fields of the core's Params), in panel order.
+const GROUP_TITLES = {
+  robot: 'Robot (Table 1)',
+  conventional: 'Impedance (Eq. 1-6)',
+  sensing: 'Sensing (§3)',
+  tracking: 'Path following (§5)',
+  adaptive: 'Adaptation (Eq. 10-42)',
+  beyond_paper: 'Beyond the paper',
+  evaluation: 'Metrics (§7)',
+};
+
 export function createPanels(S, avi, api) {
-  const table = JSON.parse(avi.param_table());
+  const table = avi.param_table();
   const fields = new Map();
   const box = $('params');
-  const groups = [
-    ['Robot (Table 1)', ['wheel_radius', 'wheel_separation', 'footprint_radius', 'max_linear_speed', 'max_angular_speed']],
-    ['Impedance (Table 1)', ['virtual_mass', 'stiffness', 'damping', 'obstacle_stiffness', 'obstacle_damping']],
-    ['Sensing', ['sensing_envelope', 'security_zone', 'range_noise_std', 'inflation_margin']],
-    ['Path following', ['nominal_speed', 'lookahead', 'heading_gain', 'keep_right_gain', 'block_distance', 'block_half_angle']],
-    ['Adaptation', ['adaptation_rate', 'obstacle_weight', 'security_distance', 'reference_damping_ratio', 'reference_natural_frequency',
-      'stiffness_min', 'stiffness_max', 'damping_min', 'damping_max']],
-    ['Metrics (§7)', ['goal_tolerance', 'omega_dead_band', 'recovery_tolerance']],
-  ];
-  const placed = new Set(groups.flatMap((g) => g[1]));
-  const rest = table.map((p) => p.name).filter((n) => !placed.has(n));
-  if (rest.length) groups.push(['Other', rest]);
-  for (const [title, names] of groups) {
+  // Known groups in their panel order, then any new group in table order.
+  const order = Object.keys(GROUP_TITLES);
+  for (const p of table) if (!order.includes(p.group)) order.push(p.group);
+  for (const group of order) {
+    const members = table.filter((p) => p.group === group);
+    if (!members.length) continue;
     const sep = document.createElement('div');
     sep.className = 'sep';
-    sep.textContent = title;
+    sep.textContent = GROUP_TITLES[group] || group.replace(/_/g, ' ');
     box.append(sep);
-    for (const name of names) {
-      const p = table.find((q) => q.name === name);
-      if (!p) continue;
+    for (const p of members) {
+      const name = p.name;
       const range = `${p.min_exclusive ? '>' : '≥'} ${p.min}, ≤ ${p.max}`;
       fields.set(name, numberField(box, {
         id: `param-${name}`,
@@ -150,28 +153,27 @@ export function createPanels(S, avi, api) {
       return i;
     };
     const pair = (...els) => { const s = document.createElement('span'); s.append(...els); return s; };
+    const i = sel.index;
     if (sel.kind === 'robot') {
-      const r = S.info.robots[sel.i];
-      if (!r) { S.selected = null; updateSelection(); return; }
+      const r = sel;
       const h = document.createElement('div');
-      h.innerHTML = `<span class="swatch" style="background:${robotColor(sel.i)}"></span><b>Robot ${sel.i}</b>`;
+      h.innerHTML = `<span class="swatch" style="background:${r.color}"></span><b>Robot ${i}</b>`;
       body.append(h);
       const c = document.createElement('select');
       c.id = 'sel-controller';
       for (const k of CTRL) c.add(new Option(k.replace('_', '-'), k, false, k === r.controller));
-      c.addEventListener('change', () => api.act(() => S.pg.set_controller(sel.i, c.value)));
+      c.addEventListener('change', () => api.act(() => S.pg.set_controller(i, c.value)));
       add('controller', c);
-      add('start x, y (m)', pair(num(r.start[0], (v) => api.act(() => S.pg.set_robot_start(sel.i, v, r.start[1]))),
-        num(r.start[1], (v) => api.act(() => S.pg.set_robot_start(sel.i, r.start[0], v)))));
-      add('heading (rad)', num(r.start[2], (v) => api.act(() => S.pg.set_robot_heading(sel.i, v))));
-      add('goal x, y (m)', pair(num(r.goal[0], (v) => api.act(() => S.pg.set_robot_goal(sel.i, v, r.goal[1]))),
-        num(r.goal[1], (v) => api.act(() => S.pg.set_robot_goal(sel.i, r.goal[0], v)))));
-      const err = S.planErrors.find((e) => e[0] === sel.i);
-      if (err) {
+      add('start x, y (m)', pair(num(r.start[0], (v) => api.act(() => S.pg.set_robot_start(i, v, r.start[1]))),
+        num(r.start[1], (v) => api.act(() => S.pg.set_robot_start(i, r.start[0], v)))));
+      add('heading (rad)', num(r.start[2], (v) => api.act(() => S.pg.set_robot_heading(i, v))));
+      add('goal x, y (m)', pair(num(r.goal[0], (v) => api.act(() => S.pg.set_robot_goal(i, v, r.goal[1]))),
+        num(r.goal[1], (v) => api.act(() => S.pg.set_robot_goal(i, r.goal[0], v)))));
+      if (r.plan_error) {
         const e = document.createElement('span');
         e.className = 'no';
         e.style.color = 'var(--bad)';
-        e.textContent = `no path: ${err[1]}`;
+        e.textContent = `no path: ${r.plan_error}`;
         add('plan', e);
       }
       body.append(grid);
@@ -184,14 +186,13 @@ export function createPanels(S, avi, api) {
       row.append(rm);
       body.append(row);
     } else {
-      const d = S.info.dynamic_obstacles[sel.i];
-      if (!d) { S.selected = null; updateSelection(); return; }
+      const d = sel;
       const h = document.createElement('div');
-      h.innerHTML = `<span class="swatch" style="background:#8e44ad"></span><b>Dynamic obstacle ${sel.i}</b> · ${d.waypoints.length} route point${d.waypoints.length === 1 ? '' : 's'}`;
+      h.innerHTML = `<span class="swatch" style="background:#8e44ad"></span><b>Dynamic obstacle ${i}</b> · ${d.waypoints.length} route point${d.waypoints.length === 1 ? '' : 's'}`;
       body.append(h);
       const setD = (patch) => {
         const n = { ...d, ...patch };
-        api.act(() => S.pg.set_dynamic(sel.i, n.radius, n.speed, n.mode, n.start_delay_s));
+        api.act(() => S.pg.set_dynamic(i, n.radius, n.speed, n.mode, n.start_delay_s));
       };
       add('radius (m)', num(d.radius, (v) => setD({ radius: v })));
       add('speed (m/s)', num(d.speed, (v) => setD({ speed: v })));
@@ -204,8 +205,8 @@ export function createPanels(S, avi, api) {
       const row = document.createElement('div');
       row.className = 'row';
       const route = document.createElement('button');
-      route.textContent = S.routeDraft === sel.i ? 'Finish route' : 'Add route points';
-      route.addEventListener('click', () => api.toggleRoute(sel.i));
+      route.textContent = S.routeDraft === i ? 'Finish route' : 'Add route points';
+      route.addEventListener('click', () => api.toggleRoute(i));
       const rm = document.createElement('button');
       rm.textContent = 'Remove obstacle';
       rm.id = 'remove-selected';
@@ -222,17 +223,15 @@ export function createPanels(S, avi, api) {
   // ----- metrics -----
   const LIMIT = 30;
   function updateMetrics() {
-    const reps = JSON.parse(S.pg.reports_json());
-    const R = S.pg.robots().slice();
+    const reps = S.pg.reports();
     const head = ['#', 'ctrl', 'goal', 't goal (s)', 'path (m)', 'e rms', 'e max', 'min clr', 'coll', 'in S (s)', 'recov (s)', 'ω rev', 'K', 'D'];
-    const rows = reps.slice(0, LIMIT).map((r, i) => {
-      const o = i * S.stride;
-      return `<tr><td><span class="swatch" style="background:${robotColor(i)}"></span>${r.id}</td><td>${r.controller.replace('_attracted', '')}</td>`
+    const rows = reps.slice(0, LIMIT).map((r) => {
+      return `<tr><td><span class="swatch" style="background:${avi.robot_color(r.id)}"></span>${r.id}</td><td>${r.controller.replace('_attracted', '')}</td>`
         + `<td class="${r.reached_goal ? 'yes' : ''}">${r.reached_goal ? '✓' : '…'}</td>`
         + `<td>${fmt(r.time_to_goal_s, 1)}</td><td>${fmt(r.path_length_m, 2)}</td><td>${fmt(r.cross_track_rms_m)}</td>`
         + `<td>${fmt(r.cross_track_max_m)}</td><td>${fmt(r.min_clearance_m)}</td><td class="${r.collisions ? 'no' : ''}">${r.collisions}</td>`
         + `<td>${fmt(r.security_zone_time_s, 1)}</td><td>${fmt(r.recovery_time_s, 1)}</td><td>${r.omega_sign_reversals}</td>`
-        + `<td>${fmt(R[o + 7], 2)}</td><td>${fmt(R[o + 8], 2)}</td></tr>`;
+        + `<td>${fmt(r.k, 2)}</td><td>${fmt(r.d, 2)}</td></tr>`;
     });
     const more = reps.length > LIMIT ? `<tr><td colspan="${head.length}" class="muted">… and ${reps.length - LIMIT} more robots (export CSV for all)</td></tr>` : '';
     $('metrics').innerHTML = `<thead><tr>${head.map((h) => `<th>${h}</th>`).join('')}</tr></thead><tbody>${rows.join('')}${more}</tbody>`;

@@ -38,6 +38,7 @@ pub struct Editor {
     in_stroke: bool,
     stroke_saved: bool,
     version: u64,
+    map_version: u64,
 }
 
 impl Editor {
@@ -50,6 +51,7 @@ impl Editor {
             in_stroke: false,
             stroke_saved: false,
             version: 0,
+            map_version: 0,
         }
     }
 
@@ -58,9 +60,24 @@ impl Editor {
         &self.scenario
     }
 
-    /// Counts accepted changes (undo and redo included); the page redraws the map when it moves.
+    /// Counts accepted changes (undo and redo included); see also [`Editor::map_version`].
     pub fn version(&self) -> u64 {
         self.version
+    }
+
+    /// Counts the accepted changes of the map: the known grid (cells, size,
+    /// resolution, origin) or the unknown obstacles. Other edits (a goal drag, a
+    /// parameter) leave it alone; the page rebuilds its map image only when it moves.
+    pub fn map_version(&self) -> u64 {
+        self.map_version
+    }
+
+    /// Moves the counters after the scene went from `prev` to the current one.
+    fn bump(&mut self, prev: &Scenario) {
+        self.version += 1;
+        if !same_map(prev, &self.scenario) {
+            self.map_version += 1;
+        }
     }
 
     /// A fresh world of the current scenario (the sim restarts after every edit).
@@ -78,6 +95,7 @@ impl Editor {
         let mut next = self.scenario.clone();
         let out = f(&mut next)?;
         next.validate()?;
+        let map_changed = !same_map(&self.scenario, &next);
         if !(self.in_stroke && self.stroke_saved) {
             let prev = std::mem::replace(&mut self.scenario, next);
             self.undo.push(prev);
@@ -92,6 +110,9 @@ impl Editor {
         }
         self.redo.clear();
         self.version += 1;
+        if map_changed {
+            self.map_version += 1;
+        }
         Ok(out)
     }
 
@@ -122,8 +143,9 @@ impl Editor {
         self.stroke_saved = false;
         match self.undo.pop() {
             Some(prev) => {
-                self.redo.push(std::mem::replace(&mut self.scenario, prev));
-                self.version += 1;
+                let now = std::mem::replace(&mut self.scenario, prev);
+                self.bump(&now);
+                self.redo.push(now);
                 true
             }
             None => false,
@@ -135,8 +157,9 @@ impl Editor {
         self.stroke_saved = false;
         match self.redo.pop() {
             Some(next) => {
-                self.undo.push(std::mem::replace(&mut self.scenario, next));
-                self.version += 1;
+                let now = std::mem::replace(&mut self.scenario, next);
+                self.bump(&now);
+                self.undo.push(now);
                 true
             }
             None => false,
@@ -483,6 +506,12 @@ impl Editor {
             Ok(())
         })
     }
+}
+
+/// True when `a` and `b` have the same map: known grid (cells, size,
+/// resolution, origin) and unknown obstacles.
+fn same_map(a: &Scenario, b: &Scenario) -> bool {
+    a.file.unknown_obstacles == b.file.unknown_obstacles && a.known == b.known
 }
 
 /// Two free cells of `inflated` far apart (the first free and the last free in scan order).

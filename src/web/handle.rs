@@ -1,25 +1,20 @@
-//! The wasm-bindgen layer: one handle, [`Playground`], owning the editor and
-//! the world. Commands return small values; per-frame drawing data comes as
-//! `Float64Array` views of buffers the handle keeps (a view is invalid after
-//! the next call into the handle: read it at once). No simulation here.
+//! The wasm-bindgen layer: one handle, [`Playground`], owning the editor,
+//! the world, the view (camera, interaction state, trails) and the renderer
+//! that draws on the page's canvas. Structured values cross as typed
+//! JavaScript values (see [`super::convert`]); numeric series (paths,
+//! telemetry, poses) as typed-array copies. No simulation here.
 
-use crate::edit::editor::{Editor, Layer};
+use super::convert::{self, err, from_js, index, to_js, whole_seed, Hit, MapInfo, SceneInfo, Selection, SelectionKind};
+use super::render::{robot_color as color_of, Renderer};
+use super::view::{self, Camera, Placing, Ui};
+use crate::edit::editor::Editor;
 use crate::formats::{presets, share};
-use crate::sim::controller::ControllerKind;
 use crate::sim::metrics;
-use crate::sim::obstacles::MotionMode;
-use crate::sim::params::{ScanKind, PARAM_TABLE};
+use crate::sim::params::PARAM_TABLE;
 use crate::sim::world::World;
 use glam::DVec2;
-use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
-
-/// Numbers per robot in [`Playground::robots`].
-pub const ROBOT_STRIDE: usize = 20;
-
-fn err(e: impl AsRef<str>) -> JsValue {
-    js_sys::Error::new(e.as_ref()).into()
-}
+use web_sys::HtmlCanvasElement;
 
 /// Installs the panic hook: the message goes to the console and to the
 /// page's `window.__aviPanic(message)` if it has one.
@@ -36,22 +31,22 @@ pub fn start() {
     }));
 }
 
-/// The parameter table (name, label, min, max, min_exclusive) as JSON.
+/// The parameter table: [{name, label, min, max, min_exclusive, group}], in panel order.
 #[wasm_bindgen]
-pub fn param_table() -> String {
-    serde_json::to_string(PARAM_TABLE).unwrap_or_default()
+pub fn param_table() -> Result<JsValue, JsValue> {
+    to_js(PARAM_TABLE)
 }
 
-/// The default value of every parameter as JSON.
+/// The default value of every parameter, as one flat object (as in scenario files).
 #[wasm_bindgen]
-pub fn param_defaults() -> String {
-    serde_json::to_string(&crate::sim::params::Params::default()).unwrap_or_default()
+pub fn param_defaults() -> Result<JsValue, JsValue> {
+    to_js(&crate::sim::params::Params::default())
 }
 
-/// The preset names as a JSON array, in menu order.
+/// The preset names, in menu order.
 #[wasm_bindgen]
-pub fn preset_names() -> String {
-    serde_json::to_string(&presets::names()).unwrap_or_default()
+pub fn preset_names() -> Result<JsValue, JsValue> {
+    to_js(&presets::names())
 }
 
 /// The preset opened when there is nothing else to open.
@@ -60,37 +55,17 @@ pub fn default_preset() -> String {
     presets::DEFAULT_PRESET.to_string()
 }
 
-/// Numbers per robot in [`Playground::robots`].
+/// The colour robot `i` is drawn in (CSS).
 #[wasm_bindgen]
-pub fn robot_stride() -> usize {
-    ROBOT_STRIDE
+pub fn robot_color(i: usize) -> String {
+    color_of(i).to_string()
 }
 
-/// Panics on purpose (for the page test of the panic display).
+/// Panics on purpose (for the page test of the panic display; test builds only).
+#[cfg(feature = "test-hooks")]
 #[wasm_bindgen]
 pub fn panic_for_test() {
     panic!("test panic requested by the page");
-}
-
-fn controller(kind: &str) -> Result<ControllerKind, JsValue> {
-    ControllerKind::parse(kind).map_err(err)
-}
-
-fn mode(m: &str) -> Result<MotionMode, JsValue> {
-    match m {
-        "loop" => Ok(MotionMode::Loop),
-        "ping_pong" => Ok(MotionMode::PingPong),
-        "once" => Ok(MotionMode::Once),
-        other => Err(err(format!("unknown mode {other:?} (expected loop, ping_pong or once)"))),
-    }
-}
-
-fn layer(l: &str) -> Result<Layer, JsValue> {
-    match l {
-        "known" => Ok(Layer::Known),
-        "unknown" => Ok(Layer::Unknown),
-        other => Err(err(format!("unknown layer {other:?} (expected known or unknown)"))),
-    }
 }
 
 /// Most telemetry rows kept over a whole run, all robots together (about 100 MB).
@@ -111,16 +86,20 @@ fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
     base.max((steps * n / TELEMETRY_ROW_BUDGET).ceil()).min(f64::from(u32::MAX)) as u32
 }
 
-/// The playground: editor + world + drawing buffers.
+/// The playground: editor, world, view and renderer.
 #[wasm_bindgen]
 pub struct Playground {
     editor: Editor,
     world: World,
-    robots_buf: Vec<f64>,
-    scan_buf: Vec<f64>,
-    dyn_buf: Vec<f64>,
     in_stroke: bool,
     stale: bool,
+    /// The editor's map version the world was built from (keys the map raster).
+    world_map_version: u64,
+    /// Counts the worlds built (a new world restarts the trails).
+    epoch: u64,
+    cam: Camera,
+    ui: Ui,
+    renderer: Option<Renderer>,
 }
 
 #[wasm_bindgen]
@@ -134,11 +113,13 @@ impl Playground {
         let mut pg = Playground {
             editor,
             world,
-            robots_buf: Vec::new(),
-            scan_buf: Vec::new(),
-            dyn_buf: Vec::new(),
             in_stroke: false,
             stale: false,
+            world_map_version: 0,
+            epoch: 0,
+            cam: Camera::default(),
+            ui: Ui::default(),
+            renderer: None,
         };
         pg.rebuild();
         Ok(pg)
@@ -149,6 +130,9 @@ impl Playground {
         // Maps and paths the edit left alone are reused (big maps stay responsive).
         self.world = World::rebuilt(self.editor.scenario(), &self.world);
         self.world.telemetry_every = telemetry_every(self.editor.scenario());
+        self.world_map_version = self.editor.map_version();
+        self.epoch += 1;
+        self.ui.keep_valid_selection(self.world.robots.len(), self.world.dynamic.len());
     }
 
     fn done(&mut self, r: Result<(), String>) -> Result<(), JsValue> {
@@ -181,21 +165,23 @@ impl Playground {
     }
 
     /// Replaces the map by a ROS map_server map (YAML text and its PGM image);
-    /// returns JSON {free, occupied, unknown, unknown_as_free, yaw} about the map.
+    /// returns {free, occupied, unknown, unknown_as_free, yaw} about the map.
     pub fn load_ros_map(
         &mut self,
         yaml_text: &str,
         yaml_name: &str,
         image: &[u8],
         unknown_as_free: bool,
-    ) -> Result<String, JsValue> {
+    ) -> Result<JsValue, JsValue> {
         let opts = crate::formats::ros::RosMapOptions { unknown_as_free };
         let m = crate::formats::ros::load_ros_map(yaml_text, yaml_name, image, opts).map_err(err)?;
-        let summary = serde_json::json!({
-            "free": m.free_cells, "occupied": m.occupied_cells, "unknown": m.unknown_cells,
-            "unknown_as_free": unknown_as_free, "yaw": m.yaw,
-        })
-        .to_string();
+        let summary = to_js(&convert::RosMapSummary {
+            free: m.free_cells,
+            occupied: m.occupied_cells,
+            unknown: m.unknown_cells,
+            unknown_as_free,
+            yaw: m.yaw,
+        })?;
         let name = yaml_name.trim_end_matches(".yaml").trim_end_matches(".yml").to_string();
         let r = self.editor.replace_map(m.grid, &name);
         self.done(r)?;
@@ -225,18 +211,19 @@ impl Playground {
         self.editor.scenario().to_json()
     }
 
-    /// The scene without its map rows, as JSON (name, robots, obstacles, params, sim, map size).
-    pub fn scene_info(&self) -> String {
+    /// The scene without its map cells and unknown boxes: {name, description,
+    /// robots, dynamic_obstacles, unknown_obstacles (a count), params, sim,
+    /// map: {width, height, resolution, origin}}.
+    pub fn scene_info(&self) -> Result<JsValue, JsValue> {
         let sc = self.editor.scenario();
-        let mut v = serde_json::to_value(&sc.file).unwrap_or_default();
-        if let Some(o) = v.as_object_mut() {
-            let g = &sc.known;
-            o.insert(
-                "map".into(),
-                serde_json::json!({"width": g.width(), "height": g.height(), "resolution": g.resolution(), "origin": [g.origin().x, g.origin().y]}),
-            );
-        }
-        v.to_string()
+        let g = &sc.known;
+        let map = MapInfo {
+            width: g.width(),
+            height: g.height(),
+            resolution: g.resolution(),
+            origin: [g.origin().x, g.origin().y],
+        };
+        to_js(&SceneInfo::new(&sc.file, map))
     }
 
     // ----- running -----
@@ -244,6 +231,11 @@ impl Playground {
     /// Restarts the run from the scenario.
     pub fn reset(&mut self) {
         self.rebuild();
+    }
+
+    /// Every robot's pose now: x, y, theta per robot (a copy; runs compare with it to the bit).
+    pub fn poses(&self) -> Vec<f64> {
+        self.world.robots.iter().flat_map(|r| [r.pose.position.x, r.pose.position.y, r.pose.theta]).collect()
     }
 
     /// Takes up to `n` steps of the scenario's fixed dt (none once the run is finished); returns the sim time.
@@ -289,9 +281,14 @@ impl Playground {
 
     // ----- drawing -----
 
-    /// Edits so far; the map layers change only when this does.
+    /// Edits so far (undo and redo included).
     pub fn version(&self) -> f64 {
         self.editor.version() as f64
+    }
+
+    /// Edits of the map so far (cells, size, unknown obstacles); the map raster is rebuilt only when it moves.
+    pub fn map_version(&self) -> f64 {
+        self.editor.map_version() as f64
     }
 
     /// Map width, cells.
@@ -320,7 +317,7 @@ impl Playground {
     }
 
     /// One byte per cell, row 0 = bottom: bit 0 known wall, bit 1 unknown
-    /// obstacle, bit 2 inflation band (a copy; fetch it when `version` moves).
+    /// obstacle, bit 2 inflation band (a copy).
     pub fn map_layers(&self) -> Vec<u8> {
         let (k, t, f) = (self.world.known().cells(), self.world.truth().cells(), self.world.inflated().cells());
         k.iter()
@@ -335,65 +332,9 @@ impl Playground {
         self.world.robots.len()
     }
 
-    /// Per robot, [`ROBOT_STRIDE`] numbers: x, y, theta, v, w, ref_x, ref_y,
-    /// k, d, cost, reached, held, goal_x, goal_y, cross_track, start_x,
-    /// start_y, start_theta, controller (0 adaptive, 1 conventional, 2 goal
-    /// attracted), has_path. A view: invalid after the next call.
-    pub fn robots(&mut self) -> Float64Array {
-        self.robots_buf.clear();
-        for r in &self.world.robots {
-            let c = match r.controller {
-                ControllerKind::Adaptive => 0.0,
-                ControllerKind::Conventional => 1.0,
-                ControllerKind::GoalAttracted => 2.0,
-            };
-            self.robots_buf.extend_from_slice(&[
-                r.pose.position.x,
-                r.pose.position.y,
-                r.pose.theta,
-                r.cmd.v,
-                r.cmd.w,
-                r.ref_state.position.x,
-                r.ref_state.position.y,
-                r.adaptation.k,
-                r.adaptation.d,
-                r.adaptation.cost,
-                f64::from(u8::from(r.reached)),
-                f64::from(u8::from(r.held)),
-                r.goal.x,
-                r.goal.y,
-                r.ref_state.cross_track,
-                r.start.position.x,
-                r.start.position.y,
-                r.start.theta,
-                c,
-                f64::from(u8::from(r.path.is_some())),
-            ]);
-        }
-        // SAFETY: the view is over a Vec the handle keeps; it is documented as
-        // invalid after the next call, which is the only way wasm memory moves.
-        unsafe { Float64Array::view(&self.robots_buf) }
-    }
-
     /// The LiDAR ray angles relative to the heading (a copy).
     pub fn ray_angles(&self) -> Vec<f64> {
         crate::sim::lidar::scan_angles(self.world.params.sensing.scan)
-    }
-
-    /// Latest ranges, `ray_angles().length` per robot (Infinity = no hit
-    /// within the envelope, NaN = not scanned yet). A view: invalid after the next call.
-    pub fn scans(&mut self) -> Float64Array {
-        let n = crate::sim::lidar::scan_angles(self.world.params.sensing.scan).len();
-        self.scan_buf.clear();
-        for r in &self.world.robots {
-            if r.scan.ranges.len() == n {
-                self.scan_buf.extend_from_slice(&r.scan.ranges);
-            } else {
-                self.scan_buf.extend(std::iter::repeat_n(f64::NAN, n));
-            }
-        }
-        // SAFETY: as in `robots`.
-        unsafe { Float64Array::view(&self.scan_buf) }
     }
 
     /// Robot `i`'s planned path as x0, y0, x1, y1, … (a copy; empty without a plan).
@@ -406,25 +347,13 @@ impl Playground {
             .unwrap_or_default()
     }
 
-    /// Dynamic obstacles now: x, y, radius each. A view: invalid after the next call.
-    pub fn dynamic(&mut self) -> Float64Array {
-        let t = self.world.time();
-        self.dyn_buf.clear();
-        for d in &self.world.dynamic {
-            let p = d.position(t);
-            self.dyn_buf.extend_from_slice(&[p.x, p.y, d.radius]);
-        }
-        // SAFETY: as in `robots`.
-        unsafe { Float64Array::view(&self.dyn_buf) }
-    }
-
     /// Telemetry rows of robot `i` from row `from`: t, v, w, k, d, j, cross_track each (a copy).
     pub fn telemetry(&self, i: usize, from: usize) -> Vec<f64> {
         let Some(r) = self.world.robots.get(i) else { return Vec::new() };
         r.telemetry.iter().skip(from).flat_map(|t| [t.t, t.v, t.w, t.k, t.d, t.j, t.cross_track]).collect()
     }
 
-    /// Robot `i`'s recorded positions from telemetry row `from`: x0, y0, x1, y1, … (a copy; the page's trail).
+    /// Robot `i`'s recorded positions from telemetry row `from`: x0, y0, x1, y1, … (a copy).
     pub fn track(&self, i: usize, from: usize) -> Vec<f64> {
         let Some(r) = self.world.robots.get(i) else { return Vec::new() };
         r.telemetry.iter().skip(from).flat_map(|t| [t.x, t.y]).collect()
@@ -448,20 +377,39 @@ impl Playground {
         out
     }
 
-    /// The §7 metrics of every robot so far, as JSON.
-    pub fn reports_json(&self) -> String {
-        serde_json::to_string(&self.world.reports()).unwrap_or_default()
+    /// The §7 metrics of every robot so far, with the gains in use now:
+    /// [{id, controller, reached_goal, …, final_pose, k, d}].
+    pub fn reports(&self) -> Result<JsValue, JsValue> {
+        let rows: Vec<convert::MetricsRow> = self
+            .world
+            .reports()
+            .into_iter()
+            .zip(&self.world.robots)
+            .map(|(report, r)| convert::MetricsRow { report, k: r.adaptation.k, d: r.adaptation.d })
+            .collect();
+        to_js(&rows)
     }
 
-    /// Robots whose goal a wall will likely hold them short of, as JSON [[index, message], ...].
-    pub fn goal_warnings_json(&self) -> String {
-        serde_json::to_string(&self.world.goal_warnings()).unwrap_or_else(|_| "[]".into())
+    /// Robots whose goal a wall will likely hold them short of: [{robot, message}].
+    pub fn goal_warnings(&self) -> Result<JsValue, JsValue> {
+        let v: Vec<convert::RobotMessage> = self
+            .world
+            .goal_warnings()
+            .into_iter()
+            .map(|(robot, message)| convert::RobotMessage { robot, message })
+            .collect();
+        to_js(&v)
     }
 
-    /// Robots whose planning failed, as JSON [[index, message], …].
-    pub fn plan_errors_json(&self) -> String {
-        let v: Vec<(usize, String)> = self.world.plan_errors().into_iter().map(|(i, e)| (i, e.to_string())).collect();
-        serde_json::to_string(&v).unwrap_or_default()
+    /// Robots whose planning failed: [{robot, message}].
+    pub fn plan_errors(&self) -> Result<JsValue, JsValue> {
+        let v: Vec<convert::RobotMessage> = self
+            .world
+            .plan_errors()
+            .into_iter()
+            .map(|(robot, e)| convert::RobotMessage { robot, message: e.to_string() })
+            .collect();
+        to_js(&v)
     }
 
     // ----- editing (each restarts the run) -----
@@ -504,13 +452,13 @@ impl Playground {
     /// (in a stroke the world catches up at `sync` / `end_stroke`).
     pub fn paint(
         &mut self,
-        layer_name: &str,
+        layer: JsValue,
         x: f64,
         y: f64,
         radius_cells: f64,
         blocked: bool,
     ) -> Result<usize, JsValue> {
-        let n = self.editor.paint(layer(layer_name)?, x, y, radius_cells, blocked).map_err(err)?;
+        let n = self.editor.paint(convert::layer(layer)?, x, y, radius_cells, blocked).map_err(err)?;
         self.painted(n);
         Ok(n)
     }
@@ -543,9 +491,9 @@ impl Playground {
         self.done(r)
     }
 
-    /// Adds a robot; returns its index.
-    pub fn add_robot(&mut self, x: f64, y: f64, theta: f64, gx: f64, gy: f64, kind: &str) -> Result<usize, JsValue> {
-        let i = self.editor.add_robot([x, y, theta], [gx, gy], controller(kind)?).map_err(err)?;
+    /// Adds a robot with controller `kind` ("adaptive", "conventional" or "goal_attracted"); returns its index.
+    pub fn add_robot(&mut self, x: f64, y: f64, theta: f64, gx: f64, gy: f64, kind: JsValue) -> Result<usize, JsValue> {
+        let i = self.editor.add_robot([x, y, theta], [gx, gy], convert::controller(kind)?).map_err(err)?;
         self.rebuild();
         Ok(i)
     }
@@ -558,16 +506,16 @@ impl Playground {
     }
 
     /// Sets the controller of robot `which`, or of all robots when `which` is -1.
-    pub fn set_controller(&mut self, which: f64, kind: &str) -> Result<(), JsValue> {
-        let k = controller(kind)?;
+    pub fn set_controller(&mut self, which: f64, kind: JsValue) -> Result<(), JsValue> {
+        let k = convert::controller(kind)?;
         let which = if which == -1.0 { None } else { Some(index(which, "robot")?) };
         let r = self.editor.set_controller(which, k);
         self.done(r)
     }
 
-    /// Adds a dynamic obstacle at (x, y); returns its index.
-    pub fn add_dynamic(&mut self, x: f64, y: f64, radius: f64, speed: f64, mode_name: &str) -> Result<usize, JsValue> {
-        let i = self.editor.add_dynamic(x, y, radius, speed, mode(mode_name)?).map_err(err)?;
+    /// Adds a dynamic obstacle at (x, y) moving in `mode` ("loop", "ping_pong" or "once"); returns its index.
+    pub fn add_dynamic(&mut self, x: f64, y: f64, radius: f64, speed: f64, mode: JsValue) -> Result<usize, JsValue> {
+        let i = self.editor.add_dynamic(x, y, radius, speed, convert::mode(mode)?).map_err(err)?;
         self.rebuild();
         Ok(i)
     }
@@ -588,9 +536,9 @@ impl Playground {
     }
 
     /// Sets obstacle `i`'s radius, speed, mode and start delay.
-    pub fn set_dynamic(&mut self, i: f64, radius: f64, speed: f64, mode_name: &str, delay: f64) -> Result<(), JsValue> {
+    pub fn set_dynamic(&mut self, i: f64, radius: f64, speed: f64, mode: JsValue, delay: f64) -> Result<(), JsValue> {
         let i = index(i, "index")?;
-        let m = mode(mode_name)?;
+        let m = convert::mode(mode)?;
         let r = self.editor.set_dynamic(i, radius, speed, m, delay);
         self.done(r)
     }
@@ -637,13 +585,8 @@ impl Playground {
     }
 
     /// Sets the LiDAR layout: "paper7" or "full360".
-    pub fn set_scan(&mut self, kind: &str) -> Result<(), JsValue> {
-        let k = match kind {
-            "paper7" => ScanKind::Paper7,
-            "full360" => ScanKind::Full360,
-            other => return Err(err(format!("unknown scan {other:?} (expected paper7 or full360)"))),
-        };
-        let r = self.editor.set_scan(k);
+    pub fn set_scan(&mut self, kind: JsValue) -> Result<(), JsValue> {
+        let r = self.editor.set_scan(convert::scan(kind)?);
         self.done(r)
     }
 
@@ -689,21 +632,190 @@ impl Playground {
     }
 }
 
-/// A seed from JavaScript: a whole number that a JS number holds exactly.
-fn whole_seed(seed: f64) -> Result<u64, JsValue> {
-    if seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= 9_007_199_254_740_991.0 {
-        Ok(seed as u64)
-    } else {
-        Err(err(format!("sim.seed: {seed} must be a whole number from 0 to 2^53 - 1")))
+/// The view: the canvas, camera, interaction state the drawing shows, hit-testing.
+#[wasm_bindgen]
+impl Playground {
+    /// Draws on `canvas` from now on (sized to its CSS box, the map fitted).
+    pub fn attach_canvas(&mut self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
+        self.renderer = Some(Renderer::new(canvas)?);
+        self.resize_view();
+        self.fit_view();
+        Ok(())
     }
-}
 
-/// An index or count from JavaScript: a whole number 0 or more (wasm-bindgen
-/// would turn NaN, undefined or -1 into 0 or 4294967295 silently).
-fn index(v: f64, what: &str) -> Result<usize, JsValue> {
-    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= u32::MAX as f64 {
-        Ok(v as usize)
-    } else {
-        Err(err(format!("{what} {v}: must be a whole number 0 or more")))
+    /// Sizes the canvas to its CSS box times the device pixel ratio (after a
+    /// layout or zoom change); refits the map unless the user moved the view.
+    pub fn resize_view(&mut self) {
+        if let Some(r) = self.renderer.as_mut() {
+            r.resize(&mut self.cam);
+            if !self.cam.user_moved {
+                self.fit_view();
+            }
+        }
+    }
+
+    /// Fits the whole map in the canvas, above the legend.
+    pub fn fit_view(&mut self) {
+        let g = self.world.known();
+        self.cam.fit(g.origin(), g.extent());
+    }
+
+    /// Zooms by `factor` about the canvas point (sx, sy), CSS px (mouse wheel, pinch).
+    pub fn zoom_at(&mut self, sx: f64, sy: f64, factor: f64) {
+        self.cam.zoom_at(sx, sy, factor);
+    }
+
+    /// Pans by a pointer move of (dx, dy) CSS px.
+    pub fn pan_by(&mut self, dx: f64, dy: f64) {
+        self.cam.pan_by(dx, dy);
+    }
+
+    /// The canvas point (CSS px) of world point (x, y): [sx, sy].
+    pub fn to_screen(&self, x: f64, y: f64) -> Result<JsValue, JsValue> {
+        let s = self.cam.to_screen(DVec2::new(x, y));
+        to_js(&[s.x, s.y])
+    }
+
+    /// The world point of canvas point (sx, sy), CSS px: [x, y].
+    pub fn to_world(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
+        let w = self.cam.to_world(DVec2::new(sx, sy));
+        to_js(&[w.x, w.y])
+    }
+
+    /// CSS pixels per metre.
+    pub fn view_scale(&self) -> f64 {
+        self.cam.scale
+    }
+
+    /// Draws the frame if anything it shows changed since the last one (or
+    /// `force`); true if it drew. Fails without a canvas.
+    pub fn render(&mut self, force: bool) -> Result<bool, JsValue> {
+        let raster = (self.world_map_version, self.world.params.inflation_radius().to_bits());
+        let r = self.renderer.as_mut().ok_or_else(|| err("render: no canvas (call attach_canvas first)"))?;
+        r.render(&self.world, &self.cam, &self.ui, self.epoch, raster, force)
+    }
+
+    /// How many times the map raster was built (it moves with map edits only).
+    pub fn raster_builds(&self) -> f64 {
+        self.renderer.as_ref().map_or(0.0, |r| r.raster_builds() as f64)
+    }
+
+    /// Sets the editing tool: "select", "wall", "unknown", "erase", "robot" or "dynamic".
+    pub fn set_tool(&mut self, tool: JsValue) -> Result<(), JsValue> {
+        self.ui.tool = convert::tool(tool)?;
+        Ok(())
+    }
+
+    /// Sets the brush radius the outline shows, cells (non-finite or negative values are ignored).
+    pub fn set_brush(&mut self, cells: f64) {
+        if cells.is_finite() && cells >= 0.0 {
+            self.ui.brush = cells;
+        }
+    }
+
+    /// The pointer is at canvas point (sx, sy), CSS px (a non-finite one clears it).
+    pub fn set_hover(&mut self, sx: f64, sy: f64) {
+        let s = DVec2::new(sx, sy);
+        self.ui.hover = s.is_finite().then_some(s);
+    }
+
+    /// The pointer left the canvas.
+    pub fn clear_hover(&mut self) {
+        self.ui.hover = None;
+    }
+
+    /// Shows a robot being placed from world point (ax, ay) to (bx, by).
+    pub fn set_placing(&mut self, ax: f64, ay: f64, bx: f64, by: f64) {
+        let (a, b) = (DVec2::new(ax, ay), DVec2::new(bx, by));
+        self.ui.placing = (a.is_finite() && b.is_finite()).then_some(Placing { start: a, goal: b });
+    }
+
+    /// Stops showing the robot being placed.
+    pub fn clear_placing(&mut self) {
+        self.ui.placing = None;
+    }
+
+    /// Selects `{kind: "robot" | "dynamic", index}`, or nothing with `null`.
+    pub fn select(&mut self, selection: JsValue) -> Result<(), JsValue> {
+        if selection.is_null() || selection.is_undefined() {
+            self.ui.selected = None;
+            return Ok(());
+        }
+        let s: Selection = from_js(selection, "selection")?;
+        let (n, what) = match s.kind {
+            SelectionKind::Robot => (self.world.robots.len(), "robot"),
+            SelectionKind::Dynamic => (self.world.dynamic.len(), "dynamic obstacle"),
+        };
+        if s.index >= n {
+            return Err(err(format!("select: no {what} {} (there are {n})", s.index)));
+        }
+        self.ui.selected = Some(s);
+        Ok(())
+    }
+
+    /// The selection with its details (for the selection panel), or `null`:
+    /// {kind: "robot", index, color, controller, start, goal, plan_error} or
+    /// {kind: "dynamic", index, radius, speed, mode, start_delay_s, waypoints}.
+    pub fn selection(&self) -> Result<JsValue, JsValue> {
+        let file = &self.editor.scenario().file;
+        let info = self.ui.selected.and_then(|s| match s.kind {
+            SelectionKind::Robot => file.robots.get(s.index).map(|r| convert::SelectionInfo::Robot {
+                index: s.index,
+                color: color_of(s.index),
+                controller: r.controller,
+                start: r.start,
+                goal: r.goal,
+                plan_error: self.world.robots.get(s.index).and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
+            }),
+            SelectionKind::Dynamic => file.dynamic_obstacles.get(s.index).map(|d| convert::SelectionInfo::Dynamic {
+                index: s.index,
+                radius: d.radius,
+                speed: d.speed,
+                mode: d.mode,
+                start_delay_s: d.start_delay_s,
+                waypoints: d.waypoints.clone(),
+            }),
+        });
+        to_js(&info)
+    }
+
+    /// The handle under canvas point (sx, sy), CSS px, or `null`:
+    /// {kind: "heading" | "goal" | "start", robot}, {kind: "waypoint", obstacle, waypoint} or {kind: "dynamic", obstacle}.
+    pub fn hit_test(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
+        to_js(&view::hit_test(&self.world, &self.cam, &self.ui, DVec2::new(sx, sy)))
+    }
+
+    /// Drags handle `hit` (as `hit_test` gave it) to canvas point (sx, sy), CSS px: moves
+    /// a start, a goal or a route point, or turns a start heading towards the point.
+    pub fn drag_handle(&mut self, hit: JsValue, sx: f64, sy: f64) -> Result<(), JsValue> {
+        let hit: Hit = from_js(hit, "handle")?;
+        let w = self.cam.to_world(DVec2::new(sx, sy));
+        if !w.is_finite() {
+            return Err(err(format!("drag: ({sx}, {sy}) is not a canvas point")));
+        }
+        let r = match hit {
+            Hit::Start { robot } => self.editor.set_robot_start(robot, w.x, w.y),
+            Hit::Goal { robot } => self.editor.set_robot_goal(robot, w.x, w.y),
+            Hit::Heading { robot } => match self.editor.scenario().file.robots.get(robot) {
+                Some(r) => {
+                    let theta = libm::atan2(w.y - r.start[1], w.x - r.start[0]);
+                    self.editor.set_robot_heading(robot, theta)
+                }
+                None => Err(format!(
+                    "robot {robot}: no such robot (there are {})",
+                    self.editor.scenario().file.robots.len()
+                )),
+            },
+            Hit::Waypoint { obstacle, waypoint } => self.editor.move_waypoint(obstacle, waypoint, w.x, w.y),
+            Hit::Dynamic { obstacle } => {
+                Err(format!("dynamic obstacle {obstacle}: it moves along its route; drag its route points"))
+            }
+        };
+        self.done(r)
+    }
+
+    /// True when canvas point (sx, sy), CSS px, is on the last route point of dynamic obstacle `i`.
+    pub fn near_route_end(&self, i: f64, sx: f64, sy: f64) -> bool {
+        index(i, "obstacle").is_ok_and(|i| view::near_route_end(&self.world, &self.cam, i, DVec2::new(sx, sy)))
     }
 }

@@ -2,4 +2,7 @@
 //! draws the scene through web-sys, and the conversions of values crossing
 //! the boundary.
 
+pub mod convert;
 pub mod handle;
+pub mod render;
+pub mod view;

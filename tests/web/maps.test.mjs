@@ -138,7 +138,7 @@ test('a 1024 x 1024 Moving AI map loads with the busy indicator, draws and plans
   await page.locator('.msg.ok', { hasText: 'big.map' }).waitFor({ timeout: 60000 });
   const r = await page.evaluate(() => ({
     w: window.__avi.pg.map_width(), h: window.__avi.pg.map_height(), busy: window.__busySeen,
-    errors: window.__avi.pg.plan_errors_json(),
+    errors: window.__avi.pg.plan_errors(),
   }));
   assert.deepEqual([r.w, r.h], [n, n]);
   assert.ok(r.busy, 'the busy indicator was shown while the map loaded');

@@ -13,12 +13,14 @@ test('the page loads with no console error and opens the paper\'s simulation 1, 
   const s = await page.evaluate(() => ({
     source: window.__avi.source, name: window.__avi.S.info.name, t: window.__avi.pg.time(), playing: window.__avi.S.playing,
     params: document.querySelectorAll('#params input').length, presets: document.querySelectorAll('#preset option').length,
+    names: window.__avi.avi.preset_names(),
   }));
   assert.equal(s.source, 'default');
   assert.equal(s.name, 'paper-sim1');
   assert.ok(s.playing && s.t > 0.3, `playing, t = ${s.t}`);
   assert.ok(s.params >= 30, `parameter fields: ${s.params}`);
-  assert.equal(s.presets, 7, 'six presets and "(custom scene)"');
+  assert.ok(s.names.length >= 6 && s.names.includes('paper-sim1'), `presets: ${s.names}`);
+  assert.equal(s.presets, s.names.length + 1, 'every preset and "(custom scene)"');
   await shot(page, 'load');
   assert.deepEqual(errors, []);
   await ctx.close();
@@ -31,7 +33,7 @@ test('a preset plays, the robot moves and reaches its goal', async () => {
   await page.evaluate(() => window.__avi.setSpeed(60)); // 60x real time, fixed dt steps
   const start = await page.evaluate(() => window.__avi.positions());
   await page.waitForFunction(() => window.__avi.pg.finished(), null, { timeout: 60000 });
-  const r = await page.evaluate(() => ({ rep: JSON.parse(window.__avi.pg.reports_json())[0], pos: window.__avi.positions(), t: window.__avi.pg.time() }));
+  const r = await page.evaluate(() => ({ rep: window.__avi.pg.reports()[0], pos: window.__avi.positions(), t: window.__avi.pg.time() }));
   assert.ok(r.rep.reached_goal, `reached at t = ${r.t}`);
   assert.equal(r.rep.collisions, 0);
   assert.ok(Math.hypot(r.pos[0] - start[0], r.pos[1] - start[1]) > 3, 'the robot moved');
@@ -157,6 +159,8 @@ test('a parameter typed out of range shows an inline message and is not applied'
 test('a panic in the core is shown in the page', async () => {
   const ctx = await env.fresh();
   const { page } = await open(ctx, env.server.url);
+  assert.equal(await page.evaluate(() => typeof window.__avi.avi.panic_for_test), 'function',
+    'panic_for_test is missing: build the page with scripts/build-web.sh --test-hooks (scripts/test.sh does)');
   await page.evaluate(() => { try { window.__avi.avi.panic_for_test(); } catch (_) { /* the page shows it */ } });
   await page.locator('#panic').waitFor({ state: 'visible', timeout: 5000 });
   assert.match(await page.locator('#panic-text').textContent(), /test panic/);
@@ -203,6 +207,10 @@ test('dragging a goal close before a wall shows the stop-short warning', async (
   const ctx = await env.fresh();
   const { page, errors } = await open(ctx, env.server.url);
   await page.evaluate(() => window.__avi.pause());
+  // The paper's law: no fade of the repulsion near the goal (goal_repulsion_radius 0).
+  await page.fill('#param-goal_repulsion_radius', '0');
+  await page.press('#param-goal_repulsion_radius', 'Enter');
+  assert.equal(await page.evaluate(() => window.__avi.pg.param('goal_repulsion_radius')), 0);
   const at = await worldToPage(page);
   // Simulation 1's goal is at (7.0, 4.6), 0.95 m from the right wall: no warning.
   assert.equal(await page.locator('.msg', { hasText: 'may hold the robot' }).count(), 0);
@@ -210,10 +218,124 @@ test('dragging a goal close before a wall shows the stop-short warning', async (
   const [bx, by] = await at(7.6, 4.6);
   await drag(page, [ax, ay], [bx, by], 4);
   await page.locator('.msg', { hasText: 'may hold the robot' }).waitFor({ timeout: 5000 });
-  const warnings = await page.evaluate(() => JSON.parse(window.__avi.pg.goal_warnings_json()));
+  const warnings = await page.evaluate(() => window.__avi.pg.goal_warnings());
   assert.equal(warnings.length, 1);
   assert.equal(await page.locator('.msg', { hasText: 'may hold the robot' }).count(), 1, 'the latest outcome only');
   await shot(page, 'goal-warning');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('the map raster is rebuilt on a paint, not on a goal drag', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  await page.evaluate(() => window.__avi.pause());
+  const at = await worldToPage(page);
+  const builds = () => page.evaluate(() => { window.__avi.redraw(); return window.__avi.pg.raster_builds(); });
+  const b0 = await builds();
+  assert.ok(b0 >= 1, 'drawn once');
+  const mapVersion = await page.evaluate(() => window.__avi.pg.map_version());
+  const [ax, ay] = await at(7.0, 4.6);
+  const [bx, by] = await at(6.5, 4.0);
+  await drag(page, [ax, ay], [bx, by], 6);
+  const g = await page.evaluate(() => window.__avi.S.info.robots[0].goal);
+  assert.ok(Math.hypot(g[0] - 6.5, g[1] - 4.0) < 0.1, `goal moved to ${g}`);
+  assert.equal(await page.evaluate(() => window.__avi.pg.map_version()), mapVersion);
+  assert.equal(await builds(), b0, 'a goal drag leaves the map raster alone');
+  await page.click('[data-tool=wall]');
+  const [px, py] = await at(2.0, 4.0);
+  await page.mouse.click(px, py);
+  assert.ok(await page.evaluate(() => window.__avi.pg.map_version()) > mapVersion);
+  assert.equal(await builds(), b0 + 1, 'a paint rebuilds it once');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+// A 20 m room with `n` robots on a grid, each crossing to the mirror point.
+function crowd(n) {
+  const cells = 400, res = 0.05, side = cells * res;
+  const rows = [];
+  for (let r = 0; r < cells; r++) rows.push(r === 0 || r === cells - 1 ? '#'.repeat(cells) : `#${'.'.repeat(cells - 2)}#`);
+  const cols = Math.ceil(Math.sqrt(n));
+  const gap = (side - 2) / cols;
+  const robots = [];
+  for (let i = 0; i < n; i++) {
+    const x = 1 + gap * (i % cols) + gap / 2, y = 1 + gap * Math.floor(i / cols) + gap / 2;
+    robots.push({ start: [x, y, Math.atan2(side / 2 - y, side / 2 - x)], goal: [side - x, side - y] });
+  }
+  return JSON.stringify({
+    version: 1, name: `crowd-${n}`, description: `${n} robots crossing a 20 m room`,
+    map: { resolution: res, origin: [0, 0], rows },
+    dynamic_obstacles: [{ radius: 0.25, speed: 0.2, mode: 'ping_pong', waypoints: [[2, 10], [18, 10]] }],
+    robots, sim: { dt: 0.02, duration_s: 600, seed: 1 },
+  });
+}
+
+test('a thousand robots draw in a few dozen fills and strokes', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  await page.evaluate((t) => { window.__avi.pause(); window.__avi.loadJson(t); window.__avi.stepN(50); }, crowd(1000));
+  await page.evaluate(() => window.__avi.S.pg.select({ kind: 'robot', index: 0 }));
+  const calls = await page.evaluate(() => {
+    const proto = CanvasRenderingContext2D.prototype;
+    const counts = { fill: 0, stroke: 0, beginPath: 0, fillText: 0 };
+    const orig = {};
+    for (const k of Object.keys(counts)) {
+      orig[k] = proto[k];
+      proto[k] = function (...args) { counts[k]++; return orig[k].apply(this, args); };
+    }
+    window.__avi.redraw();
+    for (const k of Object.keys(counts)) proto[k] = orig[k];
+    return counts;
+  });
+  assert.equal(await page.evaluate(() => window.__avi.pg.robot_count()), 1000);
+  assert.ok(calls.fill + calls.stroke < 120, `fills ${calls.fill}, strokes ${calls.stroke} for 1000 robots`);
+  assert.ok(calls.fillText <= 2, `text draws: ${calls.fillText}`);
+  await shot(page, 'crowd');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('handles are hit in Rust: a typed hit for the goal, the heading handle, nothing off the map', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  await page.evaluate(() => window.__avi.pause());
+  const r = await page.evaluate(() => {
+    const pg = window.__avi.pg;
+    const hit = (x, y) => pg.hit_test(...pg.to_screen(x, y));
+    const s = window.__avi.S.info.robots[0].start;
+    return {
+      goal: hit(7.0, 4.6),
+      heading: hit(s[0] + 0.45 * Math.cos(s[2]), s[1] + 0.45 * Math.sin(s[2])),
+      body: hit(s[0], s[1]),
+      none: hit(4.0, 5.5),
+      off: pg.hit_test(-1e6, 1e6),
+      nan: pg.hit_test(NaN, 0),
+    };
+  });
+  assert.deepEqual(r.goal, { kind: 'goal', robot: 0 });
+  assert.deepEqual(r.heading, { kind: 'heading', robot: 0 });
+  assert.deepEqual(r.body, { kind: 'start', robot: 0 });
+  assert.equal(r.none, null);
+  assert.equal(r.off, null);
+  assert.equal(r.nan, null);
+  // A bad handle or index is a readable error, not a panic.
+  const bad = await page.evaluate(() => {
+    const pg = window.__avi.pg;
+    const msg = (f) => { try { f(); return null; } catch (e) { return e.message; } };
+    return [
+      msg(() => pg.drag_handle({ kind: 'goal', robot: 7 }, 100, 100)),
+      msg(() => pg.drag_handle({ kind: 'spin' }, 100, 100)),
+      msg(() => pg.select({ kind: 'robot', index: 3 })),
+      msg(() => pg.set_tool('lasso')),
+      msg(() => pg.paint('sky', 1, 1, 1, true)),
+    ];
+  });
+  assert.match(bad[0], /robot 7: no such robot/);
+  assert.match(bad[1], /handle/);
+  assert.match(bad[2], /no robot 3/);
+  assert.match(bad[3], /unknown tool "lasso"/);
+  assert.match(bad[4], /unknown layer "sky"/);
   assert.deepEqual(errors, []);
   await ctx.close();
 });
