@@ -316,3 +316,15 @@ fn map_version_moves_with_the_map_only() {
     ed.resize(170, 130).unwrap();
     assert!(ed.map_version() > m3, "a resize moves it");
 }
+
+#[test]
+fn beyond_the_paper_switches_off_and_back_as_one_undoable_edit() {
+    let mut ed = Editor::new(avi_playground::formats::presets::load("corridor").unwrap());
+    assert_eq!(ed.scenario().file.params.beyond_paper(), Some(true));
+    ed.set_beyond_paper(false).unwrap();
+    let p = &ed.scenario().file.params;
+    assert_eq!((p.beyond_paper(), p.beyond_paper.known_wall_zone), (Some(false), 0.0));
+    assert_eq!(ed.undo_len(), 1);
+    assert!(ed.undo());
+    assert_eq!(ed.scenario().file.params.beyond_paper(), Some(true));
+}

@@ -489,6 +489,16 @@ impl Editor {
         })
     }
 
+    /// Switches every parameter beyond the paper to its default (`on`) or off
+    /// (the paper's controller), as one undoable edit.
+    pub fn set_beyond_paper(&mut self, on: bool) -> Result<(), String> {
+        let p = self.scenario.file.params.with_beyond_paper(on);
+        self.edit(|s| {
+            s.file.params = p;
+            Ok(())
+        })
+    }
+
     /// Sets the seed, duration (s) and time step (s).
     pub fn set_sim(&mut self, seed: u64, duration_s: f64, dt: f64) -> Result<(), String> {
         self.edit(|s| {

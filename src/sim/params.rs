@@ -346,6 +346,8 @@ pub struct ParamInfo {
     pub min_exclusive: bool,
     /// The group it belongs to (a field of [`Params`]), for the page's panel.
     pub group: &'static str,
+    /// For the parameters beyond the paper: one line on what it fixes and whence it comes.
+    pub note: &'static str,
     /// Reads it.
     #[serde(skip)]
     pub get: fn(&Params) -> f64,
@@ -354,9 +356,12 @@ pub struct ParamInfo {
     pub set: fn(&mut Params, f64),
 }
 
-/// One [`PARAM_TABLE`] row: `info!(group.field, label, min, max, min_exclusive)`.
+/// One [`PARAM_TABLE`] row: `info!(group.field, label, min, max, min_exclusive[, note])`.
 macro_rules! info {
     ($g:ident . $f:ident, $label:expr, $min:expr, $max:expr, $excl:expr) => {
+        info!($g.$f, $label, $min, $max, $excl, "")
+    };
+    ($g:ident . $f:ident, $label:expr, $min:expr, $max:expr, $excl:expr, $note:expr) => {
         ParamInfo {
             name: stringify!($f),
             label: $label,
@@ -364,6 +369,7 @@ macro_rules! info {
             max: $max,
             min_exclusive: $excl,
             group: stringify!($g),
+            note: $note,
             get: |p| p.$g.$f,
             set: |p, v| p.$g.$f = v,
         }
@@ -390,14 +396,70 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(tracking.goal_deceleration, "reference deceleration at the goal (m/s^2, 0: stop at once)", 0.0, 10.0, false),
     info!(tracking.lookahead, "reference look-ahead (m)", 0.0, 20.0, true),
     info!(tracking.heading_gain, "heading gain k_theta (1/s)", 0.0, 100.0, true),
-    info!(beyond_paper.turn_commit_angle, "turn commit angle (rad, >= pi: off)", 0.0, 4.0, false),
-    info!(beyond_paper.min_tracked_speed, "slowest command that turns (m/s, 0: off)", 0.0, 0.1, false),
-    info!(beyond_paper.keep_right_gain, "keep-right gain", 0.0, 5.0, false),
-    info!(beyond_paper.goal_repulsion_radius, "goal-near-obstacle fade radius (m, 0: off)", 0.0, 5.0, false),
-    info!(beyond_paper.known_wall_zone, "known-wall zone (m, 0: off)", 0.0, 10.0, false),
-    info!(beyond_paper.stall_time, "stall time before a replan around blockers (s, 0: off)", 0.0, 600.0, false),
-    info!(beyond_paper.gain_leakage, "adapted gains' leakage to K, D (1/s, 0: off)", 0.0, 100.0, false),
-    info!(beyond_paper.repulsion_filter_time, "repulsion low-pass time constant (s, 0: off)", 0.0, 10.0, false),
+    info!(
+        beyond_paper.turn_commit_angle,
+        "turn commit angle (rad, >= pi: off)",
+        0.0,
+        4.0,
+        false,
+        "Stops the turn flipping every step when the command points behind the robot."
+    ),
+    info!(
+        beyond_paper.min_tracked_speed,
+        "slowest command that turns (m/s, 0: off)",
+        0.0,
+        0.1,
+        false,
+        "Stops a robot whose forces balance from spinning after noise."
+    ),
+    info!(
+        beyond_paper.keep_right_gain,
+        "keep-right gain (0: off)",
+        0.0,
+        5.0,
+        false,
+        "Turns part of a frontal push to the right: breaks the stand-off of an obstacle dead ahead."
+    ),
+    info!(
+        beyond_paper.goal_repulsion_radius,
+        "goal fade radius (m, 0: off)",
+        0.0,
+        5.0,
+        false,
+        "Fades walls' push near the goal, so goals by a wall are reached (Ge and Cui 2000)."
+    ),
+    info!(
+        beyond_paper.known_wall_zone,
+        "known-wall zone (m, 0: off)",
+        0.0,
+        10.0,
+        false,
+        "Known walls push only when this close: robots pass in corridors and between pillars."
+    ),
+    info!(
+        beyond_paper.stall_time,
+        "stall time before a replan (s, 0: off)",
+        0.0,
+        600.0,
+        false,
+        "A robot stuck this long by something unforeseen replans round it (as Nav2 recovers)."
+    ),
+    info!(
+        beyond_paper.gain_leakage,
+        "adapted gains' leakage (1/s, 0: off)",
+        0.0,
+        100.0,
+        false,
+        "Pulls adapted K and D back to nominal (sigma-modification): no slow creep at the goal."
+    ),
+    info!(
+        beyond_paper.repulsion_filter_time,
+        "repulsion low-pass (s, 0: off)",
+        0.0,
+        10.0,
+        false,
+        "Smooths the jumps of sparse rays on obstacle edges: no chatter between pillars."
+    ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
@@ -468,6 +530,35 @@ impl Params {
         PARAM_TABLE.iter().find(|p| p.name == name).map(|p| (p.get)(self))
     }
 
+    /// The off setting of a parameter beyond the paper (the value that gives
+    /// the paper's law), None for the paper's own parameters.
+    pub fn off_value(info: &ParamInfo) -> Option<f64> {
+        match (info.group, info.name) {
+            ("beyond_paper", "turn_commit_angle") => Some(info.max), // >= pi: the plain §5.3 law
+            ("beyond_paper", _) => Some(0.0),
+            _ => None,
+        }
+    }
+
+    /// A copy with every parameter beyond the paper at its default (`on`) or
+    /// at its off setting: with `on` false, the paper's controller exactly.
+    pub fn with_beyond_paper(&self, on: bool) -> Params {
+        let mut p = self.clone();
+        let defaults = Params::default();
+        for info in PARAM_TABLE {
+            if let Some(off) = Params::off_value(info) {
+                (info.set)(&mut p, if on { (info.get)(&defaults) } else { off });
+            }
+        }
+        p
+    }
+
+    /// Whether the parameters beyond the paper are all at their defaults
+    /// (Some(true)), all off (Some(false)), or mixed (None).
+    pub fn beyond_paper(&self) -> Option<bool> {
+        [true, false].into_iter().find(|&on| self.with_beyond_paper(on) == *self)
+    }
+
     /// The radius by which the known map is inflated for planning: the
     /// footprint plus the margin (§4).
     pub fn inflation_radius(&self) -> f64 {
@@ -516,6 +607,20 @@ mod tests {
         }
         assert!(serde_json::from_str::<Params>(r#"{"stiffness": 1, "stiffness": 2}"#).is_err());
         assert!(serde_json::from_str::<Params>(r#"{"stiffnes": 1}"#).unwrap_err().to_string().contains("stiffnes"));
+    }
+
+    #[test]
+    fn beyond_the_paper_switches_together() {
+        let p = Params::default();
+        assert_eq!(p.beyond_paper(), Some(true));
+        let off = p.with_beyond_paper(false);
+        assert_eq!(off.beyond_paper(), Some(false));
+        off.validate().unwrap();
+        assert_eq!((off.beyond_paper.keep_right_gain, off.beyond_paper.stall_time), (0.0, 0.0));
+        assert!(off.beyond_paper.turn_commit_angle >= std::f64::consts::PI);
+        assert_eq!(off.conventional, p.conventional, "the paper's own parameters stay");
+        assert_eq!(off.with_beyond_paper(true), p);
+        assert_eq!(p.with("stall_time", 2.0).unwrap().beyond_paper(), None);
     }
 
     #[test]

@@ -4,9 +4,9 @@
 //! JavaScript values (see [`super::convert`]); numeric series (paths,
 //! telemetry, poses) as typed-array copies. No simulation here.
 
-use super::convert::{self, err, from_js, index, to_js, whole_seed, Hit, MapInfo, SceneInfo, Selection, SelectionKind};
+use super::convert::{self, err, to_js, MapInfo, SceneInfo};
 use super::render::{robot_color as color_of, Renderer};
-use super::view::{self, Camera, Placing, Ui};
+use super::view::{Camera, Ui};
 use crate::edit::editor::Editor;
 use crate::formats::{presets, share};
 use crate::sim::metrics;
@@ -14,7 +14,6 @@ use crate::sim::params::PARAM_TABLE;
 use crate::sim::world::World;
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
 
 /// Installs the panic hook: the message goes to the console and to the
 /// page's `window.__aviPanic(message)` if it has one.
@@ -89,17 +88,17 @@ fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
 /// The playground: editor, world, view and renderer.
 #[wasm_bindgen]
 pub struct Playground {
-    editor: Editor,
-    world: World,
-    in_stroke: bool,
-    stale: bool,
+    pub(super) editor: Editor,
+    pub(super) world: World,
+    pub(super) in_stroke: bool,
+    pub(super) stale: bool,
     /// The editor's map version the world was built from (keys the map raster).
-    world_map_version: u64,
+    pub(super) world_map_version: u64,
     /// Counts the worlds built (a new world restarts the trails).
-    epoch: u64,
-    cam: Camera,
-    ui: Ui,
-    renderer: Option<Renderer>,
+    pub(super) epoch: u64,
+    pub(super) cam: Camera,
+    pub(super) ui: Ui,
+    pub(super) renderer: Option<Renderer>,
 }
 
 #[wasm_bindgen]
@@ -125,7 +124,7 @@ impl Playground {
         Ok(pg)
     }
 
-    fn rebuild(&mut self) {
+    pub(super) fn rebuild(&mut self) {
         self.stale = false;
         // Maps and paths the edit left alone are reused (big maps stay responsive).
         self.world = World::rebuilt(self.editor.scenario(), &self.world);
@@ -135,7 +134,7 @@ impl Playground {
         self.ui.keep_valid_selection(self.world.robots.len(), self.world.dynamic.len());
     }
 
-    fn done(&mut self, r: Result<(), String>) -> Result<(), JsValue> {
+    pub(super) fn done(&mut self, r: Result<(), String>) -> Result<(), JsValue> {
         r.map_err(err)?;
         self.rebuild();
         Ok(())
@@ -410,412 +409,5 @@ impl Playground {
             .map(|(robot, e)| convert::RobotMessage { robot, message: e.to_string() })
             .collect();
         to_js(&v)
-    }
-
-    // ----- editing (each restarts the run) -----
-
-    /// Starts a stroke: the edits until `end_stroke` undo as one, and
-    /// painting in it rebuilds the world only at `sync` or `end_stroke`
-    /// (big maps stay responsive while painting).
-    pub fn begin_stroke(&mut self) {
-        self.editor.begin_stroke();
-        self.in_stroke = true;
-    }
-
-    /// Ends a stroke (and brings the world up to date).
-    pub fn end_stroke(&mut self) {
-        self.editor.end_stroke();
-        self.in_stroke = false;
-        self.sync();
-    }
-
-    /// Rebuilds the world if painting left it behind the scene; true if it did.
-    pub fn sync(&mut self) -> bool {
-        let stale = self.stale;
-        if stale {
-            self.rebuild();
-        }
-        stale
-    }
-
-    fn painted(&mut self, n: usize) {
-        if n > 0 {
-            if self.in_stroke {
-                self.stale = true;
-            } else {
-                self.rebuild();
-            }
-        }
-    }
-
-    /// Paints (`blocked` true) or erases cells on layer "known" or "unknown"; returns cells changed
-    /// (in a stroke the world catches up at `sync` / `end_stroke`).
-    pub fn paint(
-        &mut self,
-        layer: JsValue,
-        x: f64,
-        y: f64,
-        radius_cells: f64,
-        blocked: bool,
-    ) -> Result<usize, JsValue> {
-        let n = self.editor.paint(convert::layer(layer)?, x, y, radius_cells, blocked).map_err(err)?;
-        self.painted(n);
-        Ok(n)
-    }
-
-    /// Erases both layers under the brush; returns cells changed.
-    pub fn erase(&mut self, x: f64, y: f64, radius_cells: f64) -> Result<usize, JsValue> {
-        let n = self.editor.erase(x, y, radius_cells).map_err(err)?;
-        self.painted(n);
-        Ok(n)
-    }
-
-    /// Moves robot `i`'s start.
-    pub fn set_robot_start(&mut self, i: f64, x: f64, y: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let r = self.editor.set_robot_start(i, x, y);
-        self.done(r)
-    }
-
-    /// Sets robot `i`'s start heading, rad.
-    pub fn set_robot_heading(&mut self, i: f64, theta: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let r = self.editor.set_robot_heading(i, theta);
-        self.done(r)
-    }
-
-    /// Moves robot `i`'s goal.
-    pub fn set_robot_goal(&mut self, i: f64, x: f64, y: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let r = self.editor.set_robot_goal(i, x, y);
-        self.done(r)
-    }
-
-    /// Adds a robot with controller `kind` ("adaptive", "conventional" or "goal_attracted"); returns its index.
-    pub fn add_robot(&mut self, x: f64, y: f64, theta: f64, gx: f64, gy: f64, kind: JsValue) -> Result<usize, JsValue> {
-        let i = self.editor.add_robot([x, y, theta], [gx, gy], convert::controller(kind)?).map_err(err)?;
-        self.rebuild();
-        Ok(i)
-    }
-
-    /// Removes robot `i`.
-    pub fn remove_robot(&mut self, i: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let r = self.editor.remove_robot(i);
-        self.done(r)
-    }
-
-    /// Sets the controller of robot `which`, or of all robots when `which` is -1.
-    pub fn set_controller(&mut self, which: f64, kind: JsValue) -> Result<(), JsValue> {
-        let k = convert::controller(kind)?;
-        let which = if which == -1.0 { None } else { Some(index(which, "robot")?) };
-        let r = self.editor.set_controller(which, k);
-        self.done(r)
-    }
-
-    /// Adds a dynamic obstacle at (x, y) moving in `mode` ("loop", "ping_pong" or "once"); returns its index.
-    pub fn add_dynamic(&mut self, x: f64, y: f64, radius: f64, speed: f64, mode: JsValue) -> Result<usize, JsValue> {
-        let i = self.editor.add_dynamic(x, y, radius, speed, convert::mode(mode)?).map_err(err)?;
-        self.rebuild();
-        Ok(i)
-    }
-
-    /// Appends a waypoint to obstacle `i`'s route.
-    pub fn add_waypoint(&mut self, i: f64, x: f64, y: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let r = self.editor.add_waypoint(i, x, y);
-        self.done(r)
-    }
-
-    /// Moves waypoint `j` of obstacle `i`.
-    pub fn move_waypoint(&mut self, i: f64, j: f64, x: f64, y: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let j = index(j, "waypoint")?;
-        let r = self.editor.move_waypoint(i, j, x, y);
-        self.done(r)
-    }
-
-    /// Sets obstacle `i`'s radius, speed, mode and start delay.
-    pub fn set_dynamic(&mut self, i: f64, radius: f64, speed: f64, mode: JsValue, delay: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let m = convert::mode(mode)?;
-        let r = self.editor.set_dynamic(i, radius, speed, m, delay);
-        self.done(r)
-    }
-
-    /// Removes dynamic obstacle `i`.
-    pub fn remove_dynamic(&mut self, i: f64) -> Result<(), JsValue> {
-        let i = index(i, "index")?;
-        let r = self.editor.remove_dynamic(i);
-        self.done(r)
-    }
-
-    /// Resizes the map, cells.
-    pub fn resize(&mut self, width: f64, height: f64) -> Result<(), JsValue> {
-        let r = self.editor.resize(index(width, "width")?, index(height, "height")?);
-        self.done(r)
-    }
-
-    /// Clears walls and unknown obstacles.
-    pub fn clear_map(&mut self) -> Result<(), JsValue> {
-        let r = self.editor.clear_map();
-        self.done(r)
-    }
-
-    /// Checks a parameter value without applying it.
-    pub fn check_param(&self, name: &str, value: f64) -> Result<(), JsValue> {
-        self.editor.check_param(name, value).map_err(err)
-    }
-
-    /// Checks step, time limit and seed against the whole scene, changing nothing.
-    pub fn check_sim(&self, seed: f64, duration_s: f64, dt: f64) -> Result<(), JsValue> {
-        let seed = whole_seed(seed)?;
-        self.editor.check_sim(seed, duration_s, dt).map_err(err)
-    }
-
-    /// Sets a parameter (validated).
-    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), JsValue> {
-        let r = self.editor.set_param(name, value);
-        self.done(r)
-    }
-
-    /// Current value of a parameter.
-    pub fn param(&self, name: &str) -> Option<f64> {
-        self.editor.scenario().file.params.get(name)
-    }
-
-    /// Sets the LiDAR layout: "paper7" or "full360".
-    pub fn set_scan(&mut self, kind: JsValue) -> Result<(), JsValue> {
-        let r = self.editor.set_scan(convert::scan(kind)?);
-        self.done(r)
-    }
-
-    /// Restores model.md's defaults.
-    pub fn reset_params(&mut self) -> Result<(), JsValue> {
-        let r = self.editor.reset_params();
-        self.done(r)
-    }
-
-    /// Sets seed, duration (s) and dt (s).
-    pub fn set_sim(&mut self, seed: f64, duration_s: f64, dt: f64) -> Result<(), JsValue> {
-        let seed = whole_seed(seed)?;
-        let r = self.editor.set_sim(seed, duration_s, dt);
-        self.done(r)
-    }
-
-    /// Undoes the last edit; false when there is none.
-    pub fn undo(&mut self) -> bool {
-        let ok = self.editor.undo();
-        if ok {
-            self.rebuild();
-        }
-        ok
-    }
-
-    /// Redoes; false when there is nothing to redo.
-    pub fn redo(&mut self) -> bool {
-        let ok = self.editor.redo();
-        if ok {
-            self.rebuild();
-        }
-        ok
-    }
-
-    /// Undo steps available.
-    pub fn undo_len(&self) -> usize {
-        self.editor.undo_len()
-    }
-
-    /// Redo steps available.
-    pub fn redo_len(&self) -> usize {
-        self.editor.redo_len()
-    }
-}
-
-/// The view: the canvas, camera, interaction state the drawing shows, hit-testing.
-#[wasm_bindgen]
-impl Playground {
-    /// Draws on `canvas` from now on (sized to its CSS box, the map fitted).
-    pub fn attach_canvas(&mut self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
-        self.renderer = Some(Renderer::new(canvas)?);
-        self.resize_view();
-        self.fit_view();
-        Ok(())
-    }
-
-    /// Sizes the canvas to its CSS box times the device pixel ratio (after a
-    /// layout or zoom change); refits the map unless the user moved the view.
-    pub fn resize_view(&mut self) {
-        if let Some(r) = self.renderer.as_mut() {
-            r.resize(&mut self.cam);
-            if !self.cam.user_moved {
-                self.fit_view();
-            }
-        }
-    }
-
-    /// Fits the whole map in the canvas, above the legend.
-    pub fn fit_view(&mut self) {
-        let g = self.world.known();
-        self.cam.fit(g.origin(), g.extent());
-    }
-
-    /// Zooms by `factor` about the canvas point (sx, sy), CSS px (mouse wheel, pinch).
-    pub fn zoom_at(&mut self, sx: f64, sy: f64, factor: f64) {
-        self.cam.zoom_at(sx, sy, factor);
-    }
-
-    /// Pans by a pointer move of (dx, dy) CSS px.
-    pub fn pan_by(&mut self, dx: f64, dy: f64) {
-        self.cam.pan_by(dx, dy);
-    }
-
-    /// The canvas point (CSS px) of world point (x, y): [sx, sy].
-    pub fn to_screen(&self, x: f64, y: f64) -> Result<JsValue, JsValue> {
-        let s = self.cam.to_screen(DVec2::new(x, y));
-        to_js(&[s.x, s.y])
-    }
-
-    /// The world point of canvas point (sx, sy), CSS px: [x, y].
-    pub fn to_world(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
-        let w = self.cam.to_world(DVec2::new(sx, sy));
-        to_js(&[w.x, w.y])
-    }
-
-    /// CSS pixels per metre.
-    pub fn view_scale(&self) -> f64 {
-        self.cam.scale
-    }
-
-    /// Draws the frame if anything it shows changed since the last one (or
-    /// `force`); true if it drew. Fails without a canvas.
-    pub fn render(&mut self, force: bool) -> Result<bool, JsValue> {
-        let raster = (self.world_map_version, self.world.params.inflation_radius().to_bits());
-        let r = self.renderer.as_mut().ok_or_else(|| err("render: no canvas (call attach_canvas first)"))?;
-        r.render(&self.world, &self.cam, &self.ui, self.epoch, raster, force)
-    }
-
-    /// How many times the map raster was built (it moves with map edits only).
-    pub fn raster_builds(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| r.raster_builds() as f64)
-    }
-
-    /// Sets the editing tool: "select", "wall", "unknown", "erase", "robot" or "dynamic".
-    pub fn set_tool(&mut self, tool: JsValue) -> Result<(), JsValue> {
-        self.ui.tool = convert::tool(tool)?;
-        Ok(())
-    }
-
-    /// Sets the brush radius the outline shows, cells (non-finite or negative values are ignored).
-    pub fn set_brush(&mut self, cells: f64) {
-        if cells.is_finite() && cells >= 0.0 {
-            self.ui.brush = cells;
-        }
-    }
-
-    /// The pointer is at canvas point (sx, sy), CSS px (a non-finite one clears it).
-    pub fn set_hover(&mut self, sx: f64, sy: f64) {
-        let s = DVec2::new(sx, sy);
-        self.ui.hover = s.is_finite().then_some(s);
-    }
-
-    /// The pointer left the canvas.
-    pub fn clear_hover(&mut self) {
-        self.ui.hover = None;
-    }
-
-    /// Shows a robot being placed from world point (ax, ay) to (bx, by).
-    pub fn set_placing(&mut self, ax: f64, ay: f64, bx: f64, by: f64) {
-        let (a, b) = (DVec2::new(ax, ay), DVec2::new(bx, by));
-        self.ui.placing = (a.is_finite() && b.is_finite()).then_some(Placing { start: a, goal: b });
-    }
-
-    /// Stops showing the robot being placed.
-    pub fn clear_placing(&mut self) {
-        self.ui.placing = None;
-    }
-
-    /// Selects `{kind: "robot" | "dynamic", index}`, or nothing with `null`.
-    pub fn select(&mut self, selection: JsValue) -> Result<(), JsValue> {
-        if selection.is_null() || selection.is_undefined() {
-            self.ui.selected = None;
-            return Ok(());
-        }
-        let s: Selection = from_js(selection, "selection")?;
-        let (n, what) = match s.kind {
-            SelectionKind::Robot => (self.world.robots.len(), "robot"),
-            SelectionKind::Dynamic => (self.world.dynamic.len(), "dynamic obstacle"),
-        };
-        if s.index >= n {
-            return Err(err(format!("select: no {what} {} (there are {n})", s.index)));
-        }
-        self.ui.selected = Some(s);
-        Ok(())
-    }
-
-    /// The selection with its details (for the selection panel), or `null`:
-    /// {kind: "robot", index, color, controller, start, goal, plan_error} or
-    /// {kind: "dynamic", index, radius, speed, mode, start_delay_s, waypoints}.
-    pub fn selection(&self) -> Result<JsValue, JsValue> {
-        let file = &self.editor.scenario().file;
-        let info = self.ui.selected.and_then(|s| match s.kind {
-            SelectionKind::Robot => file.robots.get(s.index).map(|r| convert::SelectionInfo::Robot {
-                index: s.index,
-                color: color_of(s.index),
-                controller: r.controller,
-                start: r.start,
-                goal: r.goal,
-                plan_error: self.world.robots.get(s.index).and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
-            }),
-            SelectionKind::Dynamic => file.dynamic_obstacles.get(s.index).map(|d| convert::SelectionInfo::Dynamic {
-                index: s.index,
-                radius: d.radius,
-                speed: d.speed,
-                mode: d.mode,
-                start_delay_s: d.start_delay_s,
-                waypoints: d.waypoints.clone(),
-            }),
-        });
-        to_js(&info)
-    }
-
-    /// The handle under canvas point (sx, sy), CSS px, or `null`:
-    /// {kind: "heading" | "goal" | "start", robot}, {kind: "waypoint", obstacle, waypoint} or {kind: "dynamic", obstacle}.
-    pub fn hit_test(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
-        to_js(&view::hit_test(&self.world, &self.cam, &self.ui, DVec2::new(sx, sy)))
-    }
-
-    /// Drags handle `hit` (as `hit_test` gave it) to canvas point (sx, sy), CSS px: moves
-    /// a start, a goal or a route point, or turns a start heading towards the point.
-    pub fn drag_handle(&mut self, hit: JsValue, sx: f64, sy: f64) -> Result<(), JsValue> {
-        let hit: Hit = from_js(hit, "handle")?;
-        let w = self.cam.to_world(DVec2::new(sx, sy));
-        if !w.is_finite() {
-            return Err(err(format!("drag: ({sx}, {sy}) is not a canvas point")));
-        }
-        let r = match hit {
-            Hit::Start { robot } => self.editor.set_robot_start(robot, w.x, w.y),
-            Hit::Goal { robot } => self.editor.set_robot_goal(robot, w.x, w.y),
-            Hit::Heading { robot } => match self.editor.scenario().file.robots.get(robot) {
-                Some(r) => {
-                    let theta = libm::atan2(w.y - r.start[1], w.x - r.start[0]);
-                    self.editor.set_robot_heading(robot, theta)
-                }
-                None => Err(format!(
-                    "robot {robot}: no such robot (there are {})",
-                    self.editor.scenario().file.robots.len()
-                )),
-            },
-            Hit::Waypoint { obstacle, waypoint } => self.editor.move_waypoint(obstacle, waypoint, w.x, w.y),
-            Hit::Dynamic { obstacle } => {
-                Err(format!("dynamic obstacle {obstacle}: it moves along its route; drag its route points"))
-            }
-        };
-        self.done(r)
-    }
-
-    /// True when canvas point (sx, sy), CSS px, is on the last route point of dynamic obstacle `i`.
-    pub fn near_route_end(&self, i: f64, sx: f64, sy: f64) -> bool {
-        index(i, "obstacle").is_ok_and(|i| view::near_route_end(&self.world, &self.cam, i, DVec2::new(sx, sy)))
     }
 }

@@ -2,7 +2,9 @@
 //! draws the scene through web-sys, and the conversions of values crossing
 //! the boundary.
 
+pub mod canvas;
 pub mod convert;
+pub mod editing;
 pub mod handle;
 pub mod render;
 pub mod view;

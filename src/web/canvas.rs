@@ -1,0 +1,198 @@
+//! The handle's view: the canvas it draws on, the camera, the interaction
+//! state the drawing shows, and hit-testing of the handles.
+
+use super::convert::{self, err, from_js, index, to_js, Hit, Selection, SelectionKind};
+use super::handle::Playground;
+use super::render::{robot_color as color_of, Renderer};
+use super::view::{self, Placing};
+use glam::DVec2;
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+/// The view: the canvas, camera, interaction state the drawing shows, hit-testing.
+#[wasm_bindgen]
+impl Playground {
+    /// Draws on `canvas` from now on (sized to its CSS box, the map fitted).
+    pub fn attach_canvas(&mut self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
+        self.renderer = Some(Renderer::new(canvas)?);
+        self.resize_view();
+        self.fit_view();
+        Ok(())
+    }
+
+    /// Sizes the canvas to its CSS box times the device pixel ratio (after a
+    /// layout or zoom change); refits the map unless the user moved the view.
+    pub fn resize_view(&mut self) {
+        if let Some(r) = self.renderer.as_mut() {
+            r.resize(&mut self.cam);
+            if !self.cam.user_moved {
+                self.fit_view();
+            }
+        }
+    }
+
+    /// Fits the whole map in the canvas, above the legend.
+    pub fn fit_view(&mut self) {
+        let g = self.world.known();
+        self.cam.fit(g.origin(), g.extent());
+    }
+
+    /// Zooms by `factor` about the canvas point (sx, sy), CSS px (mouse wheel, pinch).
+    pub fn zoom_at(&mut self, sx: f64, sy: f64, factor: f64) {
+        self.cam.zoom_at(sx, sy, factor);
+    }
+
+    /// Pans by a pointer move of (dx, dy) CSS px.
+    pub fn pan_by(&mut self, dx: f64, dy: f64) {
+        self.cam.pan_by(dx, dy);
+    }
+
+    /// The canvas point (CSS px) of world point (x, y): [sx, sy].
+    pub fn to_screen(&self, x: f64, y: f64) -> Result<JsValue, JsValue> {
+        let s = self.cam.to_screen(DVec2::new(x, y));
+        to_js(&[s.x, s.y])
+    }
+
+    /// The world point of canvas point (sx, sy), CSS px: [x, y].
+    pub fn to_world(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
+        let w = self.cam.to_world(DVec2::new(sx, sy));
+        to_js(&[w.x, w.y])
+    }
+
+    /// CSS pixels per metre.
+    pub fn view_scale(&self) -> f64 {
+        self.cam.scale
+    }
+
+    /// Draws the frame if anything it shows changed since the last one (or
+    /// `force`); true if it drew. Fails without a canvas.
+    pub fn render(&mut self, force: bool) -> Result<bool, JsValue> {
+        let raster = (self.world_map_version, self.world.params.inflation_radius().to_bits());
+        let r = self.renderer.as_mut().ok_or_else(|| err("render: no canvas (call attach_canvas first)"))?;
+        r.render(&self.world, &self.cam, &self.ui, self.epoch, raster, force)
+    }
+
+    /// How many times the map raster was built (it moves with map edits only).
+    pub fn raster_builds(&self) -> f64 {
+        self.renderer.as_ref().map_or(0.0, |r| r.raster_builds() as f64)
+    }
+
+    /// Sets the editing tool: "select", "wall", "unknown", "erase", "robot" or "dynamic".
+    pub fn set_tool(&mut self, tool: JsValue) -> Result<(), JsValue> {
+        self.ui.tool = convert::tool(tool)?;
+        Ok(())
+    }
+
+    /// Sets the brush radius the outline shows, cells (non-finite or negative values are ignored).
+    pub fn set_brush(&mut self, cells: f64) {
+        if cells.is_finite() && cells >= 0.0 {
+            self.ui.brush = cells;
+        }
+    }
+
+    /// The pointer is at canvas point (sx, sy), CSS px (a non-finite one clears it).
+    pub fn set_hover(&mut self, sx: f64, sy: f64) {
+        let s = DVec2::new(sx, sy);
+        self.ui.hover = s.is_finite().then_some(s);
+    }
+
+    /// The pointer left the canvas.
+    pub fn clear_hover(&mut self) {
+        self.ui.hover = None;
+    }
+
+    /// Shows a robot being placed from world point (ax, ay) to (bx, by).
+    pub fn set_placing(&mut self, ax: f64, ay: f64, bx: f64, by: f64) {
+        let (a, b) = (DVec2::new(ax, ay), DVec2::new(bx, by));
+        self.ui.placing = (a.is_finite() && b.is_finite()).then_some(Placing { start: a, goal: b });
+    }
+
+    /// Stops showing the robot being placed.
+    pub fn clear_placing(&mut self) {
+        self.ui.placing = None;
+    }
+
+    /// Selects `{kind: "robot" | "dynamic", index}`, or nothing with `null`.
+    pub fn select(&mut self, selection: JsValue) -> Result<(), JsValue> {
+        if selection.is_null() || selection.is_undefined() {
+            self.ui.selected = None;
+            return Ok(());
+        }
+        let s: Selection = from_js(selection, "selection")?;
+        let (n, what) = match s.kind {
+            SelectionKind::Robot => (self.world.robots.len(), "robot"),
+            SelectionKind::Dynamic => (self.world.dynamic.len(), "dynamic obstacle"),
+        };
+        if s.index >= n {
+            return Err(err(format!("select: no {what} {} (there are {n})", s.index)));
+        }
+        self.ui.selected = Some(s);
+        Ok(())
+    }
+
+    /// The selection with its details (for the selection panel), or `null`:
+    /// {kind: "robot", index, color, controller, start, goal, plan_error} or
+    /// {kind: "dynamic", index, radius, speed, mode, start_delay_s, waypoints}.
+    pub fn selection(&self) -> Result<JsValue, JsValue> {
+        let file = &self.editor.scenario().file;
+        let info = self.ui.selected.and_then(|s| match s.kind {
+            SelectionKind::Robot => file.robots.get(s.index).map(|r| convert::SelectionInfo::Robot {
+                index: s.index,
+                color: color_of(s.index),
+                controller: r.controller,
+                start: r.start,
+                goal: r.goal,
+                plan_error: self.world.robots.get(s.index).and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
+            }),
+            SelectionKind::Dynamic => file.dynamic_obstacles.get(s.index).map(|d| convert::SelectionInfo::Dynamic {
+                index: s.index,
+                radius: d.radius,
+                speed: d.speed,
+                mode: d.mode,
+                start_delay_s: d.start_delay_s,
+                waypoints: d.waypoints.clone(),
+            }),
+        });
+        to_js(&info)
+    }
+
+    /// The handle under canvas point (sx, sy), CSS px, or `null`:
+    /// {kind: "heading" | "goal" | "start", robot}, {kind: "waypoint", obstacle, waypoint} or {kind: "dynamic", obstacle}.
+    pub fn hit_test(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
+        to_js(&view::hit_test(&self.world, &self.cam, &self.ui, DVec2::new(sx, sy)))
+    }
+
+    /// Drags handle `hit` (as `hit_test` gave it) to canvas point (sx, sy), CSS px: moves
+    /// a start, a goal or a route point, or turns a start heading towards the point.
+    pub fn drag_handle(&mut self, hit: JsValue, sx: f64, sy: f64) -> Result<(), JsValue> {
+        let hit: Hit = from_js(hit, "handle")?;
+        let w = self.cam.to_world(DVec2::new(sx, sy));
+        if !w.is_finite() {
+            return Err(err(format!("drag: ({sx}, {sy}) is not a canvas point")));
+        }
+        let r = match hit {
+            Hit::Start { robot } => self.editor.set_robot_start(robot, w.x, w.y),
+            Hit::Goal { robot } => self.editor.set_robot_goal(robot, w.x, w.y),
+            Hit::Heading { robot } => match self.editor.scenario().file.robots.get(robot) {
+                Some(r) => {
+                    let theta = libm::atan2(w.y - r.start[1], w.x - r.start[0]);
+                    self.editor.set_robot_heading(robot, theta)
+                }
+                None => Err(format!(
+                    "robot {robot}: no such robot (there are {})",
+                    self.editor.scenario().file.robots.len()
+                )),
+            },
+            Hit::Waypoint { obstacle, waypoint } => self.editor.move_waypoint(obstacle, waypoint, w.x, w.y),
+            Hit::Dynamic { obstacle } => {
+                Err(format!("dynamic obstacle {obstacle}: it moves along its route; drag its route points"))
+            }
+        };
+        self.done(r)
+    }
+
+    /// True when canvas point (sx, sy), CSS px, is on the last route point of dynamic obstacle `i`.
+    pub fn near_route_end(&self, i: f64, sx: f64, sy: f64) -> bool {
+        index(i, "obstacle").is_ok_and(|i| view::near_route_end(&self.world, &self.cam, i, DVec2::new(sx, sy)))
+    }
+}
