@@ -17,6 +17,9 @@ const USAGE: &str = "usage:
   avi scen FILE.map.scen [--map FILE.map] [--json]
   avi help";
 
+/// How `avi scen` decides a match.
+const RULE: &str = "within half a unit in the last decimal the file prints";
+
 /// A failure: exit code and one line for stderr.
 struct Fail(u8, String);
 
@@ -359,7 +362,7 @@ fn scen(args: &[String]) -> Result<(), Fail> {
             .map(|p| p.cost)
             .unwrap_or(f64::INFINITY);
         let err = (cost - q.optimal).abs();
-        if err <= 1e-4 {
+        if err <= q.tolerance() {
             matched += 1;
         }
         worst = worst.max(err);
@@ -368,10 +371,10 @@ fn scen(args: &[String]) -> Result<(), Fail> {
     if o.flag("json") {
         println!(
             "{}",
-            serde_json::json!({ "queries": queries.len(), "matched": matched, "worst_abs_error": worst, "plan_ms_total": ms })
+            serde_json::json!({ "queries": queries.len(), "matched": matched, "worst_abs_error": worst, "plan_ms_total": ms, "rule": RULE })
         );
     } else {
-        println!("{} queries, {matched} matched the published optimum (within 1e-4), worst error {worst:.6}, planning {ms:.2} ms in all", queries.len());
+        println!("{} queries, {matched} matched the published optimum ({RULE}), worst error {worst:.6}, planning {ms:.2} ms in all", queries.len());
     }
     Ok(())
 }

@@ -68,6 +68,17 @@ pub struct ScenQuery {
     pub goal: (i64, i64),
     /// Published optimal length.
     pub optimal: f64,
+    /// Decimals the file prints it with (the files print 2 to 8).
+    pub decimals: u32,
+}
+
+impl ScenQuery {
+    /// How far a length may lie from the published one and still match it:
+    /// half a unit in the last printed decimal (the rounding of the print),
+    /// plus a hair for the binary representation.
+    pub fn tolerance(&self) -> f64 {
+        0.5 * libm::pow(10.0, -(self.decimals as f64)) + 1e-9
+    }
 }
 
 /// Parses a `.scen` file; the message names the line on error.
@@ -98,6 +109,7 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenQuery>, String> {
         };
         let optimal: f64 =
             f[8].parse().map_err(|_| format!("line {}: optimal length {:?} is not a number", n + 1, f[8]))?;
+        let decimals = f[8].split_once('.').map_or(0, |(_, frac)| frac.chars().take_while(char::is_ascii_digit).count());
         let (w, h) = (int(2, "width")?, int(3, "height")?);
         if w <= 0 || h <= 0 {
             return Err(format!("line {}: width and height must be positive", n + 1));
@@ -110,7 +122,27 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenQuery>, String> {
             start: (int(4, "start x")?, int(5, "start y")?),
             goal: (int(6, "goal x")?, int(7, "goal y")?),
             optimal,
+            decimals: decimals as u32,
         });
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lengths_match_at_the_printed_precision() {
+        // The Baldur's Gate files print 2 decimals, the Dragon Age ones 3, arena 5 or more.
+        let text = "version 1\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.41\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.42\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.41421356\n0\tm.map\t4\t4\t0\t0\t1\t2\t3\n";
+        let q = parse_scen(text).unwrap();
+        assert_eq!(q.iter().map(|q| q.decimals).collect::<Vec<_>>(), [2, 2, 8, 0]);
+        let len = 2.0 + std::f64::consts::SQRT_2;
+        let ok = |q: &ScenQuery| (len - q.optimal).abs() <= q.tolerance();
+        assert!(ok(&q[0]), "3.41 is 2 + sqrt 2 printed with 2 decimals");
+        assert!(!ok(&q[1]), "3.42 is not");
+        assert!(ok(&q[2]));
+        assert!(!ok(&q[3]), "3 is not 3.414 at the unit");
+    }
 }
