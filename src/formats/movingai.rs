@@ -135,14 +135,15 @@ mod tests {
     #[test]
     fn lengths_match_at_the_printed_precision() {
         // The Baldur's Gate files print 2 decimals, the Dragon Age ones 3, arena 5 or more.
-        let text = "version 1\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.41\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.42\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.41421356\n0\tm.map\t4\t4\t0\t0\t1\t2\t3\n";
+        let text = "version 1\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.41\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.42\n0\tm.map\t4\t4\t0\t0\t1\t2\t3.41421356\n0\tm.map\t4\t4\t0\t0\t1\t2\t3\n0\tm.map\t4\t4\t0\t0\t1\t2\t4\n";
         let q = parse_scen(text).unwrap();
-        assert_eq!(q.iter().map(|q| q.decimals).collect::<Vec<_>>(), [2, 2, 8, 0]);
+        assert_eq!(q.iter().map(|q| q.decimals).collect::<Vec<_>>(), [2, 2, 8, 0, 0]);
         let len = 2.0 + std::f64::consts::SQRT_2;
         let ok = |q: &ScenQuery| (len - q.optimal).abs() <= q.tolerance();
         assert!(ok(&q[0]), "3.41 is 2 + sqrt 2 printed with 2 decimals");
         assert!(!ok(&q[1]), "3.42 is not");
         assert!(ok(&q[2]));
-        assert!(!ok(&q[3]), "3 is not 3.414 at the unit");
+        assert!(ok(&q[3]), "3 is 3.414 rounded to the unit");
+        assert!(!ok(&q[4]), "4 is not");
     }
 }
