@@ -1,52 +1,33 @@
-//! A* against `pathfinding::directed::astar` on the same queries with the same
-//! costs: the Moving AI arena map and a seeded 1024x1024 random map.
+//! Our A* and Jump Point Search against `pathfinding::directed::astar` (with
+//! integer costs, its fast use) on the same queries with the same moves: the
+//! Moving AI arena map, a seeded 1024x1024 random map, a 1024x1024 map of
+//! rooms, and a 511x511 maze of one-cell corridors.
 
 use avi_playground::formats::movingai::parse_scen;
 use avi_playground::sim::astar::{octile, AStar};
 use avi_playground::sim::grid::Grid;
+use avi_playground::sim::jps::Jps;
 use avi_playground::sim::rng::Rng;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use glam::DVec2;
 use std::hint::black_box;
 
-/// f64 with a total order, so `pathfinding` can use the same octile costs.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-struct Cost(f64);
-impl PartialOrd for Cost {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Eq for Cost {}
-impl Ord for Cost {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&o.0)
-    }
-}
-impl std::ops::Add for Cost {
-    type Output = Cost;
-    fn add(self, o: Cost) -> Cost {
-        Cost(self.0 + o.0)
-    }
-}
-impl num_traits_zero::Zero for Cost {
-    fn zero() -> Self {
-        Cost(0.0)
-    }
-    fn is_zero(&self) -> bool {
-        self.0 == 0.0
-    }
-}
-mod num_traits_zero {
-    pub use pathfinding::num_traits::Zero;
-}
+/// Integer costs for `pathfinding` (straight 1,000,000, diagonal 1,414,214):
+/// its fast way of use; floating-point costs need a wrapper and run slower.
+const STRAIGHT: u64 = 1_000_000;
+const DIAGONAL: u64 = 1_414_214;
 
 fn their_astar(g: &Grid, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
     let free = |x: i64, y: i64| !g.blocked(x, y);
+    let h = |x: i64, y: i64| {
+        let (a, b) = ((t.0 - x).unsigned_abs(), (t.1 - y).unsigned_abs());
+        let (hi, lo) = if a > b { (a, b) } else { (b, a) };
+        (hi - lo) * STRAIGHT + lo * DIAGONAL
+    };
     pathfinding::directed::astar::astar(
         &s,
         |&(x, y)| {
-            let mut v: Vec<((i64, i64), Cost)> = Vec::with_capacity(8);
+            let mut v: Vec<((i64, i64), u64)> = Vec::with_capacity(8);
             for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
                 let (nx, ny) = (x + dx, y + dy);
                 if !free(nx, ny) {
@@ -56,17 +37,17 @@ fn their_astar(g: &Grid, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
                     if !free(x + dx, y) || !free(x, y + dy) {
                         continue;
                     }
-                    v.push(((nx, ny), Cost(std::f64::consts::SQRT_2)));
+                    v.push(((nx, ny), DIAGONAL));
                 } else {
-                    v.push(((nx, ny), Cost(1.0)));
+                    v.push(((nx, ny), STRAIGHT));
                 }
             }
             v
         },
-        |&(x, y)| Cost(octile(t.0 - x, t.1 - y)),
+        |&(x, y)| h(x, y),
         |&p| p == t,
     )
-    .map(|(_, c)| c.0)
+    .map(|(_, c)| c as f64 / STRAIGHT as f64)
 }
 
 /// A map and its (start, goal) cell queries.
@@ -109,20 +90,108 @@ fn random_map() -> Bench {
     (g, q)
 }
 
-fn bench(c: &mut Criterion) {
-    let mut group = c.benchmark_group("astar");
-    group.sample_size(10);
-    for (name, (g, queries)) in [("arena", arena()), ("random1024", random_map())] {
-        // Same answers first: the comparison is only fair if both find the same optimum.
-        let mut ours = AStar::new();
-        for &(s, t) in &queries {
-            let a = ours.plan(&g, s, t).ok().map(|p| p.cost);
-            let b = their_astar(&g, s, t);
-            assert_eq!(a.is_some(), b.is_some());
-            if let (Some(a), Some(b)) = (a, b) {
-                assert!((a - b).abs() < 1e-6, "{name}: {a} vs {b}");
+/// Random queries between free cells at least `min_len` apart.
+fn queries(g: &Grid, rng: &mut Rng, count: usize, min_len: f64) -> Vec<((i64, i64), (i64, i64))> {
+    let (w, h) = (g.width() as f64, g.height() as f64);
+    let mut q = vec![];
+    while q.len() < count {
+        let mut cell = || ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
+        let (s, t) = (cell(), cell());
+        if !g.blocked(s.0, s.1) && !g.blocked(t.0, t.1) && octile(t.0 - s.0, t.1 - s.1) > min_len {
+            q.push((s, t));
+        }
+    }
+    q
+}
+
+fn rooms() -> Bench {
+    // 32 x 32 cell rooms, each wall with one door at a seeded place.
+    let (n, room) = (1024i64, 32i64);
+    let mut rng = Rng::new(7);
+    let mut g = Grid::new(n as usize, n as usize, 1.0, DVec2::ZERO).unwrap();
+    for y in 0..n {
+        for x in 0..n {
+            g.set(x, y, x % room == 0 || y % room == 0);
+        }
+    }
+    for by in 0..n / room {
+        for bx in 0..n / room {
+            let (x0, y0) = (bx * room, by * room);
+            let d = 1 + (rng.uniform() * (room - 2) as f64) as i64;
+            for k in 0..3 {
+                g.set(x0 + (d + k).min(room - 1), y0, false);
+                g.set(x0, y0 + (d + k).min(room - 1), false);
             }
         }
+    }
+    let q = queries(&g, &mut rng, 8, 300.0);
+    (g, q)
+}
+
+fn maze() -> Bench {
+    // A depth-first maze of one-cell corridors, 255 x 255 corridor cells.
+    let c = 255i64;
+    let n = 2 * c + 1;
+    let mut rng = Rng::new(9);
+    let mut g = Grid::new(n as usize, n as usize, 1.0, DVec2::ZERO).unwrap();
+    for y in 0..n {
+        for x in 0..n {
+            g.set(x, y, true);
+        }
+    }
+    let mut seen = vec![false; (c * c) as usize];
+    let mut stack = vec![(0i64, 0i64)];
+    seen[0] = true;
+    g.set(1, 1, false);
+    while let Some(&(x, y)) = stack.last() {
+        let mut next = [(0i64, 0i64); 4];
+        let mut k = 0;
+        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx >= 0 && ny >= 0 && nx < c && ny < c && !seen[(ny * c + nx) as usize] {
+                next[k] = (nx, ny);
+                k += 1;
+            }
+        }
+        if k == 0 {
+            stack.pop();
+            continue;
+        }
+        let (nx, ny) = next[(rng.uniform() * k as f64) as usize];
+        seen[(ny * c + nx) as usize] = true;
+        g.set(2 * nx + 1, 2 * ny + 1, false);
+        g.set(x + nx + 1, y + ny + 1, false);
+        stack.push((nx, ny));
+    }
+    let q = queries(&g, &mut rng, 8, 200.0);
+    (g, q)
+}
+
+fn bench(c: &mut Criterion) {
+    let mut group = c.benchmark_group("planners");
+    group.sample_size(10);
+    for (name, (g, queries)) in
+        [("arena", arena()), ("random1024", random_map()), ("rooms1024", rooms()), ("maze511", maze())]
+    {
+        // Same answers first: the comparison is only fair if all find the same optimum.
+        let (mut ours, mut jps) = (AStar::new(), Jps::new());
+        for &(s, t) in &queries {
+            let a = ours.plan(&g, s, t).ok().map(|p| p.cost);
+            let j = jps.plan(&g, s, t).ok().map(|p| p.cost);
+            let b = their_astar(&g, s, t);
+            assert_eq!((a.is_some(), j.is_some()), (b.is_some(), b.is_some()));
+            if let (Some(a), Some(j), Some(b)) = (a, j, b) {
+                // The peer's rounded sqrt 2 (1.414214) drifts by 2e-7 a diagonal step.
+                assert!((a - j).abs() < 1e-9 && (a - b).abs() < 1e-3, "{name}: {a} / {j} vs {b}");
+            }
+        }
+        group.bench_with_input(BenchmarkId::new("jps", name), &queries, |bch, qs| {
+            bch.iter(|| {
+                for &(s, t) in qs {
+                    black_box(jps.plan(&g, s, t).ok());
+                }
+            })
+        });
         group.bench_with_input(BenchmarkId::new("avi", name), &queries, |bch, qs| {
             bch.iter(|| {
                 for &(s, t) in qs {

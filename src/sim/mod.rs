@@ -7,6 +7,7 @@ pub mod astar;
 pub mod controller;
 pub mod geometry;
 pub mod grid;
+pub mod jps;
 pub mod kinematics;
 pub mod lidar;
 pub mod metrics;

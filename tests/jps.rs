@@ -1,0 +1,125 @@
+//! Jump Point Search: the same path costs as A* (itself checked against
+//! Dijkstra in tests/planner.rs) on random grids of every density, on mazes
+//! and on the Moving AI arena, with paths that are valid moves.
+mod common;
+
+use avi_playground::formats::movingai::{parse_map, parse_scen};
+use avi_playground::sim::astar::AStar;
+use avi_playground::sim::grid::Grid;
+use avi_playground::sim::jps::Jps;
+use avi_playground::sim::rng::Rng;
+use glam::DVec2;
+
+/// Checks that `cells` is a path of legal moves on `g` whose length is `cost`.
+fn assert_valid(g: &Grid, cells: &[(i64, i64)], cost: f64) {
+    let mut len = 0.0;
+    for w in cells.windows(2) {
+        let ((x, y), (nx, ny)) = (w[0], w[1]);
+        let (dx, dy) = (nx - x, ny - y);
+        assert!(dx.abs() <= 1 && dy.abs() <= 1 && (dx, dy) != (0, 0), "not a single step: {w:?}");
+        assert!(!g.blocked(nx, ny), "through a wall at {:?}", (nx, ny));
+        if dx != 0 && dy != 0 {
+            assert!(!g.blocked(x + dx, y) && !g.blocked(x, y + dy), "corner cut at {w:?}");
+            len += std::f64::consts::SQRT_2;
+        } else {
+            len += 1.0;
+        }
+    }
+    assert!((len - cost).abs() < 1e-9, "the cells add up to {len}, the plan says {cost}");
+}
+
+fn random_grid(rng: &mut Rng, w: usize, h: usize, density: f64) -> Grid {
+    let mut g = Grid::new(w, h, 1.0, DVec2::ZERO).unwrap();
+    for y in 0..h as i64 {
+        for x in 0..w as i64 {
+            g.set(x, y, rng.uniform() < density);
+        }
+    }
+    g
+}
+
+fn compare(g: &Grid, queries: usize, rng: &mut Rng, a: &mut AStar, j: &mut Jps) {
+    let (w, h) = (g.width() as f64, g.height() as f64);
+    for _ in 0..queries {
+        let s = ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
+        let t = ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
+        match (a.plan(g, s, t), j.plan(g, s, t)) {
+            (Ok(pa), Ok(pj)) => {
+                assert!((pa.cost - pj.cost).abs() < 1e-9, "{s:?} -> {t:?}: A* {} JPS {}", pa.cost, pj.cost);
+                assert_eq!((pj.cells.first(), pj.cells.last()), (Some(&s), Some(&t)));
+                assert_valid(g, &pj.cells, pj.cost);
+            }
+            (ea, ej) => assert_eq!(ea.map(|p| p.cost).err(), ej.map(|p| p.cost).err(), "{s:?} -> {t:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_same_costs_as_a_star_on_random_grids() {
+    let mut rng = Rng::new(11);
+    let (mut a, mut j) = (AStar::new(), Jps::new());
+    for &density in &[0.0, 0.05, 0.15, 0.25, 0.35, 0.45] {
+        for &(w, h) in &[(1, 1), (1, 9), (9, 1), (17, 13), (40, 31)] {
+            let g = random_grid(&mut rng, w, h, density);
+            compare(&g, 40, &mut rng, &mut a, &mut j);
+        }
+    }
+}
+
+#[test]
+fn the_same_costs_as_a_star_in_rooms_and_mazes() {
+    let mut rng = Rng::new(5);
+    let (mut a, mut j) = (AStar::new(), Jps::new());
+    // Rooms: walls every 8 cells with doors.
+    let mut rooms = Grid::new(64, 48, 1.0, DVec2::ZERO).unwrap();
+    for y in 0..48 {
+        for x in 0..64 {
+            let wall = (x % 8 == 0 && y % 8 != 4) || (y % 8 == 0 && x % 8 != 4);
+            rooms.set(x, y, wall);
+        }
+    }
+    compare(&rooms, 200, &mut rng, &mut a, &mut j);
+    // A maze of one-cell corridors, carved by a seeded depth-first walk.
+    let (cw, ch) = (20i64, 15i64);
+    let mut maze = Grid::new((2 * cw + 1) as usize, (2 * ch + 1) as usize, 1.0, DVec2::ZERO).unwrap();
+    for y in 0..2 * ch + 1 {
+        for x in 0..2 * cw + 1 {
+            maze.set(x, y, true);
+        }
+    }
+    let mut seen = vec![false; (cw * ch) as usize];
+    let mut stack = vec![(0i64, 0i64)];
+    seen[0] = true;
+    maze.set(1, 1, false);
+    while let Some(&(x, y)) = stack.last() {
+        let next: Vec<(i64, i64)> = [(1, 0), (-1, 0), (0, 1), (0, -1)]
+            .iter()
+            .map(|&(dx, dy)| (x + dx, y + dy))
+            .filter(|&(nx, ny)| nx >= 0 && ny >= 0 && nx < cw && ny < ch && !seen[(ny * cw + nx) as usize])
+            .collect();
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let (nx, ny) = next[(rng.uniform() * next.len() as f64) as usize];
+        seen[(ny * cw + nx) as usize] = true;
+        maze.set(2 * nx + 1, 2 * ny + 1, false);
+        maze.set(x + nx + 1, y + ny + 1, false);
+        stack.push((nx, ny));
+    }
+    compare(&maze, 200, &mut rng, &mut a, &mut j);
+}
+
+#[test]
+fn the_moving_ai_arena_matches_the_published_optima() {
+    let dir = common::repo("tests/data/movingai");
+    let grid = parse_map(&std::fs::read_to_string(dir.join("arena.map")).unwrap(), 1.0, DVec2::ZERO).unwrap();
+    let queries = parse_scen(&std::fs::read_to_string(dir.join("arena.map.scen")).unwrap()).unwrap();
+    let h = grid.height() as i64;
+    let mut j = Jps::new();
+    for q in &queries {
+        let p = j.plan(&grid, (q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1)).unwrap();
+        assert!((p.cost - q.optimal).abs() <= q.tolerance(), "{q:?}: got {}", p.cost);
+        assert_valid(&grid, &p.cells, p.cost);
+    }
+}
