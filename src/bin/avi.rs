@@ -144,12 +144,15 @@ fn run(args: &[String]) -> Result<(), Fail> {
     for (i, w) in world.goal_warnings() {
         eprintln!("avi: warning: robots[{i}]: {w}");
     }
-    world.telemetry_every = if o.value("csv").is_some() { 1 } else { 0 };
-    world.run(sc.file.sim.dt, duration);
-    let reports = world.reports();
-    if let Some(csv) = o.value("csv") {
-        write_csv(csv, &world).map_err(|e| Fail(1, format!("--csv {csv}: {e}")))?;
+    match o.value("csv") {
+        Some(csv) => run_streaming_csv(csv, &mut world, sc.file.sim.dt, duration)
+            .map_err(|e| Fail(1, format!("--csv {csv}: {e}")))?,
+        None => {
+            world.telemetry_every = 0;
+            world.run(sc.file.sim.dt, duration);
+        }
     }
+    let reports = world.reports();
     if o.flag("json") {
         let v = serde_json::json!({ "scenario": sc.file.name, "sim_time_s": world.time(), "robots": reports });
         println!("{v}");
@@ -159,14 +162,20 @@ fn run(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
-/// Streams the telemetry of every robot to `path`.
-fn write_csv(path: &str, world: &World) -> std::io::Result<()> {
+/// Runs the world and streams its telemetry to `path` as it goes, a row per
+/// robot and step in time order: memory stays that of one step's rows, however
+/// long the run.
+fn run_streaming_csv(path: &str, world: &mut World, dt: f64, duration: f64) -> std::io::Result<()> {
     use std::io::Write;
     let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
     writeln!(out, "{CSV_HEADER}")?;
-    for (i, r) in world.robots.iter().enumerate() {
-        for row in &r.telemetry {
-            writeln!(out, "{}", row.csv(i))?;
+    world.telemetry_every = 1;
+    while !world.finished(dt, duration) {
+        world.step(dt);
+        for (i, r) in world.robots.iter_mut().enumerate() {
+            for row in r.telemetry.drain(..) {
+                writeln!(out, "{}", row.csv(i))?;
+            }
         }
     }
     out.flush()
