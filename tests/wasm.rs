@@ -34,6 +34,8 @@ struct ParamRow {
     max: f64,
     min_exclusive: bool,
     group: String,
+    note: String,
+    off: Option<f64>,
 }
 
 #[wasm_bindgen_test]
@@ -240,4 +242,103 @@ fn the_view_draws_hits_handles_and_rebuilds_the_raster_only_for_map_edits() {
     pg.zoom_at(400.0, 300.0, 2.0);
     assert_ne!(at(&pg, 1.0, 1.0), before);
     assert!(pg.render(false).unwrap());
+}
+
+#[wasm_bindgen_test]
+fn beyond_the_paper_switches_as_one_undoable_edit() {
+    let table: Vec<ParamRow> = serde_wasm_bindgen::from_value(param_table().unwrap()).unwrap();
+    let remedies: Vec<&ParamRow> = table.iter().filter(|p| p.group == "beyond_paper").collect();
+    assert_eq!(remedies.len(), 8);
+    for p in &remedies {
+        let off = p.off.unwrap_or_else(|| panic!("{}: an off value", p.name));
+        assert!(!p.note.is_empty() && off >= p.min && off <= p.max, "{}: note and off value", p.name);
+    }
+    assert!(table.iter().filter(|p| p.group != "beyond_paper").all(|p| p.off.is_none() && p.note.is_empty()));
+
+    let mut pg = Playground::new().unwrap();
+    assert_ne!(pg.beyond_paper(), Some(true), "the paper's presets switch remedies off");
+    pg.load_preset("corridor").unwrap();
+    assert_eq!(pg.beyond_paper(), Some(true));
+    let undo0 = pg.undo_len();
+    pg.step(50);
+    pg.set_beyond_paper(false).unwrap();
+    assert_eq!(pg.time(), 0.0, "the run restarts");
+    assert_eq!(pg.beyond_paper(), Some(false));
+    assert_eq!(pg.undo_len(), undo0 + 1, "one edit");
+    for p in &remedies {
+        assert_eq!(pg.param(&p.name), p.off, "{} is off", p.name);
+    }
+    assert_eq!(pg.param("stiffness"), Some(3.0), "the paper's own parameters stay");
+    pg.step(1000);
+    let off = pg.poses();
+    assert!(pg.undo());
+    assert_eq!(pg.beyond_paper(), Some(true));
+    pg.step(1000);
+    let on = pg.poses();
+    assert_ne!(on, off, "the remedies change the run");
+    assert!(pg.redo());
+    assert_eq!(pg.beyond_paper(), Some(false));
+    pg.step(1000);
+    assert_eq!(pg.poses(), off, "redo gives the same run again");
+    // One remedy set by hand: mixed (undefined in JavaScript); the switch puts all back.
+    pg.set_param("stall_time", 2.0).unwrap();
+    assert_eq!(pg.beyond_paper(), None);
+    pg.set_beyond_paper(true).unwrap();
+    assert_eq!(pg.beyond_paper(), Some(true));
+    assert_eq!(pg.param("stall_time"), Some(6.0));
+    assert!(pg.undo());
+    assert_eq!(pg.beyond_paper(), None);
+}
+
+/// tests/arrive.rs `blocked_way`: a room round a known island, the short way closed by an unknown box.
+fn blocked_way(stall_time: f64) -> String {
+    let (w, h) = (160, 80);
+    let rows: Vec<String> = (0..h)
+        .map(|r| {
+            let mut row: String =
+                (0..w).map(|c| if r == 0 || r == h - 1 || c == 0 || c == w - 1 { '#' } else { '.' }).collect();
+            if (24..56).contains(&r) {
+                row.replace_range(40..120, &"#".repeat(80));
+            }
+            format!("\"{row}\"")
+        })
+        .collect();
+    format!(
+        r#"{{"version":1,"name":"blocked-way","map":{{"resolution":0.05,"rows":[{}]}},
+        "robots":[{{"start":[1.0,0.65,0.0],"goal":[7.0,0.65],"controller":"adaptive"}}],
+        "unknown_obstacles":[{{"box":[3.9,0.05,4.1,1.2]}}],"params":{{"stall_time":{stall_time}}},
+        "sim":{{"dt":0.02,"duration_s":150,"seed":1}}}}"#,
+        rows.join(",")
+    )
+}
+
+#[wasm_bindgen_test]
+fn a_stall_shows_in_the_selection_and_the_stalled_robots() {
+    let mut pg = Playground::new().unwrap();
+    pg.load_json(&blocked_way(6.0)).unwrap();
+    pg.select(obj(r#"{"kind": "robot", "index": 0}"#)).unwrap();
+    let sel = pg.selection().unwrap();
+    assert_eq!(get(&sel, "stalls").as_f64(), Some(0.0));
+    assert_eq!(get(&sel, "stalled").as_bool(), Some(false));
+    let mut steps = 0;
+    while pg.stalled_robots().is_empty() && !pg.finished() {
+        pg.step(1);
+        steps += 1;
+    }
+    assert_eq!(pg.stalled_robots(), vec![0], "stalled after {steps} steps");
+    // Marked while it waits (from half the stall time), before the replan.
+    let sel = pg.selection().unwrap();
+    assert_eq!(get(&sel, "stalled").as_bool(), Some(true));
+    assert_eq!(get(&sel, "stalls").as_f64(), Some(0.0));
+    while get(&pg.selection().unwrap(), "stalls").as_f64() == Some(0.0) && !pg.finished() {
+        pg.step(1);
+    }
+    let sel = pg.selection().unwrap();
+    assert_eq!(get(&sel, "stalled").as_bool(), Some(true), "still marked at the replan");
+    assert_eq!(get(&sel, "stalls").as_f64(), Some(1.0));
+    assert_eq!(get(&sel, "replans").as_f64(), Some(1.0));
+    pg.step(10_000);
+    assert!(pg.finished() && pg.stalled_robots().is_empty());
+    assert_eq!(get(&pg.selection().unwrap(), "stalled").as_bool(), Some(false));
+    assert_eq!(pg.stall_rings_drawn(), 0.0, "no canvas, nothing drawn");
 }

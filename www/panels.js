@@ -1,10 +1,14 @@
 // Side panels: the parameter panel (generated from the core's PARAM_TABLE,
-// grouped by its `group` field, validated by the core as typed), the
-// selection panel and the metrics table. Every value comes from the handle
+// grouped by its `group` field, validated by the core as typed; the remedies
+// beyond the paper in a section of their own with their notes and one switch),
+// the selection panel and the metrics table. Every value comes from the handle
 // as a typed object.
 
 const $ = (id) => document.getElementById(id);
 const CTRL = ['adaptive', 'conventional', 'goal_attracted'];
+const BEYOND = 'beyond_paper';
+// A parameter value as short as it is exact to 3 decimals (1.884955… as 1.885, 0.5 as 0.5).
+const shortNum = (v) => (v === null || v === undefined ? '–' : String(Number(Number(v).toFixed(3))));
 const fmt = (v, d = 3) => (v === null || v === undefined ? '–' : Number.isFinite(v) ? v.toFixed(d) : '∞');
 
 // One validated number field: `check(value)` throws a readable error; `apply(value)` commits.
@@ -62,9 +66,14 @@ export function createPanels(S, avi, api) {
   // Known groups in their panel order, then any new group in table order.
   const order = Object.keys(GROUP_TITLES);
   for (const p of table) if (!order.includes(p.group)) order.push(p.group);
+  let beyond = null;
   for (const group of order) {
     const members = table.filter((p) => p.group === group);
     if (!members.length) continue;
+    if (group === BEYOND) {
+      beyond = beyondSection(box, members);
+      continue;
+    }
     const sep = document.createElement('div');
     sep.className = 'sep';
     sep.textContent = GROUP_TITLES[group] || group.replace(/_/g, ' ');
@@ -81,6 +90,99 @@ export function createPanels(S, avi, api) {
         apply: (v) => api.act(() => S.pg.set_param(name, v)),
       }));
     }
+  }
+
+  // "Beyond the paper": its own section, a switch for all of them at once
+  // (one undoable edit), then each remedy with its note and its off value.
+  function beyondSection(container, members) {
+    const defaults = avi.param_defaults();
+    const wrap = document.createElement('div');
+    wrap.className = 'beyond';
+    wrap.id = 'beyond-paper';
+    wrap.setAttribute('role', 'group');
+    wrap.setAttribute('aria-labelledby', 'beyond-title');
+    const title = document.createElement('div');
+    title.className = 'beyond-title';
+    title.id = 'beyond-title';
+    title.textContent = GROUP_TITLES[BEYOND];
+    const intro = document.createElement('p');
+    intro.className = 'hint';
+    intro.textContent = 'Remedies this playground adds to the paper\'s controller. With them off it is the paper\'s law exactly.';
+    const sw = document.createElement('button');
+    sw.type = 'button';
+    sw.id = 'beyond-switch';
+    sw.className = 'switch';
+    sw.title = 'Switch every remedy below to its default (on) or off (the paper\'s controller): one edit, undoable (Ctrl+Z)';
+    sw.setAttribute('aria-describedby', 'beyond-state');
+    sw.innerHTML = '<span class="track" aria-hidden="true"><span class="knob"></span></span>'
+      + '<span class="switch-text">Beyond the paper: <b class="state">on</b></span>';
+    // Space and Enter press the switch; the page's own shortcuts (Space: play) stay out of it.
+    sw.addEventListener('keydown', (e) => { if (e.key === ' ' || e.key === 'Enter') e.stopPropagation(); });
+    sw.addEventListener('click', () => {
+      const on = S.pg.beyond_paper() !== true; // off or mixed: all on; on: all off
+      const ok = api.act(() => { S.pg.set_beyond_paper(on); return true; });
+      if (ok) {
+        api.message(on ? 'Beyond the paper: on, every remedy at its default. The run restarts (undo: Ctrl+Z).'
+          : 'Beyond the paper: off, the paper\'s controller exactly. The run restarts (undo: Ctrl+Z).', 'info', undefined, 'beyond');
+      }
+    });
+    const state = document.createElement('div');
+    state.id = 'beyond-state';
+    state.className = 'hint beyond-state';
+    state.setAttribute('aria-live', 'polite');
+    const grid = document.createElement('div');
+    grid.className = 'params';
+    const rows = [];
+    for (const p of members) {
+      const name = p.name;
+      const range = `${p.min_exclusive ? '>' : '≥'} ${p.min}, ≤ ${p.max}`;
+      const f = numberField(grid, {
+        id: `param-${name}`,
+        label: p.label,
+        title: `${name}: ${range}`,
+        value: S.pg.param(name),
+        check: (v) => S.pg.check_param(name, v),
+        apply: (v) => api.act(() => S.pg.set_param(name, v)),
+      });
+      fields.set(name, f);
+      const note = document.createElement('div');
+      note.className = 'note';
+      note.id = `note-${name}`;
+      const what = document.createElement('span');
+      what.textContent = p.note;
+      const values = document.createElement('span');
+      values.className = 'values';
+      values.textContent = `Default ${shortNum(defaults[name])} · off: ${shortNum(p.off)}${p.off > Math.PI ? ' (≥ π)' : ''}`;
+      note.append(what, ' ', values);
+      grid.append(note);
+      f.input.setAttribute('aria-describedby', note.id);
+      rows.push({ p, label: f.input.previousSibling, input: f.input });
+    }
+    wrap.append(title, intro, sw, state, grid);
+    container.append(wrap);
+
+    function update() {
+      const on = S.pg.beyond_paper(); // true, false or undefined (mixed)
+      const word = on === true ? 'on' : on === false ? 'off' : 'mixed';
+      sw.setAttribute('aria-pressed', on === true ? 'true' : on === false ? 'false' : 'mixed');
+      sw.dataset.state = word;
+      sw.querySelector('.state').textContent = word;
+      let off = 0, custom = 0;
+      for (const r of rows) {
+        const v = S.pg.param(r.p.name);
+        const isOff = v === r.p.off;
+        if (isOff) off++;
+        else if (v !== defaults[r.p.name]) custom++;
+        r.label.classList.toggle('is-off', isOff);
+        r.input.classList.toggle('is-off', isOff);
+      }
+      const parts = [`${off} of ${rows.length} off${off ? ' (marked below)' : ''}`];
+      if (custom) parts.push(`${custom} away from ${custom === 1 ? 'its default' : 'their defaults'}`);
+      state.textContent = on === true ? 'All remedies at their defaults. Press to switch them off.'
+        : on === false ? 'All remedies off: the paper\'s controller. Press to switch them on.'
+          : `Mixed: ${parts.join(', ')}. Press to switch all on.`;
+    }
+    return { update };
   }
 
   const simBox = $('sim-params');
@@ -118,6 +220,7 @@ export function createPanels(S, avi, api) {
     for (const [name, f] of fields) f.set(S.pg.param(name));
     for (const [k, f] of Object.entries(simFields)) f.set(sim()[k]);
     $('scan').value = S.info.params.scan;
+    if (beyond) beyond.update();
   }
 
   // ----- selection -----
@@ -169,6 +272,11 @@ export function createPanels(S, avi, api) {
       add('heading (rad)', num(r.start[2], (v) => api.act(() => S.pg.set_robot_heading(i, v))));
       add('goal x, y (m)', pair(num(r.goal[0], (v) => api.act(() => S.pg.set_robot_goal(i, v, r.goal[1]))),
         num(r.goal[1], (v) => api.act(() => S.pg.set_robot_goal(i, r.goal[0], v)))));
+      const stalls = document.createElement('span');
+      stalls.id = 'sel-stalls';
+      stalls.setAttribute('aria-live', 'polite');
+      add('stalls, replans', stalls);
+      showStalls(stalls, r);
       if (r.plan_error) {
         const e = document.createElement('span');
         e.className = 'no';
@@ -220,9 +328,28 @@ export function createPanels(S, avi, api) {
     }
   }
 
+  // The selected robot's stall counts: they move as the run goes, so they are
+  // refreshed with the metrics (the rest of the panel only on edits).
+  const plural = (n, w) => `${n} ${w}${n === 1 ? '' : 's'}`;
+  function showStalls(el, r) {
+    const off = S.pg.param('stall_time') === 0;
+    el.textContent = `${plural(r.stalls, 'stall')}, ${plural(r.replans, 'replan')}`
+      + (off ? ' (replans off: stall time 0)' : r.stalled ? ' · stalled now: replanning' : '');
+    el.classList.toggle('stalled', !!r.stalled && !off);
+    el.title = 'Stalls: times it stood still with something unforeseen in its security zone for the stall time. '
+      + 'Replans: those that found a new path round what it saw.';
+  }
+  function updateSelectionLive() {
+    const el = $('sel-stalls');
+    if (!el || !S.selected || S.selected.kind !== 'robot') return;
+    const r = S.pg.selection();
+    if (r && r.kind === 'robot' && r.index === S.selected.index) showStalls(el, r);
+  }
+
   // ----- metrics -----
   const LIMIT = 30;
   function updateMetrics() {
+    updateSelectionLive();
     const reps = S.pg.reports();
     const head = ['#', 'ctrl', 'goal', 't goal (s)', 'path (m)', 'e rms', 'e max', 'min clr', 'coll', 'in S (s)', 'recov (s)', 'ω rev', 'K', 'D'];
     const rows = reps.slice(0, LIMIT).map((r) => {

@@ -72,6 +72,11 @@ impl Playground {
         r.render(&self.world, &self.cam, &self.ui, self.epoch, raster, force)
     }
 
+    /// How many stall rings the last frame drew (one per stalled robot; for the page tests).
+    pub fn stall_rings_drawn(&self) -> f64 {
+        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.stall_rings()))
+    }
+
     /// How many times the map raster was built (it moves with map edits only).
     pub fn raster_builds(&self) -> f64 {
         self.renderer.as_ref().map_or(0.0, |r| r.raster_builds() as f64)
@@ -131,18 +136,25 @@ impl Playground {
     }
 
     /// The selection with its details (for the selection panel), or `null`:
-    /// {kind: "robot", index, color, controller, start, goal, plan_error} or
+    /// {kind: "robot", index, color, controller, start, goal, plan_error, stalled, stalls, replans} or
     /// {kind: "dynamic", index, radius, speed, mode, start_delay_s, waypoints}.
     pub fn selection(&self) -> Result<JsValue, JsValue> {
         let file = &self.editor.scenario().file;
         let info = self.ui.selected.and_then(|s| match s.kind {
-            SelectionKind::Robot => file.robots.get(s.index).map(|r| convert::SelectionInfo::Robot {
-                index: s.index,
-                color: color_of(s.index),
-                controller: r.controller,
-                start: r.start,
-                goal: r.goal,
-                plan_error: self.world.robots.get(s.index).and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
+            SelectionKind::Robot => file.robots.get(s.index).map(|r| {
+                let live = self.world.robots.get(s.index);
+                let stall = live.map(|w| &w.stall);
+                convert::SelectionInfo::Robot {
+                    index: s.index,
+                    color: color_of(s.index),
+                    controller: r.controller,
+                    start: r.start,
+                    goal: r.goal,
+                    plan_error: live.and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
+                    stalled: live.is_some_and(|w| w.stall.stalled && !w.reached),
+                    stalls: stall.map_or(0, |w| w.stalls),
+                    replans: stall.map_or(0, |w| w.replans),
+                }
             }),
             SelectionKind::Dynamic => file.dynamic_obstacles.get(s.index).map(|d| convert::SelectionInfo::Dynamic {
                 index: s.index,

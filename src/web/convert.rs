@@ -9,7 +9,7 @@ use crate::formats::scenario::{DynamicSpec, RobotSpec, ScenarioFile, SimSpec};
 use crate::sim::controller::ControllerKind;
 use crate::sim::metrics::RobotReport;
 use crate::sim::obstacles::MotionMode;
-use crate::sim::params::{Params, ScanKind};
+use crate::sim::params::{ParamInfo, Params, ScanKind};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::JsValue;
@@ -149,6 +149,24 @@ pub enum Hit {
     },
 }
 
+/// One row of `param_table()`: the core's [`ParamInfo`] (name, label, range,
+/// group, note) and the value that switches it off.
+#[derive(Clone, Debug, Serialize)]
+pub struct ParamRow {
+    /// The core's description of the parameter.
+    #[serde(flatten)]
+    pub info: &'static ParamInfo,
+    /// For a parameter beyond the paper, the value that gives the paper's law ([`Params::off_value`]); `null` otherwise.
+    pub off: Option<f64>,
+}
+
+impl ParamRow {
+    /// The row of `info`.
+    pub fn new(info: &'static ParamInfo) -> ParamRow {
+        ParamRow { info, off: Params::off_value(info) }
+    }
+}
+
 /// The size and placement of the map.
 #[derive(Clone, Debug, Serialize)]
 pub struct MapInfo {
@@ -217,6 +235,12 @@ pub enum SelectionInfo {
         goal: [f64; 2],
         /// Why it has no path, if it has none.
         plan_error: Option<String>,
+        /// True while it is stalled (from a detected stall until it moves again).
+        stalled: bool,
+        /// Stalls detected so far in this run (each tries a replan).
+        stalls: u32,
+        /// Replans that found a path so far in this run.
+        replans: u32,
     },
     /// A dynamic obstacle.
     Dynamic {

@@ -30,10 +30,11 @@ pub fn start() {
     }));
 }
 
-/// The parameter table: [{name, label, min, max, min_exclusive, group}], in panel order.
+/// The parameter table: [{name, label, min, max, min_exclusive, group, note, off}], in panel
+/// order; `off` is the value that switches a parameter beyond the paper off (null for the paper's own).
 #[wasm_bindgen]
 pub fn param_table() -> Result<JsValue, JsValue> {
-    to_js(PARAM_TABLE)
+    to_js(&PARAM_TABLE.iter().map(convert::ParamRow::new).collect::<Vec<_>>())
 }
 
 /// The default value of every parameter, as one flat object (as in scenario files).
@@ -329,6 +330,12 @@ impl Playground {
     /// Number of robots.
     pub fn robot_count(&self) -> usize {
         self.world.robots.len()
+    }
+
+    /// The robots stalled now, by index: stopped by something the planner did not know, replanning
+    /// (`stall.stalled`, until they move again; robots at their goal are left out).
+    pub fn stalled_robots(&self) -> Vec<u32> {
+        (0u32..).zip(&self.world.robots).filter(|(_, r)| r.stall.stalled && !r.reached).map(|(i, _)| i).collect()
     }
 
     /// The LiDAR ray angles relative to the heading (a copy).

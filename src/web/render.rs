@@ -38,6 +38,15 @@ const DYN_FILL: &str = "rgba(142, 68, 173, 0.55)";
 const ROUTE: &str = "rgba(142, 68, 173, 0.5)";
 const ROUTE_SELECTED: &str = "rgba(142, 68, 173, 0.95)";
 const HELD: &str = "#e0452b";
+/// The stall ring: amber, on a dark-amber outline that keeps it visible on light floor and the inflation band.
+const STALL: &str = "#ffb000";
+const STALL_EDGE: &str = "rgba(122, 74, 0, 0.85)";
+/// The stall ring's radius pulses between these multiples of the footprint.
+pub const STALL_RING_MIN: f64 = 1.3;
+/// See [`STALL_RING_MIN`].
+pub const STALL_RING_MAX: f64 = 1.8;
+/// Period of the stall ring's pulse, s of sim time (so a frame at a given time always looks the same).
+pub const STALL_PULSE_S: f64 = 1.2;
 const INK: &str = "#111";
 const TEXT: &str = "#1d2733";
 const WHITE: &str = "#fff";
@@ -65,6 +74,7 @@ pub struct Renderer {
     raster: Option<RasterKey>,
     raster_builds: u64,
     last: Option<FrameKey>,
+    stall_rings: u32,
     /// The trails drawn behind the robots.
     pub trails: Trails,
 }
@@ -136,6 +146,15 @@ fn of_color(robots: &[Robot], c: usize) -> impl Iterator<Item = (usize, &Robot)>
     robots.iter().enumerate().skip(c).step_by(PALETTE.len())
 }
 
+/// The stall ring's radius, px, for a footprint of `footprint_px` at sim time `t`: from
+/// [`STALL_RING_MIN`] to [`STALL_RING_MAX`] times the footprint (drawn at least 3.5 px, as the
+/// bodies are), and clear of the body by 3 to 7 px when zoomed far out.
+pub fn stall_ring_radius(footprint_px: f64, t: f64) -> f64 {
+    let pulse = 0.5 - 0.5 * libm::cos(TAU * t / STALL_PULSE_S);
+    let body = footprint_px.max(3.5);
+    (body * (STALL_RING_MIN + (STALL_RING_MAX - STALL_RING_MIN) * pulse)).max(body + 3.0 + 4.0 * pulse)
+}
+
 /// The RGBA pixels of the map: image rows from the top, grid rows from the bottom.
 fn raster_pixels(world: &World) -> Vec<u8> {
     let (known, truth, inflated) = (world.known(), world.truth(), world.inflated());
@@ -180,6 +199,7 @@ impl Renderer {
             raster: None,
             raster_builds: 0,
             last: None,
+            stall_rings: 0,
             trails: Trails::default(),
         })
     }
@@ -214,6 +234,11 @@ impl Renderer {
         Ok(())
     }
 
+    /// How many stall rings the last frame drew.
+    pub fn stall_rings(&self) -> u32 {
+        self.stall_rings
+    }
+
     /// How many times the map raster was built so far (it moves only with the map).
     pub fn raster_builds(&self) -> u64 {
         self.raster_builds
@@ -243,12 +268,13 @@ impl Renderer {
         }
         self.update_raster(world, raster)?;
         self.trails.update(world, epoch);
-        self.draw(world, cam, ui)?;
+        self.stall_rings = self.draw(world, cam, ui)?;
         self.last = Some(key);
         Ok(true)
     }
 
-    fn draw(&self, world: &World, cam: &Camera, ui: &Ui) -> Result<(), JsValue> {
+    /// Draws a frame; returns how many stall rings it drew.
+    fn draw(&self, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsValue> {
         let ctx = &self.ctx;
         ctx.set_transform(cam.dpr, 0.0, 0.0, cam.dpr, 0.0, 0.0)?;
         ctx.set_global_alpha(1.0);
@@ -272,8 +298,32 @@ impl Renderer {
             self.draw_crowd(world, cam, ui);
         }
         self.draw_detailed(world, cam, ui)?;
+        let rings = self.draw_stalls(world, cam);
         self.draw_tool(world, cam, ui);
-        self.draw_scale_bar(cam)
+        self.draw_scale_bar(cam)?;
+        Ok(rings)
+    }
+
+    /// A pulsing amber ring round every stalled robot (not yet at its goal),
+    /// its radius from the sim time; two paths whatever the number of robots.
+    fn draw_stalls(&self, world: &World, cam: &Camera) -> u32 {
+        let ctx = &self.ctx;
+        let stalled = || world.robots.iter().filter(|r| r.stall.stalled && !r.reached);
+        if stalled().next().is_none() {
+            return 0;
+        }
+        let radius = stall_ring_radius(world.params.robot.footprint_radius * cam.scale, world.time());
+        let mut n = 0;
+        for (color, width) in [(STALL_EDGE, 4.5), (STALL, 2.5)] {
+            ctx.begin_path();
+            n = 0;
+            for r in stalled() {
+                circle(ctx, cam.to_screen(r.pose.position), radius);
+                n += 1;
+            }
+            stroke(ctx, color, width);
+        }
+        n
     }
 
     /// Routes (dashed), route points, and the discs where they are now.

@@ -27,7 +27,8 @@ pub struct StallWatch {
     pub since: f64,
     /// Position then.
     pub anchor: DVec2,
-    /// True from a detected stall until the robot has moved again.
+    /// True while the robot waits stalled: from half the stall time without
+    /// progress, blocked by something unforeseen, until it has moved again.
     pub stalled: bool,
     /// Stalls detected so far (each tries a replan).
     pub stalls: u32,
@@ -102,15 +103,21 @@ impl World {
                 (w.since, w.anchor, w.stalled) = (t, pos, false);
                 continue;
             }
-            if t - w.since < stall_time {
+            let waited = t - w.since;
+            if waited < 0.5 * stall_time {
                 continue;
             }
             let blocked = r.scan.ranges.iter().enumerate().any(|(j, &d)| d < zone && r.scan.hit(j).is_unforeseen());
+            // Half-way through, a blocked robot shows as stalled (it waits;
+            // the page rings it), until it has moved again.
+            w.stalled |= blocked;
+            if waited < stall_time {
+                continue;
+            }
             (w.since, w.anchor) = (t, pos);
             if !blocked {
                 continue;
             }
-            w.stalled = true;
             w.stalls += 1;
             // The known map, inflated, with what the robot has seen stamped
             // in: a robot as its whole disc (the fleet's footprint is known)

@@ -175,6 +175,7 @@ impl World {
             if q.position.distance(r.goal) < e.goal_tolerance {
                 r.reached = true;
                 r.metrics.time_to_goal = Some(t);
+                r.stall.stalled = false;
             }
         }
     }
