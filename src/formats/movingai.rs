@@ -109,7 +109,8 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenQuery>, String> {
         };
         let optimal: f64 =
             f[8].parse().map_err(|_| format!("line {}: optimal length {:?} is not a number", n + 1, f[8]))?;
-        let decimals = f[8].split_once('.').map_or(0, |(_, frac)| frac.chars().take_while(char::is_ascii_digit).count());
+        let decimals =
+            f[8].split_once('.').map_or(0, |(_, frac)| frac.chars().take_while(char::is_ascii_digit).count());
         let (w, h) = (int(2, "width")?, int(3, "height")?);
         if w <= 0 || h <= 0 {
             return Err(format!("line {}: width and height must be positive", n + 1));
