@@ -43,9 +43,10 @@ def cell(r):
 def main():
     on = {k: v[0] for k, v in REMEDIES.items()}
     off = {k: v[1] for k, v in REMEDIES.items()}
-    print("All remedies on (the defaults) against all off (the paper's controller). "
+    print("The five new remedies on (the defaults) against as in the paper presets (the five off, "
+          "keep-right 0.5, the two tracking additions on). "
           "Each cell: arrived, last arrival, smallest clearance, ω sign reversals per metre.\n")
-    print("| preset | controller | all off | all on |")
+    print("| preset | controller | as the paper presets | all on |")
     print("|---|---|---|---|")
     for p in PRESETS:
         for c in CONTROLLERS:

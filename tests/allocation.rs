@@ -36,8 +36,9 @@ fn allocations() -> u64 {
 }
 
 /// Allocations over `steps` steps of `sc` after a few warm-up steps, with
-/// no telemetry, leaving out the steps in which a robot replanned round a
-/// stall (a replan is an event: a new path, a map copy the first time).
+/// no telemetry, leaving out the steps in which a robot's stall was detected
+/// (each tries a replan: an event, with a new path and, the first time, a
+/// map copy).
 fn allocations_while_running(sc: &avi_playground::formats::scenario::Scenario, steps: usize) -> u64 {
     let mut w = avi_playground::sim::world::World::new(sc);
     w.telemetry_every = 0;

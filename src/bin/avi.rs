@@ -120,12 +120,27 @@ fn run(args: &[String]) -> Result<(), Fail> {
     let o = parse_opts(args, &["json"], &["controller", "duration", "csv", "set"])?;
     let path = PathBuf::from(o.one_positional("scenario file")?);
     let mut sc = load_scenario(&path)?;
+    // Every --set first, then one check of the whole scene (so a pair that
+    // is only valid together can be given in either order).
     for (k, v) in o.values.iter().filter(|(k, _)| k == "set") {
         let (name, value) = v.split_once('=').ok_or_else(|| bad(format!("--{k} {v:?}: expected NAME=VALUE")))?;
-        let x: f64 = value.trim().parse().map_err(|_| bad(format!("--set {name}: {value:?} is not a number")))?;
-        sc.file.params = sc.file.params.with(name.trim(), x).map_err(bad)?;
-        sc.validate().map_err(|e| bad(format!("--set {name}: {e}")))?;
+        let (name, value) = (name.trim(), value.trim());
+        if name == "scan" {
+            sc.file.params.sensing.scan = match value {
+                "paper7" => avi_playground::sim::params::ScanKind::Paper7,
+                "full360" => avi_playground::sim::params::ScanKind::Full360,
+                _ => return Err(bad(format!("--set scan: {value:?} is not paper7 or full360"))),
+            };
+            continue;
+        }
+        let info = avi_playground::sim::params::PARAM_TABLE
+            .iter()
+            .find(|p| p.name == name)
+            .ok_or_else(|| bad(format!("--set {name}: no such parameter")))?;
+        let x: f64 = value.parse().map_err(|_| bad(format!("--set {name}: {value:?} is not a number")))?;
+        (info.set)(&mut sc.file.params, x);
     }
+    sc.validate().map_err(|e| bad(format!("--set: {e}")))?;
     if let Some(c) = o.value("controller") {
         let kind = ControllerKind::parse(c).map_err(|e| bad(format!("--controller: {e}")))?;
         sc.file.robots.iter_mut().for_each(|r| r.controller = kind);

@@ -189,7 +189,13 @@ mod tests {
 
     /// A scan of one ray straight ahead that hit `hit` at `range`.
     fn one_ray(range: f64, hit: Hit) -> Scan {
-        Scan { angles: vec![0.0], ranges: vec![range], hit_velocity: vec![DVec2::ZERO], hits: vec![hit] }
+        Scan {
+            angles: vec![0.0],
+            ranges: vec![range],
+            hit_velocity: vec![DVec2::ZERO],
+            hits: vec![hit],
+            ..Scan::default()
+        }
     }
 
     #[test]

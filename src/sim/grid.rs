@@ -154,6 +154,13 @@ impl Grid {
         }
     }
 
+    /// Makes this grid a copy of `other`, reusing its memory when the sizes agree.
+    pub fn copy_from(&mut self, other: &Grid) {
+        (self.width, self.height, self.resolution, self.origin) =
+            (other.width, other.height, other.resolution, other.origin);
+        self.cells.clone_from(&other.cells);
+    }
+
     /// Distance in metres from each cell centre to the nearest blocked cell
     /// centre (exact Euclidean transform, Felzenszwalb-Huttenlocher); infinite
     /// when the grid has no blocked cell.

@@ -153,7 +153,7 @@ impl Jps {
         self.parent[s] = s as u32;
         self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
         const ALL: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
-        let mut dirs: Vec<(i64, i64)> = Vec::with_capacity(8);
+        let mut dirs = [(0i64, 0i64); 8];
         while let Some(Node { g, idx, .. }) = self.heap.pop() {
             let i = idx as usize;
             if self.closed[i] == gen {
@@ -164,26 +164,30 @@ impl Jps {
                 return Ok(Plan { cells: self.walk_back(s, t, w), cost: g });
             }
             let (x, y) = ((i % w) as i64, (i / w) as i64);
-            dirs.clear();
-            if i == s {
-                dirs.extend_from_slice(&ALL);
+            let count = if i == s {
+                dirs = ALL;
+                8
             } else {
                 let p = self.parent[i] as usize;
                 let (dx, dy) = (((i % w) as i64 - (p % w) as i64).signum(), ((i / w) as i64 - (p / w) as i64).signum());
                 if dx != 0 && dy != 0 {
-                    dirs.extend_from_slice(&[(dx, 0), (0, dy), (dx, dy)]);
+                    dirs[..3].copy_from_slice(&[(dx, 0), (0, dy), (dx, dy)]);
+                    3
                 } else {
-                    dirs.push((dx, dy));
+                    dirs[0] = (dx, dy);
+                    let mut k = 1;
                     let (left, right) = c.forced(x, y, dx, dy);
                     for (on, (sx, sy)) in [(left, (-dy, dx)), (right, (dy, -dx))] {
                         if on {
-                            dirs.push((sx, sy));
-                            dirs.push((dx + sx, dy + sy));
+                            dirs[k] = (sx, sy);
+                            dirs[k + 1] = (dx + sx, dy + sy);
+                            k += 2;
                         }
                     }
+                    k
                 }
-            }
-            for &(dx, dy) in &dirs {
+            };
+            for &(dx, dy) in &dirs[..count] {
                 let Some((jx, jy)) = c.jump(x, y, dx, dy, goal) else { continue };
                 let j = at(jx, jy);
                 if self.closed[j] == gen {

@@ -166,9 +166,11 @@ impl DiscSet {
         // buffers stop growing after the first step.
         let spread = hi - lo;
         let limit = (4 * self.discs.len() + 64) as f64;
-        let fine = (spread.x / self.cell + 1.0) * (spread.y / self.cell + 1.0);
-        if fine > limit {
-            self.cell *= libm::sqrt(fine / limit);
+        if (spread.x / self.cell + 1.0) * (spread.y / self.cell + 1.0) > limit {
+            // The smallest cell c with (sx/c + 1)(sy/c + 1) <= limit: the
+            // positive root of (limit - 1) c^2 - (sx + sy) c - sx sy = 0.
+            let (a, b, c) = (limit - 1.0, spread.x + spread.y, spread.x * spread.y);
+            self.cell = self.cell.max((b + libm::sqrt(b * b + 4.0 * a * c)) / (2.0 * a));
         }
         self.cols = (spread.x / self.cell).clamp(0.0, 1023.0) as usize + 1;
         self.rows = (spread.y / self.cell).clamp(0.0, 1023.0) as usize + 1;
@@ -210,8 +212,9 @@ impl DiscSet {
     }
 
     /// Calls `f` with the index of every disc whose centre may lie within
-    /// `reach` of `p` (the reach given to [`DiscSet::new`] plus the largest radius
-    /// fits in the 3x3 neighbourhood when radii are below one bucket).
+    /// `reach` of `p` (the reach given to [`DiscSet::new`]; a bucket is at
+    /// least that wide): those of the buckets within 1.5 bucket widths, a
+    /// margin over the one needed. The order is the buckets' row order.
     pub fn near(&self, p: DVec2, mut f: impl FnMut(usize)) {
         if self.discs.is_empty() {
             return;
@@ -230,9 +233,11 @@ impl DiscSet {
     }
 }
 
-/// What a ray hit. The robot cannot tell these apart; the simulation knows,
-/// for the metrics (a recovery starts at a push from something the planner
-/// did not know) and for the remedies beyond the paper.
+/// What a ray hit: for the metrics (a recovery starts at a push from
+/// something the planner did not know) and for the remedies beyond the
+/// paper. The paper's controller does not use it; a robot with a known map
+/// and a localisation could tell a known wall from anything else, as a
+/// costmap's static layer does, and nothing more is assumed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Hit {
     /// Nothing within range.
@@ -270,12 +275,24 @@ pub struct Scan {
     pub hit_velocity: Vec<DVec2>,
     /// What each ray hit (empty for hand-built scans: read as [`Hit::Nothing`]).
     pub hits: Vec<Hit>,
+    /// The pose the scan was cast from (hit points are placed from it).
+    pub pose: crate::sim::kinematics::Pose,
 }
 
 impl Scan {
     /// What ray `j` hit.
     pub fn hit(&self, j: usize) -> Hit {
         self.hits.get(j).copied().unwrap_or_default()
+    }
+
+    /// True when something the planner did not know is closer than `zone`.
+    pub fn unforeseen_within(&self, zone: f64) -> bool {
+        self.ranges.iter().enumerate().any(|(j, &d)| d < zone && self.hit(j).is_unforeseen())
+    }
+
+    /// Where ray `j` hit, from the pose the scan was cast from.
+    pub fn hit_point(&self, j: usize) -> DVec2 {
+        self.pose.position + DVec2::from_angle(self.pose.theta + self.angles[j]) * self.ranges[j]
     }
 }
 
@@ -330,6 +347,7 @@ impl RayCaster {
     ) {
         let (position, theta) = (pose.position, pose.theta);
         let (angles, limits) = rays;
+        scan.pose = pose;
         scan.angles.clear();
         scan.ranges.clear();
         scan.hit_velocity.clear();

@@ -186,6 +186,12 @@ impl MetricsAcc {
         self.net_turn += s.w * s.dt;
     }
 
+    /// Ends an excursion under way without measuring it: the path it was
+    /// measured from has been replaced (a replan).
+    pub fn path_replaced(&mut self) {
+        self.in_excursion = false;
+    }
+
     /// True when an excursion was still under way at the end of the run (or at the goal).
     pub fn recovery_unfinished(&self) -> bool {
         self.in_excursion

@@ -204,7 +204,7 @@ pub struct BeyondPaperParams {
     pub goal_repulsion_radius: f64,
     /// Rays whose hit lies on the known map (walls the planner already kept the path clear of) repel only inside this distance instead of the security zone S, m (0: off, the paper's law).
     pub known_wall_zone: f64,
-    /// A robot that has moved less than 0.1 m in this long while something the planner did not know is inside its security zone is stalled: it replans around what it sees, on a copy of the inflated known map, s (0: off, the paper's controller).
+    /// A robot that has moved less than 0.1 m in this long, with something the planner did not know inside its security zone at the end, is stalled: it replans around what it has seen, on a copy of the inflated known map, s (0: off, the paper's controller). It shows as stalled from half this time.
     pub stall_time: f64,
     /// Leakage sigma of the adapted gains towards the nominal K and D (sigma-modification, Ioannou and Kokotovic 1984), 1/s (0: off, the paper's Eq. 42).
     pub gain_leakage: f64,
@@ -509,6 +509,9 @@ impl Params {
         }
         if self.sensing.security_zone > self.sensing.sensing_envelope {
             return Err("params.security_zone: must not exceed sensing_envelope".into());
+        }
+        if self.evaluation.excursion_threshold < self.evaluation.recovery_tolerance {
+            return Err("params.excursion_threshold: must not be below recovery_tolerance".into());
         }
         Ok(())
     }

@@ -235,7 +235,7 @@ pub enum SelectionInfo {
         goal: [f64; 2],
         /// Why it has no path, if it has none.
         plan_error: Option<String>,
-        /// True while it is stalled (from a detected stall until it moves again).
+        /// True while it waits stalled (from half the stall time without progress, blocked, until it moves again).
         stalled: bool,
         /// Stalls detected so far in this run (each tries a replan).
         stalls: u32,

@@ -241,7 +241,12 @@ impl World {
                 out.push((
                     i,
                     format!(
-                        "a wall {d:.2} m beyond the goal, inside the {zone:.1} m security zone, may hold the robot about {gap:.2} m short (move the goal into the open, turn on goal_repulsion_radius, or lower security_zone)"
+                        "a wall {d:.2} m beyond the goal, inside the {zone:.1} m security zone, may hold the robot about {gap:.2} m short (move the goal into the open, {}, or lower security_zone)",
+                        if p.beyond_paper.goal_repulsion_radius > 0.0 {
+                            "widen goal_repulsion_radius"
+                        } else {
+                            "turn on goal_repulsion_radius"
+                        }
                     ),
                 ));
             }

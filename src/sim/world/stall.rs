@@ -48,7 +48,10 @@ impl StallWatch {
         StallWatch { since: 0.0, anchor, stalled: false, stalls: 0, replans: 0, seen, next: 0 }
     }
 
-    fn remember(&mut self, p: DVec2) {
+    fn remember(&mut self, p: DVec2, cell: f64) {
+        if self.seen.iter().any(|q| q.distance_squared(p) < cell * cell) {
+            return;
+        }
         if self.seen.len() < REMEMBERED_POINTS {
             self.seen.push(p);
         } else {
@@ -93,12 +96,6 @@ impl World {
         for (r, _) in robots.iter_mut().zip(&scratch.active).filter(|(r, &a)| a && !r.reached) {
             let pos = r.pose.position;
             let w = &mut r.stall;
-            let heading = r.pose.theta;
-            for (j, (&a, &d)) in r.scan.angles.iter().zip(&r.scan.ranges).enumerate() {
-                if d < envelope && r.scan.hit(j) == Hit::Unknown {
-                    w.remember(pos + DVec2::from_angle(heading + a) * d);
-                }
-            }
             if pos.distance(w.anchor) > STALL_DISTANCE {
                 (w.since, w.anchor, w.stalled) = (t, pos, false);
                 continue;
@@ -107,7 +104,15 @@ impl World {
             if waited < 0.5 * stall_time {
                 continue;
             }
-            let blocked = r.scan.ranges.iter().enumerate().any(|(j, &d)| d < zone && r.scan.hit(j).is_unforeseen());
+            // While it waits, the robot remembers where its rays meet unknown
+            // obstacles (once a cell), placed from the pose it sensed from.
+            let cell = maps.inflated.resolution();
+            for j in 0..r.scan.ranges.len() {
+                if r.scan.ranges[j] < envelope && r.scan.hit(j) == Hit::Unknown {
+                    w.remember(r.scan.hit_point(j), cell);
+                }
+            }
+            let blocked = r.scan.unforeseen_within(zone);
             // Half-way through, a blocked robot shows as stalled (it waits;
             // the page rings it), until it has moved again.
             w.stalled |= blocked;
@@ -127,20 +132,37 @@ impl World {
             let rp = &mut scratch.replanner;
             let map = match &mut rp.map {
                 Some(m) => {
-                    m.clone_from(&maps.inflated);
+                    m.copy_from(&maps.inflated);
                     m
                 }
                 slot => slot.insert(maps.inflated.clone()),
             };
             let res = map.resolution();
+            // The robot's own place is free whatever the inflation says
+            // there (it may have been pushed into the band): clear the
+            // cells round it that are free on the known map, so that the
+            // plan can start.
+            let known = &maps.known;
+            let (lo, hi) = (map.cell_of(pos - DVec2::splat(inflation)), map.cell_of(pos + DVec2::splat(inflation)));
+            for gy in lo.1..=hi.1 {
+                for gx in lo.0..=hi.0 {
+                    if map.contains_cell(gx, gy)
+                        && !known.blocked(gx, gy)
+                        && map.cell_center(gx, gy).distance(pos) <= inflation
+                    {
+                        map.set(gx, gy, false);
+                    }
+                }
+            }
             let clip = |c: DVec2, r: f64| r.min(c.distance(pos) - res);
             for &q in &w.seen {
                 stamp_disc(map, q, clip(q, inflation));
             }
             let mut previous: Option<DVec2> = None;
+            let origin = r.scan.pose;
             for (j, (&a, &d)) in r.scan.angles.iter().zip(&r.scan.ranges).enumerate() {
                 let hit = r.scan.hit(j);
-                let q = pos + DVec2::from_angle(heading + a) * d;
+                let q = r.scan.hit_point(j);
                 if hit == Hit::Unknown && d < envelope {
                     if let Some(q0) = previous.filter(|q0| q0.distance(q) < SAME_SURFACE) {
                         let n = libm::ceil(q0.distance(q) / res) as i64;
@@ -156,10 +178,10 @@ impl World {
                 if !(d < zone && hit.is_unforeseen()) {
                     continue;
                 }
-                let dir = DVec2::from_angle(heading + a);
+                let dir = DVec2::from_angle(origin.theta + a);
                 let (centre, radius) = match hit {
-                    Hit::Robot => (pos + dir * (d + fp), fp + inflation),
-                    _ => (pos + dir * d, inflation),
+                    Hit::Robot => (origin.position + dir * (d + fp), fp + inflation),
+                    _ => (q, inflation),
                 };
                 // Never over the robot itself: the plan starts where it stands.
                 stamp_disc(map, centre, clip(centre, radius));
@@ -174,6 +196,9 @@ impl World {
             if let Ok(path) = plan_path(&mut rp.astar, map, pos, r.goal) {
                 r.path = Some(path);
                 r.reference = crate::sim::path::Reference::new();
+                // The cross-track error now counts from the new path: an
+                // excursion under way ends here, unmeasured.
+                r.metrics.path_replaced();
                 w.replans += 1;
             }
         }

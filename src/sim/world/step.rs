@@ -1,7 +1,8 @@
 //! One step of the world, in named phases: every robot senses the world as
 //! it was at the start of the step, then all compute their commands, then all
 //! move at once; the clock advances, the new state is evaluated (clearance,
-//! metrics, goals) and recorded. The buffers the phases need are kept in
+//! metrics, goals), stalls are resolved (beyond the paper) and the state is
+//! recorded. The buffers the phases need are kept in
 //! [`Scratch`], so that a running world allocates nothing per step (beyond
 //! the telemetry it is asked to record).
 
@@ -75,6 +76,13 @@ impl World {
                     let noisy = *d + noise * rng.gaussian();
                     // A reading pushed outside the sensor's range is no reading.
                     *d = if noisy < limits.0 || noisy > limits.1 { f64::INFINITY } else { noisy.max(0.0) };
+                }
+                // A reading that noise pushed out of range hit nothing.
+                for j in 0..r.scan.ranges.len() {
+                    if r.scan.ranges[j].is_infinite() {
+                        r.scan.hits[j] = crate::sim::lidar::Hit::Nothing;
+                        r.scan.hit_velocity[j] = DVec2::ZERO;
+                    }
                 }
             }
         }
@@ -167,7 +175,7 @@ impl World {
             r.pose = q;
             let nearest = r.nearest();
             let zone = p.sensing.security_zone;
-            let pushed = r.scan.ranges.iter().enumerate().any(|(j, &d)| d < zone && r.scan.hit(j).is_unforeseen());
+            let pushed = r.scan.unforeseen_within(zone);
             let cross_track = r.ref_state.cross_track;
             let sample = StepSample { t, dt, moved, cross_track, clearance, nearest, w: r.cmd.w, pushed };
             let e = &p.evaluation;
