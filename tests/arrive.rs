@@ -126,8 +126,8 @@ fn the_pillar_arena_is_crossed_without_chatter() {
         assert_eq!(arrived(&rs), 3, "{c:?}: {rs:?}");
         assert!(rs.iter().all(|r| r.collisions == 0), "{c:?}: {rs:?}");
         let calm = reversals_per_metre(&rs);
-        // The target is below 3 per metre; measured 5.1 (adaptive)
-        // and 3.9 (conventional), against hundreds with the paper's law.
+        // The target is below 3 per metre; measured 5.0 (adaptive)
+        // and 3.4 (conventional), against hundreds with the paper's law.
         assert!(calm < 6.0, "{c:?}: {calm} reversals per metre");
         let rs = reports(&with("arena", c, true));
         let chatter = reversals_per_metre(&rs);
