@@ -146,6 +146,10 @@ fn errors_are_readable_and_change_nothing() {
         assert!(message(pg.set_robot_goal(bad, 1.0, 1.0).unwrap_err()).contains("whole number"));
     }
     assert!(message(pg.paint(s("known"), 1.0, 1.0, f64::INFINITY, true).unwrap_err()).contains("brush radius"));
+    // A heading beyond scenario files' 1000 rad is refused (wrapped, it would be rounding noise).
+    for bad in [f64::NAN, f64::INFINITY, 1e308, -1e20, 1000.5] {
+        assert!(message(pg.set_robot_heading(0.0, bad).unwrap_err()).contains("at most 1000"), "{bad}");
+    }
     assert!(pg.check_param("stiffness", 5.0).is_ok());
     assert_eq!(pg.to_json(), json);
     assert_eq!(pg.undo_len(), 0);

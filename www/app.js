@@ -193,9 +193,9 @@ function setPlaying(on) {
 }
 
 function setSpeed(v) {
-  S.speed = v;
+  if (SPEEDS.includes(v)) S.speed = v; // only the menu's speeds (a bad value would stop or race the run)
   const sel = $('speed');
-  if ([...sel.options].some((o) => Number(o.value) === v)) sel.value = String(v);
+  if ([...sel.options].some((o) => Number(o.value) === S.speed)) sel.value = String(S.speed);
 }
 
 // `sel` is {kind: 'robot' | 'dynamic', index} or null; the handle keeps it (the canvas shows it).
@@ -396,7 +396,11 @@ function wire() {
 
   window.addEventListener('hashchange', () => {
     const h = location.hash.slice(1);
-    if (h && loadLink(h)) { history.replaceState(null, '', location.pathname + location.search); setPlaying(true); }
+    if (!h) return;
+    const ok = loadLink(h);
+    // Consumed either way, as at load: the same link opened again is a change again (and gets its message again).
+    history.replaceState(null, '', location.pathname + location.search);
+    if (ok) setPlaying(true);
   });
 
   window.addEventListener('keydown', (e) => {

@@ -9,6 +9,13 @@ const CTRL = ['adaptive', 'conventional', 'goal_attracted'];
 const BEYOND = 'beyond_paper';
 // A parameter value as short as it is exact to 3 decimals (1.884955… as 1.885, 0.5 as 0.5).
 const shortNum = (v) => (v === null || v === undefined ? '–' : String(Number(Number(v).toFixed(3))));
+// A colour swatch; its colour set through the CSSOM (the page's CSP allows no style attributes in markup).
+const swatch = (color) => {
+  const s = document.createElement('span');
+  s.className = 'swatch';
+  s.style.background = color;
+  return s;
+};
 const fmt = (v, d = 3) => (v === null || v === undefined ? '–' : Number.isFinite(v) ? v.toFixed(d) : '∞');
 
 // One validated number field: `check(value)` throws a readable error; `apply(value)` commits.
@@ -30,7 +37,7 @@ function numberField(container, { id, label, title, value, check, apply }) {
     const text = input.value.trim();
     const v = Number(text);
     let msg = null;
-    if (text === '' || !Number.isFinite(v)) msg = `${label}: "${input.value}" is not a number`;
+    if (text === '' || !Number.isFinite(v)) msg = `${label}: not a number${text ? ` ("${input.value}")` : ''}`;
     else {
       try { check(v); } catch (e) { msg = e && e.message ? e.message : String(e); }
     }
@@ -241,17 +248,21 @@ export function createPanels(S, avi, api) {
       l.textContent = label;
       grid.append(l, el);
     };
-    const num = (value, onChange, w = '5em') => {
+    const num = (value, onChange, what, w = '5em') => {
       const i = document.createElement('input');
       i.type = 'number';
       i.step = 'any';
       i.value = value;
+      i.setAttribute('aria-label', what);
       i.style.width = w;
       i.addEventListener('keydown', (e) => e.stopPropagation());
       i.addEventListener('change', () => {
         const v = Number(i.value);
-        if (i.value.trim() === '' || !Number.isFinite(v)) { api.message(`"${i.value}" is not a number`, 'error'); return; }
-        onChange(v);
+        if (i.value.trim() === '' || !Number.isFinite(v)) api.message(`${what}: not a number${i.value.trim() ? ` ("${i.value}")` : ''}`, 'error');
+        else onChange(v);
+        // An accepted edit rebuilds this panel; a rejected one leaves the field,
+        // which shows the scene's value again (and the next bad entry is a change too).
+        if (i.isConnected) i.value = value;
       });
       return i;
     };
@@ -260,18 +271,20 @@ export function createPanels(S, avi, api) {
     if (sel.kind === 'robot') {
       const r = sel;
       const h = document.createElement('div');
-      h.innerHTML = `<span class="swatch" style="background:${r.color}"></span><b>Robot ${i}</b>`;
+      const b = document.createElement('b');
+      b.textContent = `Robot ${i}`;
+      h.append(swatch(r.color), b);
       body.append(h);
       const c = document.createElement('select');
       c.id = 'sel-controller';
       for (const k of CTRL) c.add(new Option(k.replace('_', '-'), k, false, k === r.controller));
       c.addEventListener('change', () => api.act(() => S.pg.set_controller(i, c.value)));
       add('controller', c);
-      add('start x, y (m)', pair(num(r.start[0], (v) => api.act(() => S.pg.set_robot_start(i, v, r.start[1]))),
-        num(r.start[1], (v) => api.act(() => S.pg.set_robot_start(i, r.start[0], v)))));
-      add('heading (rad)', num(r.start[2], (v) => api.act(() => S.pg.set_robot_heading(i, v))));
-      add('goal x, y (m)', pair(num(r.goal[0], (v) => api.act(() => S.pg.set_robot_goal(i, v, r.goal[1]))),
-        num(r.goal[1], (v) => api.act(() => S.pg.set_robot_goal(i, r.goal[0], v)))));
+      add('start x, y (m)', pair(num(r.start[0], (v) => api.act(() => S.pg.set_robot_start(i, v, r.start[1])), 'start x'),
+        num(r.start[1], (v) => api.act(() => S.pg.set_robot_start(i, r.start[0], v)), 'start y')));
+      add('heading (rad)', num(r.start[2], (v) => api.act(() => S.pg.set_robot_heading(i, v)), 'heading'));
+      add('goal x, y (m)', pair(num(r.goal[0], (v) => api.act(() => S.pg.set_robot_goal(i, v, r.goal[1])), 'goal x'),
+        num(r.goal[1], (v) => api.act(() => S.pg.set_robot_goal(i, r.goal[0], v)), 'goal y')));
       const stalls = document.createElement('span');
       stalls.id = 'sel-stalls';
       stalls.setAttribute('aria-live', 'polite');
@@ -296,19 +309,21 @@ export function createPanels(S, avi, api) {
     } else {
       const d = sel;
       const h = document.createElement('div');
-      h.innerHTML = `<span class="swatch" style="background:#8e44ad"></span><b>Dynamic obstacle ${i}</b> · ${d.waypoints.length} route point${d.waypoints.length === 1 ? '' : 's'}`;
+      const b = document.createElement('b');
+      b.textContent = `Dynamic obstacle ${i}`;
+      h.append(swatch('#8e44ad'), b, ` · ${d.waypoints.length} route point${d.waypoints.length === 1 ? '' : 's'}`);
       body.append(h);
       const setD = (patch) => {
         const n = { ...d, ...patch };
         api.act(() => S.pg.set_dynamic(i, n.radius, n.speed, n.mode, n.start_delay_s));
       };
-      add('radius (m)', num(d.radius, (v) => setD({ radius: v })));
-      add('speed (m/s)', num(d.speed, (v) => setD({ speed: v })));
+      add('radius (m)', num(d.radius, (v) => setD({ radius: v }), 'radius'));
+      add('speed (m/s)', num(d.speed, (v) => setD({ speed: v }), 'speed'));
       const m = document.createElement('select');
       for (const k of ['ping_pong', 'loop', 'once']) m.add(new Option(k.replace('_', '-'), k, false, k === d.mode));
       m.addEventListener('change', () => setD({ mode: m.value }));
       add('mode', m);
-      add('start delay (s)', num(d.start_delay_s, (v) => setD({ start_delay_s: v })));
+      add('start delay (s)', num(d.start_delay_s, (v) => setD({ start_delay_s: v }), 'start delay'));
       body.append(grid);
       const row = document.createElement('div');
       row.className = 'row';
@@ -353,7 +368,7 @@ export function createPanels(S, avi, api) {
     const reps = S.pg.reports();
     const head = ['#', 'ctrl', 'goal', 't goal (s)', 'path (m)', 'e rms', 'e max', 'min clr', 'coll', 'in S (s)', 'recov (s)', 'ω rev', 'K', 'D'];
     const rows = reps.slice(0, LIMIT).map((r) => {
-      return `<tr><td><span class="swatch" style="background:${avi.robot_color(r.id)}"></span>${r.id}</td><td>${r.controller.replace('_attracted', '')}</td>`
+      return `<tr><td><span class="swatch" data-robot="${r.id}"></span>${r.id}</td><td>${r.controller.replace('_attracted', '')}</td>`
         + `<td class="${r.reached_goal ? 'yes' : ''}">${r.reached_goal ? '✓' : '…'}</td>`
         + `<td>${fmt(r.time_to_goal_s, 1)}</td><td>${fmt(r.path_length_m, 2)}</td><td>${fmt(r.cross_track_rms_m)}</td>`
         + `<td>${fmt(r.cross_track_max_m)}</td><td>${fmt(r.min_clearance_m)}</td><td class="${r.collisions ? 'no' : ''}">${r.collisions}</td>`
@@ -362,6 +377,7 @@ export function createPanels(S, avi, api) {
     });
     const more = reps.length > LIMIT ? `<tr><td colspan="${head.length}" class="muted">… and ${reps.length - LIMIT} more robots (export CSV for all)</td></tr>` : '';
     $('metrics').innerHTML = `<thead><tr>${head.map((h) => `<th>${h}</th>`).join('')}</tr></thead><tbody>${rows.join('')}${more}</tbody>`;
+    for (const sw of $('metrics').querySelectorAll('.swatch[data-robot]')) sw.style.background = avi.robot_color(Number(sw.dataset.robot));
   }
 
   return { updateParams, updateSelection, updateMetrics };

@@ -40,21 +40,37 @@ export function startServer() {
   });
 }
 
-/** Launches Debian's Chromium headless. */
-export function launch() {
+/** Launches Debian's Chromium headless; `extraArgs` are added to its command line. */
+export function launch(extraArgs = []) {
   return chromium.launch({
     executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+      '--disable-background-networking', '--disable-component-update', '--disable-sync', ...extraArgs],
   });
 }
 
-/** Opens `url` in a page of `context`, recording console errors and page errors; waits for the app. */
+// Before any script of the page: every Content-Security-Policy violation is
+// kept in window.__csp and logged as a console error, so that every test's
+// check of console errors also checks that the page runs under its CSP.
+function watchCsp() {
+  window.__csp = [];
+  document.addEventListener('securitypolicyviolation', (e) => {
+    const v = { directive: e.effectiveDirective || e.violatedDirective, blocked: e.blockedURI, sample: e.sample, source: e.sourceFile, line: e.lineNumber };
+    window.__csp.push(v);
+    console.error(`CSP violation: ${v.directive} blocked ${v.blocked || 'inline'} ${v.sample ? `"${v.sample}" ` : ''}at ${v.source}:${v.line}`);
+  });
+}
+
+/**
+ * Opens `url` in a page of `context`, recording console errors and page
+ * errors (CSP violations among them); waits for the app.
+ */
 export async function open(context, url) {
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
+  await page.addInitScript(watchCsp);
   await page.goto(url);
   await page.waitForFunction(() => window.__avi && window.__avi.ready, null, { timeout: 20000 });
   return { page, errors };
@@ -72,8 +88,9 @@ export async function shot(page, name) {
  * Registers a server and a browser for the calling test file (started before
  * its tests, closed after). Returns `{ server, browser, fresh }`, whose fields
  * are filled in once the tests start; `fresh()` opens a new 1400x860 context.
+ * `args` are extra Chromium switches.
  */
-export function useBrowser(before, after) {
+export function useBrowser(before, after, { args = [] } = {}) {
   const env = {
     server: null,
     browser: null,
@@ -81,7 +98,7 @@ export function useBrowser(before, after) {
   };
   before(async () => {
     env.server = await startServer();
-    env.browser = await launch();
+    env.browser = await launch(args);
   });
   after(async () => {
     await env.browser?.close();
