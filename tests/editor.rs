@@ -328,3 +328,15 @@ fn beyond_the_paper_switches_off_and_back_as_one_undoable_edit() {
     assert!(ed.undo());
     assert_eq!(ed.scenario().file.params.beyond_paper(), Some(true));
 }
+
+#[test]
+fn regression_a_huge_heading_is_refused_not_wrapped() {
+    let mut ed = Editor::new(avi_playground::formats::presets::load("paper-sim1").unwrap());
+    let before = ed.scenario().clone();
+    for bad in [1e308, f64::NAN, -1001.0] {
+        assert!(ed.set_robot_heading(0, bad).unwrap_err().contains("heading"), "{bad}");
+    }
+    assert_eq!(ed.scenario(), &before);
+    ed.set_robot_heading(0, 7.0).unwrap();
+    assert!((ed.scenario().file.robots[0].start[2] - (7.0 - 2.0 * std::f64::consts::PI)).abs() < 1e-3);
+}

@@ -259,6 +259,10 @@ impl Editor {
     /// Sets robot `i`'s start heading, rad.
     pub fn set_robot_heading(&mut self, i: usize, theta: f64) -> Result<(), String> {
         let i = self.robot_index(i)?;
+        // The scenario file's limit: a huge angle has lost its fraction of a turn.
+        if !(theta.is_finite() && theta.abs() <= 1000.0) {
+            return Err(format!("robots[{i}].start: heading {theta} must be a finite angle of at most 1000 rad"));
+        }
         self.edit(|s| {
             s.file.robots[i].start[2] = snap(crate::sim::geometry::wrap_angle(theta));
             Ok(())
