@@ -46,11 +46,12 @@ pub struct Plan {
     pub cost: f64,
 }
 
+/// An open-list entry: f = g + h, g, and the cell's index.
 #[derive(Clone, Copy, PartialEq)]
-struct Node {
-    f: f64,
-    g: f64,
-    idx: u32,
+pub(crate) struct Node {
+    pub(crate) f: f64,
+    pub(crate) g: f64,
+    pub(crate) idx: u32,
 }
 impl Eq for Node {}
 impl Ord for Node {
@@ -72,34 +73,24 @@ pub fn octile(dx: i64, dy: i64) -> f64 {
     (hi - lo) as f64 + lo as f64 * SQRT2
 }
 
-/// A reusable A* search: its buffers survive between queries on grids of the
-/// same size, so repeated planning allocates nothing.
+/// The buffers of a best-first grid search (A* and Jump Point Search): cost
+/// so far, parent and two generation stamps per cell, and the open list. They
+/// survive between queries on grids of the same size; a new generation
+/// clears them in O(1).
 #[derive(Default)]
-pub struct AStar {
-    g: Vec<f64>,
-    parent: Vec<u32>,
-    stamp: Vec<u32>,
-    closed: Vec<u32>,
+pub(crate) struct SearchBuffers {
+    pub(crate) g: Vec<f64>,
+    pub(crate) parent: Vec<u32>,
+    pub(crate) stamp: Vec<u32>,
+    pub(crate) closed: Vec<u32>,
+    pub(crate) heap: BinaryHeap<Node>,
     generation: u32,
-    heap: BinaryHeap<Node>,
 }
 
-impl AStar {
-    /// An empty search.
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    /// Plans from `start` to `goal` (cells) on `grid`.
-    ///
-    /// ```
-    /// use avi_playground::sim::{astar::AStar, grid::Grid};
-    /// use glam::DVec2;
-    /// let g = Grid::from_rows(&["...", ".#.", "..."], 1.0, DVec2::ZERO).unwrap();
-    /// let plan = AStar::new().plan(&g, (0, 0), (2, 2)).unwrap();
-    /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
-    /// ```
-    pub fn plan(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
+impl SearchBuffers {
+    /// Checks the ends of a query on `grid`, then readies the buffers for it
+    /// with `start` open at cost 0; returns the query's generation.
+    pub(crate) fn begin(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<u32, PlanError> {
         if !grid.contains_cell(start.0, start.1) {
             return Err(PlanError::StartOffMap);
         }
@@ -128,24 +119,67 @@ impl AStar {
             self.generation = 1;
         }
         let gen = self.generation;
+        let s = start.1 as usize * w + start.0 as usize;
+        self.heap.clear();
+        self.g[s] = 0.0;
+        self.stamp[s] = gen;
+        self.parent[s] = s as u32;
+        self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
+        Ok(gen)
+    }
+
+    /// Offers cell `j` at cost `g` from `parent` (with heuristic `h`): kept
+    /// when it is new this generation or cheaper than before.
+    #[inline]
+    pub(crate) fn relax(&mut self, gen: u32, j: usize, g: f64, h: f64, parent: u32) {
+        if self.stamp[j] != gen || g < self.g[j] {
+            self.stamp[j] = gen;
+            self.g[j] = g;
+            self.parent[j] = parent;
+            self.heap.push(Node { f: g + h, g, idx: j as u32 });
+        }
+    }
+}
+
+/// A reusable A* search: its buffers survive between queries on grids of the
+/// same size, so repeated planning allocates nothing.
+#[derive(Default)]
+pub struct AStar {
+    b: SearchBuffers,
+}
+
+impl AStar {
+    /// An empty search.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Plans from `start` to `goal` (cells) on `grid`.
+    ///
+    /// ```
+    /// use avi_playground::sim::{astar::AStar, grid::Grid};
+    /// use glam::DVec2;
+    /// let g = Grid::from_rows(&["...", ".#.", "..."], 1.0, DVec2::ZERO).unwrap();
+    /// let plan = AStar::new().plan(&g, (0, 0), (2, 2)).unwrap();
+    /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
+    /// ```
+    pub fn plan(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
+        let gen = self.b.begin(grid, start, goal)?;
+        let w = grid.width();
+        let n = w * grid.height();
         let cells = grid.cells();
         let free = |x: i64, y: i64| {
             x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < n / w && !cells[y as usize * w + x as usize]
         };
         let s = start.1 as usize * w + start.0 as usize;
         let t = goal.1 as usize * w + goal.0 as usize;
-        self.heap.clear();
-        self.g[s] = 0.0;
-        self.stamp[s] = gen;
-        self.parent[s] = s as u32;
-        self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
         const STEPS: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
-        while let Some(Node { g, idx, .. }) = self.heap.pop() {
+        while let Some(Node { g, idx, .. }) = self.b.heap.pop() {
             let i = idx as usize;
-            if self.closed[i] == gen {
+            if self.b.closed[i] == gen {
                 continue;
             }
-            self.closed[i] = gen;
+            self.b.closed[i] = gen;
             if i == t {
                 return Ok(Plan { cells: self.walk_back(s, t, w), cost: g });
             }
@@ -165,16 +199,10 @@ impl AStar {
                     1.0
                 };
                 let j = ny as usize * w + nx as usize;
-                if self.closed[j] == gen {
+                if self.b.closed[j] == gen {
                     continue;
                 }
-                let ng = g + step;
-                if self.stamp[j] != gen || ng < self.g[j] {
-                    self.stamp[j] = gen;
-                    self.g[j] = ng;
-                    self.parent[j] = idx;
-                    self.heap.push(Node { f: ng + octile(goal.0 - nx, goal.1 - ny), g: ng, idx: j as u32 });
-                }
+                self.b.relax(gen, j, g + step, octile(goal.0 - nx, goal.1 - ny), idx);
             }
         }
         Err(PlanError::NoPath)
@@ -188,7 +216,7 @@ impl AStar {
             if i == s {
                 break;
             }
-            i = self.parent[i] as usize;
+            i = self.b.parent[i] as usize;
         }
         out.reverse();
         out

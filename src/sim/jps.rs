@@ -15,29 +15,8 @@
 //! without it). A straight jump stops at a cell with a forced neighbour; a
 //! diagonal jump stops where a straight jump from it would stop.
 
-use crate::sim::astar::{octile, Plan, PlanError};
+use crate::sim::astar::{octile, Node, Plan, PlanError, SearchBuffers};
 use crate::sim::grid::Grid;
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
-#[derive(Clone, Copy, PartialEq)]
-struct Node {
-    f: f64,
-    g: f64,
-    idx: u32,
-}
-impl Eq for Node {}
-impl Ord for Node {
-    fn cmp(&self, o: &Self) -> Ordering {
-        // Min-heap on f; among equal f, deeper nodes (larger g) first.
-        o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g))
-    }
-}
-impl PartialOrd for Node {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
 
 /// The grid as the search reads it: free cells, off the map counts blocked.
 struct Cells<'a> {
@@ -90,12 +69,7 @@ impl Cells<'_> {
 /// grids of the same size.
 #[derive(Default)]
 pub struct Jps {
-    g: Vec<f64>,
-    parent: Vec<u32>,
-    stamp: Vec<u32>,
-    closed: Vec<u32>,
-    generation: u32,
-    heap: BinaryHeap<Node>,
+    b: SearchBuffers,
 }
 
 impl Jps {
@@ -116,50 +90,19 @@ impl Jps {
     /// assert_eq!(plan.cells.len(), 5);
     /// ```
     pub fn plan(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
-        if !grid.contains_cell(start.0, start.1) {
-            return Err(PlanError::StartOffMap);
-        }
-        if !grid.contains_cell(goal.0, goal.1) {
-            return Err(PlanError::GoalOffMap);
-        }
-        if grid.blocked(start.0, start.1) {
-            return Err(PlanError::StartBlocked);
-        }
-        if grid.blocked(goal.0, goal.1) {
-            return Err(PlanError::GoalBlocked);
-        }
+        let gen = self.b.begin(grid, start, goal)?;
         let (w, h) = (grid.width(), grid.height());
-        let n = w * h;
-        if self.stamp.len() != n {
-            self.g = vec![0.0; n];
-            self.parent = vec![0; n];
-            self.stamp = vec![0; n];
-            self.closed = vec![0; n];
-            self.generation = 0;
-        }
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.closed.iter_mut().for_each(|s| *s = 0);
-            self.generation = 1;
-        }
-        let gen = self.generation;
         let c = Cells { cells: grid.cells(), w: w as i64, h: h as i64 };
         let at = |x: i64, y: i64| (y * w as i64 + x) as usize;
         let (s, t) = (at(start.0, start.1), at(goal.0, goal.1));
-        self.heap.clear();
-        self.g[s] = 0.0;
-        self.stamp[s] = gen;
-        self.parent[s] = s as u32;
-        self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
         const ALL: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
         let mut dirs = [(0i64, 0i64); 8];
-        while let Some(Node { g, idx, .. }) = self.heap.pop() {
+        while let Some(Node { g, idx, .. }) = self.b.heap.pop() {
             let i = idx as usize;
-            if self.closed[i] == gen {
+            if self.b.closed[i] == gen {
                 continue;
             }
-            self.closed[i] = gen;
+            self.b.closed[i] = gen;
             if i == t {
                 return Ok(Plan { cells: self.walk_back(s, t, w), cost: g });
             }
@@ -168,7 +111,7 @@ impl Jps {
                 dirs = ALL;
                 8
             } else {
-                let p = self.parent[i] as usize;
+                let p = self.b.parent[i] as usize;
                 let (dx, dy) = (((i % w) as i64 - (p % w) as i64).signum(), ((i / w) as i64 - (p / w) as i64).signum());
                 if dx != 0 && dy != 0 {
                     dirs[..3].copy_from_slice(&[(dx, 0), (0, dy), (dx, dy)]);
@@ -190,16 +133,10 @@ impl Jps {
             for &(dx, dy) in &dirs[..count] {
                 let Some((jx, jy)) = c.jump(x, y, dx, dy, goal) else { continue };
                 let j = at(jx, jy);
-                if self.closed[j] == gen {
+                if self.b.closed[j] == gen {
                     continue;
                 }
-                let ng = g + octile(jx - x, jy - y);
-                if self.stamp[j] != gen || ng < self.g[j] {
-                    self.stamp[j] = gen;
-                    self.g[j] = ng;
-                    self.parent[j] = idx;
-                    self.heap.push(Node { f: ng + octile(goal.0 - jx, goal.1 - jy), g: ng, idx: j as u32 });
-                }
+                self.b.relax(gen, j, g + octile(jx - x, jy - y), octile(goal.0 - jx, goal.1 - jy), idx);
             }
         }
         Err(PlanError::NoPath)
@@ -212,7 +149,7 @@ impl Jps {
         let mut out = vec![cell(t)];
         let mut i = t;
         while i != s {
-            let p = self.parent[i] as usize;
+            let p = self.b.parent[i] as usize;
             let ((x, y), (px, py)) = (cell(i), cell(p));
             let (dx, dy) = ((px - x).signum(), (py - y).signum());
             let (mut cx, mut cy) = (x, y);
