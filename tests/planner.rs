@@ -72,44 +72,6 @@ fn paths_are_connected_and_avoid_walls() {
     }
 }
 
-/// Plain Dijkstra with the same moves, the reference for optimality.
-fn dijkstra(grid: &Grid, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
-    let (w, h) = (grid.width() as i64, grid.height() as i64);
-    let mut dist = vec![f64::INFINITY; (w * h) as usize];
-    let mut done = vec![false; (w * h) as usize];
-    dist[(s.1 * w + s.0) as usize] = 0.0;
-    loop {
-        let mut best = None;
-        for i in 0..dist.len() {
-            if !done[i] && dist[i].is_finite() && best.is_none_or(|b: usize| dist[i] < dist[b]) {
-                best = Some(i);
-            }
-        }
-        let i = best?;
-        done[i] = true;
-        let (x, y) = (i as i64 % w, i as i64 / w);
-        if (x, y) == t {
-            return Some(dist[i]);
-        }
-        for dx in -1..=1i64 {
-            for dy in -1..=1i64 {
-                let (nx, ny) = (x + dx, y + dy);
-                if (dx, dy) == (0, 0) || grid.blocked(nx, ny) {
-                    continue;
-                }
-                if dx != 0 && dy != 0 && (grid.blocked(x + dx, y) || grid.blocked(x, y + dy)) {
-                    continue;
-                }
-                let c = dist[i] + if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
-                let j = (ny * w + nx) as usize;
-                if c < dist[j] {
-                    dist[j] = c;
-                }
-            }
-        }
-    }
-}
-
 #[test]
 fn optimal_on_random_grids() {
     let mut rng = Rng::new(3);
@@ -126,7 +88,7 @@ fn optimal_on_random_grids() {
         grid.set(s.0, s.1, false);
         grid.set(t.0, t.1, false);
         let got = a.plan(&grid, s, t).ok().map(|p| p.cost);
-        let want = dijkstra(&grid, s, t);
+        let want = common::dijkstra(&grid, s, t);
         match (got, want) {
             (Some(x), Some(y)) => assert!((x - y).abs() < 1e-9, "case {case}: {x} vs {y}"),
             (None, None) => {}
