@@ -11,31 +11,13 @@ import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { startServer, launch, open, ROOT } from '../tests/web/harness.mjs';
+import { crowd } from '../tests/web/scenes.mjs';
 
 const argAvi = process.argv.indexOf('--avi');
 const aviBin = [argAvi > 0 ? process.argv[argAvi + 1] : null, process.env.AVI_BIN, path.join(ROOT, 'target/release/avi')]
   .find((p) => p && fs.existsSync(p));
 
-// A 20 m x 20 m room (400 x 400 cells), robots on a grid, each going to the mirror point across the room.
-function scene(n) {
-  const cells = 400, res = 0.05, side = cells * res;
-  const rows = [];
-  for (let r = 0; r < cells; r++) rows.push(r === 0 || r === cells - 1 ? '#'.repeat(cells) : `#${'.'.repeat(cells - 2)}#`);
-  const cols = Math.ceil(Math.sqrt(n));
-  const gap = (side - 2) / cols;
-  const robots = [];
-  for (let i = 0; i < n; i++) {
-    const x = 1 + gap * (i % cols) + gap / 2, y = 1 + gap * Math.floor(i / cols) + gap / 2;
-    const gx = side - x, gy = side - y;
-    robots.push({ start: [x, y, Math.atan2(gy - y, gx - x)], goal: [gx, gy], controller: 'adaptive' });
-  }
-  return {
-    version: 1, name: `bench-${n}`, description: `${n} robots crossing a 20 m room`,
-    map: { resolution: res, origin: [0, 0], rows },
-    dynamic_obstacles: [{ radius: 0.25, speed: 0.2, mode: 'ping_pong', waypoints: [[2, 10], [18, 10]] }],
-    robots, sim: { dt: 0.02, duration_s: 600, seed: 1 },
-  };
-}
+const scene = (n) => crowd(n, `bench-${n}`);
 
 function nativeStepMs(file, steps) {
   const t = (d) => {

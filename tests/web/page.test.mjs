@@ -1,6 +1,7 @@
 // The page in real headless Chromium: loading, running a preset to its goal,
 // editing the map, switching controller, the panic display.
 import { test, before, after } from 'node:test';
+import { crowd as crowdScene } from './scenes.mjs';
 import assert from 'node:assert/strict';
 import { useBrowser, open, shot, worldToPage, drag } from './harness.mjs';
 
@@ -251,24 +252,8 @@ test('the map raster is rebuilt on a paint, not on a goal drag', async () => {
   await ctx.close();
 });
 
-// A 20 m room with `n` robots on a grid, each crossing to the mirror point.
 function crowd(n) {
-  const cells = 400, res = 0.05, side = cells * res;
-  const rows = [];
-  for (let r = 0; r < cells; r++) rows.push(r === 0 || r === cells - 1 ? '#'.repeat(cells) : `#${'.'.repeat(cells - 2)}#`);
-  const cols = Math.ceil(Math.sqrt(n));
-  const gap = (side - 2) / cols;
-  const robots = [];
-  for (let i = 0; i < n; i++) {
-    const x = 1 + gap * (i % cols) + gap / 2, y = 1 + gap * Math.floor(i / cols) + gap / 2;
-    robots.push({ start: [x, y, Math.atan2(side / 2 - y, side / 2 - x)], goal: [side - x, side - y] });
-  }
-  return JSON.stringify({
-    version: 1, name: `crowd-${n}`, description: `${n} robots crossing a 20 m room`,
-    map: { resolution: res, origin: [0, 0], rows },
-    dynamic_obstacles: [{ radius: 0.25, speed: 0.2, mode: 'ping_pong', waypoints: [[2, 10], [18, 10]] }],
-    robots, sim: { dt: 0.02, duration_s: 600, seed: 1 },
-  });
+  return JSON.stringify(crowdScene(n));
 }
 
 test('a thousand robots draw in a few dozen fills and strokes', async () => {

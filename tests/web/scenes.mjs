@@ -135,3 +135,26 @@ export function generatedScene(k, { robots: nRobots, duration = 100 } = {}) {
     sim: { dt: [0.02, 0.01, 0.04][k % 5 === 4 ? 1 : k % 7 === 6 ? 2 : 0], duration_s: duration, seed: r.int(1, 2 ** 31) * 4096 + k },
   };
 }
+
+/** A 20 m room (400 x 400 cells) with `n` robots on a grid, each crossing to
+ * the mirror point across the room, and one person walking to and fro: the
+ * crowd of the page tests and of scripts/bench-web.mjs. */
+export function crowd(n, name = `crowd-${n}`) {
+  const cells = 400, res = 0.05, side = cells * res;
+  const rows = [];
+  for (let r = 0; r < cells; r++) rows.push(r === 0 || r === cells - 1 ? '#'.repeat(cells) : `#${'.'.repeat(cells - 2)}#`);
+  const cols = Math.ceil(Math.sqrt(n));
+  const gap = (side - 2) / cols;
+  const robots = [];
+  for (let i = 0; i < n; i++) {
+    const x = 1 + gap * (i % cols) + gap / 2, y = 1 + gap * Math.floor(i / cols) + gap / 2;
+    const gx = side - x, gy = side - y;
+    robots.push({ start: [x, y, Math.atan2(gy - y, gx - x)], goal: [gx, gy], controller: 'adaptive' });
+  }
+  return {
+    version: 1, name, description: `${n} robots crossing a 20 m room`,
+    map: { resolution: res, origin: [0, 0], rows },
+    dynamic_obstacles: [{ radius: 0.25, speed: 0.2, mode: 'ping_pong', waypoints: [[2, 10], [18, 10]] }],
+    robots, sim: { dt: 0.02, duration_s: 600, seed: 1 },
+  };
+}
