@@ -67,6 +67,15 @@ const GROUP_TITLES = {
 };
 
 export function createPanels(S, avi, api) {
+  // A validated number field for one PARAM_TABLE row.
+  const paramField = (container, p) => numberField(container, {
+    id: `param-${p.name}`,
+    label: p.label,
+    title: `${p.name}: ${p.min_exclusive ? '>' : '≥'} ${p.min}, ≤ ${p.max}`,
+    value: S.pg.param(p.name),
+    check: (v) => S.pg.check_param(p.name, v),
+    apply: (v) => api.act(() => S.pg.set_param(p.name, v)),
+  });
   const table = avi.param_table();
   const fields = new Map();
   const box = $('params');
@@ -87,15 +96,7 @@ export function createPanels(S, avi, api) {
     box.append(sep);
     for (const p of members) {
       const name = p.name;
-      const range = `${p.min_exclusive ? '>' : '≥'} ${p.min}, ≤ ${p.max}`;
-      fields.set(name, numberField(box, {
-        id: `param-${name}`,
-        label: p.label,
-        title: `${name}: ${range}`,
-        value: S.pg.param(name),
-        check: (v) => S.pg.check_param(name, v),
-        apply: (v) => api.act(() => S.pg.set_param(name, v)),
-      }));
+      fields.set(name, paramField(box, p));
     }
   }
 
@@ -142,15 +143,7 @@ export function createPanels(S, avi, api) {
     const rows = [];
     for (const p of members) {
       const name = p.name;
-      const range = `${p.min_exclusive ? '>' : '≥'} ${p.min}, ≤ ${p.max}`;
-      const f = numberField(grid, {
-        id: `param-${name}`,
-        label: p.label,
-        title: `${name}: ${range}`,
-        value: S.pg.param(name),
-        check: (v) => S.pg.check_param(name, v),
-        apply: (v) => api.act(() => S.pg.set_param(name, v)),
-      });
+      const f = paramField(grid, p);
       fields.set(name, f);
       const note = document.createElement('div');
       note.className = 'note';

@@ -128,6 +128,19 @@ impl SearchBuffers {
         Ok(gen)
     }
 
+    /// The next cell to expand, closed as it is taken: (cost so far, index),
+    /// skipping cells already closed this generation.
+    #[inline]
+    pub(crate) fn pop(&mut self, gen: u32) -> Option<(f64, u32)> {
+        while let Some(Node { g, idx, .. }) = self.heap.pop() {
+            if self.closed[idx as usize] != gen {
+                self.closed[idx as usize] = gen;
+                return Some((g, idx));
+            }
+        }
+        None
+    }
+
     /// Offers cell `j` at cost `g` from `parent` (with heuristic `h`): kept
     /// when it is new this generation or cheaper than before.
     #[inline]
@@ -174,12 +187,8 @@ impl AStar {
         let s = start.1 as usize * w + start.0 as usize;
         let t = goal.1 as usize * w + goal.0 as usize;
         const STEPS: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
-        while let Some(Node { g, idx, .. }) = self.b.heap.pop() {
+        while let Some((g, idx)) = self.b.pop(gen) {
             let i = idx as usize;
-            if self.b.closed[i] == gen {
-                continue;
-            }
-            self.b.closed[i] = gen;
             if i == t {
                 return Ok(Plan { cells: self.walk_back(s, t, w), cost: g });
             }

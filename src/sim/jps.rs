@@ -15,7 +15,7 @@
 //! without it). A straight jump stops at a cell with a forced neighbour; a
 //! diagonal jump stops where a straight jump from it would stop.
 
-use crate::sim::astar::{octile, Node, Plan, PlanError, SearchBuffers};
+use crate::sim::astar::{octile, Plan, PlanError, SearchBuffers};
 use crate::sim::grid::Grid;
 
 /// The grid as the search reads it: free cells, off the map counts blocked.
@@ -97,12 +97,8 @@ impl Jps {
         let (s, t) = (at(start.0, start.1), at(goal.0, goal.1));
         const ALL: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
         let mut dirs = [(0i64, 0i64); 8];
-        while let Some(Node { g, idx, .. }) = self.b.heap.pop() {
+        while let Some((g, idx)) = self.b.pop(gen) {
             let i = idx as usize;
-            if self.b.closed[i] == gen {
-                continue;
-            }
-            self.b.closed[i] = gen;
             if i == t {
                 return Ok(Plan { cells: self.walk_back(s, t, w), cost: g });
             }
