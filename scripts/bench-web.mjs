@@ -35,7 +35,8 @@ const browser = await launch();
 const ctx = await browser.newContext({ viewport: { width: 1400, height: 860 } });
 const { page, errors } = await open(ctx, server.url);
 const results = [];
-for (const n of [10, 100, 500]) {
+const sizes = (process.env.AVI_BENCH_SIZES || '10,100,500,1000,2000').split(',').map(Number);
+for (const n of sizes) {
   const json = JSON.stringify(scene(n));
   await page.evaluate((t) => { window.__avi.loadJson(t); window.__avi.setSpeed(1); window.__avi.play(); }, json);
   await page.waitForTimeout(500);
@@ -44,7 +45,7 @@ for (const n of [10, 100, 500]) {
   await page.waitForTimeout(secs * 1000);
   const f = await page.evaluate(() => ({ ...window.__avi.frameStats }));
   // The same k steps from the start, best of 5, in the page and natively.
-  const steps = n >= 500 ? 200 : n >= 100 ? 1000 : 4000;
+  const steps = n >= 1000 ? 50 : n >= 500 ? 200 : n >= 100 ? 1000 : 4000;
   const wasm = await page.evaluate((k) => {
     const pg = window.__avi.pg;
     window.__avi.pause();
@@ -63,7 +64,8 @@ for (const n of [10, 100, 500]) {
     fs.writeFileSync(file, json);
     native = nativeStepMs(file, steps);
   }
-  results.push({ n, fps: f.n / secs, frameMs: f.work / f.n, frameMax: f.max, wasm, native });
+  results.push({ n, fps: f.n / secs, frameMs: f.work / f.n, frameMax: f.max, stepMs: f.stepMs / f.n, renderMs: f.renderMs / f.n, wasm, native });
+  console.error(JSON.stringify(results.at(-1)));
 }
 await browser.close();
 await server.close();

@@ -291,7 +291,7 @@ function readoutsDue() {
   $('clock').textContent = `t = ${S.pg.time().toFixed(2)} s / ${S.pg.duration()} s`;
   plotsDue = metricsDue = true;
 }
-const frameStats = { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 };
+const frameStats = { n: 0, work: 0, max: 0, steps: 0, stepMs: 0, renderMs: 0 };
 
 function frame(now) {
   if (S.dead) return;
@@ -322,7 +322,10 @@ function frame(now) {
       }
     }
     // The handle redraws only when something it shows changed (an idle page costs no CPU).
-    if (pg.render(false)) readoutsDue();
+    const r0 = performance.now();
+    const drew = pg.render(false);
+    frameStats.renderMs += performance.now() - r0;
+    if (drew) readoutsDue();
     if (plotsDue && now - lastPlots > 100) { plots.draw(); lastPlots = now; plotsDue = false; }
     if (metricsDue && now - lastMetrics > 500) { panels.updateMetrics(); lastMetrics = now; metricsDue = false; }
   } catch (e) {
@@ -504,7 +507,7 @@ async function boot() {
     openFiles: (f) => files.openFiles(f),
     loadJson: (t) => { S.pg.load_json(t); afterLoad(); },
     frameStats,
-    resetFrameStats: () => Object.assign(frameStats, { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 }),
+    resetFrameStats: () => Object.assign(frameStats, { n: 0, work: 0, max: 0, steps: 0, stepMs: 0, renderMs: 0 }),
     redraw: () => S.pg.render(true),
     toScreen: (x, y) => S.pg.to_screen(x, y),
     reset: () => resetRun(),

@@ -5,7 +5,7 @@
 //! costs a few fills. The layers, colours and legend are those of the page.
 
 use super::convert::{err, Tool};
-use super::view::{self, detailed, heading_handle, start_handles_shown, Camera, Trails, Ui};
+use super::view::{self, corners, detailed, heading_handle, start_handles_shown, Camera, Trails, Ui};
 use crate::sim::lidar::scan_angles;
 use crate::sim::obstacles::MotionMode;
 use crate::sim::world::{Robot, World};
@@ -313,8 +313,12 @@ impl Renderer {
             return 0;
         }
         let radius = stall_ring_radius(world.params.robot.footprint_radius * cam.scale, world.time());
+        // Level of detail: a big crowd's rings are one hairline each (thick strokes cost
+        // most of a software-rendered frame).
+        let passes: &[(&str, f64)] =
+            if view::thin_lines(world.robots.len()) { &[(STALL, 1.0)] } else { &[(STALL_EDGE, 4.5), (STALL, 2.5)] };
         let mut n = 0;
-        for (color, width) in [(STALL_EDGE, 4.5), (STALL, 2.5)] {
+        for &(color, width) in passes {
             ctx.begin_path();
             n = 0;
             for r in stalled() {
@@ -413,15 +417,19 @@ impl Renderer {
         let skip = ui.selected_robot();
         let others = |i: usize| skip != Some(i);
         let body = (world.params.robot.footprint_radius * cam.scale).max(3.0);
+        // Level of detail: hairlines for a big crowd.
+        let w = |width: f64| if view::thin_lines(n) { 1.0 } else { width };
+        // Level of detail: above `PATHS_UP_TO` robots, only the selected robot's path.
+        let paths = n <= view::PATHS_UP_TO;
         for (c, &col) in PALETTE.iter().enumerate() {
             ctx.begin_path();
             for (i, r) in of_color(robots, c) {
-                if let (true, Some(p)) = (others(i), r.path.as_ref()) {
-                    polyline(ctx, cam, p.points().iter().copied(), false);
+                if let (true, true, Some(p)) = (paths, others(i), r.path.as_ref()) {
+                    polyline(ctx, cam, corners(p.points()), false);
                 }
             }
             ctx.set_global_alpha(0.4);
-            stroke(ctx, col, 1.3);
+            stroke(ctx, col, w(1.3));
             ctx.begin_path();
             for (i, _) in of_color(robots, c) {
                 if others(i) {
@@ -429,7 +437,7 @@ impl Renderer {
                 }
             }
             ctx.set_global_alpha(0.35);
-            stroke(ctx, col, 1.3);
+            stroke(ctx, col, w(1.3));
             ctx.set_global_alpha(1.0);
             ctx.begin_path();
             for (i, r) in of_color(robots, c) {
@@ -437,7 +445,7 @@ impl Renderer {
                     circle(ctx, cam.to_screen(r.goal), 4.0);
                 }
             }
-            stroke(ctx, col, 1.5);
+            stroke(ctx, col, w(1.5));
         }
         if n <= view::RAYS_UP_TO {
             self.draw_rays(world, cam, &others, (0.7, 1.1), false);
@@ -460,14 +468,14 @@ impl Renderer {
                 ctx.line_to(s.x + libm::cos(r.pose.theta) * hl, s.y - libm::sin(r.pose.theta) * hl);
             }
         }
-        stroke(ctx, INK, 1.3);
+        stroke(ctx, INK, w(1.3));
         ctx.begin_path();
         for (i, r) in robots.iter().enumerate() {
             if others(i) && r.held {
                 circle(ctx, cam.to_screen(r.pose.position), body);
             }
         }
-        stroke(ctx, HELD, 1.3);
+        stroke(ctx, HELD, w(1.3));
     }
 
     /// The robots drawn in full: all of them up to [`view::CROWD`], else the selected one.
@@ -487,7 +495,7 @@ impl Renderer {
                 let mut any = false;
                 for (i, r) in of_color(robots, c) {
                     if let (true, true, Some(path)) = (show(i), (sel == Some(i)) == selected, r.path.as_ref()) {
-                        polyline(ctx, cam, path.points().iter().copied(), false);
+                        polyline(ctx, cam, corners(path.points()), false);
                         any = true;
                     }
                 }

@@ -28,6 +28,16 @@ pub const DYNAMIC_PICK_MIN_PX: f64 = 8.0;
 pub const CROWD: usize = 12;
 /// Up to this many robots every robot's rays are drawn.
 pub const RAYS_UP_TO: usize = 60;
+/// Up to this many robots every robot's path is drawn; above, the selected robot's only.
+pub const PATHS_UP_TO: usize = 250;
+/// Above this many robots the crowd's lines (trails, goals, headings, stall rings) are hairlines.
+pub const THIN_LINES_ABOVE: usize = 250;
+/// True when a crowd of `n` robots is drawn with hairlines (level of detail).
+pub fn thin_lines(n: usize) -> bool {
+    n > THIN_LINES_ABOVE
+}
+/// Above this many robots the trails keep a point every [`CROWD_TRAIL_STEP_M`].
+pub const FINE_TRAILS_UP_TO: usize = 250;
 /// Room kept free for the legend under the map when fitting, CSS px.
 const LEGEND_PX: f64 = 46.0;
 /// Margin round the map when fitting, CSS px.
@@ -166,6 +176,22 @@ pub fn detailed(n: usize, i: usize, ui: &Ui) -> bool {
     n <= CROWD || ui.selected_robot() == Some(i)
 }
 
+/// The points of a polyline where it turns, with its ends: the same line
+/// drawn with fewer points (a planned path runs through every cell centre,
+/// mostly in straight runs).
+pub fn corners(points: &[DVec2]) -> impl Iterator<Item = DVec2> + '_ {
+    let n = points.len();
+    points.iter().enumerate().filter_map(move |(k, &p)| {
+        if k == 0 || k + 1 == n {
+            return Some(p);
+        }
+        let (a, b) = (p - points[k - 1], points[k + 1] - p);
+        // Collinear and onward (to rounding): the point adds nothing to the line.
+        let straight = a.perp_dot(b).abs() <= 1e-9 * a.length() * b.length() && a.dot(b) > 0.0;
+        (!straight).then_some(p)
+    })
+}
+
 /// True when robot `i`'s start ghost and heading handle are shown (and so can be picked).
 pub fn start_handles_shown(n: usize, i: usize, ui: &Ui) -> bool {
     ui.tool == Tool::Select && detailed(n, i, ui)
@@ -235,6 +261,8 @@ pub struct Trails {
 
 /// Points of a trail closer than this to the last one are skipped, m.
 const TRAIL_STEP_M: f64 = 0.02;
+/// The trail spacing of a crowd of more than [`FINE_TRAILS_UP_TO`] robots, m.
+pub const CROWD_TRAIL_STEP_M: f64 = 0.1;
 /// A trail longer than this many points is thinned to every other point.
 const TRAIL_MAX_POINTS: usize = 2000;
 
@@ -248,6 +276,7 @@ impl Trails {
             self.epoch = epoch;
         }
         self.steps = world.steps();
+        let spacing = if n > FINE_TRAILS_UP_TO { CROWD_TRAIL_STEP_M } else { TRAIL_STEP_M };
         for (i, r) in world.robots.iter().enumerate() {
             let total = r.telemetry.len();
             if total < self.rows[i] {
@@ -257,7 +286,7 @@ impl Trails {
             let t = &mut self.points[i];
             for row in &r.telemetry[self.rows[i]..] {
                 let p = DVec2::new(row.x, row.y);
-                if t.last().is_none_or(|q| q.distance(p) > TRAIL_STEP_M) {
+                if t.last().is_none_or(|q| q.distance(p) > spacing) {
                     t.push(p);
                 }
             }
