@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Browser benchmark (not a timed test): frame time of the page in headless
-// Chromium with 10, 100 and 500 robots, and the wasm step time against the
+// Chromium with 10 to 2000 robots (AVI_BENCH_SIZES=10,100,... picks others), and the wasm step time against the
 // native one for the same scene (native: the `avi` runner, timed from here).
 //
 // Usage: node scripts/bench-web.mjs [--avi PATH]   (after scripts/build-web.sh)
@@ -44,6 +44,20 @@ for (const n of sizes) {
   const secs = 4;
   await page.waitForTimeout(secs * 1000);
   const f = await page.evaluate(() => ({ ...window.__avi.frameStats }));
+  // Drawing alone: paused where the run got to, a forced redraw every animation frame for 2 s.
+  const drawOnly = await page.evaluate(() => new Promise((res) => {
+    const pg = window.__avi.pg;
+    window.__avi.pause();
+    let k = 0;
+    const t0 = performance.now();
+    const f = () => {
+      pg.render(true);
+      k++;
+      if (performance.now() - t0 < 2000) requestAnimationFrame(f);
+      else res(k / ((performance.now() - t0) / 1000));
+    };
+    requestAnimationFrame(f);
+  }));
   // The same k steps from the start, best of 5, in the page and natively.
   const steps = n >= 1000 ? 50 : n >= 500 ? 200 : n >= 100 ? 1000 : 4000;
   const wasm = await page.evaluate((k) => {
@@ -64,19 +78,18 @@ for (const n of sizes) {
     fs.writeFileSync(file, json);
     native = nativeStepMs(file, steps);
   }
-  results.push({ n, fps: f.n / secs, frameMs: f.work / f.n, frameMax: f.max, stepMs: f.stepMs / f.n, renderMs: f.renderMs / f.n, wasm, native });
-  console.error(JSON.stringify(results.at(-1)));
+  results.push({ n, fps: f.n / secs, drawOnly, frameMs: f.work / f.n, frameMax: f.max, stepMs: f.stepMs / f.n, renderMs: f.renderMs / f.n, wasm, native });
 }
 await browser.close();
 await server.close();
 
 const pad = (s, w) => String(s).padStart(w);
 console.log(`Headless Chromium (${'/usr/bin/chromium'}), scene: 20 m room, 400x400 cells, robots crossing to mirror goals, 1 dynamic obstacle, dt 0.02 s, 1x speed`);
-console.log(`${pad('robots', 7)} ${pad('frames/s', 9)} ${pad('frame ms', 9)} ${pad('max ms', 8)} ${pad('wasm step ms', 13)} ${pad('native step ms', 15)} ${pad('wasm/native', 12)}`);
+console.log(`${pad('robots', 7)} ${pad('frames/s', 9)} ${pad('draw-only f/s', 14)} ${pad('frame ms', 9)} ${pad('steps ms', 9)} ${pad('draw ms', 8)} ${pad('max ms', 8)} ${pad('wasm step ms', 13)} ${pad('native step ms', 15)} ${pad('wasm/native', 12)}`);
 for (const r of results) {
-  console.log(`${pad(r.n, 7)} ${pad(r.fps.toFixed(1), 9)} ${pad(r.frameMs.toFixed(2), 9)} ${pad(r.frameMax.toFixed(1), 8)} ${pad(r.wasm.toFixed(3), 13)} `
+  console.log(`${pad(r.n, 7)} ${pad(r.fps.toFixed(1), 9)} ${pad(r.drawOnly.toFixed(1), 14)} ${pad(r.frameMs.toFixed(2), 9)} ${pad(r.stepMs.toFixed(2), 9)} ${pad(r.renderMs.toFixed(2), 8)} ${pad(r.frameMax.toFixed(1), 8)} ${pad(r.wasm.toFixed(3), 13)} `
     + `${pad(r.native == null ? 'n/a' : r.native.toFixed(3), 15)} ${pad(r.native == null ? 'n/a' : (r.wasm / r.native).toFixed(2) + 'x', 12)}`);
 }
-console.log('frame ms = the page\'s own work per animation frame (steps + drawing + panels), averaged; frames/s = animation frames in 4 s.');
-console.log(aviBin ? `native = ${aviBin} run SCENE --duration D --json, timed from node: (best of 5 for D = k steps - best of 5 for 1 step) / (k - 1); wasm = best of 5 runs of pg.step(k) from the start (k = 4000, 1000, 200).` : 'native: no avi binary found (build with cargo build --release, or pass --avi PATH)');
+console.log('frame ms = the page\'s own work per animation frame (steps + drawing + panels), averaged, of which steps ms = the world\'s steps and draw ms = the render() call; frames/s = animation frames in 4 s at 1x; draw-only f/s = frames with a forced redraw and no steps, paused.');
+console.log(aviBin ? `native = ${aviBin} run SCENE --duration D --json, timed from node: (best of 5 for D = k steps - best of 5 for 1 step) / (k - 1); wasm = best of 5 runs of pg.step(k) from the start (k = 4000, 1000, 200, 50 for 10, 100, 500, 1000+ robots).` : 'native: no avi binary found (build with cargo build --release, or pass --avi PATH)');
 if (errors.length) console.log('console errors:', errors);
