@@ -63,42 +63,102 @@ pub fn goal_fade(p: &Params, to_goal: f64) -> f64 {
     }
 }
 
-/// Repulsion of Eq. (4)-(5) from every ray hit inside the security zone S,
-/// plus the optional keep-right term (beyond the paper, model.md §5.1).
-/// Hits on static obstacles count `fade` of their force ([`goal_fade`]).
+/// One ray's share of the repulsion V of Eq. (4)-(5): the radial
+/// spring-damper term along n_j and, when `keep_right_gain` is on, the
+/// keep-right term (beyond the paper, model.md §5.1). V is their sum over the
+/// rays inside their zone ([`repulsion`]); the page draws each share.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayShare {
+    /// Index of the ray in the scan.
+    pub ray: usize,
+    /// w_ray [K_e (S - d_j) - D_e ddot_j] n_j, Eq. (4)-(5).
+    pub radial: DVec2,
+    /// keep_right_gain w_ray K_e (S - d_j) max(cos a_j, 0) perp(n_j); None when the term is off.
+    pub keep_right: Option<DVec2>,
+}
+
+impl RayShare {
+    /// The ray's whole share of V.
+    pub fn total(&self) -> DVec2 {
+        match self.keep_right {
+            Some(k) => self.radial + k,
+            None => self.radial,
+        }
+    }
+}
+
+/// The share of V of every ray hit inside the security zone S (Eq. 4-5, see
+/// [`repulsion`]), in ray order; rays outside their zone have none.
 ///
 /// For hit j at distance d_j along unit ray u_j, n_j = -u_j points from the
 /// hit to the robot and ddot_j = n_j . (xdot - xdot_j) is the rate of change
 /// of d_j (negative when closing), with xdot read as v_c (§5.3) and xdot_j
-/// the velocity of what the ray hit: V = sum K_e (S - d_j) n_j - D_e ddot_j n_j.
+/// the velocity of what the ray hit: V_j = K_e (S - d_j) n_j - D_e ddot_j n_j.
 /// *Correction*: the damping opposes the closing speed (the paper's
 /// `+ D (xdot_i - xdot_j)` feeds energy in).
-pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2, fade: f64) -> DVec2 {
-    let s = p.sensing.security_zone;
+/// Hits on static obstacles count `fade` of their force ([`goal_fade`]).
+pub fn ray_shares<'a>(
+    p: &'a Params,
+    theta: f64,
+    scan: &'a Scan,
+    v_c: DVec2,
+    fade: f64,
+) -> impl Iterator<Item = RayShare> + 'a {
+    let zone = p.sensing.security_zone;
     let weight = crate::sim::lidar::ray_weight(p.sensing.scan);
-    let mut f = DVec2::ZERO;
-    for (j, (&a, &d)) in scan.angles.iter().zip(&scan.ranges).enumerate() {
+    scan.angles.iter().zip(&scan.ranges).enumerate().filter_map(move |(j, (&a, &d))| {
         // Beyond the paper (`known_wall_zone`): a known wall pushes only
         // inside its own, smaller zone; the planner already kept the path off it.
         let hit = scan.hit(j);
         let kz = p.beyond_paper.known_wall_zone;
-        let s = if kz > 0.0 && hit == Hit::Known { s.min(kz) } else { s };
+        let s = if kz > 0.0 && hit == Hit::Known { zone.min(kz) } else { zone };
         if d.is_nan() || d >= s {
-            continue;
+            return None;
         }
         let n = -DVec2::from_angle(theta + a);
         let ddot = n.dot(v_c - scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO));
         let w = if hit.is_static() { weight * fade } else { weight };
         let spring = w * p.conventional.obstacle_stiffness * (s - d);
-        f += n * (spring - w * p.conventional.obstacle_damping * ddot);
-        if p.beyond_paper.keep_right_gain > 0.0 {
-            // n turned a quarter turn left points to the robot's right when
-            // the hit is dead ahead; weight by how frontal the hit is.
+        let radial = n * (spring - w * p.conventional.obstacle_damping * ddot);
+        // n turned a quarter turn left points to the robot's right when
+        // the hit is dead ahead; weight by how frontal the hit is.
+        let keep_right = (p.beyond_paper.keep_right_gain > 0.0).then(|| {
             let frontal = libm::cos(a).max(0.0);
-            f += DVec2::new(-n.y, n.x) * (p.beyond_paper.keep_right_gain * spring * frontal);
+            DVec2::new(-n.y, n.x) * (p.beyond_paper.keep_right_gain * spring * frontal)
+        });
+        Some(RayShare { ray: j, radial, keep_right })
+    })
+}
+
+/// Repulsion of Eq. (4)-(5) from every ray hit inside the security zone S,
+/// plus the optional keep-right term (beyond the paper, model.md §5.1): the
+/// sum of the [`ray_shares`], each ray's radial term added before its
+/// keep-right term.
+pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2, fade: f64) -> DVec2 {
+    let mut f = DVec2::ZERO;
+    for share in ray_shares(p, theta, scan, v_c, fade) {
+        f += share.radial;
+        if let Some(k) = share.keep_right {
+            f += k;
         }
     }
     f
+}
+
+/// What the impedance law of one robot worked from in its last step: the
+/// attraction U of Eq. (2) and the inputs of the repulsion (heading, v_c and
+/// goal fade before the step's update), from which [`ray_shares`] gives back
+/// the step's V ray by ray. Kept for display; it changes no result.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ForceInputs {
+    /// The attraction U, N.
+    pub attraction: DVec2,
+    /// The heading the scan's rays were turned by, rad.
+    pub theta: f64,
+    /// v_c as it entered Eq. (4)-(5), m/s.
+    pub v_c: DVec2,
+    /// The goal fade of the static hits ([`goal_fade`]).
+    pub fade: f64,
 }
 
 /// Adaptive state of one robot: the reference model and the adapted K, D.
@@ -235,6 +295,55 @@ mod tests {
         assert_eq!(run(&p), 10.0, "no error, no gradient, no leak: K stays");
         p.beyond_paper.gain_leakage = 1.0;
         assert!((run(&p) - (10.0 - 0.02 * 7.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_shares_are_the_rays_inside_the_zone_and_sum_to_the_repulsion() {
+        let scan = Scan {
+            angles: vec![-1.0, -0.3, 0.0, 0.4, 1.2],
+            ranges: vec![0.3, 1.5, 0.55, f64::INFINITY, 0.8],
+            hit_velocity: vec![DVec2::ZERO, DVec2::ZERO, DVec2::new(-0.1, 0.05), DVec2::ZERO, DVec2::ZERO],
+            hits: vec![Hit::Known, Hit::Known, Hit::Robot, Hit::Nothing, Hit::Unknown],
+            ..Scan::default()
+        };
+        for keep_right in [0.0, 1.0] {
+            let mut p = Params::default();
+            p.beyond_paper.keep_right_gain = keep_right;
+            let v_c = DVec2::new(0.12, -0.03);
+            let shares: Vec<RayShare> = ray_shares(&p, 0.7, &scan, v_c, 0.6).collect();
+            // Known walls push inside the 0.5 m known-wall zone only: ray 0 (0.3 m) acts, 1 does not.
+            assert_eq!(shares.iter().map(|s| s.ray).collect::<Vec<_>>(), vec![0, 2, 4]);
+            assert_eq!(shares.iter().all(|s| s.keep_right.is_some()), keep_right > 0.0);
+            let mut sum = DVec2::ZERO;
+            for s in &shares {
+                sum += s.radial;
+                if let Some(k) = s.keep_right {
+                    sum += k;
+                }
+            }
+            let v = repulsion(&p, 0.7, &scan, v_c, 0.6);
+            assert_eq!((sum.x.to_bits(), sum.y.to_bits()), (v.x.to_bits(), v.y.to_bits()));
+            let total: DVec2 = shares.iter().map(RayShare::total).sum();
+            assert!((total - v).length() < 1e-12, "{total:?} {v:?}");
+        }
+    }
+
+    #[test]
+    fn a_world_keeps_what_gives_back_its_last_repulsion_bit_for_bit() {
+        // The paper's presets have no low-pass: the V applied is the step's sum.
+        let sc = crate::formats::presets::load("paper-sim1").unwrap();
+        let mut w = crate::sim::world::World::new(&sc);
+        let mut acted = 0;
+        for _ in 0..1500 {
+            w.step(sc.file.sim.dt);
+            let r = &w.robots[0];
+            let f = r.forces;
+            let v = repulsion(&w.params, f.theta, &r.scan, f.v_c, f.fade);
+            assert_eq!((v.x.to_bits(), v.y.to_bits()), (r.repulsion.x.to_bits(), r.repulsion.y.to_bits()));
+            acted += usize::from(v != DVec2::ZERO);
+            assert!(f.attraction.is_finite() && f.attraction != DVec2::ZERO);
+        }
+        assert!(acted > 100, "the box pushed in {acted} steps");
     }
 
     #[test]

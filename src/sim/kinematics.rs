@@ -56,7 +56,7 @@ pub fn track(p: &Params, v_c: DVec2, theta: f64, may_move: bool, last_w: f64) ->
     if speed == 0.0 {
         return saturate(p, 0.0, 0.0);
     }
-    let mut e = wrap_angle(v_c.to_angle() - theta);
+    let mut e = heading_error(v_c, theta);
     if e.abs() > p.beyond_paper.turn_commit_angle && last_w * e < 0.0 {
         // Keep turning the way we were: go round the long way.
         e -= 2.0 * std::f64::consts::PI * e.signum();
@@ -70,6 +70,11 @@ pub fn track(p: &Params, v_c: DVec2, theta: f64, may_move: bool, last_w: f64) ->
     };
     let v = if may_move { (speed * libm::cos(e)).clamp(0.0, p.robot.max_linear_speed) } else { 0.0 };
     saturate(p, v, w)
+}
+
+/// The heading error of §5.3, e = wrap(atan2(v_c.y, v_c.x) - theta), rad.
+pub fn heading_error(v_c: DVec2, theta: f64) -> f64 {
+    wrap_angle(v_c.to_angle() - theta)
 }
 
 /// Integrates the pose over `dt` (Eq. 7): x += V dt cos theta, y += V dt sin theta, theta += w dt.

@@ -10,7 +10,7 @@ pub use stall::{StallWatch, STALL_DISTANCE};
 
 use crate::formats::scenario::Scenario;
 use crate::sim::astar::{AStar, PlanError};
-use crate::sim::controller::{Adaptation, ControllerKind};
+use crate::sim::controller::{Adaptation, ControllerKind, ForceInputs};
 use crate::sim::grid::Grid;
 use crate::sim::kinematics::{DriveCommand, Pose};
 use crate::sim::lidar::{scan_angles, Scan};
@@ -39,6 +39,8 @@ pub struct Robot {
     pub v_c: DVec2,
     /// The repulsion V last applied (low-passed when `repulsion_filter_time` is on).
     pub repulsion: DVec2,
+    /// The attraction U and the inputs of V of the last step (for display).
+    pub forces: ForceInputs,
     /// Last drive command after saturation.
     pub cmd: DriveCommand,
     /// The A* path planned at the start (None when planning failed).
@@ -157,6 +159,7 @@ impl World {
                     pose: start,
                     v_c: DVec2::ZERO,
                     repulsion: DVec2::ZERO,
+                    forces: ForceInputs::default(),
                     cmd: DriveCommand::default(),
                     planned: path.clone(),
                     path,

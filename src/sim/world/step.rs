@@ -7,7 +7,7 @@
 //! the telemetry it is asked to record).
 
 use super::World;
-use crate::sim::controller::{attraction, goal_fade, repulsion, ControllerKind};
+use crate::sim::controller::{attraction, goal_fade, repulsion, ControllerKind, ForceInputs};
 use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
 use crate::sim::lidar::{range_limits, Disc, DiscSet, RayCaster, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
@@ -116,6 +116,7 @@ impl World {
             let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
             let fade = goal_fade(p, pose.position.distance(r.goal));
             let v = repulsion(p, pose.theta, &r.scan, r.v_c, fade);
+            r.forces = ForceInputs { attraction: u, theta: pose.theta, v_c: r.v_c, fade };
             // Beyond the paper (`repulsion_filter_time`): a first-order
             // low-pass smooths the jumps of a sparse scan's rays sliding on
             // and off an obstacle's edge.
