@@ -9,6 +9,7 @@ import { createPlots } from './plots.js';
 import { createPanels } from './panels.js';
 import { attachInput } from './input.js';
 import { createFiles } from './files.js';
+import { createTeach } from './teach.js';
 
 const $ = (id) => document.getElementById(id);
 const AUTOSAVE_KEY = 'avi-playground.scene.v1';
@@ -118,7 +119,7 @@ function act(fn, quiet) {
 
 // ----- scene state -----
 
-let plots, panels, files;
+let plots, panels, files, teach;
 let autosaveTimer = null;
 
 function changed(fromPreset = false) {
@@ -132,6 +133,7 @@ function changed(fromPreset = false) {
   $('map-info').textContent = `${S.info.map.width} × ${S.info.map.height} cells at ${S.info.map.resolution} m · `
     + `${(S.info.map.width * S.info.map.resolution).toFixed(2)} × ${(S.info.map.height * S.info.map.resolution).toFixed(2)} m`;
   $('scene-name').textContent = `${S.info.name}${S.info.description ? ': ' + S.info.description : ''}`;
+  teach?.sceneChanged();
   // The menu names the preset only while the scene is that preset, unedited.
   $('preset').value = fromPreset && [...$('preset').options].some((o) => o.value === S.info.name) ? S.info.name : '';
   $('undo').disabled = pg.undo_len() === 0;
@@ -190,6 +192,7 @@ function setPlaying(on) {
   S.playing = on;
   $('play').textContent = on ? '❚❚ Pause' : '▶ Play';
   $('play').classList.toggle('active', on);
+  teach?.tick();
 }
 
 function setSpeed(v) {
@@ -289,6 +292,7 @@ let plotsDue = true, metricsDue = true;
 // After a drawn frame: the clock now, the plots and metrics soon (throttled).
 function readoutsDue() {
   $('clock').textContent = `t = ${S.pg.time().toFixed(2)} s / ${S.pg.duration()} s`;
+  teach?.tick();
   plotsDue = metricsDue = true;
 }
 const frameStats = { n: 0, work: 0, max: 0, steps: 0, stepMs: 0 };
@@ -453,6 +457,7 @@ async function boot() {
   files = createFiles({ S, avi, message, guard, afterLoad });
   wire();
   S.pg.resize_view();
+  teach = createTeach({ S, avi, message, guard, files, stored, store, setPlaying, resetRun });
 
   // Link first, then the autosave, then the default preset (already open).
   const hash = location.hash.slice(1);
@@ -509,6 +514,7 @@ async function boot() {
     toScreen: (x, y) => S.pg.to_screen(x, y),
     reset: () => resetRun(),
     fit: () => S.pg.fit_view(),
+    teach,
     ready: true,
   };
   requestAnimationFrame((t) => { last = t; frame(t); });

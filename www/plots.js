@@ -30,8 +30,10 @@ export function createPlots(S, canvases) {
   }
 
   function plot(canvas, series, title) {
-    const dpr = window.devicePixelRatio || 1;
-    const cw = canvas.clientWidth || 300, ch = canvas.clientHeight || 110;
+    // S.plotScale (the presenter view's) draws text and lines larger: the plot is laid out that much smaller, scaled up.
+    const z = S.plotScale || 1;
+    const dpr = (window.devicePixelRatio || 1) * z;
+    const cw = (canvas.clientWidth || 300) / z, ch = (canvas.clientHeight || 110) / z;
     if (canvas.width !== Math.round(cw * dpr)) canvas.width = Math.round(cw * dpr);
     if (canvas.height !== Math.round(ch * dpr)) canvas.height = Math.round(ch * dpr);
     const ctx = canvas.getContext('2d');

@@ -14,6 +14,24 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("arena", include_str!("../../maps/arena.json")),
 ];
 
+/// (name, what to look for) of every preset: one line the page shows next to
+/// the preset menu and in the presenter view.
+pub const LOOK_FOR: &[(&str, &str)] = &[
+    ("paper-sim1", "The robot sees the red box 2 m out; once rays inside the 1 m security zone light up, V pushes it round the box and U pulls it back onto the path. Switch to conventional and compare the cross-track error."),
+    ("paper-sim2", "A person crosses in front of the robot: watch V swing round as the disc passes, the robot give way, and the cross-track error fall back once the person has walked away."),
+    ("paper-multi", "No supervisor: where the four paths cross round the pillar, each robot is pushed only by what its own rays see; watch the V arrows of two robots point apart as they meet."),
+    ("corridor", "Head-on in a 1.2 m corridor: with the remedies on, the robots keep right and pass; switch Beyond the paper off and both walls push them back to the middle until they stall nose to nose."),
+    ("u-trap", "The goal-attracted robot drives into the U and stops where U and V cancel, a local minimum; switch to adaptive or conventional and it follows the A* path round the wall."),
+    ("circle-swap", "All eight paths meet in the centre: watch the robots keep right and circle like a roundabout; with Beyond the paper off, the conventional robots deadlock."),
+    ("circle-swap-16", "Sixteen robots crowd the centre: the amber rings mark the stalled ones, and for the conventional controller only the stall replans untangle them."),
+    ("arena", "Goals 0.5 m from the wall put both sides of a passage inside the security zone: watch rays light up on both sides as the robots thread between the pillars."),
+];
+
+/// The line "what to look for" of preset `name`.
+pub fn look_for(name: &str) -> Option<&'static str> {
+    LOOK_FOR.iter().find(|(n, _)| *n == name).map(|(_, l)| *l)
+}
+
 /// The preset the page opens with.
 pub const DEFAULT_PRESET: &str = "paper-sim1";
 
@@ -55,6 +73,19 @@ mod tests {
             assert_eq!(json(name).unwrap(), on_disk, "{name} is stale");
             load(name).unwrap_or_else(|e| panic!("{name}: {e}"));
         }
+    }
+
+    #[test]
+    fn every_preset_has_one_line_to_look_for() {
+        let mut named: Vec<&str> = LOOK_FOR.iter().map(|(n, _)| *n).collect();
+        named.sort_unstable();
+        let mut all = names();
+        all.sort_unstable();
+        assert_eq!(named, all);
+        for (n, line) in LOOK_FOR {
+            assert!(line.len() > 40 && !line.contains('\n'), "{n}: {line:?}");
+        }
+        assert_eq!(look_for("nope"), None);
     }
 
     #[test]

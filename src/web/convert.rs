@@ -33,7 +33,7 @@ pub fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsValue
 }
 
 /// A string naming an enum variant: `unknown WHAT "x" (expected EXPECTED)` when it names none.
-fn named<T: DeserializeOwned>(v: JsValue, what: &str, expected: &str) -> Result<T, JsValue> {
+pub(super) fn named<T: DeserializeOwned>(v: JsValue, what: &str, expected: &str) -> Result<T, JsValue> {
     match v.as_string() {
         Some(s) => {
             serde_wasm_bindgen::from_value(v).map_err(|_| err(format!("unknown {what} {s:?} (expected {expected})")))

@@ -5,6 +5,8 @@
 pub mod canvas;
 pub mod convert;
 pub mod editing;
+pub mod forces;
 pub mod handle;
 pub mod render;
+pub mod teach;
 pub mod view;

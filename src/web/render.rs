@@ -75,6 +75,8 @@ pub struct Renderer {
     raster_builds: u64,
     last: Option<FrameKey>,
     stall_rings: u32,
+    /// How many robots' forces the last frame drew (see [`super::forces`]).
+    forces_drawn: std::cell::Cell<u32>,
     /// The trails drawn behind the robots.
     pub trails: Trails,
 }
@@ -87,7 +89,7 @@ fn context(c: &HtmlCanvasElement) -> Result<Ctx, JsValue> {
 }
 
 /// Adds a circle as a sub-path (no line from the previous point).
-fn circle(ctx: &Ctx, p: DVec2, r: f64) {
+pub(super) fn circle(ctx: &Ctx, p: DVec2, r: f64) {
     let r = r.max(0.0);
     ctx.move_to(p.x + r, p.y);
     let _ = ctx.arc(p.x, p.y, r, 0.0, TAU);
@@ -130,13 +132,13 @@ fn dash(ctx: &Ctx, segments: &[f64]) {
     let _ = ctx.set_line_dash(&a);
 }
 
-fn stroke(ctx: &Ctx, color: &str, width: f64) {
+pub(super) fn stroke(ctx: &Ctx, color: &str, width: f64) {
     ctx.set_stroke_style_str(color);
     ctx.set_line_width(width);
     ctx.stroke();
 }
 
-fn fill(ctx: &Ctx, color: &str) {
+pub(super) fn fill(ctx: &Ctx, color: &str) {
     ctx.set_fill_style_str(color);
     ctx.fill();
 }
@@ -200,6 +202,7 @@ impl Renderer {
             raster_builds: 0,
             last: None,
             stall_rings: 0,
+            forces_drawn: std::cell::Cell::new(0),
             trails: Trails::default(),
         })
     }
@@ -239,6 +242,11 @@ impl Renderer {
         self.stall_rings
     }
 
+    /// How many robots' forces the last frame drew.
+    pub fn forces_drawn(&self) -> u32 {
+        self.forces_drawn.get()
+    }
+
     /// How many times the map raster was built so far (it moves only with the map).
     pub fn raster_builds(&self) -> u64 {
         self.raster_builds
@@ -276,6 +284,8 @@ impl Renderer {
     /// Draws a frame; returns how many stall rings it drew.
     fn draw(&self, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsValue> {
         let ctx = &self.ctx;
+        // Lines, marks and text scale with the presentation zoom (1 but in the presenter view).
+        let cam = &cam.drawing();
         ctx.set_transform(cam.dpr, 0.0, 0.0, cam.dpr, 0.0, 0.0)?;
         ctx.set_global_alpha(1.0);
         dash(ctx, &[]);
@@ -300,6 +310,7 @@ impl Renderer {
         self.draw_detailed(world, cam, ui)?;
         let rings = self.draw_stalls(world, cam);
         self.draw_tool(world, cam, ui);
+        self.forces_drawn.set(super::forces::draw(ctx, world, cam, ui)?);
         self.draw_scale_bar(cam)?;
         Ok(rings)
     }

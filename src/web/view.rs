@@ -50,11 +50,13 @@ pub struct Camera {
     pub css_h: f64,
     /// Device pixels per CSS pixel.
     pub dpr: f64,
+    /// How much larger lines, marks and text are drawn (the presenter view's; 1 otherwise).
+    pub zoom: f64,
 }
 
 impl Default for Camera {
     fn default() -> Self {
-        Camera { cx: 0.0, cy: 0.0, scale: 50.0, user_moved: false, css_w: 300.0, css_h: 150.0, dpr: 1.0 }
+        Camera { cx: 0.0, cy: 0.0, scale: 50.0, user_moved: false, css_w: 300.0, css_h: 150.0, dpr: 1.0, zoom: 1.0 }
     }
 }
 
@@ -69,15 +71,31 @@ impl Camera {
         DVec2::new((s.x - self.css_w / 2.0) / self.scale + self.cx, self.cy - (s.y - self.css_h / 2.0) / self.scale)
     }
 
-    /// Shows the whole map (`origin` its bottom-left corner, `extent` its size in m) above the legend.
+    /// The camera the renderer draws with: the same view in units `zoom`
+    /// CSS px large, so that every line width, mark and font grows by `zoom`.
+    pub fn drawing(&self) -> Camera {
+        let z = self.zoom;
+        Camera {
+            scale: self.scale / z,
+            css_w: self.css_w / z,
+            css_h: self.css_h / z,
+            dpr: self.dpr * z,
+            ..self.clone()
+        }
+    }
+
+    /// Shows the whole map (`origin` its bottom-left corner, `extent` its size in m) above the legend
+    /// (the presenter view's has no legend).
     pub fn fit(&mut self, origin: DVec2, extent: DVec2) {
         let (w, h) = (extent.x.max(1e-6), extent.y.max(1e-6));
         self.cx = origin.x + w / 2.0;
         self.cy = origin.y + h / 2.0;
         let sx = (self.css_w - 2.0 * FIT_PAD_PX) / w;
-        let sy = (self.css_h - 2.0 * FIT_PAD_PX - LEGEND_PX) / h;
+        // The presenter view (zoom above 1) hides the page's legend: no room for it.
+        let legend = if self.zoom > 1.0 { 0.0 } else { LEGEND_PX };
+        let sy = (self.css_h - 2.0 * FIT_PAD_PX - legend) / h;
         self.scale = sx.min(sy).max(1e-3);
-        self.cy -= LEGEND_PX / 2.0 / self.scale;
+        self.cy -= legend / 2.0 / self.scale;
         self.user_moved = false;
     }
 
@@ -128,11 +146,13 @@ pub struct Ui {
     pub placing: Option<Placing>,
     /// The selection.
     pub selected: Option<Selection>,
+    /// Whose forces are drawn.
+    pub forces: super::forces::ForceView,
 }
 
 impl Default for Ui {
     fn default() -> Self {
-        Ui { tool: Tool::Select, brush: 2.0, hover: None, placing: None, selected: None }
+        Ui { tool: Tool::Select, brush: 2.0, hover: None, placing: None, selected: None, forces: Default::default() }
     }
 }
 

@@ -61,16 +61,21 @@ function watchCsp() {
   });
 }
 
+/** The browser-storage key of the first-use guide (www/teach.js GUIDE_KEY). */
+export const GUIDE_KEY = 'avi-playground.guide.v1';
+
 /**
  * Opens `url` in a page of `context`, recording console errors and page
- * errors (CSP violations among them); waits for the app.
+ * errors (CSP violations among them); waits for the app. The first-use guide
+ * counts as seen (so that it covers nothing) unless `firstVisit` is set.
  */
-export async function open(context, url) {
+export async function open(context, url, { firstVisit = false } = {}) {
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.addInitScript(watchCsp);
+  if (!firstVisit) await page.addInitScript((key) => { try { localStorage.setItem(key, 'seen'); } catch (_) { /* storage blocked */ } }, GUIDE_KEY);
   await page.goto(url);
   await page.waitForFunction(() => window.__avi && window.__avi.ready, null, { timeout: 20000 });
   return { page, errors };
