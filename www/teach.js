@@ -113,7 +113,8 @@ export function createTeach(app) {
     $('presenter-bar').hidden = !on;
     $('present').classList.toggle('active', on);
     $('present').setAttribute('aria-pressed', String(on));
-    S.plotScale = on ? 1.4 : 1;
+    // Larger text in the plots; less where they sit three abreast under the canvas (narrow screens).
+    S.plotScale = on ? (window.innerWidth > 820 ? 1.4 : 1.15) : 1;
     try { S.pg.set_presentation_zoom(on ? zoom() : 1); } catch (e) { app.guard(e); }
     if (on) { sceneChanged(); tick(); }
     // The layout changed: size the canvas to its new box now (the observer follows too).
