@@ -8,15 +8,16 @@
 //! number comes from the core ([`ray_shares`], the robot's kept
 //! [`crate::sim::controller::ForceInputs`]); nothing is re-derived here.
 
-use super::render::{circle, fill, stroke};
+use super::render::{circle, context, fill, stroke};
 use super::view::{Camera, Ui};
 use crate::sim::controller::{ray_shares, RayShare};
 use crate::sim::kinematics::heading_error;
 use crate::sim::world::{Robot, World};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
-use wasm_bindgen::JsValue;
-use web_sys::CanvasRenderingContext2d as Ctx;
+use std::cell::Cell;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{CanvasRenderingContext2d as Ctx, HtmlCanvasElement};
 
 /// Metres of arrow per newton of force (U, V and the rays' shares): 5 N per
 /// metre, so the 2-10 N a robot meets near obstacles (the presets' 50th to 90th
@@ -167,9 +168,6 @@ fn arrow(shafts: &Ctx, heads: &mut Vec<[DVec2; 3]>, a: DVec2, d: DVec2, head: f6
 
 /// Fills the arrow heads gathered by [`arrow`].
 fn heads(ctx: &Ctx, heads: &[[DVec2; 3]], color: &str) {
-    if heads.is_empty() {
-        return;
-    }
     ctx.begin_path();
     for [a, b, c] in heads {
         ctx.move_to(a.x, a.y);
@@ -190,7 +188,7 @@ type Pick = fn(&Robot) -> DVec2;
 
 /// Draws the forces of every robot `ui` shows (batched: a few paths per
 /// layer); returns how many robots got arrows.
-pub fn draw(ctx: &Ctx, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsValue> {
+pub fn draw(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsValue> {
     let n = world.robots.len();
     let p = &world.params;
     let picked: Vec<usize> = (0..n).filter(|&i| shown(ui, n, i) && acting(world, &world.robots[i])).collect();
@@ -199,20 +197,16 @@ pub fn draw(ctx: &Ctx, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsVa
     }
     let robots = || picked.iter().map(|&i| &world.robots[i]);
     let body = (p.robot.footprint_radius * cam.scale).max(3.5);
-    // The security zone lights up while a ray inside it pushes.
+    // The security zone lights up while a ray inside it pushes. (Every layer
+    // is one path, drawn even when empty: a frame costs the same few calls.)
     ctx.begin_path();
-    let mut lit = false;
     for r in robots().filter(|r| shares(world, r).next().is_some()) {
         circle(ctx, cam.to_screen(r.pose.position), p.sensing.security_zone * cam.scale);
-        lit = true;
     }
-    if lit {
-        fill(ctx, ZONE_ACTIVE_FILL);
-        stroke(ctx, ZONE_ACTIVE, 2.5);
-    }
+    fill(ctx, ZONE_ACTIVE_FILL);
+    stroke(ctx, ZONE_ACTIVE, 2.5);
     // The block sector of Eq. (6) while it holds the robot.
     ctx.begin_path();
-    let mut held = false;
     let c = &p.conventional;
     for r in robots().filter(|r| r.held) {
         let s = cam.to_screen(r.pose.position);
@@ -222,12 +216,9 @@ pub fn draw(ctx: &Ctx, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsVa
         ctx.move_to(s.x, s.y);
         ctx.arc(s.x, s.y, rad, a0, a1)?;
         ctx.close_path();
-        held = true;
     }
-    if held {
-        fill(ctx, HOLD_FILL);
-        stroke(ctx, HOLD_EDGE, 1.5);
-    }
+    fill(ctx, HOLD_FILL);
+    stroke(ctx, HOLD_EDGE, 1.5);
     // The rays that push, from the body's edge to their hit.
     ctx.begin_path();
     for r in robots() {
@@ -242,6 +233,19 @@ pub fn draw(ctx: &Ctx, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsVa
         }
     }
     stroke(ctx, RAY_ACTIVE, 3.0);
+    // The heading error: a wedge from the heading to v_c's direction, under the arrows.
+    let arc_r = (body * 2.4).max(18.0);
+    ctx.begin_path();
+    for r in robots() {
+        let Some(e) = error_now(r) else { continue };
+        let s = cam.to_screen(r.pose.position);
+        let (a0, a1) = (-r.pose.theta, -(r.pose.theta + e));
+        ctx.move_to(s.x, s.y);
+        ctx.arc_with_anticlockwise(s.x, s.y, arc_r, a0, a1, e > 0.0)?;
+        ctx.close_path();
+    }
+    fill(ctx, E_FILL);
+    stroke(ctx, E_COLOR, 1.5);
     // The arrows, thinnest first: each ray's share, then V, U and v_c.
     let mut tips = Vec::new();
     ctx.begin_path();
@@ -267,20 +271,7 @@ pub fn draw(ctx: &Ctx, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsVa
         stroke(ctx, color, 3.0);
         heads(ctx, &tips, color);
     }
-    // The heading error: a wedge from the heading to v_c's direction.
-    let arc_r = (body * 2.4).max(18.0);
-    ctx.begin_path();
-    for r in robots() {
-        let Some(e) = error_now(r) else { continue };
-        let s = cam.to_screen(r.pose.position);
-        let (a0, a1) = (-r.pose.theta, -(r.pose.theta + e));
-        ctx.move_to(s.x, s.y);
-        ctx.arc_with_anticlockwise(s.x, s.y, arc_r, a0, a1, e > 0.0)?;
-        ctx.close_path();
-    }
-    fill(ctx, E_FILL);
-    stroke(ctx, E_COLOR, 1.5);
-    legend(ctx, world, cam, ui)?;
+    legend(ctx, cache, world, cam, ui)?;
     Ok(picked.len() as u32)
 }
 
@@ -306,28 +297,94 @@ fn legend_corner(world: &World, cam: &Camera, w: f64, h: f64) -> DVec2 {
     corners.into_iter().min_by_key(hidden).unwrap_or(corners[0])
 }
 
-/// The legend: the colours, the arrows' scale as drawn now, and the focused
-/// robot's values, in the corner that hides the fewest robots.
-fn legend(ctx: &Ctx, world: &World, cam: &Camera, ui: &Ui) -> Result<(), JsValue> {
+/// The legend's fixed part (the colours and the scale), drawn on an
+/// offscreen canvas only when the drawing resolution moves, so that a frame
+/// draws it as one image, then the sample arrow and one line of text live.
+pub struct LegendCache {
+    canvas: HtmlCanvasElement,
+    ctx: Ctx,
+    /// The drawing dpr it was drawn for, as bits, and its size in CSS px.
+    drawn: Cell<Option<(u64, DVec2)>>,
+}
+
+const LINE: f64 = 16.0;
+const ROWS: [(&str, &str); 5] = [
+    (U_COLOR, "U attraction (Eq. 2)"),
+    (V_COLOR, "V repulsion (Eq. 4-5), thin: per ray"),
+    (VC_COLOR, "v_c command velocity"),
+    (E_COLOR, "e heading error (§5.3)"),
+    (RAY_ACTIVE, "ray pushing (inside S)"),
+];
+
+impl LegendCache {
+    /// An empty cache with its offscreen canvas.
+    pub fn new(doc: &web_sys::Document) -> Result<LegendCache, JsValue> {
+        let canvas = doc
+            .create_element("canvas")?
+            .dyn_into::<HtmlCanvasElement>()
+            .map_err(|_| JsValue::from_str("no offscreen canvas for the force legend"))?;
+        let ctx = context(&canvas)?;
+        Ok(LegendCache { canvas, ctx, drawn: Cell::new(None) })
+    }
+
+    /// The fixed part at drawing resolution `dpr`; returns its size, CSS px.
+    fn update(&self, dpr: f64) -> Result<DVec2, JsValue> {
+        if let Some((k, size)) = self.drawn.get() {
+            if k == dpr.to_bits() {
+                return Ok(size);
+            }
+        }
+        let ctx = &self.ctx;
+        let scale_text = format!("arrows: 1 N = {:.1} m, 0.1 m/s = {:.1} m", ARROW_M_PER_N, 0.1 * ARROW_M_PER_MPS);
+        ctx.set_font("11px system-ui");
+        let mut width: f64 = ctx.measure_text(&scale_text)?.width() + 12.0;
+        for (_, t) in ROWS {
+            width = width.max(ctx.measure_text(t)?.width() + 36.0);
+        }
+        let size = DVec2::new(width, (ROWS.len() as f64 + 1.0) * LINE + 5.0);
+        self.canvas.set_width((size.x * dpr).ceil() as u32);
+        self.canvas.set_height((size.y * dpr).ceil() as u32);
+        // Resizing resets the context's state.
+        ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0)?;
+        ctx.set_font("11px system-ui");
+        ctx.set_text_align("left");
+        ctx.set_text_baseline("middle");
+        let mut y = 5.0 + LINE / 2.0;
+        let mut tips = Vec::new();
+        for (color, t) in ROWS {
+            ctx.begin_path();
+            tips.clear();
+            arrow(ctx, &mut tips, DVec2::new(6.0, y), DVec2::new(18.0, 0.0), 7.0);
+            stroke(ctx, color, 2.5);
+            heads(ctx, &tips, color);
+            ctx.set_fill_style_str(TEXT);
+            ctx.fill_text(t, 30.0, y)?;
+            y += LINE;
+        }
+        ctx.fill_text(&scale_text, 6.0, y)?;
+        self.drawn.set(Some((dpr.to_bits(), size)));
+        Ok(size)
+    }
+}
+
+/// The legend: the colours and the scale, a sample arrow at the view's scale
+/// now, and the focused robot's values, in the corner that hides the fewest
+/// robots.
+fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) -> Result<(), JsValue> {
     let n = world.robots.len();
     let focused = match ui.forces {
         ForceView::All => ui.selected_robot().filter(|&i| i < n),
         _ => focus(ui, n),
     };
-    let line = 16.0;
-    let rows: [(&str, &str); 5] = [
-        (U_COLOR, "U attraction (Eq. 2)"),
-        (V_COLOR, "V repulsion (Eq. 4-5), thin: per ray"),
-        (VC_COLOR, "v_c command velocity"),
-        (E_COLOR, "e heading error (§5.3)"),
-        (RAY_ACTIVE, "ray pushing (inside S)"),
-    ];
+    let fixed = cache.update(cam.dpr)?;
+    // The sample arrow: the largest round force that is at most 80 px long now.
     let one_n = ARROW_M_PER_N * cam.scale;
-    let scale_text = format!("1 N = {:.1} m, 0.1 m/s = {:.1} m", ARROW_M_PER_N, 0.1 * ARROW_M_PER_MPS);
+    let sample_n = [20.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.2, 0.1].into_iter().find(|f| f * one_n <= 80.0).unwrap_or(0.1);
+    let sample = sample_n * one_n;
     let values = focused.and_then(|i| readout(world, i)).filter(|r| r.acting).map(|r| {
         let len = |v: [f64; 2]| DVec2::new(v[0], v[1]).length();
         format!(
-            "robot {}: U {:.2} N, V {:.2} N, v_c {:.2} m/s, e {:.0}°{}",
+            "    robot {}: U {:.2} N, V {:.2} N, v_c {:.2} m/s, e {:.0}°{}",
             r.robot,
             len(r.attraction),
             len(r.repulsion),
@@ -336,54 +393,25 @@ fn legend(ctx: &Ctx, world: &World, cam: &Camera, ui: &Ui) -> Result<(), JsValue
             if r.held { ", held (Eq. 6)" } else { "" }
         )
     });
+    // One text draw a frame: the sample's label and the values.
+    let text = format!("= {sample_n} N{}", values.unwrap_or_default());
     ctx.set_font("11px system-ui");
-    let mut width: f64 = 0.0;
-    for (_, t) in rows {
-        width = width.max(ctx.measure_text(t)?.width() + 26.0);
-    }
-    width = width.max(ctx.measure_text(&scale_text)?.width() + 10.0);
-    // The sample arrow: the largest round force that fits in 120 px at the view's scale now.
-    let sample_n = [20.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.2, 0.1].into_iter().find(|f| f * one_n <= 120.0).unwrap_or(0.1);
-    let sample = sample_n * one_n;
-    width = width.max(sample + 60.0);
-    if let Some(v) = &values {
-        width = width.max(ctx.measure_text(v)?.width() + 10.0);
-    }
-    let lines = rows.len() as f64 + 2.0 + f64::from(u8::from(values.is_some()));
-    let height = lines * line + 10.0;
-    let (w, h) = (width + 12.0, height);
+    let w = fixed.x.max(sample + 18.0 + ctx.measure_text(&text)?.width()) + 6.0;
+    let h = fixed.y + LINE + 5.0;
     let DVec2 { x: x0, y: y0 } = legend_corner(world, cam, w, h);
     ctx.begin_path();
     ctx.rect(x0, y0, w, h);
     fill(ctx, LEGEND_BG);
     stroke(ctx, LEGEND_EDGE, 1.0);
-    ctx.set_text_align("left");
-    ctx.set_text_baseline("middle");
-    let mut y = y0 + 5.0 + line / 2.0;
-    for (color, t) in rows {
-        ctx.begin_path();
-        let mut tips = Vec::new();
-        arrow(ctx, &mut tips, DVec2::new(x0 + 6.0, y), DVec2::new(18.0, 0.0), 7.0);
-        stroke(ctx, color, 2.5);
-        heads(ctx, &tips, color);
-        ctx.set_fill_style_str(TEXT);
-        ctx.fill_text(t, x0 + 30.0, y)?;
-        y += line;
-    }
-    ctx.set_fill_style_str(TEXT);
-    ctx.fill_text(&scale_text, x0 + 6.0, y)?;
-    y += line;
-    // The sample arrow at the scale of the view now.
+    ctx.draw_image_with_html_canvas_element_and_dw_and_dh(&cache.canvas, x0, y0, fixed.x, fixed.y)?;
+    let y = y0 + fixed.y + LINE / 2.0;
     ctx.begin_path();
     let mut tips = Vec::new();
     arrow(ctx, &mut tips, DVec2::new(x0 + 6.0, y), DVec2::new(sample, 0.0), 7.0);
     stroke(ctx, TEXT, 2.0);
     heads(ctx, &tips, TEXT);
     ctx.set_fill_style_str(TEXT);
-    ctx.fill_text(&format!("{sample_n} N"), x0 + 12.0 + sample, y)?;
-    y += line;
-    if let Some(v) = values {
-        ctx.fill_text(&v, x0 + 6.0, y)?;
-    }
-    Ok(())
+    ctx.set_text_align("left");
+    ctx.set_text_baseline("middle");
+    ctx.fill_text(&text, x0 + 12.0 + sample, y)
 }

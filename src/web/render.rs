@@ -77,11 +77,12 @@ pub struct Renderer {
     stall_rings: u32,
     /// How many robots' forces the last frame drew (see [`super::forces`]).
     forces_drawn: std::cell::Cell<u32>,
+    force_legend: super::forces::LegendCache,
     /// The trails drawn behind the robots.
     pub trails: Trails,
 }
 
-fn context(c: &HtmlCanvasElement) -> Result<Ctx, JsValue> {
+pub(super) fn context(c: &HtmlCanvasElement) -> Result<Ctx, JsValue> {
     c.get_context("2d")?
         .ok_or_else(|| err("the canvas has no 2-D context"))?
         .dyn_into::<Ctx>()
@@ -203,6 +204,7 @@ impl Renderer {
             last: None,
             stall_rings: 0,
             forces_drawn: std::cell::Cell::new(0),
+            force_legend: super::forces::LegendCache::new(&doc)?,
             trails: Trails::default(),
         })
     }
@@ -310,7 +312,7 @@ impl Renderer {
         self.draw_detailed(world, cam, ui)?;
         let rings = self.draw_stalls(world, cam);
         self.draw_tool(world, cam, ui);
-        self.forces_drawn.set(super::forces::draw(ctx, world, cam, ui)?);
+        self.forces_drawn.set(super::forces::draw(ctx, &self.force_legend, world, cam, ui)?);
         self.draw_scale_bar(cam)?;
         Ok(rings)
     }

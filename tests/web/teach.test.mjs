@@ -11,7 +11,7 @@ const env = useBrowser(before, after);
 const HD = { width: 1280, height: 720 };
 const TABLET = { viewport: { width: 820, height: 1180 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 };
 
-/** Pixels within `radius` CSS px of world point (x, y) whose colour is within `tol` of `rgb`. */
+/** Pixels within `radius` CSS px (a disc) of world point (x, y) whose colour is within `tol` of `rgb`. */
 function pixelsNear(page, [x, y], radius, rgb, tol = 14) {
   return page.evaluate(([wx, wy, rad, [r0, g0, b0], t]) => {
     const pg = window.__avi.pg;
@@ -22,8 +22,12 @@ function pixelsNear(page, [x, y], radius, rgb, tol = 14) {
     const r = Math.ceil(rad * dpr);
     const img = c.getContext('2d').getImageData(Math.round(sx - r), Math.round(sy - r), 2 * r, 2 * r).data;
     let n = 0;
-    for (let o = 0; o < img.length; o += 4) {
-      if (Math.abs(img[o] - r0) <= t && Math.abs(img[o + 1] - g0) <= t && Math.abs(img[o + 2] - b0) <= t) n++;
+    for (let j = 0; j < 2 * r; j++) {
+      for (let i = 0; i < 2 * r; i++) {
+        if (Math.hypot(i - r, j - r) > r) continue;
+        const o = (j * 2 * r + i) * 4;
+        if (Math.abs(img[o] - r0) <= t && Math.abs(img[o + 1] - g0) <= t && Math.abs(img[o + 2] - b0) <= t) n++;
+      }
     }
     return n;
   }, [x, y, radius, rgb, tol]);
@@ -43,22 +47,22 @@ test('the forces of the selected robot are drawn from the core, and every robot\
   const r0 = await page.evaluate(() => window.__avi.pg.force_readout(0));
   assert.ok(r0.acting && Math.hypot(...r0.v_c) > 0.05, `v_c of robot 0: ${r0.v_c}`);
   assert.ok(r0.attraction.every(Number.isFinite) && r0.repulsion.every(Number.isFinite));
-  assert.ok(await pixelsNear(page, await pose(page, 0), 60, VC_RGB) > 20, 'robot 0\'s v_c arrow is drawn');
-  assert.equal(await pixelsNear(page, await pose(page, 2), 60, VC_RGB), 0, 'robot 2 has none');
+  assert.ok(await pixelsNear(page, await pose(page, 0), 45, VC_RGB) > 20, 'robot 0\'s v_c arrow is drawn');
+  assert.equal(await pixelsNear(page, await pose(page, 2), 45, VC_RGB), 0, 'robot 2 has none');
   // Select robot 2 with the mouse: its forces, not robot 0's.
   const at = await worldToPage(page);
   await page.mouse.click(...(await at(...(await pose(page, 2)))));
   assert.equal(await page.evaluate(() => window.__avi.S.selected && window.__avi.S.selected.index), 2);
-  assert.ok(await pixelsNear(page, await pose(page, 2), 60, VC_RGB) > 20, 'the selected robot\'s v_c arrow');
-  assert.equal(await pixelsNear(page, await pose(page, 0), 60, VC_RGB), 0);
+  assert.ok(await pixelsNear(page, await pose(page, 2), 45, VC_RGB) > 20, 'the selected robot\'s v_c arrow');
+  assert.equal(await pixelsNear(page, await pose(page, 0), 45, VC_RGB), 0);
   // The toggle: all four, then none.
   await page.click('#forces [data-forces=all]');
   assert.equal(await page.evaluate(() => { window.__avi.pg.render(true); return window.__avi.pg.forces_drawn(); }), 4);
-  for (const i of [0, 1, 3]) assert.ok(await pixelsNear(page, await pose(page, i), 60, VC_RGB) > 20, `robot ${i} with "all"`);
+  for (const i of [0, 1, 3]) assert.ok(await pixelsNear(page, await pose(page, i), 45, VC_RGB) > 20, `robot ${i} with "all"`);
   assert.equal(await page.locator('#forces [data-forces=all]').getAttribute('aria-checked'), 'true');
   await page.click('#forces [data-forces=off]');
   assert.equal(await page.evaluate(() => { window.__avi.pg.render(true); return window.__avi.pg.forces_drawn(); }), 0);
-  assert.equal(await pixelsNear(page, await pose(page, 2), 60, VC_RGB), 0);
+  assert.equal(await pixelsNear(page, await pose(page, 2), 45, VC_RGB), 0);
   await page.evaluate(() => window.__avi.S.pg.set_forces('bogus')).then(
     () => assert.fail('a bad view is refused'),
     (e) => assert.match(String(e), /unknown forces view "bogus" \(expected off, selected or all\)/),
