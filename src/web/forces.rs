@@ -376,7 +376,10 @@ fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) 
         ForceView::All => ui.selected_robot().filter(|&i| i < n),
         _ => focus(ui, n),
     };
-    let fixed = cache.update(cam.dpr)?;
+    // The presenter view's zoom would make the legend cover much of the
+    // scene: it grows at most 1.25 times, drawn at k times the view's size.
+    let k = (1.25 / cam.zoom).min(1.0);
+    let fixed = cache.update(cam.dpr * k)?;
     // The sample arrow: the largest round force that is at most 80 px long now.
     let one_n = ARROW_M_PER_N * cam.scale;
     let sample_n = [20.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.2, 0.1].into_iter().find(|f| f * one_n <= 80.0).unwrap_or(0.1);
@@ -396,9 +399,15 @@ fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) 
     // One text draw a frame: the sample's label and the values.
     let text = format!("= {sample_n} N{}", values.unwrap_or_default());
     ctx.set_font("11px system-ui");
+    // Sizes in the legend's own units (k view px each); the sample keeps the view's scale.
+    let sample = sample / k;
     let w = fixed.x.max(sample + 18.0 + ctx.measure_text(&text)?.width()) + 6.0;
     let h = fixed.y + LINE + 5.0;
-    let DVec2 { x: x0, y: y0 } = legend_corner(world, cam, w, h);
+    let corner = legend_corner(world, cam, w * k, h * k);
+    ctx.save();
+    ctx.translate(corner.x, corner.y)?;
+    ctx.scale(k, k)?;
+    let (x0, y0) = (0.0, 0.0);
     ctx.begin_path();
     ctx.rect(x0, y0, w, h);
     fill(ctx, LEGEND_BG);
@@ -413,5 +422,7 @@ fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) 
     ctx.set_fill_style_str(TEXT);
     ctx.set_text_align("left");
     ctx.set_text_baseline("middle");
-    ctx.fill_text(&text, x0 + 12.0 + sample, y)
+    let drawn = ctx.fill_text(&text, x0 + 12.0 + sample, y);
+    ctx.restore();
+    drawn
 }
