@@ -77,6 +77,7 @@ pub struct Renderer {
     stall_rings: u32,
     /// How many robots' forces the last frame drew (see [`super::forces`]).
     forces_drawn: std::cell::Cell<u32>,
+    /// The force legend's fixed part, drawn offscreen.
     force_legend: super::forces::LegendCache,
     /// The trails drawn behind the robots.
     pub trails: Trails,
