@@ -177,6 +177,18 @@ fn build_scene(parts: Parts) -> Scenario {
         robots,
         params,
         sim: SimSpec { dt, duration_s, seed },
+        // Compare mode off or one of three pairs and layouts (from the map seed's top bits).
+        compare: {
+            use avi_playground::formats::scenario::{CompareLayout, CompareSpec};
+            use ControllerKind::{Adaptive, Conventional, GoalAttracted};
+            let pair = |a, b, layout| Some(CompareSpec { controllers: [a, b], layout });
+            match cells_seed >> 62 {
+                0 => None,
+                1 => pair(Conventional, Adaptive, CompareLayout::Overlay),
+                2 => pair(Adaptive, GoalAttracted, CompareLayout::Split),
+                _ => pair(GoalAttracted, Conventional, CompareLayout::Overlay),
+            }
+        },
     };
     let mut sc = share::normalized(Scenario { file, known: g });
     if sc.validate().is_err() {

@@ -63,6 +63,7 @@ fn typical_scene() -> Scenario {
         robots,
         params,
         sim: SimSpec { dt: 0.02, duration_s: 120.0, seed: 7 },
+        compare: None,
     };
     let sc = share::normalized(Scenario { file, known: g });
     sc.validate().unwrap();

@@ -143,7 +143,10 @@ fn run(args: &[String]) -> Result<(), Fail> {
     sc.validate().map_err(|e| bad(format!("--set: {e}")))?;
     if let Some(c) = o.value("controller") {
         let kind = ControllerKind::parse(c).map_err(|e| bad(format!("--controller: {e}")))?;
-        sc.file.robots.iter_mut().for_each(|r| r.controller = kind);
+        sc = sc.with_controller(kind);
+    } else if let Some(c) = sc.file.compare {
+        let [a, b] = c.controllers.map(|k| k.name());
+        eprintln!("avi: note: the scene is in compare mode ({a} against {b}); this runs it as written, --controller {a} or --controller {b} runs one of the pair");
     }
     let mut duration = sc.file.sim.duration_s;
     if let Some(d) = o.value("duration") {

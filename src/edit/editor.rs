@@ -513,6 +513,14 @@ impl Editor {
         })
     }
 
+    /// Turns compare mode on with `spec` (the pair of controllers and the layout), or off with `None`.
+    pub fn set_compare(&mut self, spec: Option<crate::formats::scenario::CompareSpec>) -> Result<(), String> {
+        self.edit(|s| {
+            s.file.compare = spec;
+            Ok(())
+        })
+    }
+
     /// Renames the scene.
     pub fn set_name(&mut self, name: &str) -> Result<(), String> {
         self.edit(|s| {

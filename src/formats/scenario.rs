@@ -108,6 +108,53 @@ impl Default for SimSpec {
     }
 }
 
+/// How compare mode draws its two runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CompareLayout {
+    /// One view: the second run drawn as a translucent ghost over the first.
+    #[default]
+    Overlay,
+    /// Two views of the same camera side by side, the first run on the left.
+    Split,
+}
+
+impl CompareLayout {
+    /// The scenario-file name of the layout.
+    pub fn name(self) -> &'static str {
+        match self {
+            CompareLayout::Overlay => "overlay",
+            CompareLayout::Split => "split",
+        }
+    }
+    /// Parses a scenario-file name.
+    pub fn parse(s: &str) -> Result<CompareLayout, String> {
+        match s {
+            "overlay" => Ok(CompareLayout::Overlay),
+            "split" => Ok(CompareLayout::Split),
+            _ => Err(format!("unknown compare layout {s:?} (overlay or split)")),
+        }
+    }
+}
+
+/// Compare mode: the scene run twice in lockstep, every robot under the first
+/// controller in one run and under the second in the other.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompareSpec {
+    /// The two controllers, first run first; they must differ.
+    pub controllers: [ControllerKind; 2],
+    /// overlay (default) or split.
+    #[serde(default)]
+    pub layout: CompareLayout,
+}
+
+impl Default for CompareSpec {
+    fn default() -> Self {
+        CompareSpec { controllers: [ControllerKind::Conventional, ControllerKind::Adaptive], layout: CompareLayout::Overlay }
+    }
+}
+
 /// The file as written (before the map is loaded).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -135,6 +182,9 @@ pub struct ScenarioFile {
     /// Step, duration, seed.
     #[serde(default)]
     pub sim: SimSpec,
+    /// Compare mode (absent: off): the pair of controllers and the layout.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub compare: Option<CompareSpec>,
 }
 
 /// A loaded, validated scenario: the file with its map turned into a grid.
@@ -291,6 +341,14 @@ impl Scenario {
         if let Some(i) = f.dynamic_obstacles.iter().position(|d| d.waypoints.len() > MAX_WAYPOINTS) {
             return Err(format!("dynamic_obstacles[{i}].waypoints: at most {MAX_WAYPOINTS} points"));
         }
+        if let Some(c) = &f.compare {
+            if c.controllers[0] == c.controllers[1] {
+                return Err(format!(
+                    "compare.controllers: both are {}; compare needs two different controllers",
+                    c.controllers[0].name()
+                ));
+            }
+        }
         if f.robots.is_empty() {
             return Err("robots: a scenario needs at least one robot".into());
         }
@@ -350,6 +408,21 @@ impl Scenario {
             }
         }
         Ok(())
+    }
+
+    /// The scene of one run: every robot under `kind`, compare mode off (the
+    /// single run that each world of a compare pair equals).
+    pub fn with_controller(&self, kind: ControllerKind) -> Scenario {
+        let mut sc = self.clone();
+        sc.file.robots.iter_mut().for_each(|r| r.controller = kind);
+        sc.file.compare = None;
+        sc
+    }
+
+    /// The scenes of compare mode's two runs, first run first (None when compare is off).
+    pub fn compare_runs(&self) -> Option<[Scenario; 2]> {
+        let c = self.file.compare?;
+        Some(c.controllers.map(|k| self.with_controller(k)))
     }
 
     /// The scenario as self-contained JSON (the map written inline as rows).

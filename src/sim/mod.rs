@@ -15,4 +15,5 @@ pub mod obstacles;
 pub mod params;
 pub mod path;
 pub mod rng;
+pub mod timeline;
 pub mod world;
