@@ -81,7 +81,7 @@ fn a_pair_keeps_stepping_until_both_runs_are_over() {
     assert!(state(&wb) == state(&single(&sc, Adaptive, u64::MAX)));
 }
 
-const ROBOT: &str = r#"[{"start":[0.5,0.5,0],"goal":[1.5,1.5]}]"#;
+const ROBOT: &str = r#"[{"start":[0.5,0.2,0],"goal":[1.5,0.2]}]"#;
 
 fn scene(extra: &str) -> Result<Scenario, String> {
     let text = format!(
@@ -110,7 +110,7 @@ fn the_compare_setting_parses_and_bad_values_are_named() {
     let e = bad(r#","compare":{"controllers":["adaptive","adaptive"]}"#);
     assert_eq!(e, "compare.controllers: both are adaptive; compare needs two different controllers");
     let e = bad(r#","compare":{"controllers":["conventional","adaptive"],"colour":"red"}"#);
-    assert!(e.starts_with("compare: unknown field `colour`"), "{e}");
+    assert!(e.starts_with("compare.colour: unknown field `colour`, expected `controllers` or `layout`"), "{e}");
     let e = bad(r#","compare":"on""#);
     assert!(e.starts_with("compare: invalid type: string \"on\""), "{e}");
 }
