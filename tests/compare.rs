@@ -32,8 +32,8 @@ fn single(sc: &Scenario, kind: ControllerKind, steps: u64) -> World {
 fn check_pair(mut sc: Scenario, pair: [ControllerKind; 2], seconds: f64) {
     sc.file.compare = Some(CompareSpec { controllers: pair, layout: CompareLayout::Overlay });
     sc.validate().unwrap();
-    let [a, b] = sc.compare_runs().unwrap();
-    let (mut wa, mut wb) = (World::new(&a), World::new(&b));
+    // As the page builds them: the scene's world, every controller replaced.
+    let (mut wa, mut wb) = (World::new(&sc).with_controller(pair[0]), World::new(&sc).with_controller(pair[1]));
     assert!(wa.robots.iter().all(|r| r.controller == pair[0]) && wb.robots.iter().all(|r| r.controller == pair[1]));
     let (dt, d) = (sc.file.sim.dt, sc.file.sim.duration_s);
     let mut t = Timeline::new(&mut [&mut wa, &mut wb], dt, d);
@@ -70,8 +70,7 @@ fn a_pair_keeps_stepping_until_both_runs_are_over() {
     // One run may finish first; it waits, as its single run stops, while the other goes on.
     let mut sc = preset("paper-sim1");
     sc.file.sim.duration_s = 100.0;
-    let [a, b] = [sc.with_controller(Conventional), sc.with_controller(Adaptive)];
-    let (mut wa, mut wb) = (World::new(&a), World::new(&b));
+    let (mut wa, mut wb) = (World::new(&sc).with_controller(Conventional), World::new(&sc).with_controller(Adaptive));
     let (dt, d) = (sc.file.sim.dt, sc.file.sim.duration_s);
     let mut t = Timeline::new(&mut [&mut wa, &mut wb], dt, d);
     t.step(&mut [&mut wa, &mut wb], u64::MAX);
@@ -93,7 +92,10 @@ fn scene(extra: &str) -> Result<Scenario, String> {
 #[test]
 fn the_compare_setting_parses_and_bad_values_are_named() {
     let sc = scene(r#","compare":{"controllers":["conventional","adaptive"],"layout":"split"}"#).unwrap();
-    assert_eq!(sc.file.compare, Some(CompareSpec { controllers: [Conventional, Adaptive], layout: CompareLayout::Split }));
+    assert_eq!(
+        sc.file.compare,
+        Some(CompareSpec { controllers: [Conventional, Adaptive], layout: CompareLayout::Split })
+    );
     // The layout defaults to overlay; absent, compare is off.
     let sc = scene(r#","compare":{"controllers":["adaptive","goal_attracted"]}"#).unwrap();
     assert_eq!(sc.file.compare.unwrap().layout, CompareLayout::Overlay);
@@ -139,5 +141,4 @@ fn a_single_run_of_a_compare_scene_has_compare_off() {
     let one = sc.with_controller(Conventional);
     assert_eq!(one.file.compare, None);
     assert!(one.file.robots.iter().all(|r| r.controller == Conventional));
-    assert!(scene("").unwrap().compare_runs().is_none());
 }

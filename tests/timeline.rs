@@ -41,7 +41,11 @@ fn check(sc: &Scenario, seconds: f64, each: u64, cap: Option<usize>, order: &[us
     for &k in order {
         let (at, want) = &moments[k % moments.len()];
         assert_eq!(t.seek(&mut [&mut w], *at), *at);
-        assert!(state(&w) == *want, "{}: the state at step {at} reached by seeking differs from the first pass's", sc.file.name);
+        assert!(
+            state(&w) == *want,
+            "{}: the state at step {at} reached by seeking differs from the first pass's",
+            sc.file.name
+        );
     }
 }
 

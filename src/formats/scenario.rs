@@ -151,7 +151,10 @@ pub struct CompareSpec {
 
 impl Default for CompareSpec {
     fn default() -> Self {
-        CompareSpec { controllers: [ControllerKind::Conventional, ControllerKind::Adaptive], layout: CompareLayout::Overlay }
+        CompareSpec {
+            controllers: [ControllerKind::Conventional, ControllerKind::Adaptive],
+            layout: CompareLayout::Overlay,
+        }
     }
 }
 
@@ -417,12 +420,6 @@ impl Scenario {
         sc.file.robots.iter_mut().for_each(|r| r.controller = kind);
         sc.file.compare = None;
         sc
-    }
-
-    /// The scenes of compare mode's two runs, first run first (None when compare is off).
-    pub fn compare_runs(&self) -> Option<[Scenario; 2]> {
-        let c = self.file.compare?;
-        Some(c.controllers.map(|k| self.with_controller(k)))
     }
 
     /// The scenario as self-contained JSON (the map written inline as rows).

@@ -65,8 +65,8 @@ pub fn approx_bytes(w: &World) -> usize {
 }
 
 /// True when every world's run is over (see [`World::finished`]).
-pub fn all_finished(worlds: &[&mut World], dt: f64, duration: f64) -> bool {
-    worlds.iter().all(|w| w.finished(dt, duration))
+pub fn all_finished<'a>(worlds: impl IntoIterator<Item = &'a World>, dt: f64, duration: f64) -> bool {
+    worlds.into_iter().all(|w| w.finished(dt, duration))
 }
 
 impl Timeline {
@@ -134,7 +134,7 @@ impl Timeline {
     pub fn step(&mut self, worlds: &mut [&mut World], n: u64) -> u64 {
         let (dt, duration) = (self.dt, self.duration);
         let mut taken = 0;
-        while taken < n && !all_finished(worlds, dt, duration) {
+        while taken < n && !all_finished(worlds.iter().map(|w| &**w), dt, duration) {
             for w in worlds.iter_mut() {
                 if !w.finished(dt, duration) {
                     w.step(dt);
@@ -143,7 +143,7 @@ impl Timeline {
             taken += 1;
             self.at += 1;
             self.furthest = self.furthest.max(self.at);
-            if self.at % self.every == 0 && self.snaps.last().is_none_or(|s| s.at < self.at) {
+            if self.at.is_multiple_of(self.every) && self.snaps.last().is_none_or(|s| s.at < self.at) {
                 self.snaps.push(Self::take(self.at, worlds));
                 self.thin();
             }
@@ -156,7 +156,7 @@ impl Timeline {
         while self.snaps.len() > self.cap {
             self.every *= 2;
             let every = self.every;
-            self.snaps.retain(|s| s.at % every == 0);
+            self.snaps.retain(|s| s.at.is_multiple_of(every));
         }
     }
 

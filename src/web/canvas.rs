@@ -34,7 +34,13 @@ impl Playground {
     /// Fits the whole map in the canvas, above the legend.
     pub fn fit_view(&mut self) {
         let g = self.world.known();
+        // In the split layout the map fits one half (both views share the camera).
+        let full = self.cam.css_w;
+        if self.split() {
+            self.cam.css_w = full / 2.0;
+        }
         self.cam.fit(g.origin(), g.extent());
+        self.cam.css_w = full;
     }
 
     /// Zooms by `factor` about the canvas point (sx, sy), CSS px (mouse wheel, pinch).
@@ -68,8 +74,9 @@ impl Playground {
     /// `force`); true if it drew. Fails without a canvas.
     pub fn render(&mut self, force: bool) -> Result<bool, JsValue> {
         let raster = (self.world_map_version, self.world.params.inflation_radius().to_bits());
+        let compare = super::compare::compare_view(&self.twin, self.editor.scenario());
         let r = self.renderer.as_mut().ok_or_else(|| err("render: no canvas (call attach_canvas first)"))?;
-        r.render(&self.world, &self.cam, &self.ui, self.epoch, raster, force)
+        r.render(&self.world, compare, &self.cam, &self.ui, self.epoch, raster, force)
     }
 
     /// How many stall rings the last frame drew (one per stalled robot; for the page tests).

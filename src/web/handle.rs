@@ -11,6 +11,7 @@ use crate::edit::editor::Editor;
 use crate::formats::{presets, share};
 use crate::sim::metrics;
 use crate::sim::params::PARAM_TABLE;
+use crate::sim::timeline::{all_finished, Timeline};
 use crate::sim::world::World;
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
@@ -72,9 +73,10 @@ pub fn panic_for_test() {
 pub const TELEMETRY_ROW_BUDGET: f64 = 1.0e6;
 
 /// Telemetry at every step for a few robots, thinner for crowds and long runs
-/// (memory), never more than [`TELEMETRY_ROW_BUDGET`] rows in a run.
+/// (memory), never more than [`TELEMETRY_ROW_BUDGET`] rows in a run (both runs together in compare mode).
 fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
     let n = sc.file.robots.len().max(1) as f64;
+    let runs = if sc.file.compare.is_some() { 2.0 } else { 1.0 };
     let base: f64 = if n <= 10.0 {
         1.0
     } else if n <= 100.0 {
@@ -83,7 +85,7 @@ fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
         25.0
     };
     let steps = (sc.file.sim.duration_s / sc.file.sim.dt).ceil();
-    base.max((steps * n / TELEMETRY_ROW_BUDGET).ceil()).min(f64::from(u32::MAX)) as u32
+    base.max((steps * n * runs / TELEMETRY_ROW_BUDGET).ceil()).min(f64::from(u32::MAX)) as u32
 }
 
 /// The playground: editor, world, view and renderer.
@@ -100,6 +102,15 @@ pub struct Playground {
     pub(super) cam: Camera,
     pub(super) ui: Ui,
     pub(super) renderer: Option<Renderer>,
+    /// Compare mode's second run (None when compare is off).
+    pub(super) twin: Option<World>,
+    /// The run's history (both runs in compare mode): lockstep steps and snapshots.
+    pub(super) timeline: Timeline,
+}
+
+/// The runs stepped together: the world, then the twin if there is one.
+pub(super) fn runs<'a>(world: &'a mut World, twin: &'a mut Option<World>) -> Vec<&'a mut World> {
+    std::iter::once(world).chain(twin.as_mut()).collect()
 }
 
 #[wasm_bindgen]
@@ -109,7 +120,8 @@ impl Playground {
     pub fn new() -> Result<Playground, JsValue> {
         let sc = presets::load(presets::DEFAULT_PRESET).map_err(err)?;
         let editor = Editor::new(sc);
-        let world = editor.build_world();
+        let mut world = editor.build_world();
+        let timeline = Timeline::new(&mut [&mut world], 1.0, 1.0);
         let mut pg = Playground {
             editor,
             world,
@@ -120,6 +132,8 @@ impl Playground {
             cam: Camera::default(),
             ui: Ui::default(),
             renderer: None,
+            twin: None,
+            timeline,
         };
         pg.rebuild();
         Ok(pg)
@@ -128,8 +142,20 @@ impl Playground {
     pub(super) fn rebuild(&mut self) {
         self.stale = false;
         // Maps and paths the edit left alone are reused (big maps stay responsive).
-        self.world = World::rebuilt(self.editor.scenario(), &self.world);
-        self.world.telemetry_every = telemetry_every(self.editor.scenario());
+        let sc = self.editor.scenario();
+        let world = World::rebuilt(sc, &self.world);
+        // Compare mode: both runs from the one scene, every controller replaced.
+        (self.world, self.twin) = match sc.file.compare {
+            Some(c) => (world.clone().with_controller(c.controllers[0]), Some(world.with_controller(c.controllers[1]))),
+            None => (world, None),
+        };
+        let every = telemetry_every(sc);
+        self.world.telemetry_every = every;
+        if let Some(t) = self.twin.as_mut() {
+            t.telemetry_every = every;
+        }
+        self.timeline =
+            Timeline::new(&mut runs(&mut self.world, &mut self.twin), sc.file.sim.dt, sc.file.sim.duration_s);
         self.world_map_version = self.editor.map_version();
         self.epoch += 1;
         self.ui.keep_valid_selection(self.world.robots.len(), self.world.dynamic.len());
@@ -235,32 +261,26 @@ impl Playground {
 
     /// Every robot's pose now: x, y, theta per robot (a copy; runs compare with it to the bit).
     pub fn poses(&self) -> Vec<f64> {
-        self.world.robots.iter().flat_map(|r| [r.pose.position.x, r.pose.position.y, r.pose.theta]).collect()
+        poses_of(&self.world)
     }
 
     /// Takes up to `n` steps of the scenario's fixed dt (none once the run is finished); returns the sim time.
+    /// In compare mode both runs step in lockstep, each stopping as it would alone.
     pub fn step(&mut self, n: u32) -> f64 {
-        let sim = &self.editor.scenario().file.sim;
-        let (dt, limit) = (sim.dt, sim.duration_s);
         // The same stopping rule as the native runner: a step count, and
         // nothing more once every robot has arrived.
-        for _ in 0..n {
-            if self.world.finished(dt, limit) {
-                break;
-            }
-            self.world.step(dt);
-        }
-        self.world.time()
+        self.timeline.step(&mut runs(&mut self.world, &mut self.twin), u64::from(n));
+        self.time()
     }
 
-    /// Sim time, s.
+    /// Sim time, s (of the run that went furthest, in compare mode).
     pub fn time(&self) -> f64 {
-        self.world.time()
+        self.twin.as_ref().map_or(self.world.time(), |t| t.time().max(self.world.time()))
     }
 
-    /// Steps taken since the last reset.
+    /// Steps taken since the last reset (lockstep steps in compare mode).
     pub fn steps(&self) -> f64 {
-        self.world.steps() as f64
+        self.timeline.at() as f64
     }
 
     /// The scenario's time step, s.
@@ -273,10 +293,10 @@ impl Playground {
         self.editor.scenario().file.sim.duration_s
     }
 
-    /// True when every robot with a plan is at its goal, or the time limit is reached.
+    /// True when every robot with a plan is at its goal, or the time limit is reached (in both runs, in compare mode).
     pub fn finished(&self) -> bool {
         let sim = &self.editor.scenario().file.sim;
-        self.world.finished(sim.dt, sim.duration_s)
+        all_finished(std::iter::once(&self.world).chain(&self.twin), sim.dt, sim.duration_s)
     }
 
     // ----- drawing -----
@@ -355,8 +375,7 @@ impl Playground {
 
     /// Telemetry rows of robot `i` from row `from`: t, v, w, k, d, j, cross_track each (a copy).
     pub fn telemetry(&self, i: usize, from: usize) -> Vec<f64> {
-        let Some(r) = self.world.robots.get(i) else { return Vec::new() };
-        r.telemetry.iter().skip(from).flat_map(|t| [t.t, t.v, t.w, t.k, t.d, t.j, t.cross_track]).collect()
+        telemetry_of(&self.world, i, from)
     }
 
     /// Robot `i`'s recorded positions from telemetry row `from`: x0, y0, x1, y1, … (a copy).
@@ -386,14 +405,7 @@ impl Playground {
     /// The §7 metrics of every robot so far, with the gains in use now:
     /// [{id, controller, reached_goal, …, final_pose, k, d}].
     pub fn reports(&self) -> Result<JsValue, JsValue> {
-        let rows: Vec<convert::MetricsRow> = self
-            .world
-            .reports()
-            .into_iter()
-            .zip(&self.world.robots)
-            .map(|(report, r)| convert::MetricsRow { report, k: r.adaptation.k, d: r.adaptation.d })
-            .collect();
-        to_js(&rows)
+        reports_of(&self.world)
     }
 
     /// Robots whose goal a wall will likely hold them short of: [{robot, message}].
@@ -417,4 +429,26 @@ impl Playground {
             .collect();
         to_js(&v)
     }
+}
+
+/// Every robot's pose in `w`: x, y, theta per robot.
+pub(super) fn poses_of(w: &World) -> Vec<f64> {
+    w.robots.iter().flat_map(|r| [r.pose.position.x, r.pose.position.y, r.pose.theta]).collect()
+}
+
+/// Telemetry rows of robot `i` of `w` from row `from`: t, v, w, k, d, j, cross_track each.
+pub(super) fn telemetry_of(w: &World, i: usize, from: usize) -> Vec<f64> {
+    let Some(r) = w.robots.get(i) else { return Vec::new() };
+    r.telemetry.iter().skip(from).flat_map(|t| [t.t, t.v, t.w, t.k, t.d, t.j, t.cross_track]).collect()
+}
+
+/// The §7 metrics of every robot of `w`, with the gains in use now.
+pub(super) fn reports_of(w: &World) -> Result<JsValue, JsValue> {
+    let rows: Vec<convert::MetricsRow> = w
+        .reports()
+        .into_iter()
+        .zip(&w.robots)
+        .map(|(report, r)| convert::MetricsRow { report, k: r.adaptation.k, d: r.adaptation.d })
+        .collect();
+    to_js(&rows)
 }

@@ -3,8 +3,10 @@
 //! the boundary.
 
 pub mod canvas;
+pub mod compare;
 pub mod convert;
 pub mod editing;
 pub mod handle;
 pub mod render;
+pub mod timeline;
 pub mod view;

@@ -4,6 +4,9 @@
 //! into a few paths, one per layer and colour, so that a crowd of robots
 //! costs a few fills. The layers, colours and legend are those of the page.
 
+mod compare;
+pub use compare::CompareView;
+
 use super::convert::{err, Tool};
 use super::view::{self, detailed, heading_handle, start_handles_shown, Camera, Trails, Ui};
 use crate::sim::lidar::scan_angles;
@@ -63,6 +66,8 @@ struct FrameKey {
     camera: Camera,
     canvas: (u32, u32),
     raster: RasterKey,
+    /// Compare mode: the second run's steps and the layout.
+    compare: Option<(u64, crate::formats::scenario::CompareLayout)>,
 }
 
 /// The canvas, its 2-D context and the offscreen map raster.
@@ -77,6 +82,8 @@ pub struct Renderer {
     stall_rings: u32,
     /// The trails drawn behind the robots.
     pub trails: Trails,
+    /// The trails of compare mode's second run.
+    pub twin_trails: Trails,
 }
 
 fn context(c: &HtmlCanvasElement) -> Result<Ctx, JsValue> {
@@ -201,6 +208,7 @@ impl Renderer {
             last: None,
             stall_rings: 0,
             trails: Trails::default(),
+            twin_trails: Trails::default(),
         })
     }
 
@@ -245,10 +253,13 @@ impl Renderer {
     }
 
     /// Draws a frame if anything it shows changed (or `force`); true if it drew.
-    /// `epoch` changes with every new world, `raster` with the map.
+    /// `epoch` changes with every new world, `raster` with the map; `compare`
+    /// is compare mode's second run and layout (None when off).
+    #[allow(clippy::too_many_arguments)]
     pub fn render(
         &mut self,
         world: &World,
+        compare: Option<CompareView>,
         cam: &Camera,
         ui: &Ui,
         epoch: u64,
@@ -262,21 +273,25 @@ impl Renderer {
             camera: cam.clone(),
             canvas: (self.canvas.width(), self.canvas.height()),
             raster,
+            compare: compare.as_ref().map(|c| (c.twin.steps(), c.layout)),
         };
         if !force && self.last.as_ref() == Some(&key) {
             return Ok(false);
         }
         self.update_raster(world, raster)?;
         self.trails.update(world, epoch);
-        self.stall_rings = self.draw(world, cam, ui)?;
+        self.stall_rings = match compare {
+            Some(c) => self.draw_compare(world, &c, cam, ui, epoch)?,
+            None => self.draw(world, cam, ui, 0.0)?,
+        };
         self.last = Some(key);
         Ok(true)
     }
 
-    /// Draws a frame; returns how many stall rings it drew.
-    fn draw(&self, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsValue> {
+    /// Draws a frame, `ox` CSS px from the canvas's left edge; returns how many stall rings it drew.
+    fn draw(&self, world: &World, cam: &Camera, ui: &Ui, ox: f64) -> Result<u32, JsValue> {
         let ctx = &self.ctx;
-        ctx.set_transform(cam.dpr, 0.0, 0.0, cam.dpr, 0.0, 0.0)?;
+        ctx.set_transform(cam.dpr, 0.0, 0.0, cam.dpr, ox * cam.dpr, 0.0)?;
         ctx.set_global_alpha(1.0);
         dash(ctx, &[]);
         ctx.set_fill_style_str(BG);

@@ -112,6 +112,14 @@ impl World {
         World::build(sc, Some(previous))
     }
 
+    /// The same world with every robot's controller replaced by `kind` (one
+    /// run of compare mode): equal to the world of the scene with every robot
+    /// set to `kind`, since a robot's initial state does not depend on its controller.
+    pub fn with_controller(mut self, kind: ControllerKind) -> World {
+        self.robots.iter_mut().for_each(|r| r.controller = kind);
+        self
+    }
+
     fn build(sc: &Scenario, previous: Option<&World>) -> World {
         let f = &sc.file;
         let params = f.params.clone();
