@@ -9,6 +9,8 @@ import { createPlots } from './plots.js';
 import { createPanels } from './panels.js';
 import { attachInput } from './input.js';
 import { createFiles } from './files.js';
+import { createCompare } from './compare.js';
+import { createTimeline } from './timeline.js';
 
 const $ = (id) => document.getElementById(id);
 const AUTOSAVE_KEY = 'avi-playground.scene.v1';
@@ -118,7 +120,7 @@ function act(fn, quiet) {
 
 // ----- scene state -----
 
-let plots, panels, files;
+let plots, panels, files, compareUi, timeline;
 let autosaveTimer = null;
 
 function changed(fromPreset = false) {
@@ -138,6 +140,7 @@ function changed(fromPreset = false) {
   $('redo').disabled = pg.redo_len() === 0;
   panels.updateParams();
   panels.updateSelection();
+  compareUi.update();
   panels.updateMetrics();
   const planFails = S.planErrors.length;
   const warnings = pg.goal_warnings();
@@ -251,6 +254,7 @@ const inputApi = {
   message,
   removeSelected,
   controllerKind: () => $('controller').value,
+  compareMetrics: () => compareUi.metrics(),
   toggleRoute(i) {
     if (S.routeDraft === i) S.routeDraft = null;
     else { setTool('dynamic'); S.routeDraft = i; hint('Click to add route points; Enter or double-click finishes.'); }
@@ -323,6 +327,7 @@ function frame(now) {
     }
     // The handle redraws only when something it shows changed (an idle page costs no CPU).
     if (pg.render(false)) readoutsDue();
+    timeline.update();
     if (plotsDue && now - lastPlots > 100) { plots.draw(); lastPlots = now; plotsDue = false; }
     if (metricsDue && now - lastMetrics > 500) { panels.updateMetrics(); lastMetrics = now; metricsDue = false; }
   } catch (e) {
@@ -415,6 +420,9 @@ function wire() {
     if (k === ' ') { e.preventDefault(); setPlaying(!S.playing); }
     else if (k === 'n' || k === 'N') { setPlaying(false); S.pg.step(1); }
     else if (k === 'r' || k === 'R') resetRun();
+    else if (k === 'ArrowLeft') { e.preventDefault(); timeline.back(); }
+    else if (k === 'ArrowRight') { e.preventDefault(); timeline.forward(); }
+    else if (k === 'c' || k === 'C') compareUi.toggle();
     else if (k === '+' || k === '=') setSpeed(SPEEDS[Math.min(SPEEDS.length - 1, SPEEDS.indexOf(S.speed) + 1)] || 1);
     else if (k === '-' || k === '_') setSpeed(SPEEDS[Math.max(0, SPEEDS.indexOf(S.speed) - 1)] || 1);
     else if (tools[k.toLowerCase()]) setTool(tools[k.toLowerCase()]);
@@ -448,6 +456,8 @@ async function boot() {
   }
   S.info = S.pg.scene_info();
   panels = createPanels(S, avi, inputApi);
+  compareUi = createCompare(S, inputApi);
+  timeline = createTimeline(S, { pause: () => setPlaying(false), shown: readoutsDue, guard });
   plots = createPlots(S, { vw: $('plot-vw'), kd: $('plot-kd'), ct: $('plot-ct') });
   attachInput($('view'), S, inputApi);
   files = createFiles({ S, avi, message, guard, afterLoad });
@@ -509,6 +519,8 @@ async function boot() {
     toScreen: (x, y) => S.pg.to_screen(x, y),
     reset: () => resetRun(),
     fit: () => S.pg.fit_view(),
+    compare: compareUi,
+    timeline,
     ready: true,
   };
   requestAnimationFrame((t) => { last = t; frame(t); });

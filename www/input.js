@@ -11,7 +11,10 @@ export function attachInput(canvas, S, api) {
 
   const local = (e) => {
     const r = canvas.getBoundingClientRect();
-    return [e.clientX - r.left, e.clientY - r.top];
+    const x = e.clientX - r.left;
+    // Compare mode's split views share the camera: a point in either half is the same world point.
+    if (S.split) { const h = r.width / 2; return [(x % h) + h / 2, e.clientY - r.top]; }
+    return [x, e.clientY - r.top];
   };
   const toWorld = (sx, sy) => S.pg.to_world(sx, sy);
 

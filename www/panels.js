@@ -358,6 +358,8 @@ export function createPanels(S, avi, api) {
   const LIMIT = 30;
   function updateMetrics() {
     updateSelectionLive();
+    if (api.compareMetrics()) return; // compare mode: both runs side by side
+    $('metrics').className = '';
     const reps = S.pg.reports();
     const head = ['#', 'ctrl', 'goal', 't goal (s)', 'path (m)', 'e rms', 'e max', 'min clr', 'coll', 'in S (s)', 'recov (s)', 'ω rev', 'K', 'D'];
     const rows = reps.slice(0, LIMIT).map((r) => {

@@ -1,12 +1,15 @@
 // Live plots of one robot's telemetry: V and w against t (the paper's Figs 9
 // and 12), K and D, and the cross-track error. Rows are fetched incrementally.
+// In compare mode both runs are drawn per quantity: run 1 solid, run 2
+// dashed, with a legend naming their controllers.
 
 const COLS = { t: 0, v: 1, w: 2, k: 3, d: 4, j: 5, ct: 6 };
 const WIDTH = 7;
+const DASH = [5, 3]; // run 2 in compare mode
 
 export function createPlots(S, canvases) {
   let robot = -1;
-  let rows = [];
+  let runs = [[]]; // per run, the rows fetched so far
   let version = -1;
   let steps = -1;
 
@@ -14,19 +17,23 @@ export function createPlots(S, canvases) {
     const pg = S.pg;
     const want = S.plotRobot();
     const st = pg.steps();
-    if (want !== robot || S.worldEpoch !== version || st < steps) {
+    const count = pg.run_count();
+    // A new robot, world or pair, or a scrub back: fetch again (the handle cut its telemetry back).
+    if (want !== robot || S.worldEpoch !== version || st < steps || count !== runs.length) {
       robot = want;
       version = S.worldEpoch;
-      rows = [];
+      runs = Array.from({ length: count }, () => []);
     }
     steps = st;
     if (robot < 0) return;
-    const have = rows.length / WIDTH;
-    const total = pg.telemetry_len(robot);
-    if (total > have) {
-      const fresh = pg.telemetry(robot, have);
-      for (let k = 0; k < fresh.length; k++) rows.push(fresh[k]);
-    }
+    runs.forEach((rows, run) => {
+      const have = rows.length / WIDTH;
+      const total = pg.run_telemetry_len(run, robot);
+      if (total > have) {
+        const fresh = pg.run_telemetry(run, robot, have);
+        for (let k = 0; k < fresh.length; k++) rows.push(fresh[k]);
+      }
+    });
   }
 
   function plot(canvas, series, title) {
@@ -37,14 +44,17 @@ export function createPlots(S, canvases) {
     const ctx = canvas.getContext('2d');
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, cw, ch);
-    const L = 38, Rm = 8, T = 16, B = 18;
-    const n = rows.length / WIDTH;
+    const pair = runs.length > 1 ? S.comparePair : null;
+    const L = 38, Rm = 8, T = pair ? 28 : 16, B = 18;
     let tmax = 1, lo = Infinity, hi = -Infinity;
-    if (n > 0) tmax = Math.max(1, rows[(n - 1) * WIDTH]);
-    for (const s of series) {
-      for (let r = 0; r < n; r++) {
-        const v = rows[r * WIDTH + s.col];
-        if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+    for (const rows of runs) {
+      const n = rows.length / WIDTH;
+      if (n > 0) tmax = Math.max(tmax, rows[(n - 1) * WIDTH]);
+      for (const s of series) {
+        for (let r = 0; r < n; r++) {
+          const v = rows[r * WIDTH + s.col];
+          if (Number.isFinite(v)) { if (v < lo) lo = v; if (v > hi) hi = v; }
+        }
       }
     }
     if (!Number.isFinite(lo)) { lo = 0; hi = 1; }
@@ -88,20 +98,45 @@ export function createPlots(S, canvases) {
       ctx.fillText(s.label, lx, 2);
       lx -= ctx.measureText(s.label).width + 10;
     }
-    const stride = Math.max(1, Math.floor(n / (cw * 2)));
-    for (const s of series) {
-      ctx.strokeStyle = s.color;
-      ctx.lineWidth = 1.4;
-      ctx.beginPath();
-      let started = false;
-      for (let r = 0; r < n; r += stride) {
-        const v = rows[r * WIDTH + s.col];
-        if (!Number.isFinite(v)) continue;
-        const x = X(rows[r * WIDTH]), y = Y(v);
-        if (!started) { ctx.moveTo(x, y); started = true; } else ctx.lineTo(x, y);
-      }
-      ctx.stroke();
+    if (pair) {
+      // The legend of the two runs: a line sample and the controller of each.
+      ctx.font = '10.5px system-ui';
+      ctx.textAlign = 'left';
+      ctx.fillStyle = '#1d2733';
+      let x = L;
+      pair.forEach((name, i) => {
+        ctx.strokeStyle = '#1d2733';
+        ctx.lineWidth = 1.4;
+        ctx.setLineDash(i ? DASH : []);
+        ctx.beginPath();
+        ctx.moveTo(x, 20);
+        ctx.lineTo(x + 18, 20);
+        ctx.stroke();
+        const label = `${i + 1}: ${name.replace('_', '-')}`;
+        ctx.fillText(label, x + 22, 15);
+        x += 22 + ctx.measureText(label).width + 14;
+      });
+      ctx.setLineDash([]);
     }
+    runs.forEach((rows, run) => {
+      const n = rows.length / WIDTH;
+      const stride = Math.max(1, Math.floor(n / (cw * 2)));
+      ctx.setLineDash(run ? DASH : []);
+      for (const s of series) {
+        ctx.strokeStyle = s.color;
+        ctx.lineWidth = 1.4;
+        ctx.beginPath();
+        let started = false;
+        for (let r = 0; r < n; r += stride) {
+          const v = rows[r * WIDTH + s.col];
+          if (!Number.isFinite(v)) continue;
+          const x = X(rows[r * WIDTH]), y = Y(v);
+          if (!started) { ctx.moveTo(x, y); started = true; } else ctx.lineTo(x, y);
+        }
+        ctx.stroke();
+      }
+    });
+    ctx.setLineDash([]);
   }
 
   function draw() {
@@ -117,5 +152,5 @@ export function createPlots(S, canvases) {
     plot(canvases.ct, [{ col: COLS.ct, label: 'e (m)', color: '#d6336c' }], 'Cross-track error');
   }
 
-  return { draw, rowCount: () => rows.length / WIDTH };
+  return { draw, rowCount: (run = 0) => (runs[run] || []).length / WIDTH };
 }
