@@ -100,6 +100,6 @@ impl Playground {
     /// only: the page tests compare states reached by scrubbing).
     #[cfg(feature = "test-hooks")]
     pub fn run_state(&self, which: usize) -> Result<String, JsValue> {
-        Ok(format!("{:?}", self.run(which)?))
+        Ok(self.run(which)?.state_text())
     }
 }

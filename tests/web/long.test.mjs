@@ -115,6 +115,9 @@ test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bound
     finished: window.__avi.pg.finished(),
     arrived: window.__avi.pg.reports().filter((r) => r.reached_goal).length,
     rows: window.__long.rows(),
+    snapshots: window.__avi.pg.snapshot_count(),
+    snapshotEvery: window.__avi.pg.snapshot_every(),
+    snapshotBytes: window.__avi.pg.snapshot_bytes(),
   }));
   const lengthsAfter = await page.evaluate(() => window.__long.pathLengths());
   await shot(page, 'long-run-end');
@@ -129,6 +132,7 @@ test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bound
   const mem3 = await again();
   const wallSeconds = (Date.now() - wallStart) / 1000;
 
+  console.log(`[long run] the timeline keeps ${state.snapshots} snapshots, every ${state.snapshotEvery} steps, about ${mb(state.snapshotBytes)}`);
   const moved = lengthsAfter.map((l, i) => l - lengthsBefore[i]);
   console.log(`[long run] ${MINUTES} min of 16 robots in ${wallSeconds.toFixed(1)} s of wall time; ${state.rows} telemetry rows`);
   console.log(`[long run] wasm memory ${mb(mem0.wasm)} at the start, ${mb(mem1.wasm)} at the end, ${mb(mem2.wasm)} and ${mb(mem3.wasm)} after a second and a third run; `
@@ -145,13 +149,17 @@ test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bound
   assert.ok(moved.every((m) => m > 0.2), `every robot moved in the last 90 s: ${moved.map((m) => m.toFixed(2))}`);
 
   // Memory. The world keeps a telemetry row per robot every few steps (the
-  // handle thins them to at most TELEMETRY_ROW_BUDGET rows a run) and the
-  // view a trail of at most 2000 points per robot; nothing else grows with
-  // the run. So the growth is at most the rows times their size, times 3 for
-  // the Vecs' doubling (capacity up to twice the length, plus the blocks a
-  // reallocation leaves behind), plus 8 MB for the trails and the allocator.
+  // handle thins them to at most TELEMETRY_ROW_BUDGET rows a run), the view
+  // a trail of at most 2000 points per robot, and the timeline at most 64
+  // snapshots of the world without its telemetry (thinned as the run grows);
+  // nothing else grows with the run. So the growth is at most the rows times
+  // their size, times 3 for the Vecs' doubling (capacity up to twice the
+  // length, plus the blocks a reallocation leaves behind), plus the
+  // snapshots, plus 8 MB for the trails and the allocator.
   assert.ok(state.rows <= ROW_BUDGET + 16, `${state.rows} rows within the budget`);
-  const bound = mem0.wasm + 3 * state.rows * ROW_BYTES + 8 * MB;
+  // The timeline's snapshots (src/sim/timeline.rs) stay within their cap and budget.
+  assert.ok(state.snapshots <= 64 && state.snapshotBytes <= 48 * MB, `${state.snapshots} snapshots, ${mb(state.snapshotBytes)}`);
+  const bound = mem0.wasm + 3 * state.rows * ROW_BYTES + state.snapshotBytes + 8 * MB;
   assert.ok(mem1.wasm <= bound, `wasm memory ${mb(mem1.wasm)} within ${mb(bound)}`);
   // Later runs reuse the freed memory; the slack is two robots' row Vecs (3.4 MB each
   // here) that the allocator's fragmentation may place anew.

@@ -196,6 +196,14 @@ impl World {
         }
     }
 
+    /// Everything a step changes (robots with their telemetry, obstacles,
+    /// clock, step count, the random generator's state; not the static maps)
+    /// as text that writes every number so that it reads back to the same
+    /// bits: two states are equal to the bit when their texts are.
+    pub fn state_text(&self) -> String {
+        format!("{:?}\n{:?}\n{:?}\n{:?} {:?}", self.robots, self.dynamic, self.rng, self.time, self.steps)
+    }
+
     /// Sim time, s.
     pub fn time(&self) -> f64 {
         self.time
