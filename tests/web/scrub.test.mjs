@@ -31,7 +31,11 @@ const firstPass = (page, each, total) => page.evaluate(([each, total]) => {
   const states = {};
   const take = () => { states[pg.steps()] = Array.from({ length: pg.run_count() }, (_, i) => [pg.run_state(i), pg.run_telemetry_len(i, 0)]); };
   take();
-  while (pg.steps() < total) { pg.step(each); take(); }
+  while (pg.steps() < total) {
+    if (pg.finished()) throw new Error(`the run finished at step ${pg.steps()}, before ${total}`);
+    pg.step(each);
+    take();
+  }
   window.__avi.redraw();
   return states;
 }, [each, total]);
@@ -53,11 +57,12 @@ for (const compare of [false, true]) {
     const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
     const { page, errors } = await open(ctx, env.server.url);
     await setup(page, compare);
-    const states = await firstPass(page, 125, 2500);
-    assert.equal(await page.evaluate(() => window.__avi.pg.furthest_steps()), 2500);
-    assert.equal(await page.getAttribute('#tl-range', 'max'), '2500');
+    const states = await firstPass(page, 100, 2000);
+    assert.equal(await page.evaluate(() => window.__avi.pg.furthest_steps()), 2000);
+    await page.waitForTimeout(100); // a frame: the slider follows the run
+    assert.equal(await page.getAttribute('#tl-range', 'max'), '2000');
     // Back, further back, forward, to the start, to the end, about.
-    for (const at of [1875, 500, 625, 0, 2500, 125, 1250, 2375, 250]) {
+    for (const at of [1500, 400, 500, 0, 2000, 100, 1000, 1900, 200]) {
       await slideTo(page, at);
       const got = await now(page);
       assert.equal(got.at, at);
@@ -69,8 +74,8 @@ for (const compare of [false, true]) {
     }
     // The clock and the slider show the moment.
     await page.waitForTimeout(100);
-    assert.equal(await page.inputValue('#tl-range'), '250');
-    assert.match(await page.textContent('#tl-time'), /^5\.00 s of 50\.00 s$/);
+    assert.equal(await page.inputValue('#tl-range'), '200');
+    assert.match(await page.textContent('#tl-time'), /^4\.00 s of 40\.00 s$/);
     await shot(page, `compare-scrub${compare ? '-both' : ''}-1280x720`);
     assert.deepEqual(errors, []);
     await ctx.close();
