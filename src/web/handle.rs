@@ -121,6 +121,7 @@ impl Playground {
         let sc = presets::load(presets::DEFAULT_PRESET).map_err(err)?;
         let editor = Editor::new(sc);
         let mut world = editor.build_world();
+        // Made again, with the scene's dt and duration, by `rebuild` below.
         let timeline = Timeline::new(&mut [&mut world], 1.0, 1.0);
         let mut pg = Playground {
             editor,

@@ -11,7 +11,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { useBrowser, open, shot, ROOT } from './harness.mjs';
+import { useBrowser, open, shot, ROOT, ARTIFACTS } from './harness.mjs';
 
 const env = useBrowser(before, after);
 
@@ -146,6 +146,8 @@ test('overlay and split switch; the split views share the camera; the metrics ta
         reports: [window.__avi.pg.run_reports(0), window.__avi.pg.run_reports(1)],
       };
     });
+    await page.locator('#metrics').scrollIntoViewIfNeeded();
+    await page.locator('#metrics').screenshot({ path: path.join(ARTIFACTS, `compare-metrics-${w}x${h}.png`) });
     assert.deepEqual(table.head, ['metric', '1: conventional', '2: adaptive', '2 − 1']);
     assert.equal(table.rows.length, 10);
     assert.match(table.caption, /better run/);

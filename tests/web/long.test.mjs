@@ -42,7 +42,9 @@ const MB = 1024 * 1024;
 const mb = (b) => `${(b / MB).toFixed(1)} MB`;
 const ms = (v) => `${v.toFixed(2)} ms`;
 
-test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bounded, frame time steady`, async () => {
+// Alone, and in compare mode (the scene's adaptive run against a conventional one: two worlds, two sets of snapshots).
+for (const compare of [false, true]) test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bounded, frame time steady${compare ? ' (compare mode)' : ''}`, async () => {
+  const tag = compare ? '[long run, compare]' : '[long run]';
   const ctx = await env.fresh();
   const { page, errors } = await open(ctx, env.server.url);
   const preset = await page.evaluate(() => {
@@ -52,7 +54,9 @@ test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bound
     pg.free();
     return j;
   });
-  await page.evaluate((json) => { window.__avi.pause(); window.__avi.loadJson(json); window.__avi.reset(); }, longScene(preset));
+  const scene = JSON.parse(longScene(preset));
+  if (compare) scene.compare = { controllers: ['adaptive', 'conventional'] };
+  await page.evaluate((json) => { window.__avi.pause(); window.__avi.loadJson(json); window.__avi.reset(); }, JSON.stringify(scene));
   await page.selectOption('#speed', String(SPEED));
   assert.equal(await page.evaluate(() => window.__avi.S.speed), SPEED);
 
@@ -91,7 +95,8 @@ test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bound
       return a.pg.time();
     };
     T.pathLengths = () => a.pg.reports().map((r) => r.path_length_m);
-    T.rows = () => Array.from({ length: a.pg.robot_count() }, (_, i) => a.pg.telemetry_len(i)).reduce((p, q) => p + q, 0);
+    // Telemetry rows of every robot of every run.
+    T.rows = () => Array.from({ length: a.pg.run_count() * a.pg.robot_count() }, (_, k) => a.pg.run_telemetry_len(Math.floor(k / a.pg.robot_count()), k % a.pg.robot_count())).reduce((p, q) => p + q, 0);
     window.__long = T;
   });
 
@@ -120,7 +125,7 @@ test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bound
     snapshotBytes: window.__avi.pg.snapshot_bytes(),
   }));
   const lengthsAfter = await page.evaluate(() => window.__long.pathLengths());
-  await shot(page, 'long-run-end');
+  await shot(page, compare ? 'compare-long-run-end' : 'long-run-end');
 
   // Two more runs of the same scene after a reset reuse what the first freed: no growth.
   const again = async () => {
@@ -132,16 +137,16 @@ test(`sixteen robots at ${SPEED}x for ${MINUTES} simulated minutes: memory bound
   const mem3 = await again();
   const wallSeconds = (Date.now() - wallStart) / 1000;
 
-  console.log(`[long run] the timeline keeps ${state.snapshots} snapshots, every ${state.snapshotEvery} steps, about ${mb(state.snapshotBytes)}`);
+  console.log(`${tag} the timeline keeps ${state.snapshots} snapshots, every ${state.snapshotEvery} steps, about ${mb(state.snapshotBytes)}`);
   const moved = lengthsAfter.map((l, i) => l - lengthsBefore[i]);
-  console.log(`[long run] ${MINUTES} min of 16 robots in ${wallSeconds.toFixed(1)} s of wall time; ${state.rows} telemetry rows`);
-  console.log(`[long run] wasm memory ${mb(mem0.wasm)} at the start, ${mb(mem1.wasm)} at the end, ${mb(mem2.wasm)} and ${mb(mem3.wasm)} after a second and a third run; `
+  console.log(`${tag} ${MINUTES} min of 16 robots in ${wallSeconds.toFixed(1)} s of wall time; ${state.rows} telemetry rows`);
+  console.log(`${tag} wasm memory ${mb(mem0.wasm)} at the start, ${mb(mem1.wasm)} at the end, ${mb(mem2.wasm)} and ${mb(mem3.wasm)} after a second and a third run; `
     + `JS heap ${mb(mem0.heap)} -> ${mb(mem1.heap)} -> ${mb(mem2.heap)} -> ${mb(mem3.heap)}`);
-  console.log(`[long run] step(${FRAME_STEPS}) + render: median ${ms(frames0.median)} (max ${ms(frames0.max)}) at the start, `
+  console.log(`${tag} step(${FRAME_STEPS}) + render: median ${ms(frames0.median)} (max ${ms(frames0.max)}) at the start, `
     + `${ms(frames1.median)} (max ${ms(frames1.max)}) at the end`);
   const perFrame = (l) => `${l.frames} frames of ${(l.steps / Math.max(1, l.frames)).toFixed(1)} steps, mean ${ms(l.mean)} (max ${ms(l.max)})`;
-  console.log(`[long run] the page's loop at ${SPEED}x for 1.5 s: ${perFrame(loop0)} at the start, ${perFrame(loop1)} at the end`);
-  console.log(`[long run] metres driven in the last 90 s, per robot: ${moved.map((m) => m.toFixed(2)).join(' ')}`);
+  console.log(`${tag} the page's loop at ${SPEED}x for 1.5 s: ${perFrame(loop0)} at the start, ${perFrame(loop1)} at the end`);
+  console.log(`${tag} metres driven in the last 90 s, per robot: ${moved.map((m) => m.toFixed(2)).join(' ')}`);
 
   // The whole 30 minutes ran, with every robot still going at the end.
   assert.ok(Math.abs(state.time - end) < 1e-6 && state.finished, `run to ${end} s (t = ${state.time})`);
