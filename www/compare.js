@@ -5,6 +5,7 @@
 
 const $ = (id) => document.getElementById(id);
 const NAMES = { adaptive: 'adaptive', conventional: 'conventional', goal_attracted: 'goal-attracted' };
+const SHORT = { adaptive: 'adaptive', conventional: 'conv.', goal_attracted: 'goal-attr.' }; // the table's narrow columns
 
 // The compared metrics: how each is summed up over the robots, and which way is better
 // (-1: lower, +1: higher, 0: neither). `why` is the table's tooltip.
@@ -101,6 +102,7 @@ export function createCompare(S, api) {
   // difference (run 2 - run 1), the better one marked. False when compare is off.
   function metrics() {
     const pair = S.pg.compare_pair();
+    $('metrics-note').hidden = !pair;
     if (!pair) return false;
     const runs = [summarise(S.pg.run_reports(0)), summarise(S.pg.run_reports(1))];
     const n = S.pg.robot_count();
@@ -115,10 +117,13 @@ export function createCompare(S, api) {
     });
     const t = $('metrics');
     t.className = 'compare';
-    t.innerHTML = `<caption>${n} robot${n === 1 ? '' : 's'}: counts summed, times and errors averaged (e max the largest, clearance the smallest). `
-      + '✓ marks the better run: more robots at the goal, fewer collisions and ω reversals, lower time, cross-track error, ω̇ and turning. '
-      + 'Path and clearance are shown, not judged.</caption>'
-      + `<thead><tr><th>metric</th><th>1: ${esc(NAMES[pair[0]])}</th><th>2: ${esc(NAMES[pair[1]])}</th><th>2 − 1</th></tr></thead><tbody>${rows.join('')}</tbody>`;
+    const head = (i) => `<th title="run ${i + 1}: ${esc(NAMES[pair[i]])}">${i + 1}: ${esc(SHORT[pair[i]])}</th>`;
+    t.innerHTML = `<thead><tr><th>metric</th>${head(0)}${head(1)}<th title="run 2 minus run 1">2 − 1</th></tr></thead><tbody>${rows.join('')}</tbody>`;
+    const note = $('metrics-note');
+    note.hidden = false;
+    note.textContent = `${n} robot${n === 1 ? '' : 's'}: counts summed, times and errors averaged (e max the largest, clearance the smallest). `
+      + '✓ marks the better run: more robots at the goal, fewer collisions and ω reversals, lower time, cross-track error, ω̇ and turning; '
+      + 'path and clearance are shown, not judged.';
     return true;
   }
 

@@ -142,13 +142,15 @@ test('overlay and split switch; the split views share the camera; the metrics ta
       return {
         head: [...t.querySelectorAll('thead th')].map((x) => x.textContent),
         rows: [...t.querySelectorAll('tbody tr')].map((r) => ({ key: r.dataset.metric, title: r.title, cells: [...r.cells].map((c) => ({ text: c.textContent, better: c.classList.contains('better') })) })),
-        caption: t.querySelector('caption').textContent,
+        caption: document.getElementById('metrics-note').textContent,
+        titles: [...t.querySelectorAll('thead th')].map((x) => x.title),
         reports: [window.__avi.pg.run_reports(0), window.__avi.pg.run_reports(1)],
       };
     });
-    await page.locator('#metrics').scrollIntoViewIfNeeded();
-    await page.locator('#metrics').screenshot({ path: path.join(ARTIFACTS, `compare-metrics-${w}x${h}.png`) });
-    assert.deepEqual(table.head, ['metric', '1: conventional', '2: adaptive', '2 − 1']);
+    await page.locator('#metrics-note').scrollIntoViewIfNeeded();
+    await page.locator('#metrics').locator('xpath=../..').screenshot({ path: path.join(ARTIFACTS, `compare-metrics-${w}x${h}.png`) });
+    assert.deepEqual(table.head, ['metric', '1: conv.', '2: adaptive', '2 − 1']);
+    assert.deepEqual(table.titles.slice(1, 3), ['run 1: conventional', 'run 2: adaptive']);
     assert.equal(table.rows.length, 10);
     assert.match(table.caption, /better run/);
     const sum = (rs, f) => rs.reduce((s, r) => s + f(r), 0);
@@ -189,6 +191,7 @@ test('overlay and split switch; the split views share the camera; the metrics ta
     await page.waitForTimeout(600);
     assert.equal(await page.evaluate(() => window.__avi.pg.run_count()), 1);
     assert.equal(await page.evaluate(() => document.querySelector('#metrics thead th').textContent), '#');
+    assert.ok(await page.locator('#metrics-note').isHidden(), 'the comparison note goes with compare mode');
     assert.deepEqual(errors, []);
     await ctx.close();
   }
