@@ -112,7 +112,8 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
 
   // Keyboard: Tab reaches it, Space and Enter press it, and Space does not start the run.
   await page.locator('#param-stiffness').focus();
-  for (let k = 0; k < 60 && !(await sw.evaluate((el) => el === document.activeElement)); k++) await page.keyboard.press('Shift+Tab');
+  // Backwards through the page (wrapping round): up to 100 stops, the compare and timeline controls among them.
+  for (let k = 0; k < 100 && !(await sw.evaluate((el) => el === document.activeElement)); k++) await page.keyboard.press('Shift+Tab');
   assert.ok(await sw.evaluate((el) => el === document.activeElement), 'reachable with Tab');
   await page.keyboard.press('Space');
   s = await switchState(page);
