@@ -70,6 +70,43 @@ test('each run of compare mode equals the native single run of its controller, b
   await ctx.close();
 });
 
+test('edits apply to both runs: they rebuild from the one scene', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  const got = await page.evaluate(() => {
+    const a = window.__avi;
+    a.pause();
+    a.pg.load_preset('paper-multi');
+    a.pg.set_compare('conventional', 'adaptive', 'overlay');
+    a.pg.step(400);
+    // Move robot 2's start: both runs restart from it, and stay each equal to its single run.
+    a.pg.set_robot_start(2, 2.0, 2.0);
+    a.reset();
+    const start = [0, 1].map((i) => Array.from(a.pg.run_poses(i)).slice(6, 8));
+    a.pg.step(600);
+    const pair = [0, 1].map((i) => Array.from(a.pg.run_poses(i)));
+    const json = a.pg.to_json();
+    // The single runs of the edited scene, in a second handle.
+    const single = ['conventional', 'adaptive'].map((k) => {
+      const pg = new a.avi.Playground();
+      const sc = JSON.parse(json);
+      delete sc.compare;
+      sc.robots.forEach((r) => { r.controller = k; });
+      pg.load_json(JSON.stringify(sc));
+      pg.step(600);
+      const p = Array.from(pg.poses());
+      pg.free();
+      return p;
+    });
+    return { start, pair, single, steps: a.pg.steps() };
+  });
+  for (const s of got.start) assert.deepEqual(s, [2, 2], 'both runs start from the moved start');
+  assert.equal(got.steps, 600);
+  got.pair.forEach((p, i) => p.forEach((v, k) => assert.ok(Object.is(v, got.single[i][k]), `run ${i + 1}, value ${k}: ${v} vs ${got.single[i][k]}`)));
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
 test('the link and the exported JSON carry compare mode and reopen it', async () => {
   const ctx = await env.fresh();
   const { page, errors } = await open(ctx, env.server.url);
