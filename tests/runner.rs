@@ -156,3 +156,19 @@ fn ros_map_scenario_runs_to_the_goal_and_plans() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("\"found\":true"), "{out}");
 }
+
+#[test]
+fn a_compare_scene_runs_as_written_and_says_so() {
+    let dir = tmp("compare");
+    let file = dir.join("c.json");
+    let mut sc = common::preset("paper-sim1");
+    sc.file.compare = Some(avi_playground::formats::scenario::CompareSpec::default());
+    std::fs::write(&file, sc.to_json()).unwrap();
+    let (code, out, err) = avi(&["run", file.to_str().unwrap(), "--duration", "2"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("adaptive"), "the robots' own controller: {out}");
+    assert!(err.contains("compare mode (conventional against adaptive)") && err.contains("--controller conventional"), "{err}");
+    let (code, out, err) = avi(&["run", file.to_str().unwrap(), "--duration", "2", "--controller", "conventional"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("conventional") && !err.contains("compare mode"), "{out} {err}");
+}
