@@ -167,7 +167,10 @@ fn a_compare_scene_runs_as_written_and_says_so() {
     let (code, out, err) = avi(&["run", file.to_str().unwrap(), "--duration", "2"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("adaptive"), "the robots' own controller: {out}");
-    assert!(err.contains("compare mode (conventional against adaptive)") && err.contains("--controller conventional"), "{err}");
+    assert!(
+        err.contains("compare mode (conventional against adaptive)") && err.contains("--controller conventional"),
+        "{err}"
+    );
     let (code, out, err) = avi(&["run", file.to_str().unwrap(), "--duration", "2", "--controller", "conventional"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("conventional") && !err.contains("compare mode"), "{out} {err}");
