@@ -10,6 +10,8 @@ import { createPanels } from './panels.js';
 import { attachInput } from './input.js';
 import { createFiles } from './files.js';
 import { createTeach } from './teach.js';
+import { createCompare } from './compare.js';
+import { createTimeline } from './timeline.js';
 
 const $ = (id) => document.getElementById(id);
 const AUTOSAVE_KEY = 'avi-playground.scene.v1';
@@ -119,7 +121,7 @@ function act(fn, quiet) {
 
 // ----- scene state -----
 
-let plots, panels, files, teach;
+let plots, panels, files, teach, compareUi, timeline;
 let autosaveTimer = null;
 
 function changed(fromPreset = false) {
@@ -140,6 +142,7 @@ function changed(fromPreset = false) {
   $('redo').disabled = pg.redo_len() === 0;
   panels.updateParams();
   panels.updateSelection();
+  compareUi.update();
   panels.updateMetrics();
   const planFails = S.planErrors.length;
   const warnings = pg.goal_warnings();
@@ -254,6 +257,7 @@ const inputApi = {
   message,
   removeSelected,
   controllerKind: () => $('controller').value,
+  compareMetrics: () => compareUi.metrics(),
   toggleRoute(i) {
     if (S.routeDraft === i) S.routeDraft = null;
     else { setTool('dynamic'); S.routeDraft = i; hint('Click to add route points; Enter or double-click finishes.'); }
@@ -330,6 +334,7 @@ function frame(now) {
     const drew = pg.render(false);
     frameStats.renderMs += performance.now() - r0;
     if (drew) readoutsDue();
+    timeline.update();
     if (plotsDue && now - lastPlots > 100) { plots.draw(); lastPlots = now; plotsDue = false; }
     if (metricsDue && now - lastMetrics > 500) { panels.updateMetrics(); lastMetrics = now; metricsDue = false; }
   } catch (e) {
@@ -422,6 +427,9 @@ function wire() {
     if (k === ' ') { e.preventDefault(); setPlaying(!S.playing); }
     else if (k === 'n' || k === 'N') { setPlaying(false); S.pg.step(1); }
     else if (k === 'r' || k === 'R') resetRun();
+    else if (k === 'ArrowLeft') { e.preventDefault(); timeline.back(); }
+    else if (k === 'ArrowRight') { e.preventDefault(); timeline.forward(); }
+    else if (k === 'c' || k === 'C') compareUi.toggle();
     else if (k === '+' || k === '=') setSpeed(SPEEDS[Math.min(SPEEDS.length - 1, SPEEDS.indexOf(S.speed) + 1)] || 1);
     else if (k === '-' || k === '_') setSpeed(SPEEDS[Math.max(0, SPEEDS.indexOf(S.speed) - 1)] || 1);
     else if (tools[k.toLowerCase()]) setTool(tools[k.toLowerCase()]);
@@ -455,12 +463,16 @@ async function boot() {
   }
   S.info = S.pg.scene_info();
   panels = createPanels(S, avi, inputApi);
+  compareUi = createCompare(S, inputApi);
+  timeline = createTimeline(S, { pause: () => setPlaying(false), shown: readoutsDue, guard });
   plots = createPlots(S, { vw: $('plot-vw'), kd: $('plot-kd'), ct: $('plot-ct') });
   attachInput($('view'), S, inputApi);
   files = createFiles({ S, avi, message, guard, afterLoad });
   wire();
   S.pg.resize_view();
   teach = createTeach({ S, avi, message, guard, files, stored, store, setPlaying, resetRun });
+  // The presenter view names compare mode's two controllers (or the scene's own when it is off).
+  teach.setNames(() => S.pg.compare_pair());
 
   // Link first, then the autosave, then the default preset (already open).
   const hash = location.hash.slice(1);
@@ -518,6 +530,8 @@ async function boot() {
     reset: () => resetRun(),
     fit: () => S.pg.fit_view(),
     teach,
+    compare: compareUi,
+    timeline,
     ready: true,
   };
   requestAnimationFrame((t) => { last = t; frame(t); });

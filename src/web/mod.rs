@@ -3,10 +3,12 @@
 //! the boundary.
 
 pub mod canvas;
+pub mod compare;
 pub mod convert;
 pub mod editing;
 pub mod forces;
 pub mod handle;
 pub mod render;
 pub mod teach;
+pub mod timeline;
 pub mod view;

@@ -114,6 +114,14 @@ impl World {
         World::build(sc, Some(previous))
     }
 
+    /// The same world with every robot's controller replaced by `kind` (one
+    /// run of compare mode): equal to the world of the scene with every robot
+    /// set to `kind`, since a robot's initial state does not depend on its controller.
+    pub fn with_controller(mut self, kind: ControllerKind) -> World {
+        self.robots.iter_mut().for_each(|r| r.controller = kind);
+        self
+    }
+
     fn build(sc: &Scenario, previous: Option<&World>) -> World {
         let f = &sc.file;
         let params = f.params.clone();
@@ -189,6 +197,14 @@ impl World {
             telemetry_every: 1,
             scratch: Scratch::default(),
         }
+    }
+
+    /// Everything a step changes (robots with their telemetry, obstacles,
+    /// clock, step count, the random generator's state; not the static maps)
+    /// as text that writes every number so that it reads back to the same
+    /// bits: two states are equal to the bit when their texts are.
+    pub fn state_text(&self) -> String {
+        format!("{:?}\n{:?}\n{:?}\n{:?} {:?}", self.robots, self.dynamic, self.rng, self.time, self.steps)
     }
 
     /// Sim time, s.
