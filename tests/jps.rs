@@ -5,7 +5,7 @@ mod common;
 
 use avi_playground::formats::movingai::{parse_map, parse_scen};
 use avi_playground::sim::astar::AStar;
-use avi_playground::sim::grid::Grid;
+use avi_playground::sim::grid::{BitGrid, Grid};
 use avi_playground::sim::jps::Jps;
 use avi_playground::sim::rng::Rng;
 use glam::DVec2;
@@ -40,10 +40,11 @@ fn random_grid(rng: &mut Rng, w: usize, h: usize, density: f64) -> Grid {
 
 fn compare(g: &Grid, queries: usize, rng: &mut Rng, a: &mut AStar, j: &mut Jps) {
     let (w, h) = (g.width() as f64, g.height() as f64);
+    let bits = BitGrid::new(g);
     for _ in 0..queries {
         let s = ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
         let t = ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
-        match (a.plan(g, s, t), j.plan(g, s, t)) {
+        match (a.plan(g, s, t), j.plan(&bits, s, t)) {
             (Ok(pa), Ok(pj)) => {
                 assert!((pa.cost - pj.cost).abs() < 1e-9, "{s:?} -> {t:?}: A* {} JPS {}", pa.cost, pj.cost);
                 assert_eq!((pj.cells.first(), pj.cells.last()), (Some(&s), Some(&t)));
@@ -116,9 +117,9 @@ fn the_moving_ai_arena_matches_the_published_optima() {
     let grid = parse_map(&std::fs::read_to_string(dir.join("arena.map")).unwrap(), 1.0, DVec2::ZERO).unwrap();
     let queries = parse_scen(&std::fs::read_to_string(dir.join("arena.map.scen")).unwrap()).unwrap();
     let h = grid.height() as i64;
-    let mut j = Jps::new();
+    let (mut j, bits) = (Jps::new(), BitGrid::new(&grid));
     for q in &queries {
-        let p = j.plan(&grid, (q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1)).unwrap();
+        let p = j.plan(&bits, (q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1)).unwrap();
         assert!((p.cost - q.optimal).abs() <= q.tolerance(), "{q:?}: got {}", p.cost);
         assert_valid(&grid, &p.cells, p.cost);
     }

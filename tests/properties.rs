@@ -18,7 +18,7 @@ use avi_playground::formats::scenario::{
 use avi_playground::formats::{presets, share};
 use avi_playground::sim::astar::{astar, AStar};
 use avi_playground::sim::controller::ControllerKind;
-use avi_playground::sim::grid::Grid;
+use avi_playground::sim::grid::{BitGrid, Grid};
 use avi_playground::sim::jps::Jps;
 use avi_playground::sim::obstacles::MotionMode;
 use avi_playground::sim::params::{Params, ScanKind, PARAM_TABLE};
@@ -69,15 +69,15 @@ proptest! {
         let _ = reused.plan(&g, t, s);
         prop_assert_eq!(reused.plan(&g, s, t).ok().map(|p| p.cost), got);
         // So does Jump Point Search, fresh and reused.
-        let mut jps = Jps::new();
-        let fresh = jps.plan(&g, s, t).ok().map(|p| p.cost);
+        let (mut jps, bits) = (Jps::new(), BitGrid::new(&g));
+        let fresh = jps.plan(&bits, s, t).ok().map(|p| p.cost);
         match (fresh, want) {
             (Some(j), Some(d)) => prop_assert!((j - d).abs() < 1e-9, "JPS {} vs Dijkstra {}", j, d),
             (None, None) => {}
             other => prop_assert!(false, "JPS and Dijkstra disagree: {:?}", other),
         }
-        let _ = jps.plan(&g, t, s);
-        prop_assert_eq!(jps.plan(&g, s, t).ok().map(|p| p.cost), fresh);
+        let _ = jps.plan(&bits, t, s);
+        prop_assert_eq!(jps.plan(&bits, s, t).ok().map(|p| p.cost), fresh);
     }
 }
 

@@ -88,23 +88,30 @@ pub(crate) struct SearchBuffers {
 }
 
 impl SearchBuffers {
-    /// Checks the ends of a query on `grid`, then readies the buffers for it
-    /// with `start` open at cost 0; returns the query's generation.
-    pub(crate) fn begin(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<u32, PlanError> {
-        if !grid.contains_cell(start.0, start.1) {
+    /// Checks the ends of a query on a grid of `size` (width, height) whose
+    /// free cells are those where `free` holds, then readies the buffers for
+    /// it with `start` open at cost 0; returns the query's generation.
+    pub(crate) fn begin(
+        &mut self,
+        (w, h): (usize, usize),
+        free: impl Fn(i64, i64) -> bool,
+        start: (i64, i64),
+        goal: (i64, i64),
+    ) -> Result<u32, PlanError> {
+        let on = |(x, y): (i64, i64)| x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < h;
+        if !on(start) {
             return Err(PlanError::StartOffMap);
         }
-        if !grid.contains_cell(goal.0, goal.1) {
+        if !on(goal) {
             return Err(PlanError::GoalOffMap);
         }
-        if grid.blocked(start.0, start.1) {
+        if !free(start.0, start.1) {
             return Err(PlanError::StartBlocked);
         }
-        if grid.blocked(goal.0, goal.1) {
+        if !free(goal.0, goal.1) {
             return Err(PlanError::GoalBlocked);
         }
-        let w = grid.width();
-        let n = w * grid.height();
+        let n = w * h;
         if self.stamp.len() != n {
             self.g = vec![0.0; n];
             self.parent = vec![0; n];
@@ -177,7 +184,7 @@ impl AStar {
     /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
     /// ```
     pub fn plan(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
-        let gen = self.b.begin(grid, start, goal)?;
+        let gen = self.b.begin((grid.width(), grid.height()), |x, y| !grid.blocked(x, y), start, goal)?;
         let w = grid.width();
         let n = w * grid.height();
         let cells = grid.cells();

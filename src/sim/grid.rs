@@ -212,6 +212,85 @@ impl Grid {
     }
 }
 
+/// The free cells of a grid as bit lines, for Jump Point Search's
+/// word-at-a-time scans (Harabor and Grastien, ICAPS 2014): the rows, and a
+/// transposed copy (the columns) for vertical scans. Bit `x + 1` of row `y`
+/// (and bit `y + 1` of column `x`) is set when cell (x, y) is free; bit 0,
+/// the bits past the end and a zero line before and after each set stand
+/// for the blocked cells off the map, so every scan stops on its own.
+/// Built once per map and shared by every query on it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BitGrid {
+    width: usize,
+    height: usize,
+    row_words: usize,
+    col_words: usize,
+    rows: Vec<u64>,
+    cols: Vec<u64>,
+}
+
+/// Words a line of `len` cells takes: the cells at bits 1..=len, a blocked bit each side.
+fn line_words(len: usize) -> usize {
+    (len + 2).div_ceil(64)
+}
+
+impl BitGrid {
+    /// The bit lines of `grid`.
+    pub fn new(grid: &Grid) -> BitGrid {
+        let mut b = BitGrid::default();
+        b.refill(grid);
+        b
+    }
+
+    /// Makes these the bit lines of `grid`, reusing the memory.
+    pub fn refill(&mut self, grid: &Grid) {
+        let (w, h) = (grid.width, grid.height);
+        (self.width, self.height, self.row_words, self.col_words) = (w, h, line_words(w), line_words(h));
+        self.rows.clear();
+        self.rows.resize((h + 2) * self.row_words, 0);
+        self.cols.clear();
+        self.cols.resize((w + 2) * self.col_words, 0);
+        for (i, _) in grid.cells.iter().enumerate().filter(|(_, &b)| !b) {
+            let (x, y) = (i % w, i / w);
+            self.rows[(y + 1) * self.row_words + (x + 1) / 64] |= 1 << ((x + 1) % 64);
+            self.cols[(x + 1) * self.col_words + (y + 1) / 64] |= 1 << ((y + 1) % 64);
+        }
+    }
+
+    /// Width in cells.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+    /// Height in cells.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// True when (x, y) is on the map and free.
+    #[inline]
+    pub fn free(&self, x: i64, y: i64) -> bool {
+        if (x as u64) >= self.width as u64 || (y as u64) >= self.height as u64 {
+            return false;
+        }
+        let b = x as usize + 1;
+        self.rows[(y as usize + 1) * self.row_words + b / 64] >> (b % 64) & 1 == 1
+    }
+
+    /// Row `y` (-1 to height: the ends are the zero lines).
+    #[inline]
+    pub(crate) fn row(&self, y: i64) -> &[u64] {
+        let k = (y + 1) as usize * self.row_words;
+        &self.rows[k..k + self.row_words]
+    }
+
+    /// Column `x` (-1 to width: the ends are the zero lines).
+    #[inline]
+    pub(crate) fn col(&self, x: i64) -> &[u64] {
+        let k = (x + 1) as usize * self.col_words;
+        &self.cols[k..k + self.col_words]
+    }
+}
+
 /// One-dimensional squared distance transform of sampled function `f`.
 fn edt_1d(f: &[f64], out: &mut [f64], v: &mut [usize], z: &mut [f64]) {
     let n = f.len();

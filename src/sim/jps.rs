@@ -15,42 +15,97 @@
 //! without it). A straight jump stops at a cell with a forced neighbour; a
 //! diagonal jump stops where a straight jump from it would stop.
 
-use crate::sim::astar::{octile, Plan, PlanError, SearchBuffers};
-use crate::sim::grid::Grid;
+//!
+//! The scans are block-based (Harabor and Grastien, "Improving Jump Point
+//! Search", ICAPS 2014): on the bit lines of a [`BitGrid`] a straight jump
+//! reads 64 cells a word, finding the first blocked cell, forced neighbour
+//! or goal ahead with one trailing- or leading-zero count; vertical jumps read
+//! the transposed copy. A diagonal jump steps cell by cell and spawns the two
+//! straight scans at each step.
 
-/// The grid as the search reads it: free cells, off the map counts blocked.
+use crate::sim::astar::{octile, Plan, PlanError, SearchBuffers};
+use crate::sim::grid::BitGrid;
+
+/// Scans line `c` from position `p` (exclusive), forward (to larger
+/// positions) or back, with `a` and `b` the lines either side. The first
+/// stop ends it: a blocked cell gives None; a cell with a forced neighbour
+/// (the side cell free, the one beside the previous cell blocked), or the
+/// position `target`, gives its position.
+#[inline(always)]
+fn scan(c: &[u64], a: &[u64], b: &[u64], p: i64, forward: bool, target: Option<i64>) -> Option<i64> {
+    // The target's word and bit (none: a word index never reached).
+    let (tk, tm) = target.map_or((usize::MAX, 0), |t| ((t + 1) as usize / 64, 1u64 << ((t + 1) % 64)));
+    let stop_at = |k: usize, i: usize| (c[k] >> i & 1 == 1).then_some((k * 64 + i) as i64 - 1);
+    if forward {
+        let bit = (p + 2) as usize; // the bit of the cell after p
+        let (mut k, mut mask) = (bit / 64, !0u64 << (bit % 64));
+        loop {
+            // The bit below each bit: the cell before it on the side line.
+            let (ca, cb) = if k > 0 { (a[k - 1] >> 63, b[k - 1] >> 63) } else { (0, 0) };
+            let forced = (a[k] & !(a[k] << 1 | ca)) | (b[k] & !(b[k] << 1 | cb));
+            let stop = (!c[k] | forced | if k == tk { tm } else { 0 }) & mask;
+            if stop != 0 {
+                return stop_at(k, stop.trailing_zeros() as usize);
+            }
+            (k, mask) = (k + 1, !0);
+        }
+    } else {
+        let bit = p as usize; // the bit of the cell before p
+        let (mut k, mut mask) = (bit / 64, !0u64 >> (63 - bit % 64));
+        loop {
+            let n = c.len();
+            let (ca, cb) = if k + 1 < n { (a[k + 1] << 63, b[k + 1] << 63) } else { (0, 0) };
+            let forced = (a[k] & !(a[k] >> 1 | ca)) | (b[k] & !(b[k] >> 1 | cb));
+            let stop = (!c[k] | forced | if k == tk { tm } else { 0 }) & mask;
+            if stop != 0 {
+                return stop_at(k, 63 - stop.leading_zeros() as usize);
+            }
+            // Bit 0 of every line is blocked, so k never goes below 0.
+            (k, mask) = (k - 1, !0);
+        }
+    }
+}
+
+/// The grid as the search reads it, and the goal.
 struct Cells<'a> {
-    cells: &'a [bool],
-    w: i64,
-    h: i64,
+    bits: &'a BitGrid,
+    goal: (i64, i64),
 }
 
 impl Cells<'_> {
     #[inline]
     fn free(&self, x: i64, y: i64) -> bool {
-        (x as u64) < (self.w as u64) && (y as u64) < (self.h as u64) && !self.cells[(y * self.w + x) as usize]
+        self.bits.free(x, y)
+    }
+
+    /// The straight jump from (x, y) in direction (dx, dy), one of them 0:
+    /// the first jump point met, if any.
+    #[inline(always)]
+    fn straight(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)> {
+        let (b, g) = (self.bits, self.goal);
+        if dy == 0 {
+            let target = (g.1 == y).then_some(g.0);
+            scan(b.row(y), b.row(y + 1), b.row(y - 1), x, dx > 0, target).map(|jx| (jx, y))
+        } else {
+            let target = (g.0 == x).then_some(g.1);
+            scan(b.col(x), b.col(x + 1), b.col(x - 1), y, dy > 0, target).map(|jy| (x, jy))
+        }
     }
 
     /// Follows direction (dx, dy) from (x, y); the first jump point met, if any.
-    fn jump(&self, mut x: i64, mut y: i64, dx: i64, dy: i64, goal: (i64, i64)) -> Option<(i64, i64)> {
+    fn jump(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)> {
+        if dx == 0 || dy == 0 {
+            return self.straight(x, y, dx, dy);
+        }
+        let (mut x, mut y) = (x, y);
         loop {
-            let (nx, ny) = (x + dx, y + dy);
-            if !self.free(nx, ny) {
+            // No corner cutting: both side cells must be free too.
+            if !self.free(x + dx, y + dy) || !self.free(x + dx, y) || !self.free(x, y + dy) {
                 return None;
             }
-            if dx != 0 && dy != 0 {
-                if !self.free(x + dx, y) || !self.free(x, y + dy) {
-                    return None; // no corner cutting
-                }
-                (x, y) = (nx, ny);
-                if (x, y) == goal || self.jump(x, y, dx, 0, goal).is_some() || self.jump(x, y, 0, dy, goal).is_some() {
-                    return Some((x, y));
-                }
-            } else {
-                (x, y) = (nx, ny);
-                if (x, y) == goal || self.forced(x, y, dx, dy) != (false, false) {
-                    return Some((x, y));
-                }
+            (x, y) = (x + dx, y + dy);
+            if (x, y) == self.goal || self.straight(x, y, dx, 0).is_some() || self.straight(x, y, 0, dy).is_some() {
+                return Some((x, y));
             }
         }
     }
@@ -78,21 +133,22 @@ impl Jps {
         Self::default()
     }
 
-    /// Plans from `start` to `goal` (cells) on `grid`: the same cost as
-    /// [`crate::sim::astar::AStar::plan`], the cells of one optimal path.
+    /// Plans from `start` to `goal` (cells) on the grid of `bits`: the same
+    /// cost as [`crate::sim::astar::AStar::plan`], the cells of one optimal
+    /// path (the jump points and every cell between them).
     ///
     /// ```
-    /// use avi_playground::sim::{grid::Grid, jps::Jps};
+    /// use avi_playground::sim::{grid::{BitGrid, Grid}, jps::Jps};
     /// use glam::DVec2;
     /// let g = Grid::from_rows(&["...", ".#.", "..."], 1.0, DVec2::ZERO).unwrap();
-    /// let plan = Jps::new().plan(&g, (0, 0), (2, 2)).unwrap();
+    /// let plan = Jps::new().plan(&BitGrid::new(&g), (0, 0), (2, 2)).unwrap();
     /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
     /// assert_eq!(plan.cells.len(), 5);
     /// ```
-    pub fn plan(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
-        let gen = self.b.begin(grid, start, goal)?;
-        let (w, h) = (grid.width(), grid.height());
-        let c = Cells { cells: grid.cells(), w: w as i64, h: h as i64 };
+    pub fn plan(&mut self, bits: &BitGrid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
+        let w = bits.width();
+        let gen = self.b.begin((w, bits.height()), |x, y| bits.free(x, y), start, goal)?;
+        let c = Cells { bits, goal };
         let at = |x: i64, y: i64| (y * w as i64 + x) as usize;
         let (s, t) = (at(start.0, start.1), at(goal.0, goal.1));
         const ALL: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
@@ -127,7 +183,7 @@ impl Jps {
                 }
             };
             for &(dx, dy) in &dirs[..count] {
-                let Some((jx, jy)) = c.jump(x, y, dx, dy, goal) else { continue };
+                let Some((jx, jy)) = c.jump(x, y, dx, dy) else { continue };
                 let j = at(jx, jy);
                 if self.b.closed[j] == gen {
                     continue;
@@ -142,7 +198,16 @@ impl Jps {
     /// diagonal runs between them.
     fn walk_back(&self, s: usize, t: usize, w: usize) -> Vec<(i64, i64)> {
         let cell = |i: usize| ((i % w) as i64, (i / w) as i64);
-        let mut out = vec![cell(t)];
+        // One cell per step: the runs' lengths add up to the path's cell count.
+        let (mut n, mut i) = (1, t);
+        while i != s {
+            let (p, (x, y)) = (self.b.parent[i] as usize, cell(i));
+            let (px, py) = cell(p);
+            n += (px - x).abs().max((py - y).abs()) as usize;
+            i = p;
+        }
+        let mut out = Vec::with_capacity(n);
+        out.push(cell(t));
         let mut i = t;
         while i != s {
             let p = self.b.parent[i] as usize;
@@ -163,11 +228,12 @@ impl Jps {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sim::grid::Grid;
     use glam::DVec2;
 
     #[test]
     fn a_straight_corridor_and_an_open_room() {
-        let g = Grid::from_rows(&["......", "......", "......"], 1.0, DVec2::ZERO).unwrap();
+        let g = BitGrid::new(&Grid::from_rows(&["......", "......", "......"], 1.0, DVec2::ZERO).unwrap());
         let p = Jps::new().plan(&g, (0, 0), (5, 2)).unwrap();
         assert!((p.cost - (3.0 + 2.0 * std::f64::consts::SQRT_2)).abs() < 1e-12);
         assert_eq!(p.cells.len(), 6, "one cell per step: {:?}", p.cells);
@@ -176,7 +242,7 @@ mod tests {
 
     #[test]
     fn no_path_and_blocked_ends_are_reported() {
-        let g = Grid::from_rows(&["..#..", "..#..", "..#.."], 1.0, DVec2::ZERO).unwrap();
+        let g = BitGrid::new(&Grid::from_rows(&["..#..", "..#..", "..#.."], 1.0, DVec2::ZERO).unwrap());
         assert_eq!(Jps::new().plan(&g, (0, 0), (4, 0)), Err(PlanError::NoPath));
         assert_eq!(Jps::new().plan(&g, (2, 0), (4, 0)), Err(PlanError::StartBlocked));
         assert_eq!(Jps::new().plan(&g, (0, 0), (9, 0)), Err(PlanError::GoalOffMap));
