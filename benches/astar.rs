@@ -1,11 +1,13 @@
 //! Our A* and Jump Point Search against `pathfinding::directed::astar` (with
 //! integer costs, its fast use) on the same queries with the same moves: the
-//! Moving AI arena map, a seeded 1024x1024 random map, a 1024x1024 map of
-//! rooms, and a 511x511 maze of one-cell corridors.
+//! Moving AI maps arena, den312d and den520d (every query of their `.scen`
+//! files), a seeded 1024x1024 random map, a 1024x1024 map of rooms, and a
+//! 511x511 maze of one-cell corridors. Jump Point Search's bit grid is built
+//! once per map, outside the timing, as the world builds it once per map.
 
 use avi_playground::formats::movingai::parse_scen;
 use avi_playground::sim::astar::{octile, AStar};
-use avi_playground::sim::grid::Grid;
+use avi_playground::sim::grid::{BitGrid, Grid};
 use avi_playground::sim::jps::Jps;
 use avi_playground::sim::rng::Rng;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -53,16 +55,18 @@ fn their_astar(g: &Grid, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
 /// A map and its (start, goal) cell queries.
 type Bench = (Grid, Vec<((i64, i64), (i64, i64))>);
 
-fn arena() -> Bench {
+/// A Moving AI map of `tests/data/movingai` and every query of its `.scen` file.
+fn moving_ai(name: &str) -> Bench {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/movingai");
+    let map = format!("{name}.map");
     let g = avi_playground::formats::movingai::parse_map(
-        &std::fs::read_to_string(dir.join("arena.map")).unwrap(),
+        &std::fs::read_to_string(dir.join(&map)).unwrap(),
         1.0,
         DVec2::ZERO,
     )
     .unwrap();
     let h = g.height() as i64;
-    let q = parse_scen(&std::fs::read_to_string(dir.join("arena.map.scen")).unwrap())
+    let q = parse_scen(&std::fs::read_to_string(dir.join(format!("{map}.scen"))).unwrap())
         .unwrap()
         .iter()
         .map(|q| ((q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1)))
@@ -170,14 +174,19 @@ fn maze() -> Bench {
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("planners");
     group.sample_size(10);
-    for (name, (g, queries)) in
-        [("arena", arena()), ("random1024", random_map()), ("rooms1024", rooms()), ("maze511", maze())]
-    {
+    for (name, (g, queries)) in [
+        ("arena", moving_ai("arena")),
+        ("den312d", moving_ai("den312d")),
+        ("den520d", moving_ai("den520d")),
+        ("random1024", random_map()),
+        ("rooms1024", rooms()),
+        ("maze511", maze()),
+    ] {
         // Same answers first: the comparison is only fair if all find the same optimum.
-        let (mut ours, mut jps) = (AStar::new(), Jps::new());
+        let (mut ours, mut jps, bits) = (AStar::new(), Jps::new(), BitGrid::new(&g));
         for &(s, t) in &queries {
             let a = ours.plan(&g, s, t).ok().map(|p| p.cost);
-            let j = jps.plan(&g, s, t).ok().map(|p| p.cost);
+            let j = jps.plan(&bits, s, t).ok().map(|p| p.cost);
             let b = their_astar(&g, s, t);
             assert_eq!((a.is_some(), j.is_some()), (b.is_some(), b.is_some()));
             if let (Some(a), Some(j), Some(b)) = (a, j, b) {
@@ -188,7 +197,7 @@ fn bench(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::new("jps", name), &queries, |bch, qs| {
             bch.iter(|| {
                 for &(s, t) in qs {
-                    black_box(jps.plan(&g, s, t).ok());
+                    black_box(jps.plan(&bits, s, t).ok());
                 }
             })
         });
