@@ -39,10 +39,11 @@ def scenario(name, desc, m, robots, unknown=(), dynamic=(), params=None, duratio
         f.write("\n")
 
 # The paper's presets switch off every remedy beyond the paper (README,
-# "Beyond the paper") and keep the keep-right gain their tables were
-# measured with, so they reproduce the paper's controller.
+# "Beyond the paper"), keep the keep-right gain their tables were measured
+# with and plan with the paper's A*, so they reproduce the paper's controller
+# and paths.
 PAPER = {"goal_repulsion_radius": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
-         "repulsion_filter_time": 0.0, "keep_right_gain": 0.5}
+         "repulsion_filter_time": 0.0, "keep_right_gain": 0.5, "planner": "astar"}
 
 def robot(x, y, th, gx, gy, c="adaptive"):
     return {"start": [x, y, th], "goal": [gx, gy], "controller": c}

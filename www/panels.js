@@ -215,11 +215,13 @@ export function createPanels(S, avi, api) {
     for (const f of fields.values()) { f.input.classList.remove('bad'); f.input.nextSibling.hidden = true; }
   });
   $('scan').addEventListener('change', (e) => api.act(() => S.pg.set_scan(e.target.value)));
+  $('planner').addEventListener('change', (e) => api.act(() => S.pg.set_planner(e.target.value)));
 
   function updateParams() {
     for (const [name, f] of fields) f.set(S.pg.param(name));
     for (const [k, f] of Object.entries(simFields)) f.set(sim()[k]);
     $('scan').value = S.info.params.scan;
+    $('planner').value = S.info.params.planner;
     if (beyond) beyond.update();
   }
 

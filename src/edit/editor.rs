@@ -11,7 +11,7 @@ use crate::formats::scenario::{DynamicSpec, RobotSpec, Scenario};
 use crate::sim::controller::ControllerKind;
 use crate::sim::grid::Grid;
 use crate::sim::obstacles::MotionMode;
-use crate::sim::params::{Params, ScanKind};
+use crate::sim::params::{Params, PlannerKind, ScanKind};
 use crate::sim::world::World;
 use glam::DVec2;
 
@@ -481,6 +481,14 @@ impl Editor {
     pub fn set_scan(&mut self, kind: ScanKind) -> Result<(), String> {
         self.edit(|s| {
             s.file.params.sensing.scan = kind;
+            Ok(())
+        })
+    }
+
+    /// Sets the path planner.
+    pub fn set_planner(&mut self, kind: PlannerKind) -> Result<(), String> {
+        self.edit(|s| {
+            s.file.params.planner = kind;
             Ok(())
         })
     }

@@ -13,6 +13,18 @@ pub enum ScanKind {
     Full360,
 }
 
+/// The path planner (model.md §4): both find a shortest 8-connected path
+/// without corner cutting; among paths of equal cost they may pick different ones.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlannerKind {
+    /// Jump Point Search on the map's bit grid (Harabor and Grastien 2011, 2014): fast on big maps.
+    #[default]
+    Jps,
+    /// A*, the paper's planner.
+    Astar,
+}
+
 /// All model parameters, grouped as the model is; `Default` gives the
 /// defaults of docs/model.md. In scenario files they are one flat object
 /// (`params.stiffness`, not `params.conventional.stiffness`), read and
@@ -33,6 +45,8 @@ pub struct Params {
     pub beyond_paper: BeyondPaperParams,
     /// What the §7 metrics count: reaching the goal, sign reversals, recovery.
     pub evaluation: EvaluationParams,
+    /// The path planner (§4).
+    pub planner: PlannerKind,
 }
 
 /// The robot: TurtleBot3 Burger drive (Table 1, Eq. 7-9) and its footprint.
@@ -271,14 +285,15 @@ impl Default for EvaluationParams {
 }
 
 impl Serialize for Params {
-    /// One flat object: `scan` and every [`PARAM_TABLE`] entry by name.
+    /// One flat object: every [`PARAM_TABLE`] entry by name, `scan` and `planner`.
     fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeMap;
-        let mut m = ser.serialize_map(Some(PARAM_TABLE.len() + 1))?;
+        let mut m = ser.serialize_map(Some(PARAM_NAMES.len()))?;
         for p in PARAM_TABLE {
             m.serialize_entry(p.name, &(p.get)(self))?;
         }
         m.serialize_entry("scan", &self.sensing.scan)?;
+        m.serialize_entry("planner", &self.planner)?;
         m.end()
     }
 }
@@ -321,7 +336,8 @@ impl<'de> Deserialize<'de> for Params {
                     }
                     match PARAM_TABLE.get(i) {
                         Some(info) => (info.set)(&mut p, map.next_value()?),
-                        None => p.sensing.scan = map.next_value()?,
+                        None if PARAM_NAMES[i] == "scan" => p.sensing.scan = map.next_value()?,
+                        None => p.planner = map.next_value()?,
                     }
                 }
                 Ok(p)
@@ -376,7 +392,7 @@ macro_rules! info {
     };
 }
 
-/// The numeric parameters with their accepted ranges (all but `scan`).
+/// The numeric parameters with their accepted ranges (all but `scan` and `planner`).
 pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(robot.wheel_radius, "wheel radius r (m)", 0.001, 1.0, false),
     info!(robot.wheel_separation, "wheel separation L (m)", 0.01, 2.0, false),
@@ -477,15 +493,16 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(evaluation.excursion_threshold, "excursion threshold (m)", 0.0, 10.0, true),
 ];
 
-/// Every name a scenario's `params` may hold: the table's, in its order, then `scan`.
+/// Every name a scenario's `params` may hold: the table's, in its order, then `scan` and `planner`.
 pub const PARAM_NAMES: &[&str] = &{
-    let mut names = [""; PARAM_TABLE.len() + 1];
+    let mut names = [""; PARAM_TABLE.len() + 2];
     let mut i = 0;
     while i < PARAM_TABLE.len() {
         names[i] = PARAM_TABLE[i].name;
         i += 1;
     }
     names[i] = "scan";
+    names[i + 1] = "planner";
     names
 };
 
@@ -602,6 +619,7 @@ mod tests {
     fn the_flat_object_round_trips_and_names_are_unique() {
         let mut p = Params::default();
         (p.conventional.stiffness, p.sensing.scan, p.beyond_paper.stall_time) = (4.5, ScanKind::Full360, 3.0);
+        p.planner = PlannerKind::Astar;
         let text = serde_json::to_string(&p).unwrap();
         assert_eq!(serde_json::from_str::<Params>(&text).unwrap(), p);
         assert_eq!(serde_json::from_str::<Params>("{}").unwrap(), Params::default());

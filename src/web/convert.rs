@@ -9,7 +9,7 @@ use crate::formats::scenario::{DynamicSpec, RobotSpec, ScenarioFile, SimSpec};
 use crate::sim::controller::ControllerKind;
 use crate::sim::metrics::RobotReport;
 use crate::sim::obstacles::MotionMode;
-use crate::sim::params::{ParamInfo, Params, ScanKind};
+use crate::sim::params::{ParamInfo, Params, PlannerKind, ScanKind};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::JsValue;
@@ -55,6 +55,11 @@ pub fn mode(v: JsValue) -> Result<MotionMode, JsValue> {
 /// A LiDAR layout name: paper7 or full360.
 pub fn scan(v: JsValue) -> Result<ScanKind, JsValue> {
     named(v, "scan", "paper7 or full360")
+}
+
+/// A path planner name: jps or astar.
+pub fn planner(v: JsValue) -> Result<PlannerKind, JsValue> {
+    named(v, "planner", "jps or astar")
 }
 
 /// The layer names a brush paints, as the page writes them.

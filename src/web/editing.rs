@@ -194,6 +194,12 @@ impl Playground {
         self.done(r)
     }
 
+    /// Sets the path planner: "jps" or "astar".
+    pub fn set_planner(&mut self, kind: JsValue) -> Result<(), JsValue> {
+        let r = self.editor.set_planner(convert::planner(kind)?);
+        self.done(r)
+    }
+
     /// Restores model.md's defaults.
     pub fn reset_params(&mut self) -> Result<(), JsValue> {
         let r = self.editor.reset_params();

@@ -3,9 +3,11 @@
 //! disc, and planning a path on the inflated map (§4).
 
 use crate::formats::scenario::Scenario;
-use crate::sim::astar::{AStar, PlanError};
+use crate::sim::astar::{AStar, Plan, PlanError};
 use crate::sim::geometry::point_box_distance;
-use crate::sim::grid::Grid;
+use crate::sim::grid::{BitGrid, Grid};
+use crate::sim::jps::Jps;
+use crate::sim::params::PlannerKind;
 use crate::sim::path::Path;
 use glam::DVec2;
 
@@ -15,6 +17,8 @@ use glam::DVec2;
 pub(super) struct StaticMaps {
     pub(super) known: Grid,
     pub(super) inflated: Grid,
+    /// The inflated map's bit lines, for Jump Point Search.
+    pub(super) inflated_bits: BitGrid,
     pub(super) truth: Grid,
     truth_distance: Vec<f64>,
     inflation: f64,
@@ -27,13 +31,14 @@ impl StaticMaps {
         let inflation = p.inflation_radius();
         let known = sc.known.clone();
         let inflated = known.inflate(inflation);
+        let inflated_bits = BitGrid::new(&inflated);
         let mut truth = known.clone();
         let unknown: Vec<[f64; 4]> = sc.file.unknown_obstacles.iter().map(|o| o.bbox).collect();
         for b in &unknown {
             truth.fill_box(b[0], b[1], b[2], b[3]);
         }
         let truth_distance = truth.distance_transform();
-        StaticMaps { known, inflated, truth, truth_distance, inflation, unknown }
+        StaticMaps { known, inflated, inflated_bits, truth, truth_distance, inflation, unknown }
     }
 
     /// True when these maps are the ones `sc` would give.
@@ -77,17 +82,53 @@ impl StaticMaps {
     }
 }
 
-/// Plans a path in metres on the inflated map: A* between the cells of
-/// `start` and `goal`, through cell centres, with the exact start and goal at
-/// its ends.
-pub fn plan_path(astar: &mut AStar, inflated: &Grid, start: DVec2, goal: DVec2) -> Result<Path, PlanError> {
+/// A path planner of either kind (§4), with the buffers it reuses between queries.
+#[derive(Default)]
+pub struct Planner {
+    astar: AStar,
+    jps: Jps,
+}
+
+impl Planner {
+    /// An empty planner.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Plans between the cells `start` and `goal` of `grid` with the planner
+    /// `kind`; Jump Point Search reads `bits`, the bit lines of `grid`.
+    pub fn plan(
+        &mut self,
+        kind: PlannerKind,
+        (grid, bits): (&Grid, &BitGrid),
+        start: (i64, i64),
+        goal: (i64, i64),
+    ) -> Result<Plan, PlanError> {
+        match kind {
+            PlannerKind::Astar => self.astar.plan(grid, start, goal),
+            PlannerKind::Jps => self.jps.plan(bits, start, goal),
+        }
+    }
+}
+
+/// Plans a path in metres on the inflated map (given with its bit lines):
+/// `kind` of planner between the cells of `start` and `goal`, through cell
+/// centres (every cell of the plan, Jump Point Search's jump points and
+/// the cells between them alike), with the exact start and goal at its ends.
+pub fn plan_path(
+    planner: &mut Planner,
+    kind: PlannerKind,
+    (inflated, bits): (&Grid, &BitGrid),
+    start: DVec2,
+    goal: DVec2,
+) -> Result<Path, PlanError> {
     if !inflated.contains(start) {
         return Err(PlanError::StartOffMap);
     }
     if !inflated.contains(goal) {
         return Err(PlanError::GoalOffMap);
     }
-    let plan = astar.plan(inflated, inflated.cell_of(start), inflated.cell_of(goal))?;
+    let plan = planner.plan(kind, (inflated, bits), inflated.cell_of(start), inflated.cell_of(goal))?;
     let mut pts = Vec::with_capacity(plan.cells.len() + 2);
     pts.push(start);
     let n = plan.cells.len();

@@ -5,11 +5,11 @@ mod maps;
 mod stall;
 mod step;
 
-pub use maps::plan_path;
+pub use maps::{plan_path, Planner};
 pub use stall::{StallWatch, STALL_DISTANCE};
 
 use crate::formats::scenario::Scenario;
-use crate::sim::astar::{AStar, PlanError};
+use crate::sim::astar::PlanError;
 use crate::sim::controller::{Adaptation, ControllerKind};
 use crate::sim::grid::Grid;
 use crate::sim::kinematics::{DriveCommand, Pose};
@@ -41,7 +41,7 @@ pub struct Robot {
     pub repulsion: DVec2,
     /// Last drive command after saturation.
     pub cmd: DriveCommand,
-    /// The A* path planned at the start (None when planning failed).
+    /// The path planned at the start, by the scene's planner (None when planning failed).
     pub planned: Option<Path>,
     /// The path followed now: the planned one, or a replan around a stall.
     pub path: Option<Path>,
@@ -120,7 +120,7 @@ impl World {
             Some(w) => Arc::clone(&w.maps),
             None => Arc::new(StaticMaps::new(sc)),
         };
-        let inflated = &maps.inflated;
+        let inflated = (&maps.inflated, &maps.inflated_bits);
         let dynamic = f
             .dynamic_obstacles
             .iter()
@@ -129,7 +129,7 @@ impl World {
                 DynamicObstacle::new(d.radius, d.speed, d.mode, d.start_delay_s, wp)
             })
             .collect();
-        let mut astar = AStar::new();
+        let mut planner = Planner::new();
         let robots = f
             .robots
             .iter()
@@ -140,12 +140,14 @@ impl World {
                 };
                 let goal = DVec2::new(r.goal[0], r.goal[1]);
                 // A robot of the previous world with the same start and goal on
-                // the same maps has the very path A* would find again.
-                let same =
-                    reused.and_then(|w| w.robots.iter().find(|q| q.start.position == start.position && q.goal == goal));
+                // the same maps, planned by the same planner, has the very path
+                // it would find again.
+                let same = reused
+                    .filter(|w| w.params.planner == params.planner)
+                    .and_then(|w| w.robots.iter().find(|q| q.start.position == start.position && q.goal == goal));
                 let (path, plan_error) = match same {
                     Some(q) => (q.planned.clone(), q.plan_error.clone()),
-                    None => match plan_path(&mut astar, inflated, start.position, goal) {
+                    None => match plan_path(&mut planner, params.planner, inflated, start.position, goal) {
                         Ok(p) => (Some(p), None),
                         Err(e) => (None, Some(e)),
                     },
@@ -200,7 +202,7 @@ impl World {
     pub fn known(&self) -> &Grid {
         &self.maps.known
     }
-    /// The known map inflated by footprint and margin (what A* plans on).
+    /// The known map inflated by footprint and margin (what the planner plans on).
     pub fn inflated(&self) -> &Grid {
         &self.maps.inflated
     }

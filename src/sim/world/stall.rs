@@ -5,10 +5,10 @@
 //! Every controller gets the same rule; with `stall_time` = 0 nothing here runs.
 
 use super::World;
-use crate::sim::astar::AStar;
-use crate::sim::grid::Grid;
+use crate::sim::grid::{BitGrid, Grid};
 use crate::sim::lidar::Hit;
-use crate::sim::world::maps::plan_path;
+use crate::sim::params::PlannerKind;
+use crate::sim::world::maps::{plan_path, Planner};
 use glam::DVec2;
 
 /// Net displacement below which a robot is not making progress, m.
@@ -61,11 +61,13 @@ impl StallWatch {
     }
 }
 
-/// The buffers a replan reuses: the map copy with the blockers stamped in, and the planner.
+/// The buffers a replan reuses: the map copy with the blockers stamped in,
+/// its bit lines (for Jump Point Search), and the planner.
 #[derive(Default)]
 pub(super) struct Replanner {
     map: Option<Grid>,
-    astar: AStar,
+    bits: BitGrid,
+    planner: Planner,
 }
 
 /// Scratch only: a cloned world starts with empty buffers.
@@ -193,7 +195,10 @@ impl World {
                     stamp_disc(map, left, clip(left, radius));
                 }
             }
-            if let Ok(path) = plan_path(&mut rp.astar, map, pos, r.goal) {
+            if p.planner == PlannerKind::Jps {
+                rp.bits.refill(map);
+            }
+            if let Ok(path) = plan_path(&mut rp.planner, p.planner, (map, &rp.bits), pos, r.goal) {
                 r.path = Some(path);
                 r.reference = crate::sim::path::Reference::new();
                 // The cross-track error now counts from the new path: an
