@@ -1,13 +1,18 @@
 //! Jump Point Search: the same path costs as A* (itself checked against
-//! Dijkstra in tests/planner.rs) on random grids of every density, on mazes
-//! and on the Moving AI arena, with paths that are valid moves.
+//! Dijkstra in tests/planner.rs) on random grids of every density and of
+//! widths either side of the bit grid's 64-cell words, on mazes, and on every
+//! query of the Moving AI maps arena, den312d and den520d (where both also
+//! match the published optima), with paths that are valid moves; and the
+//! world plans paths of the same lengths with either planner.
 mod common;
 
 use avi_playground::formats::movingai::{parse_map, parse_scen};
 use avi_playground::sim::astar::AStar;
 use avi_playground::sim::grid::{BitGrid, Grid};
 use avi_playground::sim::jps::Jps;
+use avi_playground::sim::params::PlannerKind;
 use avi_playground::sim::rng::Rng;
+use avi_playground::sim::world::{plan_path, Planner, World};
 use glam::DVec2;
 
 /// Checks that `cells` is a path of legal moves on `g` whose length is `cost`.
@@ -68,6 +73,20 @@ fn the_same_costs_as_a_star_on_random_grids() {
 }
 
 #[test]
+fn the_same_costs_as_a_star_across_word_boundaries() {
+    // Lines of w + 2 bits: 62 and 63 cells fill one word exactly or spill
+    // into a second, 126 to 128 two; tall grids do the same to the columns.
+    let mut rng = Rng::new(23);
+    let (mut a, mut j) = (AStar::new(), Jps::new());
+    for &density in &[0.0, 0.1, 0.3] {
+        for &(w, h) in &[(62, 20), (63, 21), (64, 9), (126, 30), (127, 5), (128, 33), (20, 127), (9, 190), (200, 150)] {
+            let g = random_grid(&mut rng, w, h, density);
+            compare(&g, 60, &mut rng, &mut a, &mut j);
+        }
+    }
+}
+
+#[test]
 fn the_same_costs_as_a_star_in_rooms_and_mazes() {
     let mut rng = Rng::new(5);
     let (mut a, mut j) = (AStar::new(), Jps::new());
@@ -112,15 +131,48 @@ fn the_same_costs_as_a_star_in_rooms_and_mazes() {
 }
 
 #[test]
-fn the_moving_ai_arena_matches_the_published_optima() {
+fn every_moving_ai_query_has_a_stars_cost_and_the_published_optimum() {
     let dir = common::repo("tests/data/movingai");
-    let grid = parse_map(&std::fs::read_to_string(dir.join("arena.map")).unwrap(), 1.0, DVec2::ZERO).unwrap();
-    let queries = parse_scen(&std::fs::read_to_string(dir.join("arena.map.scen")).unwrap()).unwrap();
-    let h = grid.height() as i64;
-    let (mut j, bits) = (Jps::new(), BitGrid::new(&grid));
-    for q in &queries {
-        let p = j.plan(&bits, (q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1)).unwrap();
-        assert!((p.cost - q.optimal).abs() <= q.tolerance(), "{q:?}: got {}", p.cost);
-        assert_valid(&grid, &p.cells, p.cost);
+    for name in ["arena", "den312d", "den520d"] {
+        let text = |f: String| std::fs::read_to_string(dir.join(f)).unwrap();
+        let grid = parse_map(&text(format!("{name}.map")), 1.0, DVec2::ZERO).unwrap();
+        let queries = parse_scen(&text(format!("{name}.map.scen"))).unwrap();
+        assert!(queries.len() >= 160, "{name}: {} queries", queries.len());
+        let h = grid.height() as i64;
+        let (mut a, mut j, bits) = (AStar::new(), Jps::new(), BitGrid::new(&grid));
+        for q in &queries {
+            let (s, t) = ((q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1));
+            let (pa, pj) = (a.plan(&grid, s, t).unwrap(), j.plan(&bits, s, t).unwrap());
+            assert!((pa.cost - pj.cost).abs() < 1e-9, "{name} {q:?}: A* {} JPS {}", pa.cost, pj.cost);
+            // The den files' lengths were summed in single precision: 6 of
+            // den520d's 888 lie just past half a unit of their last decimal.
+            let single = q.optimal * f64::from(f32::EPSILON);
+            assert!((pj.cost - q.optimal).abs() <= q.tolerance() + single, "{name} {q:?}: got {}", pj.cost);
+            assert_eq!((pj.cells.first(), pj.cells.last()), (Some(&s), Some(&t)));
+            assert_valid(&grid, &pj.cells, pj.cost);
+        }
+    }
+}
+
+#[test]
+fn the_world_plans_with_the_planner_its_parameters_name() {
+    for name in ["paper-sim1", "paper-multi", "u-trap", "corridor", "circle-swap-16", "arena"] {
+        let mut sc = common::preset(name);
+        for kind in [PlannerKind::Astar, PlannerKind::Jps] {
+            sc.file.params.planner = kind;
+            let w = World::new(&sc);
+            assert!(w.plan_errors().is_empty(), "{name} {kind:?}: {:?}", w.plan_errors());
+            let map = w.inflated();
+            let bits = BitGrid::new(map);
+            let (mut a, mut j, mut planner) = (AStar::new(), Jps::new(), Planner::new());
+            for r in &w.robots {
+                let (start, goal) = (r.start.position, r.goal);
+                let own = plan_path(&mut planner, kind, (map, &bits), start, goal).unwrap();
+                assert_eq!(r.planned.as_ref(), Some(&own), "{name} {kind:?}: not this planner's path");
+                let (s, t) = (map.cell_of(start), map.cell_of(goal));
+                let (ca, cj) = (a.plan(map, s, t).unwrap().cost, j.plan(&bits, s, t).unwrap().cost);
+                assert!((ca - cj).abs() < 1e-9, "{name}: A* {ca} JPS {cj}");
+            }
+        }
     }
 }

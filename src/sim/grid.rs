@@ -276,18 +276,28 @@ impl BitGrid {
         self.rows[(y as usize + 1) * self.row_words + b / 64] >> (b % 64) & 1 == 1
     }
 
-    /// Row `y` (-1 to height: the ends are the zero lines).
+    /// True when (x, y) is free, for cells on the map or one off its edge
+    /// (the padding's blocked bits): no range check.
     #[inline]
-    pub(crate) fn row(&self, y: i64) -> &[u64] {
-        let k = (y + 1) as usize * self.row_words;
-        &self.rows[k..k + self.row_words]
+    pub(crate) fn free_near(&self, x: i64, y: i64) -> bool {
+        let b = (x + 1) as usize;
+        self.rows[(y + 1) as usize * self.row_words + b / 64] >> (b % 64) & 1 == 1
     }
 
-    /// Column `x` (-1 to width: the ends are the zero lines).
+    /// Rows `y - 1`, `y` and `y + 1` of a row `y` on the map, one after the
+    /// other, and the words a row takes.
     #[inline]
-    pub(crate) fn col(&self, x: i64) -> &[u64] {
-        let k = (x + 1) as usize * self.col_words;
-        &self.cols[k..k + self.col_words]
+    pub(crate) fn rows_around(&self, y: i64) -> (&[u64], usize) {
+        let (n, k) = (self.row_words, y as usize * self.row_words);
+        (&self.rows[k..k + 3 * n], n)
+    }
+
+    /// Columns `x - 1`, `x` and `x + 1` of a column `x` on the map, one
+    /// after the other, and the words a column takes.
+    #[inline]
+    pub(crate) fn cols_around(&self, x: i64) -> (&[u64], usize) {
+        let (n, k) = (self.col_words, x as usize * self.col_words);
+        (&self.cols[k..k + 3 * n], n)
     }
 }
 

@@ -26,13 +26,15 @@
 use crate::sim::astar::{octile, Plan, PlanError, SearchBuffers};
 use crate::sim::grid::BitGrid;
 
-/// Scans line `c` from position `p` (exclusive), forward (to larger
-/// positions) or back, with `a` and `b` the lines either side. The first
-/// stop ends it: a blocked cell gives None; a cell with a forced neighbour
-/// (the side cell free, the one beside the previous cell blocked), or the
-/// position `target`, gives its position.
+/// Scans a line from position `p` (exclusive), forward (to larger
+/// positions) or back: `lines` holds the line before it, the line and the
+/// line after it, `n` words each. The first stop ends the scan: a blocked
+/// cell gives None; a cell with a forced neighbour (a side cell free, the
+/// one beside the previous cell blocked), or the position `target`, gives
+/// its position.
 #[inline(always)]
-fn scan(c: &[u64], a: &[u64], b: &[u64], p: i64, forward: bool, target: Option<i64>) -> Option<i64> {
+fn scan(lines: &[u64], n: usize, p: i64, forward: bool, target: Option<i64>) -> Option<i64> {
+    let (b, c, a) = (&lines[..n], &lines[n..2 * n], &lines[2 * n..3 * n]);
     // The target's word and bit (none: a word index never reached).
     let (tk, tm) = target.map_or((usize::MAX, 0), |t| ((t + 1) as usize / 64, 1u64 << ((t + 1) % 64)));
     let stop_at = |k: usize, i: usize| (c[k] >> i & 1 == 1).then_some((k * 64 + i) as i64 - 1);
@@ -53,7 +55,6 @@ fn scan(c: &[u64], a: &[u64], b: &[u64], p: i64, forward: bool, target: Option<i
         let bit = p as usize; // the bit of the cell before p
         let (mut k, mut mask) = (bit / 64, !0u64 >> (63 - bit % 64));
         loop {
-            let n = c.len();
             let (ca, cb) = if k + 1 < n { (a[k + 1] << 63, b[k + 1] << 63) } else { (0, 0) };
             let forced = (a[k] & !(a[k] >> 1 | ca)) | (b[k] & !(b[k] >> 1 | cb));
             let stop = (!c[k] | forced | if k == tk { tm } else { 0 }) & mask;
@@ -73,9 +74,10 @@ struct Cells<'a> {
 }
 
 impl Cells<'_> {
+    /// Whether a cell on the map or next to it is free.
     #[inline]
     fn free(&self, x: i64, y: i64) -> bool {
-        self.bits.free(x, y)
+        self.bits.free_near(x, y)
     }
 
     /// The straight jump from (x, y) in direction (dx, dy), one of them 0:
@@ -84,11 +86,11 @@ impl Cells<'_> {
     fn straight(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)> {
         let (b, g) = (self.bits, self.goal);
         if dy == 0 {
-            let target = (g.1 == y).then_some(g.0);
-            scan(b.row(y), b.row(y + 1), b.row(y - 1), x, dx > 0, target).map(|jx| (jx, y))
+            let (lines, n) = b.rows_around(y);
+            scan(lines, n, x, dx > 0, (g.1 == y).then_some(g.0)).map(|jx| (jx, y))
         } else {
-            let target = (g.0 == x).then_some(g.1);
-            scan(b.col(x), b.col(x + 1), b.col(x - 1), y, dy > 0, target).map(|jy| (x, jy))
+            let (lines, n) = b.cols_around(x);
+            scan(lines, n, y, dy > 0, (g.0 == x).then_some(g.1)).map(|jy| (x, jy))
         }
     }
 
