@@ -83,6 +83,7 @@ fn every_preset_loads() {
     let defaults = param_defaults().unwrap();
     assert_eq!(get(&defaults, "stiffness").as_f64(), Some(3.0));
     assert_eq!(get(&defaults, "scan").as_string().as_deref(), Some("paper7"));
+    assert_eq!(get(&defaults, "planner").as_string().as_deref(), Some("jps"));
 }
 
 #[wasm_bindgen_test]

@@ -157,7 +157,7 @@ test('hostile and random strings typed into every field: a message each, the sce
   for (const v of ['', 'bogus', '<script>', '1e309', 'NaN']) {
     await clearMessages(page);
     await page.evaluate((v) => {
-      for (const id of ['speed', 'scan', 'controller', 'preset']) {
+      for (const id of ['speed', 'scan', 'planner', 'controller', 'preset']) {
         const e = document.getElementById(id);
         e.value = v; // not an option: the menu reads ''
         e.dispatchEvent(new Event('change'));
@@ -529,7 +529,7 @@ test('no CSP violation in normal use: every preset, editing, the panels, exports
   await page.selectOption('#preset', 'paper-sim2');
   await page.evaluate(() => { window.__avi.pause(); window.__avi.reset(); window.__avi.stepN(300); });
   const at = await worldToPage(page);
-  // Edits: paint, add a robot, a moving obstacle, a parameter, the switch, the scan, undo/redo.
+  // Edits: paint, add a robot, a moving obstacle, a parameter, the switch, the scan, the planner, undo/redo.
   await page.click('[data-tool=wall]');
   await drag(page, await at(2.0, 4.0), await at(3.0, 4.0), 4);
   await page.click('[data-tool=robot]');
@@ -543,6 +543,7 @@ test('no CSP violation in normal use: every preset, editing, the panels, exports
   await page.press('#param-stiffness', 'Enter');
   await page.click('#beyond-switch');
   await page.selectOption('#scan', 'full360');
+  await page.selectOption('#planner', 'astar');
   await page.keyboard.press('Control+z');
   await page.keyboard.press('Control+Shift+z');
   await page.click('#params-defaults');

@@ -40,7 +40,8 @@ const round = (v, d = 3) => Number(v.toFixed(d));
  * Scene `k` of the generated set: 2-8 robots on a 6-10 m map with a border
  * wall and a few pillars; unknown boxes; 1-3 dynamic obstacles (loop,
  * ping_pong, once); range noise 0.01-0.03 m in most; the 360-ray scan in
- * some; the remedies all on, all off or partly off; a varied seed and dt.
+ * some; A* instead of Jump Point Search in a quarter; the remedies all on,
+ * all off or partly off; a varied seed and dt.
  */
 export function generatedScene(k, { robots: nRobots, duration = 100 } = {}) {
   const r = rng(0x5eed0000 + k * 7919);
@@ -123,6 +124,7 @@ export function generatedScene(k, { robots: nRobots, duration = 100 } = {}) {
   }
   if (k % 4 !== 3) params.range_noise_std = round(r.range(0.01, 0.03), 4);
   if (k % 3 === 0 || k === 7) params.scan = 'full360';
+  if (k % 4 === 1) params.planner = 'astar';
   return {
     version: 1,
     name: `generated-${k}`,
