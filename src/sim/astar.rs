@@ -73,17 +73,24 @@ pub fn octile(dx: i64, dy: i64) -> f64 {
     (hi - lo) as f64 + lo as f64 * SQRT2
 }
 
-/// The buffers of a best-first grid search (A* and Jump Point Search): cost
-/// so far, parent and two generation stamps per cell, and the open list. They
-/// survive between queries on grids of the same size; a new generation
-/// clears them in O(1).
+/// What a search knows of one cell: cost so far, parent, and the
+/// generations in which it was last reached and closed (one record, so a
+/// visit touches one cache line).
+#[derive(Clone, Copy, Default)]
+pub(crate) struct CellState {
+    g: f64,
+    parent: u32,
+    stamp: u32,
+    closed: u32,
+}
+
+/// The buffers of a best-first grid search (A* and Jump Point Search): a
+/// [`CellState`] per cell and the open list. They survive between queries
+/// on grids of the same size; a new generation clears them in O(1).
 #[derive(Default)]
 pub(crate) struct SearchBuffers {
-    pub(crate) g: Vec<f64>,
-    pub(crate) parent: Vec<u32>,
-    pub(crate) stamp: Vec<u32>,
-    pub(crate) closed: Vec<u32>,
-    pub(crate) heap: BinaryHeap<Node>,
+    cells: Vec<CellState>,
+    heap: BinaryHeap<Node>,
     generation: u32,
 }
 
@@ -112,25 +119,19 @@ impl SearchBuffers {
             return Err(PlanError::GoalBlocked);
         }
         let n = w * h;
-        if self.stamp.len() != n {
-            self.g = vec![0.0; n];
-            self.parent = vec![0; n];
-            self.stamp = vec![0; n];
-            self.closed = vec![0; n];
+        if self.cells.len() != n {
+            self.cells = vec![CellState::default(); n];
             self.generation = 0;
         }
         self.generation = self.generation.wrapping_add(1);
         if self.generation == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.closed.iter_mut().for_each(|s| *s = 0);
+            self.cells.iter_mut().for_each(|c| (c.stamp, c.closed) = (0, 0));
             self.generation = 1;
         }
         let gen = self.generation;
         let s = start.1 as usize * w + start.0 as usize;
         self.heap.clear();
-        self.g[s] = 0.0;
-        self.stamp[s] = gen;
-        self.parent[s] = s as u32;
+        self.cells[s] = CellState { g: 0.0, parent: s as u32, stamp: gen, closed: 0 };
         self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
         Ok(gen)
     }
@@ -140,8 +141,9 @@ impl SearchBuffers {
     #[inline]
     pub(crate) fn pop(&mut self, gen: u32) -> Option<(f64, u32)> {
         while let Some(Node { g, idx, .. }) = self.heap.pop() {
-            if self.closed[idx as usize] != gen {
-                self.closed[idx as usize] = gen;
+            let c = &mut self.cells[idx as usize];
+            if c.closed != gen {
+                c.closed = gen;
                 return Some((g, idx));
             }
         }
@@ -152,12 +154,23 @@ impl SearchBuffers {
     /// when it is new this generation or cheaper than before.
     #[inline]
     pub(crate) fn relax(&mut self, gen: u32, j: usize, g: f64, h: f64, parent: u32) {
-        if self.stamp[j] != gen || g < self.g[j] {
-            self.stamp[j] = gen;
-            self.g[j] = g;
-            self.parent[j] = parent;
+        let c = &mut self.cells[j];
+        if c.stamp != gen || g < c.g {
+            (c.stamp, c.g, c.parent) = (gen, g, parent);
             self.heap.push(Node { f: g + h, g, idx: j as u32 });
         }
+    }
+
+    /// The parent of cell `i` (itself for the start).
+    #[inline]
+    pub(crate) fn parent(&self, i: usize) -> usize {
+        self.cells[i].parent as usize
+    }
+
+    /// True when cell `j` was closed in generation `gen`.
+    #[inline]
+    pub(crate) fn closed(&self, j: usize, gen: u32) -> bool {
+        self.cells[j].closed == gen
     }
 }
 
@@ -215,7 +228,7 @@ impl AStar {
                     1.0
                 };
                 let j = ny as usize * w + nx as usize;
-                if self.b.closed[j] == gen {
+                if self.b.closed(j, gen) {
                     continue;
                 }
                 self.b.relax(gen, j, g + step, octile(goal.0 - nx, goal.1 - ny), idx);
@@ -232,7 +245,7 @@ impl AStar {
             if i == s {
                 break;
             }
-            i = self.b.parent[i] as usize;
+            i = self.b.parent(i);
         }
         out.reverse();
         out

@@ -165,7 +165,7 @@ impl Jps {
                 dirs = ALL;
                 8
             } else {
-                let p = self.b.parent[i] as usize;
+                let p = self.b.parent(i);
                 let (dx, dy) = (((i % w) as i64 - (p % w) as i64).signum(), ((i / w) as i64 - (p / w) as i64).signum());
                 if dx != 0 && dy != 0 {
                     dirs[..3].copy_from_slice(&[(dx, 0), (0, dy), (dx, dy)]);
@@ -187,7 +187,7 @@ impl Jps {
             for &(dx, dy) in &dirs[..count] {
                 let Some((jx, jy)) = c.jump(x, y, dx, dy) else { continue };
                 let j = at(jx, jy);
-                if self.b.closed[j] == gen {
+                if self.b.closed(j, gen) {
                     continue;
                 }
                 self.b.relax(gen, j, g + octile(jx - x, jy - y), octile(goal.0 - jx, goal.1 - jy), idx);
@@ -203,7 +203,7 @@ impl Jps {
         // One cell per step: the runs' lengths add up to the path's cell count.
         let (mut n, mut i) = (1, t);
         while i != s {
-            let (p, (x, y)) = (self.b.parent[i] as usize, cell(i));
+            let (p, (x, y)) = (self.b.parent(i), cell(i));
             let (px, py) = cell(p);
             n += (px - x).abs().max((py - y).abs()) as usize;
             i = p;
@@ -212,7 +212,7 @@ impl Jps {
         out.push(cell(t));
         let mut i = t;
         while i != s {
-            let p = self.b.parent[i] as usize;
+            let p = self.b.parent(i);
             let ((x, y), (px, py)) = (cell(i), cell(p));
             let (dx, dy) = ((px - x).signum(), (py - y).signum());
             let (mut cx, mut cy) = (x, y);
