@@ -108,7 +108,8 @@ pub fn share_link(data: &[u8]) {
 }
 
 /// A Moving AI `.map`: what parses is as wide and high as its rows, its
-/// rows parse back to it, and A* plans across it.
+/// rows parse back to it, and A* and Jump Point Search plan across it at
+/// the same cost.
 pub fn movingai_map(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
     let Ok(g) = movingai::parse_map(&text, 0.05, DVec2::new(-1.0, 2.0)) else { return };
@@ -119,7 +120,13 @@ pub fn movingai_map(data: &[u8]) {
         .filter(|&(x, y)| !g.blocked(x, y))
         .collect();
     if let (Some(&s), Some(&t)) = (free.first(), free.last()) {
-        let _ = avi_playground::sim::astar::astar(&g, s, t);
+        let a = avi_playground::sim::astar::astar(&g, s, t).map(|p| p.cost);
+        let bits = avi_playground::sim::grid::BitGrid::new(&g);
+        let j = avi_playground::sim::jps::Jps::new().plan(&bits, s, t).map(|p| p.cost);
+        match (&a, &j) {
+            (Ok(a), Ok(j)) => assert!((a - j).abs() < 1e-9, "A* {a} and JPS {j} differ"),
+            _ => assert_eq!(a.err(), j.err(), "A* and JPS disagree on whether a path exists"),
+        }
     }
     let _ = g.inflate(0.155);
 }
