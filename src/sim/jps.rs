@@ -14,7 +14,6 @@
 //! diagonal step needs free make every other neighbour as cheap to reach
 //! without it). A straight jump stops at a cell with a forced neighbour; a
 //! diagonal jump stops where a straight jump from it would stop.
-
 //!
 //! The scans are block-based (Harabor and Grastien, "Improving Jump Point
 //! Search", ICAPS 2014): on the bit lines of a [`BitGrid`] a straight jump
