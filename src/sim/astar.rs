@@ -73,57 +73,65 @@ pub fn octile(dx: i64, dy: i64) -> f64 {
     (hi - lo) as f64 + lo as f64 * SQRT2
 }
 
-/// The buffers of a best-first grid search (A* and Jump Point Search): cost
-/// so far, parent and two generation stamps per cell, and the open list. They
-/// survive between queries on grids of the same size; a new generation
-/// clears them in O(1).
+/// What a search knows of one cell: cost so far, parent, and the
+/// generations in which it was last reached and closed (one record, so a
+/// visit touches one cache line).
+#[derive(Clone, Copy, Default)]
+pub(crate) struct CellState {
+    g: f64,
+    parent: u32,
+    stamp: u32,
+    closed: u32,
+}
+
+/// The buffers of a best-first grid search (A* and Jump Point Search): a
+/// [`CellState`] per cell and the open list. They survive between queries
+/// on grids of the same size; a new generation clears them in O(1).
 #[derive(Default)]
 pub(crate) struct SearchBuffers {
-    pub(crate) g: Vec<f64>,
-    pub(crate) parent: Vec<u32>,
-    pub(crate) stamp: Vec<u32>,
-    pub(crate) closed: Vec<u32>,
-    pub(crate) heap: BinaryHeap<Node>,
+    cells: Vec<CellState>,
+    heap: BinaryHeap<Node>,
     generation: u32,
 }
 
 impl SearchBuffers {
-    /// Checks the ends of a query on `grid`, then readies the buffers for it
-    /// with `start` open at cost 0; returns the query's generation.
-    pub(crate) fn begin(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<u32, PlanError> {
-        if !grid.contains_cell(start.0, start.1) {
+    /// Checks the ends of a query on a grid of `size` (width, height) whose
+    /// free cells are those where `free` holds, then readies the buffers for
+    /// it with `start` open at cost 0; returns the query's generation.
+    pub(crate) fn begin(
+        &mut self,
+        (w, h): (usize, usize),
+        free: impl Fn(i64, i64) -> bool,
+        start: (i64, i64),
+        goal: (i64, i64),
+    ) -> Result<u32, PlanError> {
+        let on = |(x, y): (i64, i64)| x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < h;
+        if !on(start) {
             return Err(PlanError::StartOffMap);
         }
-        if !grid.contains_cell(goal.0, goal.1) {
+        if !on(goal) {
             return Err(PlanError::GoalOffMap);
         }
-        if grid.blocked(start.0, start.1) {
+        if !free(start.0, start.1) {
             return Err(PlanError::StartBlocked);
         }
-        if grid.blocked(goal.0, goal.1) {
+        if !free(goal.0, goal.1) {
             return Err(PlanError::GoalBlocked);
         }
-        let w = grid.width();
-        let n = w * grid.height();
-        if self.stamp.len() != n {
-            self.g = vec![0.0; n];
-            self.parent = vec![0; n];
-            self.stamp = vec![0; n];
-            self.closed = vec![0; n];
+        let n = w * h;
+        if self.cells.len() != n {
+            self.cells = vec![CellState::default(); n];
             self.generation = 0;
         }
         self.generation = self.generation.wrapping_add(1);
         if self.generation == 0 {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.closed.iter_mut().for_each(|s| *s = 0);
+            self.cells.iter_mut().for_each(|c| (c.stamp, c.closed) = (0, 0));
             self.generation = 1;
         }
         let gen = self.generation;
         let s = start.1 as usize * w + start.0 as usize;
         self.heap.clear();
-        self.g[s] = 0.0;
-        self.stamp[s] = gen;
-        self.parent[s] = s as u32;
+        self.cells[s] = CellState { g: 0.0, parent: s as u32, stamp: gen, closed: 0 };
         self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
         Ok(gen)
     }
@@ -133,8 +141,9 @@ impl SearchBuffers {
     #[inline]
     pub(crate) fn pop(&mut self, gen: u32) -> Option<(f64, u32)> {
         while let Some(Node { g, idx, .. }) = self.heap.pop() {
-            if self.closed[idx as usize] != gen {
-                self.closed[idx as usize] = gen;
+            let c = &mut self.cells[idx as usize];
+            if c.closed != gen {
+                c.closed = gen;
                 return Some((g, idx));
             }
         }
@@ -145,12 +154,23 @@ impl SearchBuffers {
     /// when it is new this generation or cheaper than before.
     #[inline]
     pub(crate) fn relax(&mut self, gen: u32, j: usize, g: f64, h: f64, parent: u32) {
-        if self.stamp[j] != gen || g < self.g[j] {
-            self.stamp[j] = gen;
-            self.g[j] = g;
-            self.parent[j] = parent;
+        let c = &mut self.cells[j];
+        if c.stamp != gen || g < c.g {
+            (c.stamp, c.g, c.parent) = (gen, g, parent);
             self.heap.push(Node { f: g + h, g, idx: j as u32 });
         }
+    }
+
+    /// The parent of cell `i` (itself for the start).
+    #[inline]
+    pub(crate) fn parent(&self, i: usize) -> usize {
+        self.cells[i].parent as usize
+    }
+
+    /// True when cell `j` was closed in generation `gen`.
+    #[inline]
+    pub(crate) fn closed(&self, j: usize, gen: u32) -> bool {
+        self.cells[j].closed == gen
     }
 }
 
@@ -177,7 +197,7 @@ impl AStar {
     /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
     /// ```
     pub fn plan(&mut self, grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
-        let gen = self.b.begin(grid, start, goal)?;
+        let gen = self.b.begin((grid.width(), grid.height()), |x, y| !grid.blocked(x, y), start, goal)?;
         let w = grid.width();
         let n = w * grid.height();
         let cells = grid.cells();
@@ -208,7 +228,7 @@ impl AStar {
                     1.0
                 };
                 let j = ny as usize * w + nx as usize;
-                if self.b.closed[j] == gen {
+                if self.b.closed(j, gen) {
                     continue;
                 }
                 self.b.relax(gen, j, g + step, octile(goal.0 - nx, goal.1 - ny), idx);
@@ -225,7 +245,7 @@ impl AStar {
             if i == s {
                 break;
             }
-            i = self.b.parent[i] as usize;
+            i = self.b.parent(i);
         }
         out.reverse();
         out
