@@ -12,5 +12,6 @@
 pub mod edit;
 pub mod formats;
 pub mod sim;
+pub mod sweep;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -1,4 +1,4 @@
-//! `avi`: the headless runner. `avi run`, `avi plan`, `avi scen`; see `avi help`.
+//! `avi`: the headless runner. `avi run`, `avi plan`, `avi scen`, `avi sweep`; see `avi help`.
 
 use avi_playground::formats::movingai::{parse_scen, ScenQuery};
 use avi_playground::formats::scenario::{load_map, DirSource, MapSpec, Scenario};
@@ -7,6 +7,9 @@ use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
 use avi_playground::sim::world::World;
+use avi_playground::sweep::rows::{read_rows, Format, Row, RowWriter};
+use avi_playground::sweep::summary::{summarize, Summary};
+use avi_playground::sweep::{apply_setting, Job, Shard, Sweep, SweepSpec};
 use glam::DVec2;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -15,6 +18,8 @@ const USAGE: &str = "usage:
   avi run SCENARIO.json [--controller adaptive|conventional|goal_attracted] [--set NAME=VALUE]... [--duration S] [--json] [--csv FILE]
   avi plan --map FILE --from X,Y --to X,Y [--cells] [--json]
   avi scen FILE.map.scen [--map FILE.map] [--json]
+  avi sweep [SCENE...] [--file SWEEP.json] [--controllers C,C] [--seeds LIST] [--set NAME=V1,V2]... [--variants N --vary NAME=A]... [--variant-seed S] [--duration S] [--shard K/N] [--threads N] [--csv FILE|-] [--jsonl FILE|-] [--summary-json FILE] [--quiet]
+  avi sweep --summarize FILE... [--summary-json FILE]
   avi help";
 
 /// How `avi scen` decides a match.
@@ -51,6 +56,7 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
         Some("run") => run(&args[1..]),
         Some("plan") => plan(&args[1..]),
         Some("scen") => scen(&args[1..]),
+        Some("sweep") => sweep(&args[1..]),
         Some("help") | Some("--help") | Some("-h") => {
             println!("{USAGE}");
             Ok(())
@@ -124,21 +130,7 @@ fn run(args: &[String]) -> Result<(), Fail> {
     // is only valid together can be given in either order).
     for (k, v) in o.values.iter().filter(|(k, _)| k == "set") {
         let (name, value) = v.split_once('=').ok_or_else(|| bad(format!("--{k} {v:?}: expected NAME=VALUE")))?;
-        let (name, value) = (name.trim(), value.trim());
-        if name == "scan" {
-            sc.file.params.sensing.scan = match value {
-                "paper7" => avi_playground::sim::params::ScanKind::Paper7,
-                "full360" => avi_playground::sim::params::ScanKind::Full360,
-                _ => return Err(bad(format!("--set scan: {value:?} is not paper7 or full360"))),
-            };
-            continue;
-        }
-        let info = avi_playground::sim::params::PARAM_TABLE
-            .iter()
-            .find(|p| p.name == name)
-            .ok_or_else(|| bad(format!("--set {name}: no such parameter")))?;
-        let x: f64 = value.parse().map_err(|_| bad(format!("--set {name}: {value:?} is not a number")))?;
-        (info.set)(&mut sc.file.params, x);
+        apply_setting(&mut sc.file.params, name, value).map_err(|e| bad(format!("--set {e}")))?;
     }
     sc.validate().map_err(|e| bad(format!("--set: {e}")))?;
     if let Some(c) = o.value("controller") {
@@ -401,4 +393,274 @@ fn scen(args: &[String]) -> Result<(), Fail> {
         println!("{} queries, {matched} matched the published optimum ({RULE}), worst error {worst:.6}, planning {ms:.2} ms in all", queries.len());
     }
     Ok(())
+}
+
+/// The whole numbers of a list such as `1,2,5-8` (ranges inclusive, as a batch scheduler's arrays).
+fn parse_list(s: &str, what: &str) -> Result<Vec<u64>, Fail> {
+    let bad_item = |p: &str| bad(format!("{what}: {p:?} is not a whole number or a range A-B"));
+    let mut out = vec![];
+    for p in s.split(',').map(str::trim) {
+        match p.split_once('-') {
+            Some((a, b)) => {
+                let (a, b): (u64, u64) =
+                    (a.trim().parse().map_err(|_| bad_item(p))?, b.trim().parse().map_err(|_| bad_item(p))?);
+                if a > b || b - a >= 1_000_000 {
+                    return Err(bad(format!("{what}: {p:?} must be a range A-B with A <= B, at most a million long")));
+                }
+                out.extend(a..=b);
+            }
+            None => out.push(p.parse().map_err(|_| bad_item(p))?),
+        }
+    }
+    Ok(out)
+}
+
+/// A scene of a sweep: a preset name, else a scenario file.
+fn load_scene(name: &str) -> Result<Scenario, String> {
+    if avi_playground::formats::presets::json(name).is_some() {
+        return avi_playground::formats::presets::load(name);
+    }
+    let path = Path::new(name);
+    if !path.exists() {
+        let presets = avi_playground::formats::presets::names().join(", ");
+        return Err(format!("no preset of that name ({presets}) and no such file"));
+    }
+    load_scenario(path).map_err(|Fail(_, m)| m)
+}
+
+/// A sweep from a sweep file and the command line (the command line's values replace the file's).
+fn sweep_spec(o: &Opts) -> Result<SweepSpec, Fail> {
+    let mut spec = match o.value("file") {
+        Some(f) => avi_playground::formats::scenario::parse_json::<SweepSpec>(&read_text(Path::new(f))?)
+            .map_err(|e| bad(format!("--file {f}: {e}")))?,
+        None => SweepSpec::default(),
+    };
+    if !o.positional.is_empty() {
+        spec.scenes = o.positional.clone();
+    }
+    if let Some(c) = o.value("controllers") {
+        spec.controllers = c.split(',').map(|x| x.trim().to_string()).collect();
+    }
+    if let Some(s) = o.value("seeds") {
+        spec.seeds = parse_list(s, "--seeds")?;
+    }
+    let sets: Vec<&str> = o.values.iter().filter(|(k, _)| k == "set").map(|(_, v)| v.as_str()).collect();
+    if !sets.is_empty() {
+        spec.set.clear();
+    }
+    for v in sets {
+        let (name, values) = v.split_once('=').ok_or_else(|| bad(format!("--set {v:?}: expected NAME=V1,V2,...")))?;
+        let name = name.trim().to_string();
+        if spec.set.contains_key(&name) {
+            return Err(bad(format!("--set {name}: given twice; list its values in one --set {name}=V1,V2")));
+        }
+        spec.set.insert(name, values.split(',').map(|x| serde_json::Value::String(x.trim().into())).collect());
+    }
+    if let Some(n) = o.value("variants") {
+        spec.variants =
+            Some(n.parse().map_err(|_| bad(format!("--variants: {n:?} is not a whole number of variants")))?);
+    }
+    let varies: Vec<&str> = o.values.iter().filter(|(k, _)| k == "vary").map(|(_, v)| v.as_str()).collect();
+    if !varies.is_empty() {
+        spec.vary = Default::default();
+    }
+    for item in varies.iter().flat_map(|v| v.split(',')) {
+        let (name, a) = item.split_once('=').ok_or_else(|| bad(format!("--vary {item:?}: expected NAME=A")))?;
+        let a: f64 = a.trim().parse().map_err(|_| bad(format!("--vary {}: {a:?} is not a number", name.trim())))?;
+        spec.vary.set(name.trim(), a).map_err(|e| bad(format!("--{e}")))?;
+    }
+    if let Some(s) = o.value("variant-seed") {
+        spec.variant_seed = s.parse().map_err(|_| bad(format!("--variant-seed: {s:?} is not a whole number")))?;
+    }
+    if let Some(d) = o.value("duration") {
+        spec.duration_s = Some(d.parse().map_err(|_| bad(format!("--duration: {d:?} is not a number of seconds")))?);
+    }
+    Ok(spec)
+}
+
+/// Where rows go: a file, or stdout for `-`.
+fn row_output(path: &str) -> Result<Box<dyn std::io::Write>, Fail> {
+    if path == "-" {
+        return Ok(Box::new(std::io::stdout()));
+    }
+    let f = std::fs::File::create(path).map_err(|e| Fail(1, format!("{path}: {e}")))?;
+    Ok(Box::new(std::io::BufWriter::new(f)))
+}
+
+fn write_summary(s: &Summary, o: &Opts, to_stderr: bool) -> Result<(), Fail> {
+    if to_stderr {
+        eprint!("{}", s.table());
+    } else {
+        print!("{}", s.table());
+    }
+    if let Some(f) = o.value("summary-json") {
+        let text = serde_json::to_string_pretty(s).map_err(|e| Fail(1, format!("--summary-json: {e}")))?;
+        std::fs::write(f, text + "\n").map_err(|e| Fail(1, format!("--summary-json {f}: {e}")))?;
+    }
+    Ok(())
+}
+
+fn sweep(args: &[String]) -> Result<(), Fail> {
+    let o = parse_opts(
+        args,
+        &["quiet", "summarize"],
+        &[
+            "file",
+            "controllers",
+            "seeds",
+            "set",
+            "variants",
+            "vary",
+            "variant-seed",
+            "duration",
+            "shard",
+            "threads",
+            "csv",
+            "jsonl",
+            "summary-json",
+        ],
+    )?;
+    if o.flag("summarize") {
+        if let Some((k, _)) = o.values.iter().find(|(k, _)| k != "summary-json") {
+            return Err(bad(format!("--summarize reads rows back; --{k} does not apply")));
+        }
+        if o.positional.is_empty() {
+            return Err(bad("--summarize needs the CSV or JSON-lines files of a sweep"));
+        }
+        let mut rows = vec![];
+        for f in &o.positional {
+            rows.extend(read_rows(&read_text(Path::new(f))?, f).map_err(bad)?);
+        }
+        let s = summarize(&rows).map_err(bad)?;
+        if s.rows < s.of {
+            eprintln!("avi: warning: {} of the sweep's {} runs are in these files", s.rows, s.of);
+        }
+        return write_summary(&s, &o, false);
+    }
+    let spec = sweep_spec(&o)?;
+    let sweep = Sweep::new(&spec, load_scene).map_err(bad)?;
+    let shard = match o.value("shard") {
+        Some(s) => Shard::parse(s).map_err(|e| bad(format!("--shard {e}")))?,
+        None => Shard { k: 1, n: 1 },
+    };
+    let threads = match o.value("threads") {
+        Some(t) => t
+            .parse::<usize>()
+            .ok()
+            .filter(|&t| (1..=1024).contains(&t))
+            .ok_or_else(|| bad(format!("--threads: {t:?} must be a whole number from 1 to 1024")))?,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let jobs: Vec<Job> = sweep.jobs().into_iter().filter(|j| shard.has(j.index)).collect();
+    let outputs: Vec<(Format, &str)> = [(Format::Csv, o.value("csv")), (Format::Jsonl, o.value("jsonl"))]
+        .into_iter()
+        .filter_map(|(f, p)| Some((f, p?)))
+        .collect();
+    if outputs.iter().filter(|(_, p)| *p == "-").count() > 1 {
+        return Err(bad("--csv - and --jsonl -: only one of them can go to stdout"));
+    }
+    let mut writers = vec![];
+    for (format, path) in &outputs {
+        let w = RowWriter::new(*format, row_output(path)?, &sweep.set_names)
+            .map_err(|e| Fail(1, format!("{path}: {e}")))?;
+        writers.push((w, *path));
+    }
+    let quiet = o.flag("quiet");
+    if !quiet {
+        eprintln!(
+            "avi: sweep of {} runs{}, on {threads} thread{}",
+            sweep.len(),
+            if shard.n > 1 {
+                format!(", shard {}/{}: {} of them", shard.k, shard.n, jobs.len())
+            } else {
+                String::new()
+            },
+            if threads == 1 { "" } else { "s" }
+        );
+    }
+    let started = std::time::Instant::now();
+    let mut rows = Vec::with_capacity(jobs.len());
+    execute(&sweep, &jobs, threads, !quiet, &mut |row: Row| {
+        for (w, path) in writers.iter_mut() {
+            w.write(&row).map_err(|e| Fail(1, format!("{path}: {e}")))?;
+        }
+        rows.push(row);
+        Ok(())
+    })?;
+    let secs = started.elapsed().as_secs_f64();
+    if !quiet {
+        eprintln!("avi: {} runs in {secs:.2} s: {:.1} runs/s", rows.len(), rows.len() as f64 / secs.max(1e-9));
+    }
+    let s = summarize(&rows).map_err(|e| Fail(1, e))?;
+    write_summary(&s, &o, outputs.iter().any(|(_, p)| *p == "-"))
+}
+
+/// Runs `jobs` on `threads` threads (rayon), variants drawn first, and hands
+/// each row to `emit` in run-list order as soon as it and those before it are
+/// done (so the output is the same for every thread count); a progress bar
+/// on stderr when it is a terminal and `progress` is set.
+#[cfg(not(target_arch = "wasm32"))]
+fn execute(
+    sweep: &Sweep,
+    jobs: &[Job],
+    threads: usize,
+    progress: bool,
+    emit: &mut dyn FnMut(Row) -> Result<(), Fail>,
+) -> Result<(), Fail> {
+    use rayon::prelude::*;
+    use std::io::IsTerminal;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let pool =
+        rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| Fail(1, format!("--threads: {e}")))?;
+    let mut needed: Vec<(usize, u32)> = jobs.iter().map(|j| (j.scene, j.variant)).collect();
+    needed.sort_unstable();
+    needed.dedup();
+    let drawn: Vec<_> = pool.install(|| needed.par_iter().map(|&(s, k)| sweep.draw(s, k)).collect());
+    let variant = |j: &Job| &drawn[needed.binary_search(&(j.scene, j.variant)).unwrap_or_default()];
+    let bar = if progress && std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(jobs.len() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {per_sec}, {eta} left")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let stop = AtomicBool::new(false);
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, Row)>();
+    let result = std::thread::scope(|scope| {
+        scope.spawn(|| {
+            pool.install(|| {
+                // par_bridge hands out the runs in order, so rows finish nearly in order.
+                jobs.iter().enumerate().par_bridge().for_each_with(tx, |tx, (pos, job)| {
+                    if !stop.load(Ordering::Relaxed) {
+                        let _ = tx.send((pos, sweep.run(job, variant(job))));
+                    }
+                })
+            })
+        });
+        let mut pending = std::collections::BTreeMap::new();
+        let mut next = 0;
+        for (pos, row) in rx {
+            bar.inc(1);
+            pending.insert(pos, row);
+            while let Some(row) = pending.remove(&next) {
+                if let Err(e) = emit(row) {
+                    stop.store(true, Ordering::Relaxed);
+                    return Err(e);
+                }
+                next += 1;
+            }
+        }
+        Ok(())
+    });
+    bar.finish_and_clear();
+    result
+}
+
+/// `avi sweep` runs natively only (the wasm32 build of the runner has no threads).
+#[cfg(target_arch = "wasm32")]
+fn execute(_: &Sweep, _: &[Job], _: usize, _: bool, _: &mut dyn FnMut(Row) -> Result<(), Fail>) -> Result<(), Fail> {
+    Err(bad("avi sweep runs natively only"))
 }

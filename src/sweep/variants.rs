@@ -1,0 +1,236 @@
+//! Randomised variants of a scene: the unknown boxes moved and resized, the
+//! starts, headings and goals jittered, the dynamic obstacles' delay and
+//! speed changed, each drawn from the world's seeded [`Rng`] so that variant
+//! k of a scene is the same on every machine, shard and thread count, and is
+//! given to every controller (pairing).
+
+use crate::formats::scenario::Scenario;
+use crate::sim::geometry::point_box_distance;
+use crate::sim::rng::Rng;
+use crate::sim::world::World;
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+/// Draws tried for one variant before it is reported invalid.
+pub const MAX_DRAWS: u32 = 20;
+
+/// What a variant varies: each field is the half-width of a uniform draw (0: not varied).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Vary {
+    /// Each unknown box moved by U(-a, a) m in x and, independently, in y.
+    pub obstacle_shift: f64,
+    /// Each unknown box's width and height scaled by U(1 - a, 1 + a) about its centre.
+    pub obstacle_size: f64,
+    /// Each robot's start moved by U(-a, a) m in x and in y.
+    pub start: f64,
+    /// Each robot's start heading turned by U(-a, a) rad.
+    pub heading: f64,
+    /// Each robot's goal moved by U(-a, a) m in x and in y.
+    pub goal: f64,
+    /// Each dynamic obstacle's start delay shifted by U(-a, a) s (at least 0).
+    pub delay: f64,
+    /// Each dynamic obstacle's speed scaled by U(1 - a, 1 + a).
+    pub speed: f64,
+}
+
+/// One randomisation: its name, what it does, and its largest accepted half-width.
+pub struct VaryInfo {
+    /// Name on the command line (`--vary NAME=A`) and in a sweep file's `vary`.
+    pub name: &'static str,
+    /// What it varies, with the unit of A.
+    pub what: &'static str,
+    /// Largest accepted half-width.
+    pub max: f64,
+    get: fn(&Vary) -> f64,
+    set: fn(&mut Vary, f64),
+}
+
+/// Every randomisation, in the order the draws are made.
+pub const VARY_TABLE: &[VaryInfo] = &[
+    VaryInfo {
+        name: "obstacle_shift",
+        what: "unknown boxes moved by up to A m in x and in y",
+        max: 10.0,
+        get: |v| v.obstacle_shift,
+        set: |v, a| v.obstacle_shift = a,
+    },
+    VaryInfo {
+        name: "obstacle_size",
+        what: "unknown boxes' width and height scaled by 1 +- A",
+        max: 0.9,
+        get: |v| v.obstacle_size,
+        set: |v, a| v.obstacle_size = a,
+    },
+    VaryInfo {
+        name: "start",
+        what: "starts moved by up to A m in x and in y",
+        max: 10.0,
+        get: |v| v.start,
+        set: |v, a| v.start = a,
+    },
+    VaryInfo {
+        name: "heading",
+        what: "start headings turned by up to A rad",
+        max: std::f64::consts::PI,
+        get: |v| v.heading,
+        set: |v, a| v.heading = a,
+    },
+    VaryInfo {
+        name: "goal",
+        what: "goals moved by up to A m in x and in y",
+        max: 10.0,
+        get: |v| v.goal,
+        set: |v, a| v.goal = a,
+    },
+    VaryInfo {
+        name: "delay",
+        what: "dynamic obstacles' start delay shifted by up to A s",
+        max: 3600.0,
+        get: |v| v.delay,
+        set: |v, a| v.delay = a,
+    },
+    VaryInfo {
+        name: "speed",
+        what: "dynamic obstacles' speed scaled by 1 +- A",
+        max: 0.9,
+        get: |v| v.speed,
+        set: |v, a| v.speed = a,
+    },
+];
+
+impl Vary {
+    /// Sets one randomisation by name, checking its range.
+    pub fn set(&mut self, name: &str, a: f64) -> Result<(), String> {
+        let info = VARY_TABLE.iter().find(|i| i.name == name).ok_or_else(|| {
+            let names: Vec<&str> = VARY_TABLE.iter().map(|i| i.name).collect();
+            format!("vary.{name}: no such randomisation (have: {})", names.join(", "))
+        })?;
+        (info.set)(self, a);
+        self.validate()
+    }
+
+    /// Checks every half-width: a finite number from 0 to its maximum.
+    pub fn validate(&self) -> Result<(), String> {
+        for i in VARY_TABLE {
+            let a = (i.get)(self);
+            if !(a.is_finite() && (0.0..=i.max).contains(&a)) {
+                return Err(format!("vary.{}: {a} must be between 0 and {} ({})", i.name, i.max, i.what));
+            }
+        }
+        Ok(())
+    }
+
+    /// True when nothing is varied.
+    pub fn is_none(&self) -> bool {
+        VARY_TABLE.iter().all(|i| (i.get)(self) == 0.0)
+    }
+
+    /// The randomisations in use as `name=A` pairs.
+    pub fn describe(&self) -> Vec<String> {
+        VARY_TABLE.iter().filter(|i| (i.get)(self) != 0.0).map(|i| format!("{}={}", i.name, (i.get)(self))).collect()
+    }
+}
+
+/// A variant as drawn: the scene, or why none of the draws was valid.
+#[derive(Clone, Debug)]
+pub struct Drawn {
+    /// Variant number (1, 2, ...; 0 is the scene as written).
+    pub k: u32,
+    /// The draws it took (1 when the first was valid; [`MAX_DRAWS`] when none was).
+    pub draws: u32,
+    /// The valid scene, or the reason the last draw was rejected.
+    pub scene: Result<Scenario, String>,
+}
+
+/// The generator of draw `attempt` of variant `k`: a stream of its own for
+/// every (seed, k, attempt), so variants do not depend on one another.
+fn stream(variant_seed: u64, k: u32, attempt: u32) -> Rng {
+    let a = Rng::new(variant_seed).next_u64();
+    let b = Rng::new(a ^ u64::from(k)).next_u64();
+    Rng::new(b ^ (u64::from(attempt) << 32))
+}
+
+/// Uniform in [-1, 1).
+fn signed(r: &mut Rng) -> f64 {
+    2.0 * r.uniform() - 1.0
+}
+
+/// One draw of `base` varied by `vary`. Every number is drawn whether or not
+/// its randomisation is on, so turning one on leaves the others' draws alone.
+fn draw_once(base: &Scenario, vary: &Vary, r: &mut Rng) -> Scenario {
+    let mut sc = base.clone();
+    let f = &mut sc.file;
+    for o in &mut f.unknown_obstacles {
+        let b = o.bbox;
+        let (dx, dy) = (signed(r) * vary.obstacle_shift, signed(r) * vary.obstacle_shift);
+        let (sx, sy) = (1.0 + signed(r) * vary.obstacle_size, 1.0 + signed(r) * vary.obstacle_size);
+        let (cx, cy) = (0.5 * (b[0] + b[2]) + dx, 0.5 * (b[1] + b[3]) + dy);
+        let (hw, hh) = (0.5 * (b[2] - b[0]) * sx, 0.5 * (b[3] - b[1]) * sy);
+        o.bbox = [cx - hw, cy - hh, cx + hw, cy + hh];
+    }
+    for rb in &mut f.robots {
+        rb.start[0] += signed(r) * vary.start;
+        rb.start[1] += signed(r) * vary.start;
+        rb.start[2] += signed(r) * vary.heading;
+        rb.goal[0] += signed(r) * vary.goal;
+        rb.goal[1] += signed(r) * vary.goal;
+    }
+    for d in &mut f.dynamic_obstacles {
+        d.start_delay_s = (d.start_delay_s + signed(r) * vary.delay).max(0.0);
+        d.speed *= 1.0 + signed(r) * vary.speed;
+    }
+    sc
+}
+
+/// Why a scene cannot be run as a fair variant (None when it can): the file's
+/// own checks, a start or goal on or by an unknown box, two robots starting
+/// or ending on one another, or a robot that cannot plan.
+pub fn invalid_reason(sc: &Scenario) -> Option<String> {
+    if let Err(e) = sc.validate() {
+        return Some(e);
+    }
+    let f = &sc.file;
+    let radius = f.params.robot.footprint_radius;
+    for (i, r) in f.robots.iter().enumerate() {
+        let (s, g) = (DVec2::new(r.start[0], r.start[1]), DVec2::new(r.goal[0], r.goal[1]));
+        for (j, o) in f.unknown_obstacles.iter().enumerate() {
+            let b = o.bbox;
+            if point_box_distance(s, b[0], b[1], b[2], b[3]) < radius {
+                return Some(format!("robots[{i}].start overlaps unknown_obstacles[{j}]"));
+            }
+            if point_box_distance(g, b[0], b[1], b[2], b[3]) < radius {
+                return Some(format!("robots[{i}].goal is within a footprint of unknown_obstacles[{j}]"));
+            }
+        }
+        for (j, q) in f.robots.iter().enumerate().skip(i + 1) {
+            if s.distance(DVec2::new(q.start[0], q.start[1])) < 2.0 * radius {
+                return Some(format!("robots[{i}] and robots[{j}] start overlapping"));
+            }
+            if g.distance(DVec2::new(q.goal[0], q.goal[1])) < 2.0 * radius {
+                return Some(format!("robots[{i}] and robots[{j}] have overlapping goals"));
+            }
+        }
+    }
+    let world = World::new(sc);
+    world.plan_errors().into_iter().next().map(|(i, e)| format!("robots[{i}]: {e}"))
+}
+
+/// Variant `k` (from 1) of `base`: draws until one is valid (see
+/// [`invalid_reason`]), at most [`MAX_DRAWS`] times.
+pub fn draw(base: &Scenario, vary: &Vary, variant_seed: u64, k: u32) -> Drawn {
+    let mut last = String::new();
+    for attempt in 0..MAX_DRAWS {
+        let sc = draw_once(base, vary, &mut stream(variant_seed, k, attempt));
+        match invalid_reason(&sc) {
+            None => return Drawn { k, draws: attempt + 1, scene: Ok(sc) },
+            Some(e) => last = e,
+        }
+    }
+    Drawn { k, draws: MAX_DRAWS, scene: Err(format!("no valid draw in {MAX_DRAWS}: the last was rejected: {last}")) }
+}
+
+/// The scene as written, as variant 0 (checked like a drawn one).
+pub fn as_written(base: &Scenario) -> Drawn {
+    Drawn { k: 0, draws: 1, scene: invalid_reason(base).map_or_else(|| Ok(base.clone()), Err) }
+}
