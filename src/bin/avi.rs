@@ -9,6 +9,7 @@ use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
 use avi_playground::sim::world::World;
 use avi_playground::sweep::rows::{read_rows, Format, Row, RowWriter};
 use avi_playground::sweep::summary::{summarize, Summary};
+use avi_playground::sweep::variants::Drawn;
 use avi_playground::sweep::{apply_setting, Job, Shard, Sweep, SweepSpec};
 use glam::DVec2;
 use std::path::{Path, PathBuf};
@@ -18,7 +19,7 @@ const USAGE: &str = "usage:
   avi run SCENARIO.json [--controller adaptive|conventional|goal_attracted] [--set NAME=VALUE]... [--duration S] [--json] [--csv FILE]
   avi plan --map FILE --from X,Y --to X,Y [--cells] [--json]
   avi scen FILE.map.scen [--map FILE.map] [--json]
-  avi sweep [SCENE...] [--file SWEEP.json] [--controllers C,C] [--seeds LIST] [--set NAME=V1,V2]... [--variants N --vary NAME=A]... [--variant-seed S] [--duration S] [--shard K/N] [--threads N] [--csv FILE|-] [--jsonl FILE|-] [--summary-json FILE] [--quiet]
+  avi sweep [SCENE...] [--file SWEEP.json] [--controllers C,C] [--seeds LIST] [--set NAME=V1,V2]... [--variants N --vary NAME=A]... [--variant-seed S] [--duration S] [--shard K/N] [--threads N] [--csv FILE|-] [--jsonl FILE|-] [--summary-json FILE] [--export-variants DIR] [--quiet]
   avi sweep --summarize FILE... [--summary-json FILE]
   avi help";
 
@@ -518,6 +519,7 @@ fn sweep(args: &[String]) -> Result<(), Fail> {
             "csv",
             "jsonl",
             "summary-json",
+            "export-variants",
         ],
     )?;
     if o.flag("summarize") {
@@ -580,7 +582,17 @@ fn sweep(args: &[String]) -> Result<(), Fail> {
     }
     let started = std::time::Instant::now();
     let mut rows = Vec::with_capacity(jobs.len());
-    execute(&sweep, &jobs, threads, !quiet, &mut |row: Row| {
+    let export = o.value("export-variants").map(PathBuf::from);
+    if let Some(dir) = &export {
+        std::fs::create_dir_all(dir).map_err(|e| Fail(1, format!("--export-variants {}: {e}", dir.display())))?;
+    }
+    let exporting = |d: &Drawn, label: &str| -> Result<(), Fail> {
+        let (Some(dir), Ok(sc)) = (&export, &d.scene) else { return Ok(()) };
+        let stem = Path::new(label).file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned());
+        let path = dir.join(format!("{stem}-{}.json", d.k));
+        std::fs::write(&path, sc.to_json()).map_err(|e| Fail(1, format!("--export-variants {}: {e}", path.display())))
+    };
+    execute(&sweep, &jobs, threads, !quiet, &exporting, &mut |row: Row| {
         for (w, path) in writers.iter_mut() {
             w.write(&row).map_err(|e| Fail(1, format!("{path}: {e}")))?;
         }
@@ -605,6 +617,7 @@ fn execute(
     jobs: &[Job],
     threads: usize,
     progress: bool,
+    export: &dyn Fn(&Drawn, &str) -> Result<(), Fail>,
     emit: &mut dyn FnMut(Row) -> Result<(), Fail>,
 ) -> Result<(), Fail> {
     use rayon::prelude::*;
@@ -616,6 +629,9 @@ fn execute(
     needed.sort_unstable();
     needed.dedup();
     let drawn: Vec<_> = pool.install(|| needed.par_iter().map(|&(s, k)| sweep.draw(s, k)).collect());
+    for (d, &(s, _)) in drawn.iter().zip(&needed) {
+        export(d, &sweep.scenes[s].label)?;
+    }
     let variant = |j: &Job| &drawn[needed.binary_search(&(j.scene, j.variant)).unwrap_or_default()];
     let bar = if progress && std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(jobs.len() as u64);
@@ -661,6 +677,13 @@ fn execute(
 
 /// `avi sweep` runs natively only (the wasm32 build of the runner has no threads).
 #[cfg(target_arch = "wasm32")]
-fn execute(_: &Sweep, _: &[Job], _: usize, _: bool, _: &mut dyn FnMut(Row) -> Result<(), Fail>) -> Result<(), Fail> {
+fn execute(
+    _: &Sweep,
+    _: &[Job],
+    _: usize,
+    _: bool,
+    _: &dyn Fn(&Drawn, &str) -> Result<(), Fail>,
+    _: &mut dyn FnMut(Row) -> Result<(), Fail>,
+) -> Result<(), Fail> {
     Err(bad("avi sweep runs natively only"))
 }

@@ -24,7 +24,8 @@ use variants::{Drawn, Vary};
 pub const MAX_RUNS: usize = 10_000_000;
 
 /// Sets one parameter of `params` from text, as `--set NAME=VALUE` and a
-/// sweep's grid do (`scan` takes `paper7` or `full360`); the caller checks
+/// sweep's grid do (`scan` takes `paper7` or `full360`; `beyond_paper` takes
+/// `on`, every remedy at its default, or `off`, the paper's law); the caller checks
 /// the whole scene afterwards, so pairs valid only together can come in any order.
 pub fn apply_setting(params: &mut Params, name: &str, value: &str) -> Result<(), String> {
     let (name, value) = (name.trim(), value.trim());
@@ -33,6 +34,14 @@ pub fn apply_setting(params: &mut Params, name: &str, value: &str) -> Result<(),
             "paper7" => ScanKind::Paper7,
             "full360" => ScanKind::Full360,
             _ => return Err(format!("scan: {value:?} is not paper7 or full360")),
+        };
+        return Ok(());
+    }
+    if name == "beyond_paper" {
+        *params = match value {
+            "on" => params.with_beyond_paper(true),
+            "off" => params.with_beyond_paper(false),
+            _ => return Err(format!("beyond_paper: {value:?} is not on or off")),
         };
         return Ok(());
     }
