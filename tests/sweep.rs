@@ -8,7 +8,7 @@ use avi_playground::formats::scenario::Scenario;
 use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sweep::rows::{metric_index, read_rows, Format, Row, RowWriter, Status, METRICS};
 use avi_playground::sweep::stats::Verdict;
-use avi_playground::sweep::summary::summarize;
+use avi_playground::sweep::summary::{summarize, summarize_arrived};
 use avi_playground::sweep::variants::{Vary, MAX_DRAWS};
 use avi_playground::sweep::{Shard, Sweep, SweepSpec};
 use std::collections::BTreeMap;
@@ -236,6 +236,25 @@ fn summary_and_paired_differences_by_hand() {
     // A run seen twice is refused.
     rows.push(rows[0].clone());
     assert!(summarize(&rows).unwrap_err().contains("appears twice"));
+}
+
+#[test]
+fn only_the_runs_that_arrived_when_asked() {
+    let mut rows = vec![];
+    for k in 0..3 {
+        for (i, c) in ["adaptive", "conventional"].iter().enumerate() {
+            let mut r = synthetic(2 * k + i, 6, c, k as u32 + 1, 10.0 + k as f64, 1.0);
+            r.metrics[metric_index("robots").unwrap()] = Some(2.0);
+            r.metrics[metric_index("reached").unwrap()] = Some(if k == 1 && i == 1 { 1.0 } else { 2.0 });
+            rows.push(r);
+        }
+    }
+    let all = summarize(&rows).unwrap();
+    assert_eq!((all.paired[0].pairs, all.left_out_not_arrived), (3, 0));
+    let s = summarize_arrived(&rows).unwrap();
+    assert_eq!((s.rows, s.of, s.left_out_not_arrived), (5, 6, 1));
+    assert_eq!((s.groups[0].runs, s.groups[1].runs, s.paired[0].pairs), (3, 2, 2));
+    assert!(s.table().contains("1 runs that ran are left out"), "{}", s.table());
 }
 
 fn tmp(name: &str) -> std::path::PathBuf {

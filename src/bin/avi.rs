@@ -8,7 +8,7 @@ use avi_playground::sim::grid::Grid;
 use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
 use avi_playground::sim::world::World;
 use avi_playground::sweep::rows::{read_rows, Format, Row, RowWriter};
-use avi_playground::sweep::summary::{summarize, Summary};
+use avi_playground::sweep::summary::{summarize, summarize_arrived, Summary};
 use avi_playground::sweep::variants::Drawn;
 use avi_playground::sweep::{apply_setting, Job, Shard, Sweep, SweepSpec};
 use glam::DVec2;
@@ -19,8 +19,8 @@ const USAGE: &str = "usage:
   avi run SCENARIO.json [--controller adaptive|conventional|goal_attracted] [--set NAME=VALUE]... [--duration S] [--json] [--csv FILE]
   avi plan --map FILE --from X,Y --to X,Y [--cells] [--json]
   avi scen FILE.map.scen [--map FILE.map] [--json]
-  avi sweep [SCENE...] [--file SWEEP.json] [--controllers C,C] [--seeds LIST] [--set NAME=V1,V2]... [--variants N --vary NAME=A]... [--variant-seed S] [--duration S] [--shard K/N] [--threads N] [--csv FILE|-] [--jsonl FILE|-] [--summary-json FILE] [--export-variants DIR] [--quiet]
-  avi sweep --summarize FILE... [--summary-json FILE]
+  avi sweep [SCENE...] [--file SWEEP.json] [--controllers C,C] [--seeds LIST] [--set NAME=V1,V2]... [--variants N --vary NAME=A]... [--variant-seed S] [--duration S] [--shard K/N] [--threads N] [--csv FILE|-] [--jsonl FILE|-] [--only-arrived] [--summary-json FILE] [--export-variants DIR] [--quiet]
+  avi sweep --summarize FILE... [--only-arrived] [--summary-json FILE]
   avi help";
 
 /// How `avi scen` decides a match.
@@ -488,6 +488,14 @@ fn row_output(path: &str) -> Result<Box<dyn std::io::Write>, Fail> {
     Ok(Box::new(std::io::BufWriter::new(f)))
 }
 
+fn summary_of(rows: &[Row], o: &Opts) -> Result<Summary, String> {
+    if o.flag("only-arrived") {
+        summarize_arrived(rows)
+    } else {
+        summarize(rows)
+    }
+}
+
 fn write_summary(s: &Summary, o: &Opts, to_stderr: bool) -> Result<(), Fail> {
     if to_stderr {
         eprint!("{}", s.table());
@@ -504,7 +512,7 @@ fn write_summary(s: &Summary, o: &Opts, to_stderr: bool) -> Result<(), Fail> {
 fn sweep(args: &[String]) -> Result<(), Fail> {
     let o = parse_opts(
         args,
-        &["quiet", "summarize"],
+        &["quiet", "summarize", "only-arrived"],
         &[
             "file",
             "controllers",
@@ -533,9 +541,13 @@ fn sweep(args: &[String]) -> Result<(), Fail> {
         for f in &o.positional {
             rows.extend(read_rows(&read_text(Path::new(f))?, f).map_err(bad)?);
         }
-        let s = summarize(&rows).map_err(bad)?;
-        if s.rows < s.of {
-            eprintln!("avi: warning: {} of the sweep's {} runs are in these files", s.rows, s.of);
+        let s = summary_of(&rows, &o).map_err(bad)?;
+        if s.rows + s.left_out_not_arrived < s.of {
+            eprintln!(
+                "avi: warning: {} of the sweep's {} runs are in these files",
+                s.rows + s.left_out_not_arrived,
+                s.of
+            );
         }
         return write_summary(&s, &o, false);
     }
@@ -603,7 +615,7 @@ fn sweep(args: &[String]) -> Result<(), Fail> {
     if !quiet {
         eprintln!("avi: {} runs in {secs:.2} s: {:.1} runs/s", rows.len(), rows.len() as f64 / secs.max(1e-9));
     }
-    let s = summarize(&rows).map_err(|e| Fail(1, e))?;
+    let s = summary_of(&rows, &o).map_err(|e| Fail(1, e))?;
     write_summary(&s, &o, outputs.iter().any(|(_, p)| *p == "-"))
 }
 

@@ -87,6 +87,8 @@ pub struct Summary {
     pub groups: Vec<Group>,
     /// Per scene, grid point and pair of controllers.
     pub paired: Vec<Paired>,
+    /// Runs left out because not every robot arrived (with [`summarize_arrived`]; else 0).
+    pub left_out_not_arrived: usize,
 }
 
 type GroupKey = (String, Vec<(String, String)>);
@@ -181,7 +183,27 @@ pub fn summarize(rows: &[Row]) -> Result<Summary, String> {
         invalid_variants: variants(&|r| r.status == Status::Invalid),
         groups,
         paired,
+        left_out_not_arrived: 0,
     })
+}
+
+/// True when the run went through and every robot reached its goal.
+fn arrived(r: &Row) -> bool {
+    r.status == Status::Ok && r.metric("reached").is_some() && r.metric("reached") == r.metric("robots")
+}
+
+/// [`summarize`] of only the runs in which every robot arrived: the groups'
+/// statistics are over those runs and the pairs are those where both arrived,
+/// so a run held for the whole time limit does not weigh in with its stall.
+pub fn summarize_arrived(rows: &[Row]) -> Result<Summary, String> {
+    let all = summarize(rows)?;
+    let kept: Vec<Row> = rows.iter().filter(|r| arrived(r)).cloned().collect();
+    let mut s = summarize(&kept)?;
+    s.of = all.of;
+    (s.invalid, s.failed, s.panicked, s.invalid_variants) =
+        (all.invalid, all.failed, all.panicked, all.invalid_variants);
+    s.left_out_not_arrived = all.ok - kept.len();
+    Ok(s)
 }
 
 /// The paired differences of controllers `a` and `b` in one block.
@@ -250,6 +272,12 @@ impl Summary {
             self.redrawn_variants,
             self.invalid_variants
         );
+        if self.left_out_not_arrived > 0 {
+            s.push_str(&format!(
+                "only the runs in which every robot arrived: {} runs that ran are left out\n",
+                self.left_out_not_arrived
+            ));
+        }
         let mut blocks: Vec<GroupKey> = vec![];
         for g in &self.groups {
             let b = (g.scene.clone(), g.set.clone());
