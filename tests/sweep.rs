@@ -62,7 +62,9 @@ fn shards_partition_the_run_list() {
         let mut seen: Vec<usize> = vec![];
         for k in 1..=n {
             let shard = Shard::parse(&format!("{k}/{n}")).unwrap();
-            seen.extend(jobs.iter().filter(|j| shard.has(j.index)).map(|j| j.index));
+            let mine: Vec<_> = jobs.iter().filter(|j| shard.has(j.index)).copied().collect();
+            assert_eq!(build(&s).shard_jobs(shard), mine, "{k}/{n}");
+            seen.extend(mine.iter().map(|j| j.index));
         }
         seen.sort_unstable();
         assert_eq!(seen, (0..jobs.len()).collect::<Vec<_>>(), "{n} shards");
@@ -428,6 +430,10 @@ fn bad_sweep_input_exits_2_with_one_line() {
         (vec!["sweep", "paper-sim1", "--variants", "2", "--vary", "wobble=1"], "no such randomisation"),
         (vec!["sweep", "paper-sim1", "--vary", "heading=0.2"], "--variants N"),
         (vec!["sweep", "paper-sim1", "--threads", "0"], "--threads"),
+        (
+            vec!["sweep", "paper-sim1", "--seeds", "1-999999", "--set", "stiffness=1,2,3"],
+            "split the sweep with --shard",
+        ),
         (vec!["sweep", "paper-sim1", "--seeds", "5-2"], "--seeds"),
         (vec!["sweep", "paper-sim1", "--controllers", "pid"], "controllers"),
         (vec!["sweep", "paper-sim1", "--file", "nope.json"], "nope.json"),

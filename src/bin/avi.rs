@@ -10,7 +10,7 @@ use avi_playground::sim::world::World;
 use avi_playground::sweep::rows::{read_rows, Format, Row, RowWriter};
 use avi_playground::sweep::summary::{summarize, summarize_arrived, Summary};
 use avi_playground::sweep::variants::Drawn;
-use avi_playground::sweep::{apply_setting, Job, Shard, Sweep, SweepSpec};
+use avi_playground::sweep::{apply_setting, Job, Shard, Sweep, SweepSpec, MAX_RUNS_PER_PROCESS};
 use glam::DVec2;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -565,7 +565,14 @@ fn sweep(args: &[String]) -> Result<(), Fail> {
             .ok_or_else(|| bad(format!("--threads: {t:?} must be a whole number from 1 to 1024")))?,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let jobs: Vec<Job> = sweep.jobs().into_iter().filter(|j| shard.has(j.index)).collect();
+    let mine = sweep.len() / shard.n + usize::from(shard.k - 1 < sweep.len() % shard.n);
+    if mine > MAX_RUNS_PER_PROCESS {
+        return Err(bad(format!(
+            "this process would run {mine} runs, more than {MAX_RUNS_PER_PROCESS}: split the sweep with --shard K/N"
+        )));
+    }
+    let jobs: Vec<Job> = sweep.shard_jobs(shard);
+    debug_assert_eq!(jobs.len(), mine);
     let outputs: Vec<(Format, &str)> = [(Format::Csv, o.value("csv")), (Format::Jsonl, o.value("jsonl"))]
         .into_iter()
         .filter_map(|(f, p)| Some((f, p?)))

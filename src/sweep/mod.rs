@@ -21,7 +21,9 @@ use std::collections::BTreeMap;
 use variants::{Drawn, Vary};
 
 /// Most runs one sweep may expand to.
-pub const MAX_RUNS: usize = 10_000_000;
+pub const MAX_RUNS: usize = 1_000_000_000;
+/// Most runs one process runs (it keeps their rows for the summary): more are split with shards.
+pub const MAX_RUNS_PER_PROCESS: usize = 2_000_000;
 
 /// Sets one parameter of `params` from text, as `--set NAME=VALUE` and a
 /// sweep's grid do (`scan` takes `paper7` or `full360`; `beyond_paper` takes
@@ -180,11 +182,12 @@ impl Sweep {
             controllers.push(c);
         }
         let mut seeds = vec![];
+        let mut seen = std::collections::BTreeSet::new();
         for &s in &spec.seeds {
             if s > MAX_SEED {
                 return Err(format!("seeds: {s} is above the largest seed, 2^53 - 1"));
             }
-            if seeds.contains(&Some(s)) {
+            if !seen.insert(s) {
                 return Err(format!("seeds: {s} is given twice"));
             }
             seeds.push(Some(s));
@@ -255,19 +258,29 @@ impl Sweep {
     /// The whole run list, numbered, in its fixed order: scene, grid point,
     /// variant, seed, controller (innermost, so a variant's pair is adjacent).
     pub fn jobs(&self) -> Vec<Job> {
-        let mut out = Vec::with_capacity(self.len());
-        for scene in 0..self.scenes.len() {
-            for point in 0..self.points.len() {
-                for &variant in &self.variants {
-                    for &seed in &self.seeds {
-                        for &controller in &self.controllers {
-                            out.push(Job { index: out.len(), scene, point, variant, seed, controller });
-                        }
-                    }
-                }
-            }
-        }
-        out
+        (0..self.len()).map(|i| self.job(i)).collect()
+    }
+
+    /// The runs of one shard, in order (made from their numbers, without the whole list).
+    pub fn shard_jobs(&self, shard: Shard) -> Vec<Job> {
+        (shard.k - 1..self.len()).step_by(shard.n).map(|i| self.job(i)).collect()
+    }
+
+    /// Run `index` of the list (below [`Sweep::len`]): its digits in the
+    /// mixed radix of the list's dimensions, the controller the last digit.
+    pub fn job(&self, index: usize) -> Job {
+        let mut rest = index;
+        let mut digit = |n: usize| {
+            let d = rest % n;
+            rest /= n;
+            d
+        };
+        let controller = self.controllers[digit(self.controllers.len())];
+        let seed = self.seeds[digit(self.seeds.len())];
+        let variant = self.variants[digit(self.variants.len())];
+        let point = digit(self.points.len());
+        let scene = digit(self.scenes.len());
+        Job { index, scene, point, variant, seed, controller }
     }
 
     /// The variant a job runs on (drawn from the scene as written, the same
