@@ -465,7 +465,8 @@ fn a_sweep_file_describes_the_same_sweep() {
     assert_eq!(rows.len(), 2 * 2 * 2);
     assert_eq!(rows[0].controller, "conventional");
     assert_eq!(rows[0].set, [("scan".to_string(), "paper7".to_string())]);
-    assert!(err.contains("conventional - adaptive") || err.contains("adaptive - conventional"), "{err}");
+    // Pairs in the controllers' own order, whatever order they are listed in.
+    assert!(err.contains("adaptive - conventional (4 pairs)"), "{err}");
     std::fs::write(&file, r#"{"scenes": ["paper-sim1"], "variant": 2}"#).unwrap();
     let (code, _, err) = avi(&["sweep", "--file", file.to_str().unwrap()]);
     assert_eq!(code, 2);
