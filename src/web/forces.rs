@@ -188,7 +188,14 @@ type Pick = fn(&Robot) -> DVec2;
 
 /// Draws the forces of every robot `ui` shows (batched: a few paths per
 /// layer); returns how many robots got arrows.
-pub fn draw(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) -> Result<u32, JsValue> {
+pub fn draw(
+    ctx: &Ctx,
+    cache: &LegendCache,
+    world: &World,
+    cam: &Camera,
+    ui: &Ui,
+    labelled: bool,
+) -> Result<u32, JsValue> {
     let n = world.robots.len();
     let p = &world.params;
     let picked: Vec<usize> = (0..n).filter(|&i| shown(ui, n, i) && acting(world, &world.robots[i])).collect();
@@ -271,7 +278,7 @@ pub fn draw(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui
         stroke(ctx, color, 3.0);
         heads(ctx, &tips, color);
     }
-    legend(ctx, cache, world, cam, ui)?;
+    legend(ctx, cache, world, cam, ui, labelled)?;
     Ok(picked.len() as u32)
 }
 
@@ -280,8 +287,9 @@ const PAGE_LEGEND_PX: f64 = 64.0;
 
 /// Where the legend box of size `w` x `h` goes: the corner of the canvas
 /// (top left, top right under the scale bar, bottom right, bottom left above
-/// the page's legend) that hides the fewest robots, the first on a tie.
-fn legend_corner(world: &World, cam: &Camera, w: f64, h: f64) -> DVec2 {
+/// the page's legend) that hides the fewest robots, the first on a tie; not
+/// the top left when `labelled` (compare mode's run names are there).
+fn legend_corner(world: &World, cam: &Camera, w: f64, h: f64, labelled: bool) -> DVec2 {
     let (right, bottom) = ((cam.css_w - w - 10.0).max(10.0), (cam.css_h - h - PAGE_LEGEND_PX).max(10.0));
     let corners =
         [DVec2::new(10.0, 10.0), DVec2::new(right, 44.0), DVec2::new(right, bottom), DVec2::new(10.0, bottom)];
@@ -294,7 +302,7 @@ fn legend_corner(world: &World, cam: &Camera, w: f64, h: f64) -> DVec2 {
             .filter(|s| s.cmpge(lo).all() && s.cmple(hi).all())
             .count()
     };
-    corners.into_iter().min_by_key(hidden).unwrap_or(corners[0])
+    corners.into_iter().skip(usize::from(labelled)).min_by_key(hidden).unwrap_or(corners[1])
 }
 
 /// The legend's fixed part (the colours and the scale), drawn on an
@@ -370,7 +378,7 @@ impl LegendCache {
 /// The legend: the colours and the scale, a sample arrow at the view's scale
 /// now, and the focused robot's values, in the corner that hides the fewest
 /// robots.
-fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) -> Result<(), JsValue> {
+fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui, labelled: bool) -> Result<(), JsValue> {
     let n = world.robots.len();
     let focused = match ui.forces {
         ForceView::All => ui.selected_robot().filter(|&i| i < n),
@@ -403,7 +411,7 @@ fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui) 
     let sample = sample / k;
     let w = fixed.x.max(sample + 18.0 + ctx.measure_text(&text)?.width()) + 6.0;
     let h = fixed.y + LINE + 5.0;
-    let corner = legend_corner(world, cam, w * k, h * k);
+    let corner = legend_corner(world, cam, w * k, h * k, labelled);
     ctx.save();
     ctx.translate(corner.x, corner.y)?;
     ctx.scale(k, k)?;

@@ -84,6 +84,8 @@ pub struct Renderer {
     forces_drawn: std::cell::Cell<u32>,
     /// The force legend's fixed part, drawn offscreen.
     force_legend: super::forces::LegendCache,
+    /// True while compare mode's run names take the view's top-left corner.
+    labelled: std::cell::Cell<bool>,
     /// The trails drawn behind the robots.
     pub trails: Trails,
     /// The trails of compare mode's second run.
@@ -213,6 +215,7 @@ impl Renderer {
             stall_rings: 0,
             forces_drawn: std::cell::Cell::new(0),
             force_legend: super::forces::LegendCache::new(&doc)?,
+            labelled: std::cell::Cell::new(false),
             trails: Trails::default(),
             twin_trails: Trails::default(),
         })
@@ -330,7 +333,7 @@ impl Renderer {
         self.draw_detailed(world, cam, ui)?;
         let rings = self.draw_stalls(world, cam);
         self.draw_tool(world, cam, ui);
-        self.forces_drawn.set(super::forces::draw(ctx, &self.force_legend, world, cam, ui)?);
+        self.forces_drawn.set(super::forces::draw(ctx, &self.force_legend, world, cam, ui, self.labelled.get())?);
         self.draw_scale_bar(cam)?;
         Ok(rings)
     }

@@ -38,6 +38,15 @@ impl Renderer {
         epoch: u64,
     ) -> Result<u32, JsValue> {
         self.twin_trails.update(c.twin, epoch);
+        // The run names go in each view's top-left corner: the force legend keeps out of it.
+        self.labelled.set(true);
+        let rings = self.draw_layout(world, c, cam, ui);
+        self.labelled.set(false);
+        rings
+    }
+
+    /// [`Renderer::draw_compare`]'s drawing, in its layout.
+    fn draw_layout(&mut self, world: &World, c: &CompareView, cam: &Camera, ui: &Ui) -> Result<u32, JsValue> {
         match c.layout {
             CompareLayout::Overlay => {
                 let rings = self.draw(world, cam, ui, 0.0)?;
