@@ -113,125 +113,263 @@ pub struct Disc {
     pub velocity: DVec2,
 }
 
-/// The discs of one instant, bucketed on a coarse grid so a ray only tests
-/// the discs near its origin. The buckets are a counting sort (one index
-/// array and each bucket's start), and [`DiscSet::rebuild`] reuses them, so a
-/// world that rebuilds its set every step allocates nothing once running.
+/// One disc as a bucket holds it: a copy of what the queries read, so that
+/// the discs of a bucket lie together in memory.
+#[derive(Clone, Copy, Debug, Default)]
+struct Entry {
+    center: DVec2,
+    radius: f64,
+    index: u32,
+}
+
+/// The discs of one instant, in the one spatial index of the world's
+/// neighbour queries: the rays of the LiDAR ([`DiscSet::first_hit`]) and the
+/// clearances ([`DiscSet::least`]). The discs are bucketed on a uniform grid
+/// about as fine as they are dense, each in every bucket its bounding box
+/// (grown by a rounding margin) overlaps. The buckets are a counting sort
+/// (each bucket's start into one entry array), and [`DiscSet::rebuild`]
+/// reuses them, so a world that rebuilds its set every step allocates nothing
+/// once running.
 #[derive(Clone, Debug, Default)]
 pub struct DiscSet {
     /// All discs; robots first (index = robot index), then dynamic obstacles.
     pub discs: Vec<Disc>,
     cell: f64,
+    /// What a bounding box is grown by, and a query's slack for rounding, m.
+    margin: f64,
+    /// Corner of bucket (0, 0).
     min: DVec2,
     cols: usize,
     rows: usize,
-    /// Bucket b holds `items[starts[b]..starts[b + 1]]`.
+    /// Bucket b holds `entries[starts[b]..starts[b + 1]]`, buckets in row order.
     starts: Vec<u32>,
-    items: Vec<u32>,
+    entries: Vec<Entry>,
 }
 
 impl DiscSet {
-    /// Buckets `discs` for queries of radius up to `reach` metres.
-    pub fn new(discs: Vec<Disc>, reach: f64) -> DiscSet {
+    /// Indexes `discs`.
+    pub fn new(discs: Vec<Disc>) -> DiscSet {
         let mut set = DiscSet { discs, ..Default::default() };
-        set.bucket(reach);
+        set.bucket();
         set
     }
 
-    /// Replaces the discs with `discs` and buckets them for `reach`, reusing
-    /// the set's memory.
-    pub fn rebuild(&mut self, discs: impl IntoIterator<Item = Disc>, reach: f64) {
+    /// Replaces the discs with `discs` and indexes them, reusing the set's memory.
+    pub fn rebuild(&mut self, discs: impl IntoIterator<Item = Disc>) {
         self.discs.clear();
         self.discs.extend(discs);
-        self.bucket(reach);
+        self.bucket();
     }
 
-    fn bucket(&mut self, reach: f64) {
-        self.cell = reach.max(0.25);
+    fn bucket(&mut self) {
         self.starts.clear();
-        self.items.clear();
-        if self.discs.is_empty() {
+        self.entries.clear();
+        let n = self.discs.len();
+        if n == 0 {
             (self.cols, self.rows) = (0, 0);
             return;
         }
-        let (mut lo, mut hi) =
-            (DVec2::new(f64::INFINITY, f64::INFINITY), DVec2::new(f64::NEG_INFINITY, f64::NEG_INFINITY));
+        let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+        let mut radii = 0.0;
         for d in &self.discs {
-            lo = lo.min(d.center);
-            hi = hi.max(d.center);
+            lo = lo.min(d.center - d.radius);
+            hi = hi.max(d.center + d.radius);
+            radii += d.radius;
         }
-        // At most 4 buckets a disc (and 64 more): a sparse, far-spread set gets
-        // wider buckets instead of more of them. Wider buckets only add
-        // candidates, and the bucket count stays put over a run, so the
-        // buffers stop growing after the first step.
-        let spread = hi - lo;
-        let limit = (4 * self.discs.len() + 64) as f64;
-        if (spread.x / self.cell + 1.0) * (spread.y / self.cell + 1.0) > limit {
-            // The smallest cell c with (sx/c + 1)(sy/c + 1) <= limit: the
-            // positive root of (limit - 1) c^2 - (sx + sy) c - sx sy = 0.
-            let (a, b, c) = (limit - 1.0, spread.x + spread.y, spread.x * spread.y);
-            self.cell = self.cell.max((b + libm::sqrt(b * b + 4.0 * a * c)) / (2.0 * a));
+        // Buckets no narrower than a mean disc, and about as many as there
+        // are discs (64 more): the smallest cell c with
+        // (sx/c + 1)(sy/c + 1) <= limit, the positive root of
+        // (limit - 1) c^2 - (sx + sy) c - sx sy = 0.
+        let floor = 2.0 * radii / n as f64;
+        let limit = BUCKETS_PER_DISC * n + 64;
+        let (spread, l) = (hi - lo, limit as f64);
+        let (a, b, c) = (l - 1.0, spread.x + spread.y, spread.x * spread.y);
+        let mut cell = floor.max((b + libm::sqrt(b * b + 4.0 * a * c)) / (2.0 * a));
+        let sides = |cell: f64| ((spread.x / cell) as usize + 1, (spread.y / cell) as usize + 1);
+        // Rounding may leave the root a hair short of fitting.
+        while sides(cell).0.saturating_mul(sides(cell).1) > limit {
+            cell *= 1.0 + 1e-9;
         }
-        self.cols = (spread.x / self.cell).clamp(0.0, 1023.0) as usize + 1;
-        self.rows = (spread.y / self.cell).clamp(0.0, 1023.0) as usize + 1;
-        self.min = lo;
-        let n = self.cols * self.rows;
-        // Room for the most buckets this many discs may get, once.
-        self.starts.reserve((limit as usize + 1).max(n + 1));
+        self.cell = cell;
+        self.margin = 1e-9 * (cell + lo.abs().max_element() + hi.abs().max_element());
+        self.min = lo - self.margin;
+        (self.cols, self.rows) = sides(cell);
+        let buckets = self.cols * self.rows;
+        // Room, once, for the most buckets and entries these discs may get
+        // (a disc of radius r spans at most ceil(2r / floor) + 2 buckets a side).
+        self.starts.reserve(limit + 1);
+        let most: usize = self.discs.iter().map(|d| (libm::ceil(2.0 * d.radius / floor) as usize + 2).pow(2)).sum();
+        self.entries.reserve(most);
         // Count per bucket, turn the counts into starts, then place each disc.
-        self.starts.resize(n + 1, 0);
-        for i in 0..self.discs.len() {
-            let b = self.bucket_index(self.discs[i].center);
-            self.starts[b + 1] += 1;
+        self.starts.resize(buckets + 1, 0);
+        for i in 0..n {
+            let (x0, y0, x1, y1) = self.span(&self.discs[i]);
+            for by in y0..=y1 {
+                for bx in x0..=x1 {
+                    self.starts[by * self.cols + bx + 1] += 1;
+                }
+            }
         }
-        for b in 0..n {
+        for b in 0..buckets {
             self.starts[b + 1] += self.starts[b];
         }
-        self.items.resize(self.discs.len(), 0);
-        for i in 0..self.discs.len() {
-            let b = self.bucket_index(self.discs[i].center);
-            // starts[b] serves as bucket b's fill cursor here; it is shifted back below.
-            self.items[self.starts[b] as usize] = i as u32;
-            self.starts[b] += 1;
+        self.entries.resize(self.starts[buckets] as usize, Entry::default());
+        for i in 0..n {
+            let d = self.discs[i];
+            let entry = Entry { center: d.center, radius: d.radius, index: i as u32 };
+            let (x0, y0, x1, y1) = self.span(&d);
+            for by in y0..=y1 {
+                for bx in x0..=x1 {
+                    // starts[b] serves as bucket b's fill cursor here; it is shifted back below.
+                    let b = by * self.cols + bx;
+                    self.entries[self.starts[b] as usize] = entry;
+                    self.starts[b] += 1;
+                }
+            }
         }
-        for b in (1..=n).rev() {
+        for b in (1..=buckets).rev() {
             self.starts[b] = self.starts[b - 1];
         }
         self.starts[0] = 0;
     }
 
-    fn bucket_of(&self, p: DVec2) -> (usize, usize) {
-        let bx = ((p.x - self.min.x) / self.cell).max(0.0) as usize;
-        let by = ((p.y - self.min.y) / self.cell).max(0.0) as usize;
-        (bx.min(self.cols - 1), by.min(self.rows - 1))
+    /// The bucket (column, row) of `p`, unclamped.
+    fn bucket_of(&self, p: DVec2) -> (i64, i64) {
+        let q = (p - self.min) / self.cell;
+        (libm::floor(q.x) as i64, libm::floor(q.y) as i64)
     }
 
-    fn bucket_index(&self, p: DVec2) -> usize {
-        let (bx, by) = self.bucket_of(p);
-        by * self.cols + bx
+    /// The buckets (x0, y0, x1, y1) a disc's grown bounding box overlaps.
+    fn span(&self, d: &Disc) -> (usize, usize, usize, usize) {
+        let grown = d.radius + self.margin;
+        let (x0, y0) = self.bucket_of(d.center - grown);
+        let (x1, y1) = self.bucket_of(d.center + grown);
+        let (cx, cy) = (self.cols as i64 - 1, self.rows as i64 - 1);
+        (x0.clamp(0, cx) as usize, y0.clamp(0, cy) as usize, x1.clamp(0, cx) as usize, y1.clamp(0, cy) as usize)
     }
 
-    /// Calls `f` with the index of every disc whose centre may lie within
-    /// `reach` of `p` (the reach given to [`DiscSet::new`]; a bucket is at
-    /// least that wide): those of the buckets within 1.5 bucket widths, a
-    /// margin over the one needed. The order is the buckets' row order.
-    pub fn near(&self, p: DVec2, mut f: impl FnMut(usize)) {
-        if self.discs.is_empty() {
-            return;
+    /// The entries of buckets x0..=x1 of row `by` (contiguous in the entry array).
+    fn row(&self, by: usize, x0: usize, x1: usize) -> &[Entry] {
+        let row = by * self.cols;
+        &self.entries[self.starts[row + x0] as usize..self.starts[row + x1 + 1] as usize]
+    }
+
+    /// The nearest disc that the ray from `o` along unit `d` meets within
+    /// `max` metres, but disc `skip`: its distance (0 from inside it) and
+    /// index. Of discs met at exactly the same distance, the lowest index
+    /// wins. The ray walks the buckets it crosses (Amanatides-Woo), nearest
+    /// first, and stops at the first bucket that begins beyond the nearest
+    /// hit so far: a hit lies in a bucket the disc is kept in.
+    pub fn first_hit(&self, o: DVec2, d: DVec2, max: f64, skip: Option<usize>) -> Option<(f64, usize)> {
+        if self.cols == 0 || max.is_nan() || max < 0.0 {
+            return None;
         }
-        // Buckets clamp at the border, so points outside still see the edge buckets.
-        let lo = self.bucket_of(p - DVec2::new(self.cell * 1.5, self.cell * 1.5));
-        let hi = self.bucket_of(p + DVec2::new(self.cell * 1.5, self.cell * 1.5));
-        for by in lo.1..=hi.1 {
-            let row = by * self.cols;
-            // The buckets of one row are contiguous in `items`.
-            let (a, b) = (self.starts[row + lo.0] as usize, self.starts[row + hi.0 + 1] as usize);
-            for &i in &self.items[a..b] {
-                f(i as usize);
+        // The part of the ray inside the buckets' box (slab test).
+        let far = self.min + DVec2::new(self.cols as f64, self.rows as f64) * self.cell;
+        let (mut t0, mut t1) = (0.0f64, max + self.margin);
+        for (o, d, lo, hi) in [(o.x, d.x, self.min.x, far.x), (o.y, d.y, self.min.y, far.y)] {
+            if d == 0.0 {
+                if o < lo || o > hi {
+                    return None;
+                }
+            } else {
+                let (a, b) = ((lo - o) / d, (hi - o) / d);
+                (t0, t1) = (t0.max(a.min(b)), t1.min(a.max(b)));
+            }
+        }
+        if t0 > t1 {
+            return None;
+        }
+        let (bx, by) = self.bucket_of(o + d * t0);
+        let (mut bx, mut by) = (bx.clamp(0, self.cols as i64 - 1), by.clamp(0, self.rows as i64 - 1));
+        // Ray distance to the next column / row boundary, and between boundaries.
+        let next = |b: i64, o: f64, d: f64, min: f64| {
+            if d > 0.0 {
+                (min + (b + 1) as f64 * self.cell - o) / d
+            } else if d < 0.0 {
+                (min + b as f64 * self.cell - o) / d
+            } else {
+                f64::INFINITY
+            }
+        };
+        let (mut next_x, mut next_y) = (next(bx, o.x, d.x, self.min.x), next(by, o.y, d.y, self.min.y));
+        let (delta_x, delta_y) = (self.cell / d.x.abs(), self.cell / d.y.abs());
+        let (step_x, step_y) = (if d.x > 0.0 { 1 } else { -1 }, if d.y > 0.0 { 1 } else { -1 });
+        let mut best: Option<(f64, usize)> = None;
+        let mut bound = max;
+        loop {
+            for e in self.row(by as usize, bx as usize, bx as usize) {
+                let i = e.index as usize;
+                if Some(i) == skip {
+                    continue;
+                }
+                if let Some(t) = ray_disc(o, d, e.center, e.radius) {
+                    if t <= bound && best.is_none_or(|(bt, bi)| t < bt || (t == bt && i < bi)) {
+                        (best, bound) = (Some((t, i)), t);
+                    }
+                }
+            }
+            if next_x.min(next_y) > bound + self.margin {
+                return best;
+            }
+            if next_x < next_y {
+                bx += step_x;
+                next_x += delta_x;
+            } else {
+                by += step_y;
+                next_y += delta_y;
+            }
+            if bx < 0 || by < 0 || bx >= self.cols as i64 || by >= self.rows as i64 {
+                return best;
             }
         }
     }
+
+    /// The least of `bound` and `f(i)` over the discs i, for an `f` never
+    /// below the distance from `p` to disc i (to its edge; 0 inside) less
+    /// `slack`. The buckets are visited in rings round `p`'s, until a ring
+    /// lies farther than the least so far plus `slack`; `f` is called for
+    /// the discs of the buckets visited, maybe more than once for a disc.
+    pub fn least(&self, p: DVec2, bound: f64, slack: f64, mut f: impl FnMut(usize) -> f64) -> f64 {
+        let mut best = bound;
+        if self.cols == 0 {
+            return best;
+        }
+        let (cols, rows) = (self.cols as i64, self.rows as i64);
+        // Far outside, the rings stop at the first that meets a bucket.
+        let (bx, by) = self.bucket_of(p);
+        let (bx, by) = (bx.clamp(-cols - 1, 2 * cols), by.clamp(-rows - 1, 2 * rows));
+        // The rings of the first and the last bucket.
+        let first = (-bx).max(bx - (cols - 1)).max(-by).max(by - (rows - 1)).max(0);
+        let last = bx.max(cols - 1 - bx).max(by).max(rows - 1 - by);
+        let mut visit = |by: i64, x0: i64, x1: i64, best: &mut f64| {
+            let (x0, x1) = (x0.max(0), x1.min(cols - 1));
+            if by >= 0 && by < rows && x0 <= x1 {
+                for e in self.row(by as usize, x0 as usize, x1 as usize) {
+                    *best = best.min(f(e.index as usize));
+                }
+            }
+        };
+        for k in first..=last {
+            // Every point of ring k lies at least k - 1 buckets from p.
+            if (k - 1) as f64 * self.cell - self.margin - slack > best {
+                break;
+            }
+            visit(by - k, bx - k, bx + k, &mut best);
+            if k > 0 {
+                for y in (by - k + 1)..(by + k) {
+                    visit(y, bx - k, bx - k, &mut best);
+                    visit(y, bx + k, bx + k, &mut best);
+                }
+                visit(by + k, bx - k, bx + k, &mut best);
+            }
+        }
+        best
+    }
 }
+
+/// About how many buckets a [`DiscSet`] makes for each disc.
+const BUCKETS_PER_DISC: usize = 1;
 
 /// What a ray hit: for the metrics (a recovery starts at a push from
 /// something the planner did not know) and for the remedies beyond the
@@ -309,12 +447,16 @@ pub struct SensedWorld<'a> {
     pub discs: &'a DiscSet,
     /// How many of the discs are robots.
     pub robots: usize,
+    /// A lower bound on the distance from the scan's origin to the true
+    /// static world (blocked cells and the map's edge), m; 0 when unknown.
+    /// Rays shorter than it skip the grid.
+    pub clear: f64,
 }
 
 /// Casts every ray (`rays` = angles and range limits) from `pose`, skipping
 /// disc `own` (the robot itself). Noise, if any, is added by the caller.
-/// A convenience over [`RayCaster::cast`] with a caster of its own, where
-/// every wall counts as known and every disc as a robot.
+/// A convenience over [`cast`], where every wall counts as known
+/// and every disc as a robot.
 pub fn cast_scan(
     truth: &Grid,
     discs: &DiscSet,
@@ -323,71 +465,55 @@ pub fn cast_scan(
     rays: (&[f64], (f64, f64)),
     scan: &mut Scan,
 ) {
-    let world = SensedWorld { truth, known: truth, discs, robots: discs.discs.len() };
-    RayCaster::default().cast(&world, own, pose, rays, scan);
+    let world = SensedWorld { truth, known: truth, discs, robots: discs.discs.len(), clear: 0.0 };
+    cast(&world, own, pose, rays, scan);
 }
 
-/// Casts scans with a scratch list it keeps, so that casting allocates
-/// nothing once warmed up.
-#[derive(Clone, Debug, Default)]
-pub struct RayCaster {
-    near: Vec<usize>,
-}
-
-impl RayCaster {
-    /// As [`cast_scan`]: every ray of `rays` from `pose` against the static
-    /// world and the discs near the robot but its own.
-    pub fn cast(
-        &mut self,
-        world: &SensedWorld,
-        own: Option<usize>,
-        pose: crate::sim::kinematics::Pose,
-        rays: (&[f64], (f64, f64)),
-        scan: &mut Scan,
-    ) {
-        let (position, theta) = (pose.position, pose.theta);
-        let (angles, limits) = rays;
-        scan.pose = pose;
-        scan.angles.clear();
-        scan.ranges.clear();
-        scan.hit_velocity.clear();
-        scan.hits.clear();
-        let near = &mut self.near;
-        near.clear();
-        // Room for every disc once, so that a crowd gathering later does not grow it.
-        near.reserve(world.discs.discs.len());
-        world.discs.near(position, |i| {
-            if Some(i) != own {
-                near.push(i)
+/// As [`cast_scan`], against a [`SensedWorld`]: every ray of `rays` from
+/// `pose` against the static world and the discs but `own`. Each ray keeps
+/// the nearest hit; a wall wins a tie with a disc, and of discs at the same
+/// distance the first (robots before dynamic obstacles) wins. The scan's
+/// buffers are reused, so casting allocates nothing once warmed up.
+pub fn cast(
+    world: &SensedWorld,
+    own: Option<usize>,
+    pose: crate::sim::kinematics::Pose,
+    rays: (&[f64], (f64, f64)),
+    scan: &mut Scan,
+) {
+    let (position, theta) = (pose.position, pose.theta);
+    let (angles, limits) = rays;
+    scan.pose = pose;
+    scan.angles.clear();
+    scan.ranges.clear();
+    scan.hit_velocity.clear();
+    scan.hits.clear();
+    // The grid's cells are entered at least `clear` out (1e-9 for the rounding of the walk).
+    let walls = world.clear.is_nan() || world.clear <= limits.1 + 1e-9 * (1.0 + limits.1);
+    for &a in angles {
+        let dir = DVec2::from_angle(theta + a);
+        let grid = if walls { cast_grid_cell(world.truth, position, dir, limits.1) } else { None };
+        let (mut best, mut hit) = match grid {
+            Some((t, (cx, cy))) => (t, if world.known.blocked(cx, cy) { Hit::Known } else { Hit::Unknown }),
+            None => (f64::INFINITY, Hit::Nothing),
+        };
+        let mut vel = DVec2::ZERO;
+        if let Some((t, i)) = world.discs.first_hit(position, dir, best.min(limits.1), own) {
+            if t < best {
+                best = t;
+                vel = world.discs.discs[i].velocity;
+                hit = if i < world.robots { Hit::Robot } else { Hit::Moving };
             }
-        });
-        for &a in angles {
-            let dir = DVec2::from_angle(theta + a);
-            let (mut best, mut hit) = match cast_grid_cell(world.truth, position, dir, limits.1) {
-                Some((t, (cx, cy))) => (t, if world.known.blocked(cx, cy) { Hit::Known } else { Hit::Unknown }),
-                None => (f64::INFINITY, Hit::Nothing),
-            };
-            let mut vel = DVec2::ZERO;
-            for &i in near.iter() {
-                let d = &world.discs.discs[i];
-                if let Some(t) = ray_disc(position, dir, d.center, d.radius) {
-                    if t < best {
-                        best = t;
-                        vel = d.velocity;
-                        hit = if i < world.robots { Hit::Robot } else { Hit::Moving };
-                    }
-                }
-            }
-            if best > limits.1 || best < limits.0 {
-                best = f64::INFINITY;
-                vel = DVec2::ZERO;
-                hit = Hit::Nothing;
-            }
-            scan.angles.push(a);
-            scan.ranges.push(best);
-            scan.hit_velocity.push(vel);
-            scan.hits.push(hit);
         }
+        if best > limits.1 || best < limits.0 {
+            best = f64::INFINITY;
+            vel = DVec2::ZERO;
+            hit = Hit::Nothing;
+        }
+        scan.angles.push(a);
+        scan.ranges.push(best);
+        scan.hit_velocity.push(vel);
+        scan.hits.push(hit);
     }
 }
 

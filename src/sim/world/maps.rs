@@ -45,16 +45,33 @@ impl StaticMaps {
             && self.known == sc.known
     }
 
-    /// Clearance of a robot disc at `p` to the true static world, m: the exact
-    /// distance to the nearest blocked cell or the map border, minus the footprint.
-    pub(super) fn wall_clearance(&self, p: DVec2, footprint: f64) -> f64 {
+    /// The distance from `p` to the map's edge, and the distance transform
+    /// of the true world at `p`'s cell (0 off the map), m.
+    fn border_and_transform(&self, p: DVec2) -> (f64, f64) {
         let g = &self.truth;
-        let res = g.resolution();
         let (o, e) = (g.origin(), g.extent());
         let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
         let (cx, cy) = g.cell_of(p);
         let approx =
             if g.contains_cell(cx, cy) { self.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
+        (border, approx)
+    }
+
+    /// A lower bound on the distance from `p` to the true static world
+    /// (blocked cells and the map's edge), m: `p` and the nearest blocked
+    /// cell's edge each lie within half a cell diagonal of their centres.
+    pub(super) fn static_clear(&self, p: DVec2) -> f64 {
+        let (border, approx) = self.border_and_transform(p);
+        border.min(approx - std::f64::consts::SQRT_2 * self.truth.resolution()).max(0.0)
+    }
+
+    /// Clearance of a robot disc at `p` to the true static world, m: the exact
+    /// distance to the nearest blocked cell or the map border, minus the footprint.
+    pub(super) fn wall_clearance(&self, p: DVec2, footprint: f64) -> f64 {
+        let g = &self.truth;
+        let res = g.resolution();
+        let (border, approx) = self.border_and_transform(p);
+        let (cx, cy) = g.cell_of(p);
         let fp = footprint;
         // Far from everything: the centre-to-centre distance less a cell is a
         // close enough lower bound, and no search is needed.

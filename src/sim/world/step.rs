@@ -9,7 +9,7 @@
 use super::World;
 use crate::sim::controller::{attraction, goal_fade, repulsion, ControllerKind};
 use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
-use crate::sim::lidar::{range_limits, Disc, DiscSet, RayCaster, SensedWorld};
+use crate::sim::lidar::{cast, range_limits, Disc, DiscSet, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
 
@@ -20,14 +20,10 @@ pub(super) struct Scratch {
     pub(super) active: Vec<bool>,
     /// What the LiDAR can hit at the start of the step: robots, then dynamic obstacles.
     sensed: DiscSet,
-    /// The ray caster's own scratch.
-    caster: RayCaster,
     /// Every robot's pose after this step's move.
     next: Vec<Pose>,
-    /// The robots' bodies after the move, for the robot-robot clearance.
+    /// The robots' bodies after the move, then the dynamic obstacles, for the clearance.
     bodies: DiscSet,
-    /// Dynamic obstacles (centre, radius) at the end of the step.
-    obstacles: Vec<(DVec2, f64)>,
     /// The map copy and planner of stall replans.
     pub(super) replanner: super::stall::Replanner,
 }
@@ -56,7 +52,6 @@ impl World {
         scratch.active.extend(robots.iter().map(|r| r.path.is_some() && !r.reached));
         let limits = range_limits(p);
         let fp = p.robot.footprint_radius;
-        let widest = dynamic.iter().map(|d| d.radius).fold(if robots.is_empty() { 0.0 } else { fp }, f64::max);
         let discs = robots
             .iter()
             .map(|r| Disc { center: r.pose.position, radius: fp, velocity: DVec2::from_angle(r.pose.theta) * r.cmd.v })
@@ -65,11 +60,13 @@ impl World {
                 radius: d.radius,
                 velocity: d.velocity(*time),
             }));
-        scratch.sensed.rebuild(discs, limits.1 + widest);
+        scratch.sensed.rebuild(discs);
         let n = robots.len();
         for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
-            let world = SensedWorld { truth: &maps.truth, known: &maps.known, discs: &scratch.sensed, robots: n };
-            scratch.caster.cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
+            let (truth, known, discs, clear) =
+                (&maps.truth, &maps.known, &scratch.sensed, maps.static_clear(r.pose.position));
+            let world = SensedWorld { truth, known, discs, robots: n, clear };
+            cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
             let noise = p.sensing.range_noise_std;
             if noise > 0.0 {
                 for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
@@ -155,20 +152,22 @@ impl World {
     /// reached its goal; the robots take their new poses.
     pub(super) fn evaluate(&mut self, dt: f64) {
         let World { params: p, maps, robots, dynamic, scratch, time, .. } = self;
-        let (t, fp) = (*time, p.robot.footprint_radius);
-        scratch.obstacles.clear();
-        scratch.obstacles.extend(dynamic.iter().map(|d| (d.position(t), d.radius)));
+        let (t, fp, n) = (*time, p.robot.footprint_radius, robots.len());
         let bodies = scratch.next.iter().map(|q| Disc { center: q.position, radius: fp, velocity: DVec2::ZERO });
-        scratch.bodies.rebuild(bodies, 2.0 * fp + 0.5);
+        let obstacles = dynamic.iter().map(|d| Disc { center: d.position(t), radius: d.radius, velocity: DVec2::ZERO });
+        scratch.bodies.rebuild(bodies.chain(obstacles));
+        let discs = &scratch.bodies;
         for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
             let q = scratch.next[i];
-            let mut clearance = maps.wall_clearance(q.position, fp);
-            for &(c, rad) in &scratch.obstacles {
-                clearance = clearance.min(q.position.distance(c) - rad - fp);
-            }
-            scratch.bodies.near(q.position, |j| {
-                if j != i {
-                    clearance = clearance.min(q.position.distance(scratch.next[j].position) - 2.0 * fp);
+            // The least of the wall clearance and the clearances to every
+            // other robot and every dynamic obstacle; the index visits only
+            // those that may be nearer.
+            let clearance = discs.least(q.position, maps.wall_clearance(q.position, fp), fp, |j| {
+                let c = discs.discs[j].center;
+                match j {
+                    _ if j == i => f64::INFINITY,
+                    _ if j < n => q.position.distance(c) - 2.0 * fp,
+                    _ => q.position.distance(c) - discs.discs[j].radius - fp,
                 }
             });
             let moved = q.position.distance(r.pose.position);
