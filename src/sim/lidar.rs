@@ -177,14 +177,16 @@ impl DiscSet {
             radii += d.radius;
         }
         // Buckets no narrower than a mean disc, and about as many as there
-        // are discs (64 more): the smallest cell c with
+        // are discs (3 more): the smallest cell c with
         // (sx/c + 1)(sy/c + 1) <= limit, the positive root of
-        // (limit - 1) c^2 - (sx + sy) c - sx sy = 0.
+        // (limit - 1) c^2 - (sx + sy) c - sx sy = 0. (Measured on the step
+        // bench's crowds: twice or half as many buckets were slower, and so
+        // were 64 more for a few discs.)
         let floor = 2.0 * radii / n as f64;
-        let limit = BUCKETS_PER_DISC * n + 64;
+        let limit = BUCKETS_PER_DISC * n + 3;
         let (spread, l) = (hi - lo, limit as f64);
         let (a, b, c) = (l - 1.0, spread.x + spread.y, spread.x * spread.y);
-        let mut cell = floor.max((b + libm::sqrt(b * b + 4.0 * a * c)) / (2.0 * a));
+        let mut cell = floor.max((b + libm::sqrt(b * b + 4.0 * a * c)) / (2.0 * a)).max(1e-6);
         let sides = |cell: f64| ((spread.x / cell) as usize + 1, (spread.y / cell) as usize + 1);
         // Rounding may leave the root a hair short of fitting.
         while sides(cell).0.saturating_mul(sides(cell).1) > limit {
@@ -239,13 +241,19 @@ impl DiscSet {
         (libm::floor(q.x) as i64, libm::floor(q.y) as i64)
     }
 
+    /// The bucket of `p`, clamped into the grid. (Truncating is flooring
+    /// once clamped at 0, and cheaper.)
+    fn clamped_bucket(&self, p: DVec2) -> (usize, usize) {
+        let q = (p - self.min) / self.cell;
+        ((q.x as usize).min(self.cols - 1), (q.y as usize).min(self.rows - 1))
+    }
+
     /// The buckets (x0, y0, x1, y1) a disc's grown bounding box overlaps.
     fn span(&self, d: &Disc) -> (usize, usize, usize, usize) {
         let grown = d.radius + self.margin;
-        let (x0, y0) = self.bucket_of(d.center - grown);
-        let (x1, y1) = self.bucket_of(d.center + grown);
-        let (cx, cy) = (self.cols as i64 - 1, self.rows as i64 - 1);
-        (x0.clamp(0, cx) as usize, y0.clamp(0, cy) as usize, x1.clamp(0, cx) as usize, y1.clamp(0, cy) as usize)
+        let (x0, y0) = self.clamped_bucket(d.center - grown);
+        let (x1, y1) = self.clamped_bucket(d.center + grown);
+        (x0, y0, x1, y1)
     }
 
     /// The entries of buckets x0..=x1 of row `by` (contiguous in the entry array).
@@ -280,8 +288,8 @@ impl DiscSet {
         if t0 > t1 {
             return None;
         }
-        let (bx, by) = self.bucket_of(o + d * t0);
-        let (mut bx, mut by) = (bx.clamp(0, self.cols as i64 - 1), by.clamp(0, self.rows as i64 - 1));
+        let (bx, by) = self.clamped_bucket(o + d * t0);
+        let (mut bx, mut by) = (bx as i64, by as i64);
         // Ray distance to the next column / row boundary, and between boundaries.
         let next = |b: i64, o: f64, d: f64, min: f64| {
             if d > 0.0 {
