@@ -4,6 +4,8 @@
 
 mod common;
 
+use avi_playground::formats::scenario::DynamicSpec;
+use avi_playground::sim::obstacles::MotionMode;
 use avi_playground::sim::params::ScanKind;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -73,6 +75,25 @@ fn stepping_allocates_nothing_with_the_full_scan_and_noise() {
     sc.file.params.sensing.range_noise_std = 0.01;
     let n = allocations_while_running(&sc, 500);
     assert_eq!(n, 0, "{n} allocations in 500 steps");
+}
+
+#[test]
+fn stepping_a_crowd_allocates_nothing() {
+    // 1000 robots 0.6 m apart, and three dynamic obstacles crossing them.
+    let mut sc = common::lattice(1000);
+    sc.file.dynamic_obstacles =
+        [(0.25, [1.0, 1.0], [19.0, 19.0]), (0.4, [10.0, 0.5], [10.0, 20.0]), (3.0, [0.5, 10.0], [30.0, 10.0])]
+            .into_iter()
+            .map(|(radius, a, b)| DynamicSpec {
+                radius,
+                speed: 0.5,
+                mode: MotionMode::PingPong,
+                start_delay_s: 0.0,
+                waypoints: vec![a, b],
+            })
+            .collect();
+    let n = allocations_while_running(&sc, 200);
+    assert_eq!(n, 0, "{n} allocations in 200 steps");
 }
 
 #[test]

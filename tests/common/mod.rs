@@ -1,7 +1,8 @@
 //! Shared helpers of the behaviour tests.
 #![allow(dead_code)]
 
-use avi_playground::formats::scenario::{DirSource, Scenario};
+use avi_playground::formats::scenario::{DirSource, NoFiles, RobotSpec, Scenario};
+use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::world::World;
 use std::path::PathBuf;
@@ -25,12 +26,35 @@ pub fn inline(rows: &[&str], robots: &str, extra: &str) -> Scenario {
         "{{\"version\":1,\"name\":\"t\",\"map\":{{\"resolution\":0.05,\"rows\":[{}]}},\"robots\":{robots}{extra}}}",
         rows.join(",")
     );
-    Scenario::from_json(&text, &avi_playground::formats::scenario::NoFiles).unwrap()
+    Scenario::from_json(&text, &NoFiles).unwrap()
 }
 
 /// An open room of `w` x `h` cells with a wall border.
 pub fn room(w: usize, h: usize) -> Vec<String> {
     (0..h).map(|y| if y == 0 || y == h - 1 { "#".repeat(w) } else { format!("#{}#", ".".repeat(w - 2)) }).collect()
+}
+
+/// Robots on a 0.6 m lattice, each heading for the lattice point 3 m to its
+/// right. The robots are set after parsing: a scenario file holds at most
+/// `formats::scenario::MAX_ROBOTS`.
+pub fn lattice(n: usize) -> Scenario {
+    let side = (n as f64).sqrt().ceil() as usize;
+    let w_m = side as f64 * 0.6 + 5.0;
+    let h_m = side as f64 * 0.6 + 2.0;
+    let (w, h) = ((w_m / 0.05) as usize, (h_m / 0.05) as usize);
+    let rows = room(w, h);
+    let text = format!(
+        r#"{{"version":1,"name":"lattice{n}","map":{{"rows":{}}},"robots":[{{"start":[1,1,0],"goal":[4,1]}}]}}"#,
+        serde_json::to_string(&rows).unwrap(),
+    );
+    let mut sc = Scenario::from_json(&text, &NoFiles).unwrap();
+    sc.file.robots = (0..n)
+        .map(|i| {
+            let (x, y) = (1.0 + (i % side) as f64 * 0.6, 1.0 + (i / side) as f64 * 0.6);
+            RobotSpec { start: [x, y, 0.0], goal: [x + 3.0, y], controller: ControllerKind::Adaptive }
+        })
+        .collect();
+    sc
 }
 
 /// Runs a scenario to its time limit (or until all robots arrive).
