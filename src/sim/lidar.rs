@@ -269,19 +269,24 @@ impl DiscSet {
     /// first, and stops at the first bucket that begins beyond the nearest
     /// hit so far: a hit lies in a bucket the disc is kept in.
     pub fn first_hit(&self, o: DVec2, d: DVec2, max: f64, skip: Option<usize>) -> Option<(f64, usize)> {
-        if self.cols == 0 || max.is_nan() || max < 0.0 {
+        // Nothing to meet: no disc but `skip` (a lone robot's own).
+        let others = self.discs.len() - usize::from(skip.is_some_and(|i| i < self.discs.len()));
+        if others == 0 || max.is_nan() || max < 0.0 {
             return None;
         }
+        // The walk only decides which buckets are searched (the margins
+        // cover its rounding), so it may multiply by the inverse direction.
+        let inv = DVec2::ONE / d;
         // The part of the ray inside the buckets' box (slab test).
         let far = self.min + DVec2::new(self.cols as f64, self.rows as f64) * self.cell;
         let (mut t0, mut t1) = (0.0f64, max + self.margin);
-        for (o, d, lo, hi) in [(o.x, d.x, self.min.x, far.x), (o.y, d.y, self.min.y, far.y)] {
+        for (o, d, inv, lo, hi) in [(o.x, d.x, inv.x, self.min.x, far.x), (o.y, d.y, inv.y, self.min.y, far.y)] {
             if d == 0.0 {
                 if o < lo || o > hi {
                     return None;
                 }
             } else {
-                let (a, b) = ((lo - o) / d, (hi - o) / d);
+                let (a, b) = ((lo - o) * inv, (hi - o) * inv);
                 (t0, t1) = (t0.max(a.min(b)), t1.min(a.max(b)));
             }
         }
@@ -291,17 +296,17 @@ impl DiscSet {
         let (bx, by) = self.clamped_bucket(o + d * t0);
         let (mut bx, mut by) = (bx as i64, by as i64);
         // Ray distance to the next column / row boundary, and between boundaries.
-        let next = |b: i64, o: f64, d: f64, min: f64| {
+        let next = |b: i64, o: f64, d: f64, inv: f64, min: f64| {
             if d > 0.0 {
-                (min + (b + 1) as f64 * self.cell - o) / d
+                (min + (b + 1) as f64 * self.cell - o) * inv
             } else if d < 0.0 {
-                (min + b as f64 * self.cell - o) / d
+                (min + b as f64 * self.cell - o) * inv
             } else {
                 f64::INFINITY
             }
         };
-        let (mut next_x, mut next_y) = (next(bx, o.x, d.x, self.min.x), next(by, o.y, d.y, self.min.y));
-        let (delta_x, delta_y) = (self.cell / d.x.abs(), self.cell / d.y.abs());
+        let (mut next_x, mut next_y) = (next(bx, o.x, d.x, inv.x, self.min.x), next(by, o.y, d.y, inv.y, self.min.y));
+        let (delta_x, delta_y) = (self.cell * inv.x.abs(), self.cell * inv.y.abs());
         let (step_x, step_y) = (if d.x > 0.0 { 1 } else { -1 }, if d.y > 0.0 { 1 } else { -1 });
         let mut best: Option<(f64, usize)> = None;
         let mut bound = max;
