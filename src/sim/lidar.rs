@@ -1,6 +1,7 @@
 //! LiDAR (model.md §3): rays cast against the true world, exact grid traversal
 //! (Amanatides-Woo) for walls and unknown obstacles, exact ray-disc hits for
-//! dynamic obstacles and other robots.
+//! dynamic obstacles and other robots; and [`DiscSet`], the index of discs
+//! that every neighbour query of the step goes through.
 
 use crate::sim::geometry::ray_disc;
 use crate::sim::grid::Grid;
