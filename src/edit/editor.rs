@@ -1,11 +1,12 @@
 //! The scene editor: owns a [`Scenario`] and changes it with edit commands
-//! (walls, unknown obstacles, robots, dynamic obstacles, map size, controller,
+//! (walls, unknown obstacles and their blobs, robots, dynamic obstacles, map size, controller,
 //! parameters), each validated before it is kept, with bounded undo/redo.
 //!
 //! Coordinates are metres in the map's frame; positions are snapped to 1 mm
 //! and headings to 1 mrad so that every value survives a JSON round trip
 //! exactly (a shared link then replays the same run).
 
+use super::blob::BlobDrag;
 use super::brush::{add_unknown_cells, brush_cells, covered, remove_unknown_cells, snap};
 use crate::formats::scenario::{DynamicSpec, RobotSpec, Scenario};
 use crate::sim::controller::ControllerKind;
@@ -225,6 +226,29 @@ impl Editor {
             self.end_stroke();
         }
         Ok(a? + b?)
+    }
+
+    /// Picks the blob of unknown cells under (x, y) for [`Editor::move_blob`]:
+    /// `None` on a free cell or a known wall, an error off the map.
+    pub fn pick_blob(&self, x: f64, y: f64) -> Result<Option<BlobDrag>, String> {
+        BlobDrag::pick(&self.scenario, x, y)
+    }
+
+    /// Moves the picked blob by (dx, dy) cells from where it was picked,
+    /// stopping at the map's edge (see [`BlobDrag::clamp`]); cells landing on
+    /// known walls are absorbed. Returns false when it was there already. In
+    /// a stroke the whole drag is one undo step.
+    pub fn move_blob(&mut self, drag: &mut BlobDrag, dx: i64, dy: i64) -> Result<bool, String> {
+        let offset = drag.clamp(dx, dy, self.scenario.known.width(), self.scenario.known.height());
+        if offset == drag.offset() {
+            return Ok(false);
+        }
+        self.edit(|s| {
+            drag.place(s, offset);
+            Ok(())
+        })?;
+        drag.moved_to(offset);
+        Ok(true)
     }
 
     fn robot_index(&self, i: usize) -> Result<usize, String> {
