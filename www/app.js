@@ -228,7 +228,7 @@ function setTool(t) {
 }
 
 const HINTS = {
-  select: 'Drag a robot (or its start ghost) to move its start, the white handle to turn it, its goal ring to move the goal; drag route points; drag empty space to pan.',
+  select: 'Drag a robot (or its start ghost) to move its start, the white handle to turn it, its goal ring to move the goal; drag route points or a red box; drag empty space to pan.',
   wall: 'Paint known walls: the planner sees them and plans around them.',
   unknown: 'Paint unknown obstacles: only the LiDAR sees them, the plan goes straight through.',
   erase: 'Erase walls and unknown obstacles.',

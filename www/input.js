@@ -1,5 +1,6 @@
 // Pointer input (mouse, pen and touch through pointer events): the editing
-// tools, dragging start / heading / goal / waypoints, pan and zoom, pinch.
+// tools, dragging start / heading / goal / waypoints / a blob of unknown
+// cells (a move cursor over one), pan and zoom, pinch.
 // Positions go to the handle as canvas CSS pixels; the handle converts them,
 // finds the handle under the pointer (`hit_test`) and drags it
 // (`drag_handle`). Nothing is simulated or measured here.
@@ -70,7 +71,11 @@ export function attachInput(canvas, S, api) {
     switch (S.tool) {
       case 'select': {
         const hit = pg.hit_test(sx, sy);
-        if (hit && hit.kind !== 'dynamic') {
+        if (hit && hit.kind === 'blob') {
+          // A red box: the whole blob of unknown cells follows the pointer, one undo step.
+          pg.begin_stroke();
+          drag = { mode: 'handle', hit, moved: 0 };
+        } else if (hit && hit.kind !== 'dynamic') {
           api.select(hit.kind === 'waypoint' ? { kind: 'dynamic', index: hit.obstacle } : { kind: 'robot', index: hit.robot });
           pg.begin_stroke();
           drag = { mode: 'handle', hit, moved: 0 };
@@ -114,6 +119,10 @@ export function attachInput(canvas, S, api) {
     const [sx, sy] = local(e);
     if (pointers.has(e.pointerId)) pointers.set(e.pointerId, [sx, sy]);
     S.pg.set_hover(sx, sy);
+    if (!drag) {
+      const hit = S.tool === 'select' && pointers.size === 0 ? S.pg.hit_test(sx, sy) : null;
+      canvas.style.cursor = hit && hit.kind === 'blob' ? 'move' : '';
+    }
     if (pinch && pointers.size === 2) {
       const [a, b] = [...pointers.values()];
       const dist = Math.hypot(a[0] - b[0], a[1] - b[1]);

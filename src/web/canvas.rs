@@ -176,13 +176,14 @@ impl Playground {
     }
 
     /// The handle under canvas point (sx, sy), CSS px, or `null`:
-    /// {kind: "heading" | "goal" | "start", robot}, {kind: "waypoint", obstacle, waypoint} or {kind: "dynamic", obstacle}.
+    /// {kind: "heading" | "goal" | "start", robot}, {kind: "waypoint", obstacle, waypoint}, {kind: "dynamic", obstacle}
+    /// or {kind: "blob", gx, gy} (a red cell, select tool only).
     pub fn hit_test(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
         to_js(&view::hit_test(&self.world, &self.cam, &self.ui, DVec2::new(sx, sy)))
     }
 
     /// Drags handle `hit` (as `hit_test` gave it) to canvas point (sx, sy), CSS px: moves
-    /// a start, a goal or a route point, or turns a start heading towards the point.
+    /// a start, a goal, a route point or a blob of unknown cells, or turns a start heading towards the point.
     pub fn drag_handle(&mut self, hit: JsValue, sx: f64, sy: f64) -> Result<(), JsValue> {
         let hit: Hit = from_js(hit, "handle")?;
         let w = self.cam.to_world(DVec2::new(sx, sy));
@@ -206,8 +207,54 @@ impl Playground {
             Hit::Dynamic { obstacle } => {
                 Err(format!("dynamic obstacle {obstacle}: it moves along its route; drag its route points"))
             }
+            Hit::Blob { gx, gy } => return self.drag_blob((gx, gy), w),
         };
         self.done(r)
+    }
+
+    /// Moves the blob picked at cell `at` by whole cells to follow world
+    /// point `w` (a stroke keeps the blob picked at its first move, so the
+    /// drag is one undo step); rebuilds the world when it moved.
+    fn drag_blob(&mut self, at: (i64, i64), w: DVec2) -> Result<(), JsValue> {
+        let kept = self.blob.take().filter(|(cell, _)| *cell == at);
+        let mut drag = match kept {
+            Some((_, d)) => d,
+            None => {
+                let c = self.editor.scenario().known.cell_center(at.0, at.1);
+                self.editor
+                    .pick_blob(c.x, c.y)
+                    .map_err(err)?
+                    .ok_or_else(|| err(format!("blob: cell ({}, {}) holds no unknown obstacle to drag", at.0, at.1)))?
+            }
+        };
+        let (px, py) = self.editor.scenario().known.cell_of(w);
+        let moved = self.editor.move_blob(&mut drag, px.saturating_sub(at.0), py.saturating_sub(at.1));
+        if self.in_stroke {
+            self.blob = Some((at, drag));
+        }
+        if moved.map_err(err)? {
+            self.rebuild();
+        }
+        Ok(())
+    }
+
+    /// The unknown (red) cells of the scene: `{cells, min: [gx, gy], max: [gx, gy]}`
+    /// (their count and bounding box, cells), or `null` when there are none.
+    pub fn unknown_extent(&self) -> Result<JsValue, JsValue> {
+        let u = crate::edit::blob::unknown_cells(self.editor.scenario());
+        let (w, h) = (u.width() as i64, u.height() as i64);
+        let red = (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).filter(|&(x, y)| u.blocked(x, y));
+        let ext = red.fold(None, |e: Option<convert::CellExtent>, (x, y)| {
+            Some(match e {
+                None => convert::CellExtent { cells: 1, min: [x, y], max: [x, y] },
+                Some(e) => convert::CellExtent {
+                    cells: e.cells + 1,
+                    min: [e.min[0].min(x), e.min[1].min(y)],
+                    max: [e.max[0].max(x), e.max[1].max(y)],
+                },
+            })
+        });
+        to_js(&ext)
     }
 
     /// True when canvas point (sx, sy), CSS px, is on the last route point of dynamic obstacle `i`.

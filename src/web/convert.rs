@@ -152,6 +152,13 @@ pub enum Hit {
         /// Obstacle index.
         obstacle: usize,
     },
+    /// The blob of unknown (red) cells holding cell (gx, gy), dragged whole.
+    Blob {
+        /// Column of the cell pressed.
+        gx: i64,
+        /// Row of the cell pressed.
+        gy: i64,
+    },
 }
 
 /// One row of `param_table()`: the core's [`ParamInfo`] (name, label, range,
@@ -170,6 +177,17 @@ impl ParamRow {
     pub fn new(info: &'static ParamInfo) -> ParamRow {
         ParamRow { info, off: Params::off_value(info) }
     }
+}
+
+/// How many unknown (red) cells the map has and their bounding box, cells.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct CellExtent {
+    /// Number of unknown cells.
+    pub cells: usize,
+    /// Lowest column and row.
+    pub min: [i64; 2],
+    /// Highest column and row.
+    pub max: [i64; 2],
 }
 
 /// The size and placement of the map.

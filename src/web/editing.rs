@@ -17,12 +17,14 @@ impl Playground {
     pub fn begin_stroke(&mut self) {
         self.editor.begin_stroke();
         self.in_stroke = true;
+        self.blob = None;
     }
 
     /// Ends a stroke (and brings the world up to date).
     pub fn end_stroke(&mut self) {
         self.editor.end_stroke();
         self.in_stroke = false;
+        self.blob = None;
         self.sync();
     }
 

@@ -7,6 +7,7 @@
 use super::convert::{self, err, to_js, MapInfo, SceneInfo};
 use super::render::{robot_color as color_of, Renderer};
 use super::view::{Camera, Ui};
+use crate::edit::blob::BlobDrag;
 use crate::edit::editor::Editor;
 use crate::formats::{presets, share};
 use crate::sim::metrics;
@@ -95,6 +96,8 @@ pub struct Playground {
     pub(super) world: World,
     pub(super) in_stroke: bool,
     pub(super) stale: bool,
+    /// The blob being dragged in this stroke, with the cell it was picked at.
+    pub(super) blob: Option<((i64, i64), BlobDrag)>,
     /// The editor's map version the world was built from (keys the map raster).
     pub(super) world_map_version: u64,
     /// Counts the worlds built (a new world restarts the trails).
@@ -128,6 +131,7 @@ impl Playground {
             world,
             in_stroke: false,
             stale: false,
+            blob: None,
             world_map_version: 0,
             epoch: 0,
             cam: Camera::default(),

@@ -223,7 +223,8 @@ pub fn heading_handle(start: DVec2, theta: f64) -> DVec2 {
 }
 
 /// The handle under the pointer at `s` (CSS px), by priority: heading handles,
-/// goals, starts and bodies, route points, dynamic obstacles; the last drawn first.
+/// goals, starts and bodies, route points, dynamic obstacles (the last drawn
+/// first); then, with the select tool, an unknown (red) cell of the map.
 pub fn hit_test(world: &World, cam: &Camera, ui: &Ui, s: DVec2) -> Option<Hit> {
     if !s.is_finite() {
         return None;
@@ -260,7 +261,9 @@ pub fn hit_test(world: &World, cam: &Camera, ui: &Ui, s: DVec2) -> Option<Hit> {
             return Some(Hit::Dynamic { obstacle: i });
         }
     }
-    None
+    let (gx, gy) = world.known().cell_of(cam.to_world(s));
+    let red = world.truth().contains_cell(gx, gy) && world.truth().blocked(gx, gy) && !world.known().blocked(gx, gy);
+    (ui.tool == Tool::Select && red).then_some(Hit::Blob { gx, gy })
 }
 
 /// True when `s` (CSS px) is on the last route point of dynamic obstacle `i`.

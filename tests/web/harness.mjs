@@ -128,3 +128,15 @@ export async function drag(page, [ax, ay], [bx, by], steps = 4) {
   await page.mouse.move(bx, by, { steps });
   await page.mouse.up();
 }
+
+/** A touch drag through the DevTools protocol: start, moves, end (a real finger's events). */
+export async function touchDrag(page, [ax, ay], [bx, by], steps = 8) {
+  const cdp = await page.context().newCDPSession(page);
+  const pt = (x, y) => [{ x, y, id: 1, radiusX: 6, radiusY: 6, force: 1 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: pt(ax, ay) });
+  for (let i = 1; i <= steps; i++) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: pt(ax + ((bx - ax) * i) / steps, ay + ((by - ay) * i) / steps) });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+}

@@ -7,7 +7,7 @@
 // the buttons work by touch at 820x1180.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, open, shot } from './harness.mjs';
+import { useBrowser, open, shot, touchDrag } from './harness.mjs';
 
 const env = useBrowser(before, after);
 
@@ -129,18 +129,6 @@ test('the ← and → keys and the buttons step back and forward one step; play 
   assert.deepEqual(errors, []);
   await ctx.close();
 });
-
-// A touch drag through the DevTools protocol: start, moves, end (a real finger's events).
-async function touchDrag(page, [ax, ay], [bx, by], steps = 8) {
-  const cdp = await page.context().newCDPSession(page);
-  const pt = (x, y) => [{ x, y, id: 1, radiusX: 6, radiusY: 6, force: 1 }];
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: pt(ax, ay) });
-  for (let i = 1; i <= steps; i++) {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: pt(ax + ((bx - ax) * i) / steps, ay + ((by - ay) * i) / steps) });
-  }
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  await cdp.detach();
-}
 
 test('the timeline by touch on a tablet (820x1180): drag back, tap the step buttons', async () => {
   const ctx = await env.browser.newContext({ viewport: { width: 820, height: 1180 }, hasTouch: true, isMobile: true });

@@ -106,7 +106,7 @@ test('the first-use guide shows once, is remembered, and reopens with ? (button 
   const guide = page.locator('#guide');
   assert.ok(await guide.isVisible(), 'shown on the first visit');
   const text = await guide.textContent();
-  for (const s of ['What this page shows', 'Put a red box on the path', 'Switch to conventional', 'Turn on compare']) assert.ok(text.includes(s), s);
+  for (const s of ['What this page shows', 'Drag the red box onto the path', 'Switch to conventional', 'Turn on compare']) assert.ok(text.includes(s), s);
   await shot(page, 'teach-guide-1280');
   // The guide is a modal: Space closes it rather than toggling the run.
   const playing = await page.evaluate(() => window.__avi.S.playing);
