@@ -73,6 +73,16 @@ test('mouse: the red box drags onto the path, the run restarts, undo puts it bac
   await page.keyboard.press('u');
   await page.evaluate(() => window.__avi.pg.undo()); // the box back where hitAtBox looks
   assert.equal(await hitAtBox(), null);
+  // A bad blob handle is a clear error and changes nothing.
+  const bad = await page.evaluate(() => {
+    const pg = window.__avi.pg;
+    const before = JSON.stringify(pg.unknown_extent());
+    const tryDrag = (hit) => { try { pg.drag_handle(hit, 300, 300); return 'no error'; } catch (e) { return e.message; } };
+    return { free: tryDrag({ kind: 'blob', gx: 20, gy: 20 }), off: tryDrag({ kind: 'blob', gx: -3, gy: 5 }), same: JSON.stringify(pg.unknown_extent()) === before };
+  });
+  assert.match(bad.free, /cell \(20, 20\) holds no unknown obstacle/);
+  assert.match(bad.off, /off the map/);
+  assert.ok(bad.same, 'nothing moved');
   assert.deepEqual(errors, []);
   await ctx.close();
 });
