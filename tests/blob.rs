@@ -2,7 +2,7 @@
 //! dragging by whole cells (conserved on the map, absorbed by known walls,
 //! stopped at the edge), one undo step per drag, bad input.
 
-use avi_playground::edit::blob::{blob_cells, unknown_cells, BlobDrag};
+use avi_playground::edit::blob::{blob_cells, bounds, cell_list, unknown_cells, BlobDrag};
 use avi_playground::edit::editor::{Editor, Layer};
 use avi_playground::formats::presets;
 use glam::DVec2;
@@ -13,11 +13,7 @@ fn editor() -> Editor {
 
 /// The unknown (red) cells of the editor's scene, in scan order.
 fn red(ed: &Editor) -> Vec<(i64, i64)> {
-    let u = unknown_cells(ed.scenario());
-    (0..u.height() as i64)
-        .flat_map(|y| (0..u.width() as i64).map(move |x| (x, y)))
-        .filter(|&(x, y)| u.blocked(x, y))
-        .collect()
+    cell_list(&unknown_cells(ed.scenario()))
 }
 
 fn centre(ed: &Editor, gx: i64, gy: i64) -> DVec2 {
@@ -172,4 +168,11 @@ fn picking_a_free_cell_or_a_wall_picks_nothing_and_off_the_map_is_an_error() {
     }
     let u = unknown_cells(ed.scenario());
     assert!(blob_cells(&u, -1, 5).is_empty() && blob_cells(&u, 5, 10_000).is_empty());
+}
+
+#[test]
+fn bounds_of_cells() {
+    assert_eq!(bounds(&[]), None);
+    assert_eq!(bounds(&[(3, 4)]), Some(((3, 4), (3, 4))));
+    assert_eq!(bounds(&[(3, 4), (-1, 9), (5, 2)]), Some(((-1, 2), (5, 9))));
 }

@@ -54,6 +54,18 @@ pub fn blob_cells(unknown: &Grid, gx: i64, gy: i64) -> Vec<(i64, i64)> {
     out
 }
 
+/// The lowest and highest column and row of `cells`; `None` when there are none.
+pub fn bounds(cells: &[(i64, i64)]) -> Option<((i64, i64), (i64, i64))> {
+    let (&first, rest) = cells.split_first()?;
+    Some(rest.iter().fold((first, first), |(lo, hi), &(x, y)| ((lo.0.min(x), lo.1.min(y)), (hi.0.max(x), hi.1.max(y)))))
+}
+
+/// The unknown cells of `unknown` (see [`unknown_cells`]), in scan order.
+pub fn cell_list(unknown: &Grid) -> Vec<(i64, i64)> {
+    let (w, h) = (unknown.width() as i64, unknown.height() as i64);
+    (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).filter(|&(x, y)| unknown.blocked(x, y)).collect()
+}
+
 /// A blob picked for a drag: its cells where it was picked, the unknown
 /// obstacles without it, and how far it has been moved (cells).
 #[derive(Clone, Debug, PartialEq)]
@@ -80,8 +92,7 @@ impl BlobDrag {
         }
         let mut rest = sc.clone();
         remove_unknown_cells(&mut rest, &cells);
-        let lo = cells.iter().fold((i64::MAX, i64::MAX), |a, &(x, y)| (a.0.min(x), a.1.min(y)));
-        let hi = cells.iter().fold((i64::MIN, i64::MIN), |a, &(x, y)| (a.0.max(x), a.1.max(y)));
+        let Some((lo, hi)) = bounds(&cells) else { return Ok(None) };
         Ok(Some(BlobDrag { cells, rest: rest.file.unknown_obstacles, lo, hi, offset: (0, 0) }))
     }
 

@@ -241,19 +241,10 @@ impl Playground {
     /// The unknown (red) cells of the scene: `{cells, min: [gx, gy], max: [gx, gy]}`
     /// (their count and bounding box, cells), or `null` when there are none.
     pub fn unknown_extent(&self) -> Result<JsValue, JsValue> {
-        let u = crate::edit::blob::unknown_cells(self.editor.scenario());
-        let (w, h) = (u.width() as i64, u.height() as i64);
-        let red = (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).filter(|&(x, y)| u.blocked(x, y));
-        let ext = red.fold(None, |e: Option<convert::CellExtent>, (x, y)| {
-            Some(match e {
-                None => convert::CellExtent { cells: 1, min: [x, y], max: [x, y] },
-                Some(e) => convert::CellExtent {
-                    cells: e.cells + 1,
-                    min: [e.min[0].min(x), e.min[1].min(y)],
-                    max: [e.max[0].max(x), e.max[1].max(y)],
-                },
-            })
-        });
+        use crate::edit::blob::{bounds, cell_list, unknown_cells};
+        let red = cell_list(&unknown_cells(self.editor.scenario()));
+        let ext =
+            bounds(&red).map(|(lo, hi)| convert::CellExtent { cells: red.len(), min: [lo.0, lo.1], max: [hi.0, hi.1] });
         to_js(&ext)
     }
 
