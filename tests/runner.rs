@@ -1,17 +1,6 @@
 //! The `avi` runner: output shapes, exit codes and messages on bad input.
 mod common;
 
-use std::process::Command;
-
-fn avi(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_avi")).args(args).current_dir(common::repo("")).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
-}
-
 fn tmp(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("avi-runner-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
@@ -20,7 +9,7 @@ fn tmp(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn run_json_has_every_metric() {
-    let (code, out, err) = avi(&["run", "maps/paper-multi.json", "--json", "--duration", "5"]);
+    let (code, out, err) = common::avi(&["run", "maps/paper-multi.json", "--json", "--duration", "5"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["scenario"], "paper-multi");
@@ -49,7 +38,7 @@ fn run_json_has_every_metric() {
 #[test]
 fn run_controller_override_and_csv() {
     let csv = tmp("csv").join("t.csv");
-    let (code, out, err) = avi(&[
+    let (code, out, err) = common::avi(&[
         "run",
         "maps/paper-sim1.json",
         "--controller",
@@ -91,35 +80,30 @@ fn bad_input_exits_2_with_one_line() {
         (vec!["fly"], "unknown command"),
         (vec![], "no command"),
     ];
-    for (args, want) in cases {
-        let (code, out, err) = avi(&args);
-        assert_eq!(code, 2, "{args:?}: {out} {err}");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: one line, no backtrace: {err}");
-        assert!(err.contains(want), "{args:?}: expected {want:?} in {err:?}");
-    }
+    common::assert_usage_errors(&cases);
 }
 
 #[test]
 fn plan_in_metres_and_in_cells() {
     let (code, out, _) =
-        avi(&["plan", "--map", "maps/paper-sim1.json", "--from", "1.0,1.2", "--to", "7.0,4.6", "--json"]);
+        common::avi(&["plan", "--map", "maps/paper-sim1.json", "--from", "1.0,1.2", "--to", "7.0,4.6", "--json"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["found"], true);
     assert!(v["cost"].as_f64().unwrap() > 6.0 && v["cost"].as_f64().unwrap() < 9.0, "{v}");
     let arena = "tests/data/movingai/arena.map";
-    let (code, out, _) = avi(&["plan", "--map", arena, "--from", "1,13", "--to", "4,12", "--cells", "--json"]);
+    let (code, out, _) = common::avi(&["plan", "--map", arena, "--from", "1,13", "--to", "4,12", "--cells", "--json"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!((v["cost"].as_f64().unwrap() - 3.41421).abs() < 1e-4, "the .scen file's third query: {v}");
-    let (code, out, _) = avi(&["plan", "--map", arena, "--from", "0,0", "--to", "4,12", "--cells", "--json"]);
+    let (code, out, _) = common::avi(&["plan", "--map", arena, "--from", "0,0", "--to", "4,12", "--cells", "--json"]);
     assert_eq!(code, 1, "a blocked start is a planning result, not bad input");
     assert!(out.contains("\"found\":false") && out.contains("start"), "{out}");
 }
 
 #[test]
 fn scen_json_matches_all() {
-    let (code, out, err) = avi(&["scen", "tests/data/movingai/arena.map.scen", "--json"]);
+    let (code, out, err) = common::avi(&["scen", "tests/data/movingai/arena.map.scen", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["queries"], v["matched"]);
@@ -139,11 +123,11 @@ fn ros_map_scenario_runs_to_the_goal_and_plans() {
     file.map = avi_playground::formats::scenario::MapSpec { file: Some("floor.yaml".into()), ..Default::default() };
     file.unknown_obstacles.clear();
     std::fs::write(dir.join("ros.json"), serde_json::to_string(&file).unwrap()).unwrap();
-    let (code, out, err) = avi(&["run", dir.join("ros.json").to_str().unwrap(), "--json"]);
+    let (code, out, err) = common::avi(&["run", dir.join("ros.json").to_str().unwrap(), "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["robots"][0]["reached_goal"], true, "{v}");
-    let (code, out, err) = avi(&[
+    let (code, out, err) = common::avi(&[
         "plan",
         "--map",
         dir.join("floor.yaml").to_str().unwrap(),
@@ -164,14 +148,15 @@ fn a_compare_scene_runs_as_written_and_says_so() {
     let mut sc = common::preset("paper-sim1");
     sc.file.compare = Some(avi_playground::formats::scenario::CompareSpec::default());
     std::fs::write(&file, sc.to_json()).unwrap();
-    let (code, out, err) = avi(&["run", file.to_str().unwrap(), "--duration", "2"]);
+    let (code, out, err) = common::avi(&["run", file.to_str().unwrap(), "--duration", "2"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("adaptive"), "the robots' own controller: {out}");
     assert!(
         err.contains("compare mode (conventional against adaptive)") && err.contains("--controller conventional"),
         "{err}"
     );
-    let (code, out, err) = avi(&["run", file.to_str().unwrap(), "--duration", "2", "--controller", "conventional"]);
+    let (code, out, err) =
+        common::avi(&["run", file.to_str().unwrap(), "--duration", "2", "--controller", "conventional"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("conventional") && !err.contains("compare mode"), "{out} {err}");
 }

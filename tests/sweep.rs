@@ -12,7 +12,6 @@ use avi_playground::sweep::summary::{summarize, summarize_arrived};
 use avi_playground::sweep::variants::{Vary, MAX_DRAWS};
 use avi_playground::sweep::{Shard, Sweep, SweepSpec};
 use std::collections::BTreeMap;
-use std::process::Command;
 
 fn spec(scenes: &[&str]) -> SweepSpec {
     SweepSpec { scenes: scenes.iter().map(|s| s.to_string()).collect(), ..Default::default() }
@@ -326,15 +325,6 @@ fn bad_specs_name_what_is_wrong() {
     }
 }
 
-fn avi(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_avi")).args(args).current_dir(common::repo("")).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
-}
-
 const SWEEP: &[&str] = &[
     "sweep",
     "paper-sim1",
@@ -353,7 +343,7 @@ fn sweep_to(dir: &std::path::Path, name: &str, extra: &[&str]) -> String {
     let mut args = SWEEP.to_vec();
     args.extend(["--csv", csv.to_str().unwrap()]);
     args.extend(extra);
-    let (code, _, err) = avi(&args);
+    let (code, _, err) = common::avi(&args);
     assert_eq!(code, 0, "{err}");
     std::fs::read_to_string(csv).unwrap()
 }
@@ -375,7 +365,7 @@ fn the_same_rows_on_any_thread_count_and_shards_add_up_to_the_whole() {
     let whole = dir.join("whole.json");
     sweep_to(&dir, "w.csv", &["--summary-json", whole.to_str().unwrap()]);
     let parts = dir.join("parts.json");
-    let (code, out, err) = avi(&[
+    let (code, out, err) = common::avi(&[
         "sweep",
         "--summarize",
         dir.join("s2.csv").to_str().unwrap(),
@@ -387,7 +377,7 @@ fn the_same_rows_on_any_thread_count_and_shards_add_up_to_the_whole() {
     assert!(out.contains("12 of 12 runs") && out.contains("adaptive - conventional (3 pairs)"), "{out}");
     assert_eq!(std::fs::read_to_string(whole).unwrap(), std::fs::read_to_string(parts).unwrap());
     // One shard alone is summarised with a warning that runs are missing.
-    let (code, _, err) = avi(&["sweep", "--summarize", dir.join("s1.csv").to_str().unwrap()]);
+    let (code, _, err) = common::avi(&["sweep", "--summarize", dir.join("s1.csv").to_str().unwrap()]);
     assert_eq!(code, 0);
     assert!(err.contains("6 of the sweep's 12 runs"), "{err}");
 }
@@ -398,14 +388,14 @@ fn a_row_is_what_avi_run_gives_on_the_exported_variant() {
     let jsonl = dir.join("rows.jsonl");
     let mut args = SWEEP.to_vec();
     args.extend(["--jsonl", jsonl.to_str().unwrap(), "--export-variants", dir.to_str().unwrap()]);
-    let (code, _, err) = avi(&args);
+    let (code, _, err) = common::avi(&args);
     assert_eq!(code, 0, "{err}");
     let rows = read_rows(&std::fs::read_to_string(&jsonl).unwrap(), "rows.jsonl").unwrap();
     let row =
         rows.iter().find(|r| r.scene == "paper-multi" && r.variant == 2 && r.controller == "conventional").unwrap();
     let variant = dir.join("paper-multi-2.json");
     let (code, out, err) =
-        avi(&["run", variant.to_str().unwrap(), "--controller", "conventional", "--duration", "6", "--json"]);
+        common::avi(&["run", variant.to_str().unwrap(), "--controller", "conventional", "--duration", "6", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let robots = v["robots"].as_array().unwrap();
@@ -441,12 +431,7 @@ fn bad_sweep_input_exits_2_with_one_line() {
         (vec!["sweep", "--summarize", "maps/paper-sim1.json"], "line"),
         (vec!["sweep", "--summarize", "Cargo.toml", "--threads", "2"], "does not apply"),
     ];
-    for (args, want) in cases {
-        let (code, out, err) = avi(&args);
-        assert_eq!(code, 2, "{args:?}: {out} {err}");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: one line, no backtrace: {err}");
-        assert!(err.contains(want), "{args:?}: expected {want:?} in {err:?}");
-    }
+    common::assert_usage_errors(&cases);
 }
 
 #[test]
@@ -459,7 +444,7 @@ fn a_sweep_file_describes_the_same_sweep() {
             "set": {"scan": ["paper7"]}, "variants": 2, "vary": {"heading": 0.3}, "duration_s": 2}"#,
     )
     .unwrap();
-    let (code, out, err) = avi(&["sweep", "--file", file.to_str().unwrap(), "--csv", "-", "--quiet"]);
+    let (code, out, err) = common::avi(&["sweep", "--file", file.to_str().unwrap(), "--csv", "-", "--quiet"]);
     assert_eq!(code, 0, "{err}");
     let rows = read_rows(&out, "stdout").unwrap();
     assert_eq!(rows.len(), 2 * 2 * 2);
@@ -468,7 +453,7 @@ fn a_sweep_file_describes_the_same_sweep() {
     // Pairs in the controllers' own order, whatever order they are listed in.
     assert!(err.contains("adaptive - conventional (4 pairs)"), "{err}");
     std::fs::write(&file, r#"{"scenes": ["paper-sim1"], "variant": 2}"#).unwrap();
-    let (code, _, err) = avi(&["sweep", "--file", file.to_str().unwrap()]);
+    let (code, _, err) = common::avi(&["sweep", "--file", file.to_str().unwrap()]);
     assert_eq!(code, 2);
     assert!(err.contains("variant"), "{err}");
 }

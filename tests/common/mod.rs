@@ -102,3 +102,24 @@ pub fn dijkstra(grid: &Grid, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
         }
     }
 }
+
+/// Runs the `avi` runner in the repository: exit code, stdout, stderr.
+pub fn avi(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_avi")).args(args).current_dir(repo("")).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+/// Asserts that each of `cases` (arguments, a part of the message) exits with
+/// code 2 and one line on stderr that holds the part, no backtrace.
+pub fn assert_usage_errors(cases: &[(Vec<&str>, &str)]) {
+    for (args, want) in cases {
+        let (code, out, err) = avi(args);
+        assert_eq!(code, 2, "{args:?}: {out} {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: one line, no backtrace: {err}");
+        assert!(err.contains(want), "{args:?}: expected {want:?} in {err:?}");
+    }
+}

@@ -11,20 +11,10 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { useBrowser, open, shot, ROOT, ARTIFACTS } from './harness.mjs';
+import { useBrowser, open, shot, ROOT, ARTIFACTS, aviBinary } from './harness.mjs';
 
 const env = useBrowser(before, after);
 
-// The native runner of this source tree (as tests/web/native.test.mjs finds it).
-let built = null;
-function aviBinary() {
-  if (process.env.AVI_BIN) return process.env.AVI_BIN;
-  if (!built) {
-    execFileSync('cargo', ['build', '--release', '--quiet', '--bin', 'avi'], { cwd: ROOT, stdio: 'inherit' });
-    built = path.join(process.env.CARGO_TARGET_DIR || path.join(ROOT, 'target'), 'release', 'avi');
-  }
-  return built;
-}
 function native(file, controller, seconds) {
   const out = execFileSync(aviBinary(), ['run', file, '--controller', controller, '--duration', String(seconds), '--json'], { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
   return JSON.parse(out.toString());

@@ -4,6 +4,7 @@ import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -139,4 +140,16 @@ export async function touchDrag(page, [ax, ay], [bx, by], steps = 8) {
   }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await cdp.detach();
+}
+
+// The native runner of this source tree: $AVI_BIN, or a release build (cargo
+// rebuilds it if the source changed) in $CARGO_TARGET_DIR or target/.
+let aviBuilt = null;
+export function aviBinary() {
+  if (process.env.AVI_BIN) return process.env.AVI_BIN;
+  if (!aviBuilt) {
+    execFileSync('cargo', ['build', '--release', '--quiet', '--bin', 'avi'], { cwd: ROOT, stdio: 'inherit' });
+    aviBuilt = path.join(process.env.CARGO_TARGET_DIR || path.join(ROOT, 'target'), 'release', 'avi');
+  }
+  return aviBuilt;
 }

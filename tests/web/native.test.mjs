@@ -12,25 +12,13 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { useBrowser, open, ROOT } from './harness.mjs';
+import { useBrowser, open, ROOT, aviBinary } from './harness.mjs';
 import { generatedScene, REMEDIES_OFF } from './scenes.mjs';
 
 const env = useBrowser(before, after);
 const TIMES = [15, 80]; // seconds, presets
 const GEN_TIMES = [6, 24, 60]; // seconds, generated scenes
 const GENERATED = 12;
-
-// The native runner of this source tree: $AVI_BIN, or a release build (cargo
-// rebuilds it if the source changed) in $CARGO_TARGET_DIR or target/.
-let built = null;
-function aviBinary() {
-  if (process.env.AVI_BIN) return process.env.AVI_BIN;
-  if (!built) {
-    execFileSync('cargo', ['build', '--release', '--quiet', '--bin', 'avi'], { cwd: ROOT, stdio: 'inherit' });
-    built = path.join(process.env.CARGO_TARGET_DIR || path.join(ROOT, 'target'), 'release', 'avi');
-  }
-  return built;
-}
 
 // The runner's report of `file` (stderr, its goal warnings, is not wanted here).
 function native(file, seconds) {
