@@ -176,3 +176,13 @@ fn bounds_of_cells() {
     assert_eq!(bounds(&[(3, 4)]), Some(((3, 4), (3, 4))));
     assert_eq!(bounds(&[(3, 4), (-1, 9), (5, 2)]), Some(((-1, 2), (5, 9))));
 }
+
+#[test]
+fn a_blob_wider_than_the_map_does_not_move_and_does_not_panic() {
+    let b = pick(&editor(), 80, 64).unwrap();
+    // The paper box spans cells 76..=83 x 60..=68 (8 x 9): on a 5 x 5 map (after an undo
+    // shrank it) it cannot fit; on a 50 x 50 map it is moved onto the map; on a big one, as asked.
+    assert_eq!(b.clamp(5, -3, 5, 5), (0, 0));
+    assert_eq!(b.clamp(5, -3, 50, 50), (49 - 83, 49 - 68));
+    assert_eq!(b.clamp(5, -3, 200, 200), (5, -3));
+}

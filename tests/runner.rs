@@ -74,6 +74,7 @@ fn bad_input_exits_2_with_one_line() {
         (vec!["run", "maps/paper-sim1.json", "--controller", "pid"], "--controller"),
         (vec!["run", "maps/paper-sim1.json", "--duration", "-1"], "--duration"),
         (vec!["run", "maps/paper-sim1.json", "--frobnicate"], "--frobnicate"),
+        (vec!["run", "maps/paper-sim1.json", "--set", "planner=dijkstra"], "jps or astar"),
         (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "1,1", "--to", "x"], "--to"),
         (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "100,1", "--to", "2,2"], "off the map"),
         (vec!["scen", "maps/paper-sim1.json"], "line"),
@@ -159,4 +160,21 @@ fn a_compare_scene_runs_as_written_and_says_so() {
         common::avi(&["run", file.to_str().unwrap(), "--duration", "2", "--controller", "conventional"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("conventional") && !err.contains("compare mode"), "{out} {err}");
+}
+
+#[test]
+fn the_planner_is_set_from_the_command_line() {
+    // paper-sim1 says "astar": setting it again changes nothing; with JPS the robot plans
+    // a path of the same length (other ties) and reaches its goal too.
+    let run = |set: &[&str]| {
+        let mut args = vec!["run", "maps/paper-sim1.json", "--json"];
+        args.extend_from_slice(set);
+        let (code, out, err) = common::avi(&args);
+        assert_eq!(code, 0, "{set:?}: {err}");
+        out
+    };
+    let (plain, astar, jps) = (run(&[]), run(&["--set", "planner=astar"]), run(&["--set", "planner=jps"]));
+    assert_eq!(plain, astar);
+    let v: serde_json::Value = serde_json::from_str(&jps).unwrap();
+    assert_eq!(v["robots"][0]["reached_goal"], serde_json::Value::Bool(true), "{jps}");
 }

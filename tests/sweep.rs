@@ -457,3 +457,14 @@ fn a_sweep_file_describes_the_same_sweep() {
     assert_eq!(code, 2);
     assert!(err.contains("variant"), "{err}");
 }
+
+#[test]
+fn a_grid_too_big_to_run_is_refused_before_it_is_built() {
+    // Ten parameters of ten values each: 10^10 points, more than a sweep runs.
+    let mut s = spec(&["paper-sim1"]);
+    for k in 0..10 {
+        s.set.insert(format!("p{k}"), (0..10).map(serde_json::Value::from).collect());
+    }
+    let e = Sweep::new(&s, presets::load).err().expect("refused");
+    assert!(e.contains("more than") && e.contains("points"), "{e}");
+}

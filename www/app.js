@@ -325,8 +325,12 @@ function frame(now) {
       }
       if (pg.finished()) {
         setPlaying(false);
-        const reached = pg.reports().filter((r) => r.reached_goal).length;
-        message(`Run finished at t = ${pg.time().toFixed(2)} s: ${reached} of ${pg.robot_count()} robots at their goals.`, 'ok');
+        const atGoal = (reports) => reports.filter((r) => r.reached_goal).length;
+        const pair = pg.compare_pair();
+        const outcome = pair
+          ? pair.map((c, k) => `${c} ${atGoal(pg.run_reports(k))} of ${pg.robot_count()}`).join(', ') + ' robots at their goals'
+          : `${atGoal(pg.reports())} of ${pg.robot_count()} robots at their goals`;
+        message(`Run finished at t = ${pg.time().toFixed(2)} s: ${outcome}.`, 'ok');
       }
     }
     // The handle redraws only when something it shows changed (an idle page costs no CPU).
@@ -422,7 +426,10 @@ function wire() {
     const mod = e.ctrlKey || e.metaKey;
     if (mod && (k === 'z' || k === 'Z')) { e.preventDefault(); if (e.shiftKey ? S.pg.redo() : S.pg.undo()) changed(); return; }
     if (mod && (k === 'y' || k === 'Y')) { e.preventDefault(); if (S.pg.redo()) changed(); return; }
-    if (mod) return;
+    // Alt+arrows are the browser's history keys, Alt+letters its menus.
+    if (mod || e.altKey) return;
+    // Esc that closes the guide or leaves the presenter view does only that (teach.js handles it).
+    if (k === 'Escape' && teach && (teach.guide.shown() || teach.presenting())) return;
     const tools = { v: 'select', w: 'wall', u: 'unknown', e: 'erase', a: 'robot', o: 'dynamic' };
     if (k === ' ') { e.preventDefault(); setPlaying(!S.playing); }
     else if (k === 'n' || k === 'N') { setPlaying(false); S.pg.step(1); }

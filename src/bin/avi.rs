@@ -545,12 +545,9 @@ fn sweep(args: &[String]) -> Result<(), Fail> {
             rows.extend(read_rows(&read_text(Path::new(f))?, f).map_err(bad)?);
         }
         let s = summary_of(&rows, &o).map_err(bad)?;
-        if s.rows + s.left_out_not_arrived < s.of {
-            eprintln!(
-                "avi: warning: {} of the sweep's {} runs are in these files",
-                s.rows + s.left_out_not_arrived,
-                s.of
-            );
+        // Every row read counts (invalid and failed runs too, which --only-arrived leaves out of `s.rows`).
+        if rows.len() < s.of {
+            eprintln!("avi: warning: {} of the sweep's {} runs are in these files", rows.len(), s.of);
         }
         return write_summary(&s, &o, false);
     }

@@ -108,9 +108,11 @@ impl BlobDrag {
 
     /// The offset (dx, dy) cut so that the blob's bounding box stays on a
     /// `width` x `height` map: a blob stops at the map's edge.
+    /// A blob wider than the map (after an undo shrank it) does not move.
     pub fn clamp(&self, dx: i64, dy: i64, width: usize, height: usize) -> (i64, i64) {
         let (w, h) = (width as i64, height as i64);
-        (dx.clamp(-self.lo.0, w - 1 - self.hi.0), dy.clamp(-self.lo.1, h - 1 - self.hi.1))
+        let cut = |d: i64, lo: i64, hi: i64| if lo > hi { 0 } else { d.clamp(lo, hi) };
+        (cut(dx, -self.lo.0, w - 1 - self.hi.0), cut(dy, -self.lo.1, h - 1 - self.hi.1))
     }
 
     /// Sets `s`'s unknown obstacles to the others plus the blob moved by

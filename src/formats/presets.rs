@@ -21,7 +21,7 @@ pub const LOOK_FOR: &[(&str, &str)] = &[
     ("paper-sim2", "A person crosses in front of the robot: watch V swing round as the disc passes, the robot give way, and the cross-track error fall back once the person has walked away."),
     ("paper-multi", "No supervisor: where the four paths cross round the pillar, each robot is pushed only by what its own rays see; watch the V arrows of two robots point apart as they meet."),
     ("corridor", "Head-on in a 1.2 m corridor: with the remedies on, the robots keep right and pass; switch Beyond the paper off and both walls push them back to the middle until they stall nose to nose."),
-    ("u-trap", "The goal-attracted robot drives into the U and stops where U and V cancel, a local minimum; switch to adaptive or conventional and it follows the A* path round the wall."),
+    ("u-trap", "The goal-attracted robot drives into the U and stops where U and V cancel, a local minimum; switch to adaptive or conventional and it follows its planned path round the wall."),
     ("circle-swap", "All eight paths meet in the centre: watch the robots keep right and circle like a roundabout; with Beyond the paper off, the conventional robots deadlock."),
     ("circle-swap-16", "Sixteen robots crowd the centre: the amber rings mark the stalled ones, and for the conventional controller only the stall replans untangle them."),
     ("arena", "Goals 0.5 m from the wall put both sides of a passage inside the security zone: watch rays light up on both sides as the robots thread between the pillars."),

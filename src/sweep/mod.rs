@@ -13,7 +13,7 @@ pub mod variants;
 use crate::formats::scenario::{Scenario, MAX_SEED};
 use crate::sim::controller::ControllerKind;
 use crate::sim::metrics::RobotReport;
-use crate::sim::params::{Params, ScanKind, PARAM_TABLE};
+use crate::sim::params::{Params, PlannerKind, ScanKind, PARAM_TABLE};
 use crate::sim::world::World;
 use rows::{Row, Status};
 use serde::{Deserialize, Serialize};
@@ -22,11 +22,14 @@ use variants::{Drawn, Vary};
 
 /// Most runs one sweep may expand to.
 pub const MAX_RUNS: usize = 1_000_000_000;
+/// Most points of a parameter grid (every point is held in memory, in every shard).
+pub const MAX_GRID_POINTS: usize = 1_000_000;
 /// Most runs one process runs (it keeps their rows for the summary): more are split with shards.
 pub const MAX_RUNS_PER_PROCESS: usize = 2_000_000;
 
 /// Sets one parameter of `params` from text, as `--set NAME=VALUE` and a
-/// sweep's grid do (`scan` takes `paper7` or `full360`; `beyond_paper` takes
+/// sweep's grid do (`scan` takes `paper7` or `full360`; `planner` takes `jps`
+/// or `astar`; `beyond_paper` takes
 /// `on`, every remedy at its default, or `off`, the paper's law); the caller checks
 /// the whole scene afterwards, so pairs valid only together can come in any order.
 pub fn apply_setting(params: &mut Params, name: &str, value: &str) -> Result<(), String> {
@@ -36,6 +39,14 @@ pub fn apply_setting(params: &mut Params, name: &str, value: &str) -> Result<(),
             "paper7" => ScanKind::Paper7,
             "full360" => ScanKind::Full360,
             _ => return Err(format!("scan: {value:?} is not paper7 or full360")),
+        };
+        return Ok(());
+    }
+    if name == "planner" {
+        params.planner = match value {
+            "jps" => PlannerKind::Jps,
+            "astar" => PlannerKind::Astar,
+            _ => return Err(format!("planner: {value:?} is not jps or astar")),
         };
         return Ok(());
     }
@@ -400,6 +411,10 @@ fn grid(set: &BTreeMap<String, Vec<serde_json::Value>>) -> Result<(Vec<String>, 
             texts.push(t);
         }
         names.push(name.clone());
+        // Refused before it is built: a few long lists would fill the memory first.
+        if points.len().checked_mul(texts.len()).is_none_or(|n| n > MAX_GRID_POINTS) {
+            return Err(format!("set: the grid has more than {MAX_GRID_POINTS} points"));
+        }
         points = points.iter().flat_map(|p| texts.iter().map(move |t| [p.clone(), vec![t.clone()]].concat())).collect();
     }
     Ok((names, points))

@@ -124,6 +124,12 @@ pub fn metrics_of(rs: &[RobotReport], t: f64) -> Vec<Option<f64>> {
         Some(mean(rs, |r| r.omega_dot_rms)),
         Some(mean(rs, |r| r.excess_turning_rad)),
     ]
+    // A value that is not a finite number (the least clearance of robots that
+    // never moved, say) is missing: JSON has no infinity, and so CSV, JSON
+    // lines and the summary read the same.
+    .into_iter()
+    .map(|m| m.filter(|x| x.is_finite()))
+    .collect()
 }
 
 /// Prefix of a grid parameter's column.

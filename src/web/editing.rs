@@ -230,6 +230,8 @@ impl Playground {
 
     /// Undoes the last edit; false when there is none.
     pub fn undo(&mut self) -> bool {
+        // A blob picked before no longer matches the scene.
+        self.blob = None;
         let ok = self.editor.undo();
         if ok {
             self.rebuild();
@@ -239,6 +241,8 @@ impl Playground {
 
     /// Redoes; false when there is nothing to redo.
     pub fn redo(&mut self) -> bool {
+        // A blob picked before no longer matches the scene.
+        self.blob = None;
         let ok = self.editor.redo();
         if ok {
             self.rebuild();

@@ -177,6 +177,7 @@ impl Playground {
     /// Opens a preset by name (undoable).
     pub fn load_preset(&mut self, name: &str) -> Result<(), JsValue> {
         let sc = presets::load(name).map_err(err)?;
+        self.blob = None;
         let r = self.editor.load(sc);
         self.done(r)
     }
@@ -184,6 +185,7 @@ impl Playground {
     /// Opens scenario JSON (as exported); on error the scene is kept.
     pub fn load_json(&mut self, text: &str) -> Result<(), JsValue> {
         let sc = share::from_json(text).map_err(|e| err(format!("this file is not a valid scene: {e}")))?;
+        self.blob = None;
         let r = self.editor.load(sc);
         self.done(r)
     }
@@ -191,6 +193,7 @@ impl Playground {
     /// Opens a link fragment (`v1.…`, with or without `#`); on error the scene is kept.
     pub fn load_link(&mut self, link: &str) -> Result<(), JsValue> {
         let sc = share::decode(link).map_err(err)?;
+        self.blob = None;
         let r = self.editor.load(sc);
         self.done(r)
     }
@@ -214,6 +217,7 @@ impl Playground {
             yaw: m.yaw,
         })?;
         let name = yaml_name.trim_end_matches(".yaml").trim_end_matches(".yml").to_string();
+        self.blob = None;
         let r = self.editor.replace_map(m.grid, &name);
         self.done(r)?;
         Ok(summary)
@@ -223,6 +227,7 @@ impl Playground {
     pub fn load_movingai(&mut self, text: &str, name: &str, resolution: f64) -> Result<(), JsValue> {
         let g = crate::formats::movingai::parse_map(text, resolution, DVec2::ZERO)
             .map_err(|e| err(format!("{name}: {e}")))?;
+        self.blob = None;
         let r = self.editor.replace_map(g, name.trim_end_matches(".map"));
         self.done(r)
     }
