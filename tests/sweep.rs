@@ -465,6 +465,6 @@ fn a_grid_too_big_to_run_is_refused_before_it_is_built() {
     for k in 0..10 {
         s.set.insert(format!("p{k}"), (0..10).map(serde_json::Value::from).collect());
     }
-    let e = Sweep::new(&s, presets::load).err().expect("refused");
+    let Err(e) = Sweep::new(&s, presets::load) else { panic!("a grid of 10^10 points was accepted") };
     assert!(e.contains("more than") && e.contains("points"), "{e}");
 }
