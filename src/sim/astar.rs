@@ -46,18 +46,27 @@ pub struct Plan {
     pub cost: f64,
 }
 
-/// An open-list entry: f = g + h, g, and the cell's index.
+/// An open-list entry: f = g + h and g as the bits of their (non-negative,
+/// finite) values, which order as the values do, and the cell's index.
 #[derive(Clone, Copy, PartialEq)]
 pub(crate) struct Node {
-    pub(crate) f: f64,
-    pub(crate) g: f64,
+    pub(crate) f: u64,
+    pub(crate) g: u64,
     pub(crate) idx: u32,
+}
+impl Node {
+    /// The entry for cell `idx` at cost `g` and estimate `f`.
+    #[inline]
+    fn new(f: f64, g: f64, idx: u32) -> Self {
+        Self { f: f.to_bits(), g: g.to_bits(), idx }
+    }
 }
 impl Eq for Node {}
 impl Ord for Node {
+    #[inline]
     fn cmp(&self, o: &Self) -> Ordering {
         // Min-heap on f; among equal f, deeper nodes (larger g) first.
-        o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g))
+        o.f.cmp(&self.f).then(self.g.cmp(&o.g))
     }
 }
 impl PartialOrd for Node {
@@ -132,7 +141,7 @@ impl SearchBuffers {
         let s = start.1 as usize * w + start.0 as usize;
         self.heap.clear();
         self.cells[s] = CellState { g: 0.0, parent: s as u32, stamp: gen, closed: 0 };
-        self.heap.push(Node { f: octile(goal.0 - start.0, goal.1 - start.1), g: 0.0, idx: s as u32 });
+        self.heap.push(Node::new(octile(goal.0 - start.0, goal.1 - start.1), 0.0, s as u32));
         Ok(gen)
     }
 
@@ -144,7 +153,7 @@ impl SearchBuffers {
             let c = &mut self.cells[idx as usize];
             if c.closed != gen {
                 c.closed = gen;
-                return Some((g, idx));
+                return Some((f64::from_bits(g), idx));
             }
         }
         None
@@ -157,7 +166,7 @@ impl SearchBuffers {
         let c = &mut self.cells[j];
         if c.stamp != gen || g < c.g {
             (c.stamp, c.g, c.parent) = (gen, g, parent);
-            self.heap.push(Node { f: g + h, g, idx: j as u32 });
+            self.heap.push(Node::new(g + h, g, j as u32));
         }
     }
 
