@@ -154,6 +154,16 @@ pub(super) fn fill(ctx: &Ctx, color: &str) {
     ctx.fill();
 }
 
+/// Starts a path of each robot's heading: a line `len` px from its centre.
+pub(super) fn headings<'a>(ctx: &Ctx, cam: &Camera, robots: impl Iterator<Item = &'a Robot>, len: f64) {
+    ctx.begin_path();
+    for r in robots {
+        let s = cam.to_screen(r.pose.position);
+        ctx.move_to(s.x, s.y);
+        ctx.line_to(s.x + libm::cos(r.pose.theta) * len, s.y - libm::sin(r.pose.theta) * len);
+    }
+}
+
 /// The robots of colour `c` among `robots`, with their indices.
 fn of_color(robots: &[Robot], c: usize) -> impl Iterator<Item = (usize, &Robot)> {
     robots.iter().enumerate().skip(c).step_by(PALETTE.len())
@@ -493,15 +503,12 @@ impl Renderer {
             }
             fill(ctx, col);
         }
-        ctx.begin_path();
-        let hl = (body * 1.6).max(6.0);
-        for (i, r) in robots.iter().enumerate() {
-            if others(i) {
-                let s = cam.to_screen(r.pose.position);
-                ctx.move_to(s.x, s.y);
-                ctx.line_to(s.x + libm::cos(r.pose.theta) * hl, s.y - libm::sin(r.pose.theta) * hl);
-            }
-        }
+        headings(
+            ctx,
+            cam,
+            robots.iter().enumerate().filter(|(i, _)| others(*i)).map(|(_, r)| r),
+            (body * 1.6).max(6.0),
+        );
         stroke(ctx, INK, w(1.3));
         ctx.begin_path();
         for (i, r) in robots.iter().enumerate() {
@@ -656,13 +663,7 @@ impl Renderer {
             }
             stroke(ctx, color, if selected { 3.0 } else { 1.5 });
         }
-        let hl = (fp * 1.6).max(7.0);
-        ctx.begin_path();
-        for (_, r) in robots.iter().enumerate().filter(|(i, _)| show(*i)) {
-            let s = cam.to_screen(r.pose.position);
-            ctx.move_to(s.x, s.y);
-            ctx.line_to(s.x + libm::cos(r.pose.theta) * hl, s.y - libm::sin(r.pose.theta) * hl);
-        }
+        headings(ctx, cam, robots.iter().enumerate().filter(|(i, _)| show(*i)).map(|(_, r)| r), (fp * 1.6).max(7.0));
         stroke(ctx, INK, 2.0);
         // A tick on the robots at their goal.
         let tick = body.max(4.5);

@@ -2,7 +2,7 @@
 //! trail over the first (overlay), or the canvas divided into two views of
 //! the same camera (split), each labelled with its controller.
 
-use super::{circle, dash, fill, of_color, polyline, stroke, Renderer, INK, PALETTE, TEXT, WHITE};
+use super::{circle, dash, fill, headings, of_color, polyline, stroke, Renderer, INK, PALETTE, TEXT, WHITE};
 use crate::formats::scenario::CompareLayout;
 use crate::sim::world::World;
 use crate::web::view::{self, Camera, Ui};
@@ -118,13 +118,7 @@ impl Renderer {
             stroke(ctx, INK, 1.3);
             dash(ctx, &[]);
         }
-        let hl = (body * 1.6).max(7.0);
-        ctx.begin_path();
-        for (_, r) in robots.iter().enumerate().filter(|(i, _)| show(*i)) {
-            let s = cam.to_screen(r.pose.position);
-            ctx.move_to(s.x, s.y);
-            ctx.line_to(s.x + libm::cos(r.pose.theta) * hl, s.y - libm::sin(r.pose.theta) * hl);
-        }
+        headings(ctx, cam, robots.iter().enumerate().filter(|(i, _)| show(*i)).map(|(_, r)| r), (body * 1.6).max(7.0));
         ctx.set_global_alpha(0.6);
         stroke(ctx, INK, 1.5);
         ctx.set_global_alpha(1.0);
