@@ -84,6 +84,15 @@ impl Playground {
         self.renderer.as_ref().map_or(0.0, |r| f64::from(r.stall_rings()))
     }
 
+    /// Leaves the stall rings out of the frames drawn from now on, or puts them back (test
+    /// builds only: the page test counts the rings' strokes against the same frame without them).
+    #[cfg(feature = "test-hooks")]
+    pub fn hide_stall_rings(&mut self, hide: bool) {
+        if let Some(r) = self.renderer.as_mut() {
+            r.hide_stall_rings = hide;
+        }
+    }
+
     /// How many times the map raster was built (it moves with map edits only).
     pub fn raster_builds(&self) -> f64 {
         self.renderer.as_ref().map_or(0.0, |r| r.raster_builds() as f64)

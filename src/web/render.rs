@@ -80,6 +80,9 @@ pub struct Renderer {
     raster_builds: u64,
     last: Option<FrameKey>,
     stall_rings: u32,
+    /// Leaves the stall rings out (test builds set it, to count the rings' strokes
+    /// against the same frame without them).
+    pub hide_stall_rings: bool,
     /// How many robots' forces the last frame drew (see [`super::forces`]).
     forces_drawn: std::cell::Cell<u32>,
     /// The force legend's fixed part, drawn offscreen.
@@ -223,6 +226,7 @@ impl Renderer {
             raster_builds: 0,
             last: None,
             stall_rings: 0,
+            hide_stall_rings: false,
             forces_drawn: std::cell::Cell::new(0),
             force_legend: super::forces::LegendCache::new(&doc)?,
             labelled: std::cell::Cell::new(false),
@@ -353,7 +357,7 @@ impl Renderer {
     fn draw_stalls(&self, world: &World, cam: &Camera) -> u32 {
         let ctx = &self.ctx;
         let stalled = || world.robots.iter().filter(|r| r.stall.stalled && !r.reached);
-        if stalled().next().is_none() {
+        if self.hide_stall_rings || stalled().next().is_none() {
             return 0;
         }
         let radius = stall_ring_radius(world.params.robot.footprint_radius * cam.scale, world.time());

@@ -307,33 +307,33 @@ test('stall rings are batched: two strokes whatever the number of stalled robots
     a.loadJson(t);
     while (a.pg.stalled_robots().length < 2 && !a.pg.finished()) a.pg.step(1);
     const stalled = a.pg.stalled_robots().length;
+    // The same frame twice, in one synchronous block (same state, canvas and camera): with
+    // the rings, then without them. Only the rings differ, so the difference is theirs.
     const proto = CanvasRenderingContext2D.prototype;
     const orig = proto.stroke;
-    let strokes = 0;
-    proto.stroke = function (...args) { strokes++; return orig.apply(this, args); };
-    a.redraw();
-    const with_ = strokes;
-    proto.stroke = orig;
-    return { stalled, rings: a.pg.stall_rings_drawn(), strokes: with_, robots: a.pg.robot_count() };
+    const strokesOf = () => {
+      let strokes = 0;
+      proto.stroke = function (...args) { strokes++; return orig.apply(this, args); };
+      try { a.redraw(); } finally { proto.stroke = orig; }
+      return strokes;
+    };
+    const with_ = strokesOf();
+    const rings = a.pg.stall_rings_drawn();
+    a.pg.hide_stall_rings(true);
+    const without = strokesOf();
+    const hiddenRings = a.pg.stall_rings_drawn();
+    a.pg.hide_stall_rings(false);
+    const again = strokesOf();
+    return { stalled, rings, hiddenRings, strokes: with_, without, again, robots: a.pg.robot_count() };
   }, JSON.stringify(scene));
   assert.equal(counts.robots, 14);
   assert.ok(counts.stalled >= 2, `stalled: ${counts.stalled}`);
   assert.equal(counts.rings, counts.stalled);
+  assert.equal(counts.hiddenRings, 0);
+  assert.equal(counts.again, counts.strokes, 'the same frame drawn again costs the same strokes');
+  assert.equal(counts.strokes - counts.without, 2, `the rings cost two strokes (${counts.strokes} against ${counts.without})`);
   await page.evaluate(() => window.__avi.stepN(0)); // the clock and metrics catch up
   await shot(page, 'stall-crowd');
-  const base = await page.evaluate(() => {
-    const a = window.__avi;
-    a.reset();
-    a.stepN(10);
-    const proto = CanvasRenderingContext2D.prototype;
-    const orig = proto.stroke;
-    let strokes = 0;
-    proto.stroke = function (...args) { strokes++; return orig.apply(this, args); };
-    a.redraw();
-    proto.stroke = orig;
-    return strokes;
-  });
-  assert.equal(counts.strokes - base, 2, `the rings cost two strokes (${counts.strokes} against ${base})`);
   assert.deepEqual(errors, []);
   await ctx.close();
 });
