@@ -15,7 +15,7 @@ fn bench(c: &mut Criterion) {
     group.sample_size(20);
     for n in [1usize, 10, 100, 1000, 10_000] {
         let sc = common::lattice(n);
-        let mut world = World::new(&sc);
+        let mut world = World::new(&sc.world_spec());
         world.telemetry_every = 0;
         for _ in 0..50 {
             world.step(0.02);

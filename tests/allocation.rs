@@ -42,7 +42,7 @@ fn allocations() -> u64 {
 /// (each tries a replan: an event, with a new path and, the first time, a
 /// map copy).
 fn allocations_while_running(sc: &avi_playground::formats::scenario::Scenario, steps: usize) -> u64 {
-    let mut w = avi_playground::sim::world::World::new(sc);
+    let mut w = avi_playground::sim::world::World::new(&sc.world_spec());
     w.telemetry_every = 0;
     let dt = sc.file.sim.dt;
     for _ in 0..10 {

@@ -18,7 +18,7 @@ fn state(w: &World) -> String {
 /// The single run of `sc` with every robot under `kind`, `steps` steps at most (as the page and runner stop).
 fn single(sc: &Scenario, kind: ControllerKind, steps: u64) -> World {
     let one = sc.with_controller(kind);
-    let mut w = World::new(&one);
+    let mut w = World::new(&one.world_spec());
     let (dt, d) = (one.file.sim.dt, one.file.sim.duration_s);
     for _ in 0..steps {
         if w.finished(dt, d) {
@@ -33,7 +33,8 @@ fn check_pair(mut sc: Scenario, pair: [ControllerKind; 2], seconds: f64) {
     sc.file.compare = Some(CompareSpec { controllers: pair, layout: CompareLayout::Overlay });
     sc.validate().unwrap();
     // As the page builds them: the scene's world, every controller replaced.
-    let (mut wa, mut wb) = (World::new(&sc).with_controller(pair[0]), World::new(&sc).with_controller(pair[1]));
+    let (mut wa, mut wb) =
+        (World::new(&sc.world_spec()).with_controller(pair[0]), World::new(&sc.world_spec()).with_controller(pair[1]));
     assert!(wa.robots.iter().all(|r| r.controller == pair[0]) && wb.robots.iter().all(|r| r.controller == pair[1]));
     let (dt, d) = (sc.file.sim.dt, sc.file.sim.duration_s);
     let mut t = Timeline::new(&mut [&mut wa, &mut wb], dt, d);
@@ -70,7 +71,10 @@ fn a_pair_keeps_stepping_until_both_runs_are_over() {
     // One run may finish first; it waits, as its single run stops, while the other goes on.
     let mut sc = preset("paper-sim1");
     sc.file.sim.duration_s = 100.0;
-    let (mut wa, mut wb) = (World::new(&sc).with_controller(Conventional), World::new(&sc).with_controller(Adaptive));
+    let (mut wa, mut wb) = (
+        World::new(&sc.world_spec()).with_controller(Conventional),
+        World::new(&sc.world_spec()).with_controller(Adaptive),
+    );
     let (dt, d) = (sc.file.sim.dt, sc.file.sim.duration_s);
     let mut t = Timeline::new(&mut [&mut wa, &mut wb], dt, d);
     t.step(&mut [&mut wa, &mut wb], u64::MAX);

@@ -36,7 +36,7 @@ fn goal_attracted_goes_straight_and_fast() {
 fn adaptive_reaches_and_adapts_k_and_d() {
     let w = common::run(&open_room("adaptive"));
     assert!(w.reports()[0].reached_goal, "{:?}", w.reports()[0]);
-    // Round an obstacle the adaptation has work to do (Eq. 42), within its band.
+    // Round an obstacle the adaptation has work to do (Eq. (42)), within its band.
     let w = common::run(&common::preset("paper-sim1"));
     let robot = &w.robots[0];
     let (k0, d0) = (w.params.conventional.stiffness, w.params.conventional.damping);
@@ -63,11 +63,11 @@ fn security_constraint_holds_a_robot_facing_a_close_wall() {
     }
     let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
     let sc = common::inline(&rows, r#"[{"start":[0.5,1.0,0.0],"goal":[1.2,1.0],"controller":"goal_attracted"}]"#, "");
-    let mut w = World::new(&sc);
+    let mut w = World::new(&sc.world_spec());
     w.robots[0].pose.position = glam::DVec2::new(1.4, 1.0);
     w.robots[0].goal = glam::DVec2::new(2.5, 1.0);
     w.step(0.02);
-    assert!(w.robots[0].held, "0.1 m ahead is closer than L_block = 0.155 m (Eq. 6)");
+    assert!(w.robots[0].held, "0.1 m ahead is closer than L_block = 0.155 m (Eq. (6))");
     assert_eq!(w.robots[0].cmd.v, 0.0);
 }
 
@@ -80,4 +80,22 @@ fn u_trap_catches_goal_attracted_but_not_the_path_follower() {
     adaptive.file.robots[0].controller = ControllerKind::Adaptive;
     let w = common::run(&adaptive);
     assert!(w.reports()[0].reached_goal, "the path-attracted adaptive controller goes round: {:?}", w.reports()[0]);
+}
+
+#[test]
+fn a_world_keeps_what_gives_back_its_last_repulsion_bit_for_bit() {
+    // The paper's presets have no low-pass: the V applied is the step's sum.
+    let sc = avi_playground::formats::presets::load("paper-sim1").unwrap();
+    let mut w = World::new(&sc.world_spec());
+    let mut acted = 0;
+    for _ in 0..1500 {
+        w.step(sc.file.sim.dt);
+        let r = &w.robots[0];
+        let f = r.forces;
+        let v = avi_playground::sim::controller::repulsion(&w.params, f.theta, &r.scan, f.v_c, f.fade);
+        assert_eq!((v.x.to_bits(), v.y.to_bits()), (r.control.repulsion.x.to_bits(), r.control.repulsion.y.to_bits()));
+        acted += usize::from(v != glam::DVec2::ZERO);
+        assert!(f.attraction.is_finite() && f.attraction != glam::DVec2::ZERO);
+    }
+    assert!(acted > 100, "the box pushed in {acted} steps");
 }

@@ -4,7 +4,7 @@ mod common;
 use avi_playground::sim::world::World;
 
 fn trace(sc: &avi_playground::formats::scenario::Scenario, steps: usize) -> Vec<u64> {
-    let mut w = World::new(sc);
+    let mut w = World::new(&sc.world_spec());
     let mut out = vec![];
     for _ in 0..steps {
         w.step(sc.file.sim.dt);
@@ -36,7 +36,7 @@ fn noise_follows_the_seed() {
 #[test]
 fn a_cloned_world_continues_identically() {
     let sc = common::preset("paper-multi");
-    let mut w = World::new(&sc);
+    let mut w = World::new(&sc.world_spec());
     for _ in 0..300 {
         w.step(0.02);
     }
@@ -54,11 +54,11 @@ fn a_cloned_world_continues_identically() {
 fn a_world_rebuilt_after_an_edit_runs_as_a_new_one() {
     // World::rebuilt reuses maps and paths; the run must not differ by a bit.
     let mut a = common::preset("paper-multi");
-    let old = World::new(&a);
+    let old = World::new(&a.world_spec());
     a.file.robots[1].goal = [1.5, 5.5];
     a.file.params.conventional.stiffness = 3.5;
-    let fresh = World::new(&a);
-    let rebuilt = World::rebuilt(&a, &old);
+    let fresh = World::new(&a.world_spec());
+    let rebuilt = World::rebuilt(&a.world_spec(), &old);
     for (x, y) in fresh.robots.iter().zip(&rebuilt.robots) {
         assert_eq!(x.path, y.path);
     }
@@ -77,7 +77,7 @@ fn a_world_rebuilt_after_an_edit_runs_as_a_new_one() {
             b.known.set(60, gy, true);
         }
     }
-    let rebuilt = World::rebuilt(&b, &fresh);
+    let rebuilt = World::rebuilt(&b.world_spec(), &fresh);
     assert_eq!(rebuilt.known(), &b.known);
-    assert_eq!(rebuilt.robots[0].path, World::new(&b).robots[0].path);
+    assert_eq!(rebuilt.robots[0].path, World::new(&b.world_spec()).robots[0].path);
 }

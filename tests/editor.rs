@@ -252,7 +252,7 @@ fn regression_unknown_cells_on_an_odd_origin_block_exactly_one_cell() {
     let mut ed = avi_playground::edit::editor::Editor::new(sc);
     let c = ed.scenario().known.cell_center(17, 9);
     ed.paint(avi_playground::edit::editor::Layer::Unknown, c.x, c.y, 0.0, true).unwrap();
-    let w = avi_playground::sim::world::World::new(ed.scenario());
+    let w = avi_playground::sim::world::World::new(&ed.scenario().world_spec());
     assert_eq!(w.truth().blocked_count(), 1, "one painted cell, one blocked cell");
     assert!(w.truth().blocked(17, 9));
     ed.erase(c.x, c.y, 0.0).unwrap();

@@ -39,7 +39,7 @@ fn outcome(sc: &Scenario) -> (bool, f64, f64, Vec<(usize, String)>) {
     let w = common::run(sc);
     let r = &w.reports()[0];
     let short = w.robots[0].pose.position.distance(w.robots[0].goal);
-    (r.reached_goal, short, r.min_clearance_m, World::new(sc).goal_warnings())
+    (r.reached_goal, short, r.min_clearance_m, World::new(&sc.world_spec()).goal_warnings())
 }
 
 const CONTROLLERS: [&str; 3] = ["conventional", "adaptive", "goal_attracted"];

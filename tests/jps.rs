@@ -160,7 +160,7 @@ fn the_world_plans_with_the_planner_its_parameters_name() {
         let mut sc = common::preset(name);
         for kind in [PlannerKind::Astar, PlannerKind::Jps] {
             sc.file.params.planner = kind;
-            let w = World::new(&sc);
+            let w = World::new(&sc.world_spec());
             assert!(w.plan_errors().is_empty(), "{name} {kind:?}: {:?}", w.plan_errors());
             let map = w.inflated();
             let bits = BitGrid::new(map);

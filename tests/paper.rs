@@ -33,7 +33,7 @@ fn simulation_1_sees_the_box_before_the_security_zone() {
     // The first ray to land on the unknown box does so between S = 1 m and R = 2 m.
     let sc = common::preset("paper-sim1");
     let b = sc.file.unknown_obstacles[0].bbox;
-    let mut w = World::new(&sc);
+    let mut w = World::new(&sc.world_spec());
     let inside = |p: glam::DVec2| p.x >= b[0] - 1e-9 && p.x <= b[2] + 1e-9 && p.y >= b[1] - 1e-9 && p.y <= b[3] + 1e-9;
     for _ in 0..5000 {
         w.step(sc.file.sim.dt);

@@ -237,8 +237,8 @@ proptest! {
         let mut before = sc.clone();
         let r = &mut before.file.robots[0];
         r.goal = [r.start[0], r.start[1]];
-        let (mut a, mut b) = (World::new(&sc), World::new(&sc));
-        let mut c = World::rebuilt(&sc, &World::new(&before));
+        let (mut a, mut b) = (World::new(&sc.world_spec()), World::new(&sc.world_spec()));
+        let mut c = World::rebuilt(&sc.world_spec(), &World::new(&before.world_spec()));
         for i in 0..steps {
             for w in [&mut a, &mut b, &mut c] {
                 w.step(sc.file.sim.dt);

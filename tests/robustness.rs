@@ -94,7 +94,7 @@ fn mutate(rng: &mut Rng, text: &str) -> String {
 fn mutated_scenarios_never_panic() {
     // Mutations hit the fields, not the map rows (the grid parser has its own tests).
     let base = Scenario::from_json(&BASE.replace("ROWS", ROWS), &NoFiles).unwrap();
-    assert!(World::new(&base).plan_errors().is_empty(), "the unmutated scene plans");
+    assert!(World::new(&base.world_spec()).plan_errors().is_empty(), "the unmutated scene plans");
     let mut rng = Rng::new(99);
     let (mut loaded, mut rejected) = (0, 0);
     for _ in 0..600 {
@@ -107,7 +107,7 @@ fn mutated_scenarios_never_panic() {
             Ok(sc) => {
                 loaded += 1;
                 let reloads = no_panic("running a loaded scenario", &text, || {
-                    let mut w = World::new(&sc);
+                    let mut w = World::new(&sc.world_spec());
                     for _ in 0..50 {
                         w.step(sc.file.sim.dt);
                     }
@@ -151,7 +151,7 @@ fn mutated_map_scen_and_link_texts_never_panic() {
         let l = garble(&mut rng, &link);
         match no_panic("decoding a link", &l, || avi_playground::formats::share::decode(&l)) {
             Ok(sc) => no_panic("running a decoded link", &l, || {
-                let mut w = World::new(&sc);
+                let mut w = World::new(&sc.world_spec());
                 w.step(sc.file.sim.dt);
             }),
             Err(e) => assert!(!e.is_empty()),

@@ -30,7 +30,7 @@ fn every_preset_loads_and_plans() {
         if p.extension().is_some_and(|e| e == "json") {
             let name = p.file_stem().unwrap().to_string_lossy().into_owned();
             let sc = common::preset(&name);
-            let w = avi_playground::sim::world::World::new(&sc);
+            let w = avi_playground::sim::world::World::new(&sc.world_spec());
             assert!(w.plan_errors().is_empty(), "{name}: {:?}", w.plan_errors());
         }
     }
@@ -103,7 +103,7 @@ fn a_robot_inside_a_wall_is_reported_by_the_world() {
         &NoFiles,
     )
     .unwrap();
-    let w = avi_playground::sim::world::World::new(&s);
+    let w = avi_playground::sim::world::World::new(&s.world_spec());
     let errs = w.plan_errors();
     assert_eq!(errs.len(), 1);
     assert!(errs[0].1.to_string().contains("start is inside an obstacle"));

@@ -94,7 +94,7 @@ fn link_round_trip_gives_an_equal_scene() {
 fn link_round_trip_gives_the_same_run() {
     let sc = typical_scene();
     let back = share::decode(&format!("http://127.0.0.1:8000/#{}", share::encode(&sc))).unwrap();
-    let (mut a, mut b) = (World::new(&sc), World::new(&back));
+    let (mut a, mut b) = (World::new(&sc.world_spec()), World::new(&back.world_spec()));
     for _ in 0..500 {
         a.step(sc.file.sim.dt);
         b.step(back.file.sim.dt);

@@ -23,7 +23,7 @@ fn state(w: &World) -> String {
 /// and checks each state against the first pass's.
 fn check(sc: &Scenario, seconds: f64, each: u64, cap: Option<usize>, order: &[usize]) {
     let (dt, duration) = (sc.file.sim.dt, sc.file.sim.duration_s);
-    let mut w = World::new(sc);
+    let mut w = World::new(&sc.world_spec());
     let mut t = Timeline::new(&mut [&mut w], dt, duration);
     if let Some(c) = cap {
         t = t.with_cap(c);
@@ -73,7 +73,7 @@ fn thinned_snapshots_still_give_the_first_pass() {
     let sc = preset("u-trap");
     check(&sc, 60.0, 211, Some(4), &ORDER);
     let (dt, duration) = (sc.file.sim.dt, sc.file.sim.duration_s);
-    let mut w = World::new(&sc);
+    let mut w = World::new(&sc.world_spec());
     let mut t = Timeline::new(&mut [&mut w], dt, duration).with_cap(4);
     t.step(&mut [&mut w], 3000);
     assert!(t.snapshots() <= 4 && t.every() >= 800, "{} snapshots every {} steps", t.snapshots(), t.every());
@@ -83,7 +83,7 @@ fn thinned_snapshots_still_give_the_first_pass() {
 fn telemetry_is_cut_back_and_grows_again() {
     let sc = preset("paper-sim1");
     let (dt, duration) = (sc.file.sim.dt, sc.file.sim.duration_s);
-    let mut w = World::new(&sc);
+    let mut w = World::new(&sc.world_spec());
     let mut t = Timeline::new(&mut [&mut w], dt, duration);
     t.step(&mut [&mut w], 1500);
     let full = w.robots[0].telemetry.clone();
@@ -101,7 +101,7 @@ fn telemetry_is_cut_back_and_grows_again() {
 fn seeking_past_the_end_stops_at_the_furthest_step() {
     let sc = preset("paper-sim1");
     let (dt, duration) = (sc.file.sim.dt, sc.file.sim.duration_s);
-    let mut w = World::new(&sc);
+    let mut w = World::new(&sc.world_spec());
     let mut t = Timeline::new(&mut [&mut w], dt, duration);
     t.step(&mut [&mut w], 300);
     assert_eq!(t.seek(&mut [&mut w], 10_000), 300);

@@ -58,10 +58,10 @@ function numberField(container, { id, label, title, value, check, apply }) {
 // Panel titles of the parameter groups (the fields of the core's Params), in panel order.
 const GROUP_TITLES = {
   robot: 'Robot (Table 1)',
-  conventional: 'Impedance (Eq. 1-6)',
+  conventional: 'Impedance (Eq. (1)-(6))',
   sensing: 'Sensing (§3)',
   tracking: 'Path following (§5)',
-  adaptive: 'Adaptation (Eq. 10-42)',
+  adaptive: 'Adaptation (Eq. (10)-(42))',
   beyond_paper: 'Beyond the paper',
   evaluation: 'Metrics (§7)',
 };

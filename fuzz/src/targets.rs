@@ -63,7 +63,7 @@ fn world_in_budget(sc: &Scenario) -> bool {
 /// budget, then reads its reports and warnings.
 fn run_world(sc: &Scenario) {
     if world_in_budget(sc) {
-        let mut w = World::new(sc);
+        let mut w = World::new(&sc.world_spec());
         step_world(&mut w, sc);
     }
 }
@@ -442,7 +442,7 @@ fn preset_scenes() -> &'static [(Scenario, World)] {
     static SCENES: std::sync::OnceLock<Vec<(Scenario, World)>> = std::sync::OnceLock::new();
     SCENES.get_or_init(|| {
         let loaded = presets::PRESETS.iter().filter_map(|(name, _)| presets::load(name).ok());
-        loaded.map(|sc| (sc.clone(), World::new(&sc))).collect()
+        loaded.map(|sc| (sc.clone(), World::new(&sc.world_spec()))).collect()
     })
 }
 
@@ -565,7 +565,7 @@ pub fn editor(data: &[u8]) {
     }
     let sc = ed.scenario().clone();
     if world_in_budget(&sc) {
-        let mut w = World::rebuilt(&sc, first);
+        let mut w = World::rebuilt(&sc.world_spec(), first);
         step_world(&mut w, &sc);
     }
 }

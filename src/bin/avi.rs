@@ -148,7 +148,7 @@ fn run(args: &[String]) -> Result<(), Fail> {
                 bad(format!("--duration: {d:?} must be a number of seconds above 0 and at most 86400"))
             })?;
     }
-    let mut world = World::new(&sc);
+    let mut world = World::new(&sc.world_spec());
     if let Some((i, e)) = world.plan_errors().into_iter().next() {
         return Err(bad(format!("{}: robots[{i}]: {e}", path.display())));
     }

@@ -83,7 +83,7 @@ impl Editor {
 
     /// A fresh world of the current scenario (the sim restarts after every edit).
     pub fn build_world(&self) -> World {
-        World::new(&self.scenario)
+        World::new(&self.scenario.world_spec())
     }
 
     fn depth(&self) -> usize {

@@ -4,8 +4,10 @@
 
 use crate::sim::controller::ControllerKind;
 use crate::sim::grid::Grid;
-use crate::sim::obstacles::MotionMode;
+use crate::sim::kinematics::Pose;
+use crate::sim::obstacles::{DynamicObstacle, MotionMode};
 use crate::sim::params::Params;
+use crate::sim::world::{RobotSpec as WorldRobot, WorldSpec};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -284,6 +286,35 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Strin
 }
 
 impl Scenario {
+    /// What the core builds a world from: this scene's maps, obstacles,
+    /// robots, parameters and seed, in the core's own types.
+    pub fn world_spec(&self) -> WorldSpec {
+        let f = &self.file;
+        WorldSpec {
+            params: f.params.clone(),
+            known: self.known.clone(),
+            unknown: f.unknown_obstacles.iter().map(|o| o.bbox).collect(),
+            dynamic: f
+                .dynamic_obstacles
+                .iter()
+                .map(|d| {
+                    let wp = d.waypoints.iter().map(|w| DVec2::new(w[0], w[1])).collect();
+                    DynamicObstacle::new(d.radius, d.speed, d.mode, d.start_delay_s, wp)
+                })
+                .collect(),
+            robots: f
+                .robots
+                .iter()
+                .map(|r| WorldRobot {
+                    start: Pose { position: DVec2::new(r.start[0], r.start[1]), theta: r.start[2] },
+                    goal: DVec2::new(r.goal[0], r.goal[1]),
+                    controller: r.controller,
+                })
+                .collect(),
+            seed: f.sim.seed,
+        }
+    }
+
     /// Parses and validates scenario JSON; `files` resolves `map.file`.
     pub fn from_json(text: &str, files: &dyn FileSource) -> Result<Scenario, String> {
         let file: ScenarioFile = parse_json(text)?;

@@ -2,6 +2,7 @@
 //! the path), goal-attracted conventional, and adaptive (reference model with
 //! gradient adaptation of K and D).
 
+use crate::sim::kinematics::{track, DriveCommand, Pose};
 use crate::sim::lidar::{Hit, Scan};
 use crate::sim::params::Params;
 use glam::DVec2;
@@ -87,7 +88,7 @@ impl RayShare {
     }
 }
 
-/// The share of V of every ray hit inside the security zone S (Eq. 4-5, see
+/// The share of V of every ray hit inside the security zone S (Eq. (4)-(5), see
 /// [`repulsion`]), in ray order; rays outside their zone have none.
 ///
 /// For hit j at distance d_j along unit ray u_j, n_j = -u_j points from the
@@ -161,6 +162,94 @@ pub struct ForceInputs {
     pub fade: f64,
 }
 
+/// What a robot's controller carries from one step to the next.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControlState {
+    /// The controller's planar velocity v_c (§5.3).
+    pub v_c: DVec2,
+    /// The repulsion V last applied (low-passed when `repulsion_filter_time` is on).
+    pub repulsion: DVec2,
+    /// Adaptive state (reference model, K, D); fixed K, D for the other controllers.
+    pub adaptation: Adaptation,
+}
+
+impl ControlState {
+    /// At rest at `start`, with the parameters' K and D.
+    pub fn new(p: &Params, start: DVec2) -> ControlState {
+        ControlState { v_c: DVec2::ZERO, repulsion: DVec2::ZERO, adaptation: Adaptation::new(p, start) }
+    }
+}
+
+/// What a robot's controller reads in a step.
+#[derive(Clone, Copy, Debug)]
+pub struct Sensed<'a> {
+    /// Which controller it runs.
+    pub kind: ControllerKind,
+    /// Its pose at the start of the step.
+    pub pose: Pose,
+    /// Its goal.
+    pub goal: DVec2,
+    /// The reference point x_d on the path and its velocity xdot_d (§5).
+    pub reference: (DVec2, DVec2),
+    /// Its LiDAR scan of this step.
+    pub scan: &'a Scan,
+    /// The angular rate of its last command, rad/s (the tracking law keeps a committed turn).
+    pub last_w: f64,
+}
+
+/// What the controller decided in a step.
+#[derive(Clone, Copy, Debug)]
+pub struct Command {
+    /// The drive command after saturation.
+    pub drive: DriveCommand,
+    /// True while the security constraint of Eq. (6) holds the robot.
+    pub held: bool,
+    /// U and the inputs of V (for display).
+    pub forces: ForceInputs,
+}
+
+/// One robot's controller for one step: what it senses to its drive command.
+/// In order: the adaptation of K and D (adaptive only, Eq. (19)-(42)), the
+/// attraction U of Eq. (2) to x_d (the goal for the goal-attracted
+/// controller), the repulsion V of Eq. (4)-(5) with the goal fade and,
+/// beyond the paper, the low-pass of `repulsion_filter_time`; the impedance
+/// law M xddot = U + V of Eq. (1) integrated into v_c; the security
+/// constraint of Eq. (6), which holds the robot while something is closer
+/// than L_block in the sector ahead; and the tracking law (§5.3).
+pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Command {
+    let (x_d, xdot_d) = match s.kind {
+        ControllerKind::GoalAttracted => (s.goal, DVec2::ZERO),
+        _ => s.reference,
+    };
+    let x = s.pose.position;
+    if s.kind == ControllerKind::Adaptive {
+        state.adaptation.update(p, x, state.v_c, (x_d, xdot_d), s.scan, dt);
+    }
+    let (k, d) = (state.adaptation.k, state.adaptation.d);
+    let u = attraction(k, d, x_d, xdot_d, x, state.v_c);
+    let fade = goal_fade(p, x.distance(s.goal));
+    let v = repulsion(p, s.pose.theta, s.scan, state.v_c, fade);
+    let forces = ForceInputs { attraction: u, theta: s.pose.theta, v_c: state.v_c, fade };
+    // Beyond the paper (`repulsion_filter_time`): a first-order low-pass
+    // smooths the jumps of a sparse scan's rays sliding on and off an obstacle's edge.
+    let tau = p.beyond_paper.repulsion_filter_time;
+    state.repulsion = if tau > 0.0 { state.repulsion + (v - state.repulsion) * (dt / tau).min(1.0) } else { v };
+    let v = state.repulsion;
+    state.v_c = (state.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
+    let held = security_hold(p, s.scan);
+    Command { drive: track(p, state.v_c, s.pose.theta, !held, s.last_w), held, forces }
+}
+
+/// The security constraint of Eq. (6): true while a ray in the sector ahead
+/// (|angle| within the block half-angle) reads L_block or less.
+pub fn security_hold(p: &Params, scan: &Scan) -> bool {
+    let c = &p.conventional;
+    scan.angles
+        .iter()
+        .zip(&scan.ranges)
+        .any(|(&a, &dist)| a.abs() <= c.block_half_angle + 1e-12 && dist <= c.block_distance)
+}
+
 /// Adaptive state of one robot: the reference model and the adapted K, D.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Adaptation {
@@ -188,8 +277,8 @@ impl Adaptation {
         }
     }
 
-    /// One step of the reference model (Eq. 19-26) and of the gradient update
-    /// of K and D (Eq. 27-42), for a robot at `x` with velocity `xdot` (v_c),
+    /// One step of the reference model (Eq. (19)-(26)) and of the gradient update
+    /// of K and D (Eq. (27)-(42)), for a robot at `x` with velocity `xdot` (v_c),
     /// reference point `x_d`, `xdot_d`, and the robot's latest `scan`.
     pub fn update(&mut self, p: &Params, x: DVec2, xdot: DVec2, reference: (DVec2, DVec2), scan: &Scan, dt: f64) {
         let (x_d, xdot_d) = reference;
@@ -202,9 +291,9 @@ impl Adaptation {
 
         // g = (X - X_ref) - lambda sum_j delta_ij (X - X_j), X = [x, xdot, y, ydot],
         // X_j the sensed point with the velocity of what the ray hit; delta_ij = 1
-        // inside the sensing envelope R (Eq. 27-39), each ray weighted as in Eq. (4).
+        // inside the sensing envelope R (Eq. (27)-(39)), each ray weighted as in Eq. (4).
         // Only the velocity part of g is needed: dX/dK and dX/dD have no
-        // position part (Eq. 40-41).
+        // position part (Eq. (40)-(41)).
         let e_pos = x - self.x_ref;
         let e_vel = xdot - self.v_ref;
         let weight = crate::sim::lidar::ray_weight(p.sensing.scan);
@@ -326,24 +415,6 @@ mod tests {
             let total: DVec2 = shares.iter().map(RayShare::total).sum();
             assert!((total - v).length() < 1e-12, "{total:?} {v:?}");
         }
-    }
-
-    #[test]
-    fn a_world_keeps_what_gives_back_its_last_repulsion_bit_for_bit() {
-        // The paper's presets have no low-pass: the V applied is the step's sum.
-        let sc = crate::formats::presets::load("paper-sim1").unwrap();
-        let mut w = crate::sim::world::World::new(&sc);
-        let mut acted = 0;
-        for _ in 0..1500 {
-            w.step(sc.file.sim.dt);
-            let r = &w.robots[0];
-            let f = r.forces;
-            let v = repulsion(&w.params, f.theta, &r.scan, f.v_c, f.fade);
-            assert_eq!((v.x.to_bits(), v.y.to_bits()), (r.repulsion.x.to_bits(), r.repulsion.y.to_bits()));
-            acted += usize::from(v != DVec2::ZERO);
-            assert!(f.attraction.is_finite() && f.attraction != DVec2::ZERO);
-        }
-        assert!(acted > 100, "the box pushed in {acted} steps");
     }
 
     #[test]

@@ -29,7 +29,7 @@ pub struct DriveCommand {
 
 /// Turns (V, w) into wheel speeds, clamps them to what the wheels can do
 /// (keeping the ratio, so the curvature is kept) and turns them back:
-/// V = r (wR + wL) / 2, w = r (wR - wL) / L (Eq. 8-9).
+/// V = r (wR + wL) / 2, w = r (wR - wL) / L (Eq. (8)-(9)).
 pub fn saturate(p: &Params, v: f64, w: f64) -> DriveCommand {
     let (r, l) = (p.robot.wheel_radius, p.robot.wheel_separation);
     let mut wr = (2.0 * v + w * l) / (2.0 * r);
@@ -46,7 +46,7 @@ pub fn saturate(p: &Params, v: f64, w: f64) -> DriveCommand {
 
 /// The drive's tracking of the controller's planar velocity v_c (§5.3):
 /// e = wrap(atan2(v_c) - theta), w = k_theta e, V = |v_c| cos e (no reversing),
-/// both clamped to the robot's limits; `may_move` false holds V at zero (Eq. 6).
+/// both clamped to the robot's limits; `may_move` false holds V at zero (Eq. (6)).
 /// `last_w` is the previous angular speed: when v_c points well behind
 /// (|e| > `turn_commit_angle`), a turn in progress keeps its direction
 /// instead of flipping every step as e crosses +-pi or as the rays sweep
@@ -77,7 +77,7 @@ pub fn heading_error(v_c: DVec2, theta: f64) -> f64 {
     wrap_angle(v_c.to_angle() - theta)
 }
 
-/// Integrates the pose over `dt` (Eq. 7): x += V dt cos theta, y += V dt sin theta, theta += w dt.
+/// Integrates the pose over `dt` (Eq. (7)): x += V dt cos theta, y += V dt sin theta, theta += w dt.
 pub fn integrate(pose: Pose, cmd: &DriveCommand, dt: f64) -> Pose {
     let dir = DVec2::from_angle(pose.theta);
     Pose { position: pose.position + dir * (cmd.v * dt), theta: wrap_angle(pose.theta + cmd.w * dt) }

@@ -27,7 +27,7 @@ pub fn scan_angles(kind: ScanKind) -> Vec<f64> {
     }
 }
 
-/// Weight of one ray in the sums over sensed points (Eq. 4-5 and 27): its
+/// Weight of one ray in the sums over sensed points (Eq. (4)-(5) and 27): its
 /// angular spacing over the paper's 30 degrees, so a 360-ray scan pushes as
 /// hard as the seven rays of Table 1 rather than 30 times harder
 /// (*interpretation*: the paper only uses the seven rays).

@@ -26,7 +26,7 @@ pub struct TelemetryRow {
     pub k: f64,
     /// Damping D in use.
     pub d: f64,
-    /// Adaptive cost J (Eq. 27; 0 for the conventional controllers).
+    /// Adaptive cost J (Eq. (27); 0 for the conventional controllers).
     pub j: f64,
     /// Cross-track error from the planned path, m.
     pub cross_track: f64,

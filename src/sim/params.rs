@@ -31,13 +31,13 @@ pub enum PlannerKind {
 /// written through [`PARAM_TABLE`].
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Params {
-    /// The robot: TurtleBot3 Burger drive (Table 1, Eq. 7-9) and its footprint.
+    /// The robot: TurtleBot3 Burger drive (Table 1, Eq. (7)-(9)) and its footprint.
     pub robot: RobotParams,
     /// The LiDAR (§3): layout, envelope, security zone, noise.
     pub sensing: SensingParams,
     /// The conventional impedance law, Eq. (1)-(5), and the security constraint, Eq. (6).
     pub conventional: ConventionalParams,
-    /// The adaptive law: reference model (Eq. 19), cost (Eq. 27) and gradient descent (Eq. 42).
+    /// The adaptive law: reference model (Eq. (19)), cost (Eq. (27)) and gradient descent (Eq. (42)).
     pub adaptive: AdaptiveParams,
     /// The reference point along the path (§5) and the force-to-wheels law (§5.3).
     pub tracking: TrackingParams,
@@ -49,7 +49,7 @@ pub struct Params {
     pub planner: PlannerKind,
 }
 
-/// The robot: TurtleBot3 Burger drive (Table 1, Eq. 7-9) and its footprint.
+/// The robot: TurtleBot3 Burger drive (Table 1, Eq. (7)-(9)) and its footprint.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RobotParams {
     /// Wheel radius r, m (Table 1).
@@ -107,11 +107,11 @@ pub struct ConventionalParams {
     pub stiffness: f64,
     /// Damping D of the attraction to the path, N s/m (Table 1).
     pub damping: f64,
-    /// Repulsion stiffness K_e inside the security zone, N/m (Eq. 4).
+    /// Repulsion stiffness K_e inside the security zone, N/m (Eq. (4)).
     pub obstacle_stiffness: f64,
-    /// Repulsion damping D_e on the closing speed, N s/m (Eq. 5).
+    /// Repulsion damping D_e on the closing speed, N s/m (Eq. (5)).
     pub obstacle_damping: f64,
-    /// Security constraint distance L_block, m (Eq. 6).
+    /// Security constraint distance L_block, m (Eq. (6)).
     pub block_distance: f64,
     /// Half-angle of the sector ahead checked by Eq. (6), rad.
     pub block_half_angle: f64,
@@ -134,16 +134,16 @@ impl Default for ConventionalParams {
     }
 }
 
-/// The adaptive law: reference model (Eq. 19), cost (Eq. 27) and gradient descent (Eq. 42).
+/// The adaptive law: reference model (Eq. (19)), cost (Eq. (27)) and gradient descent (Eq. (42)).
 #[derive(Clone, Debug, PartialEq)]
 pub struct AdaptiveParams {
-    /// Adaptation rate eta of the gradient descent (Eq. 42).
+    /// Adaptation rate eta of the gradient descent (Eq. (42)).
     pub adaptation_rate: f64,
-    /// Weight lambda of the obstacle term of the cost (Eq. 27).
+    /// Weight lambda of the obstacle term of the cost (Eq. (27)).
     pub obstacle_weight: f64,
-    /// Security distance d_sec of the cost (Eq. 27), m.
+    /// Security distance d_sec of the cost (Eq. (27)), m.
     pub security_distance: f64,
-    /// Damping ratio zeta of the reference model (Eq. 19).
+    /// Damping ratio zeta of the reference model (Eq. (19)).
     pub reference_damping_ratio: f64,
     /// Natural frequency w_n of the reference model, rad/s; 0 means sqrt(K/M).
     pub reference_natural_frequency: f64,
@@ -160,7 +160,7 @@ pub struct AdaptiveParams {
 impl Default for AdaptiveParams {
     fn default() -> Self {
         AdaptiveParams {
-            // eta and lambda (Eq. 42, 27), from a sweep on paper-sim1: eta = 0.5
+            // eta and lambda (Eq. (42), (27)), from a sweep on paper-sim1: eta = 0.5
             // reached the goal first (50.9 s) with the fewest omega reversals
             // of the adaptive runs; 2 and 8 drove K, D to their bounds, passed
             // closer to the box and arrived later (README, "Model"). lambda = 0.05
@@ -220,9 +220,9 @@ pub struct BeyondPaperParams {
     pub known_wall_zone: f64,
     /// A robot that has moved less than 0.1 m in this long, with something the planner did not know inside its security zone at the end, is stalled: it replans around what it has seen, on a copy of the inflated known map, s (0: off, the paper's controller). It shows as stalled from half this time.
     pub stall_time: f64,
-    /// Leakage sigma of the adapted gains towards the nominal K and D (sigma-modification, Ioannou and Kokotovic 1984), 1/s (0: off, the paper's Eq. 42).
+    /// Leakage sigma of the adapted gains towards the nominal K and D (sigma-modification, Ioannou and Kokotovic 1984), 1/s (0: off, the paper's Eq. (42)).
     pub gain_leakage: f64,
-    /// Time constant of a first-order low-pass on the repulsion V, s (0: off, the paper's Eq. 4-5 as sensed).
+    /// Time constant of a first-order low-pass on the repulsion V, s (0: off, the paper's Eq. (4)-(5) as sensed).
     pub repulsion_filter_time: f64,
 }
 
@@ -586,13 +586,13 @@ impl Params {
     }
 
     /// Largest wheel speed, rad/s: enough for both the top linear speed and
-    /// turning in place at the top angular speed (Eq. 7-9).
+    /// turning in place at the top angular speed (Eq. (7)-(9)).
     pub fn max_wheel_speed(&self) -> f64 {
         (self.robot.max_linear_speed / self.robot.wheel_radius)
             .max(self.robot.max_angular_speed * self.robot.wheel_separation / (2.0 * self.robot.wheel_radius))
     }
 
-    /// Natural frequency of the reference model (Eq. 19): w_n, or sqrt(K/M) when 0.
+    /// Natural frequency of the reference model (Eq. (19)): w_n, or sqrt(K/M) when 0.
     pub fn reference_omega(&self) -> f64 {
         if self.adaptive.reference_natural_frequency > 0.0 {
             self.adaptive.reference_natural_frequency

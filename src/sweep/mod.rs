@@ -375,7 +375,7 @@ impl Sweep {
 /// Runs a scene for `duration` seconds (or until every robot arrives); a
 /// robot that cannot plan (with the grid's parameters) is an error.
 pub fn simulate(sc: &Scenario, duration: f64) -> Result<(Vec<RobotReport>, f64), String> {
-    let mut world = World::new(sc);
+    let mut world = World::new(&sc.world_spec());
     if let Some((i, e)) = world.plan_errors().into_iter().next() {
         return Err(format!("robots[{i}]: {e}"));
     }

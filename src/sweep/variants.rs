@@ -212,7 +212,7 @@ pub fn invalid_reason(sc: &Scenario) -> Option<String> {
             }
         }
     }
-    let world = World::new(sc);
+    let world = World::new(&sc.world_spec());
     world.plan_errors().into_iter().next().map(|(i, e)| format!("robots[{i}]: {e}"))
 }
 

@@ -123,7 +123,7 @@ fn shares<'a>(world: &'a World, r: &'a Robot) -> impl Iterator<Item = RayShare> 
 
 /// The heading error e between `r`'s heading and v_c now (None when v_c is zero).
 fn error_now(r: &Robot) -> Option<f64> {
-    (r.v_c != DVec2::ZERO).then(|| heading_error(r.v_c, r.pose.theta))
+    (r.control.v_c != DVec2::ZERO).then(|| heading_error(r.control.v_c, r.pose.theta))
 }
 
 /// Robot `i`'s forces (None without such a robot).
@@ -134,7 +134,7 @@ pub fn readout(world: &World, i: usize) -> Option<ForceReadout> {
         robot: i,
         acting,
         attraction: xy(r.forces.attraction),
-        repulsion: xy(r.repulsion),
+        repulsion: xy(r.control.repulsion),
         shares: if acting {
             shares(world, r)
                 .map(|s| ShareReadout { ray: s.ray, range: r.scan.ranges[s.ray], force: xy(s.total()) })
@@ -142,7 +142,7 @@ pub fn readout(world: &World, i: usize) -> Option<ForceReadout> {
         } else {
             Vec::new()
         },
-        v_c: xy(r.v_c),
+        v_c: xy(r.control.v_c),
         heading_error: error_now(r).unwrap_or(0.0),
         held: r.held,
     })
@@ -265,9 +265,9 @@ pub fn draw(
     stroke(ctx, SHARE_COLOR, 1.4);
     heads(ctx, &tips, SHARE_COLOR);
     let vectors: [(Pick, f64, &str); 3] = [
-        (|r| r.repulsion, ARROW_M_PER_N, V_COLOR),
+        (|r| r.control.repulsion, ARROW_M_PER_N, V_COLOR),
         (|r| r.forces.attraction, ARROW_M_PER_N, U_COLOR),
-        (|r| r.v_c, ARROW_M_PER_MPS, VC_COLOR),
+        (|r| r.control.v_c, ARROW_M_PER_MPS, VC_COLOR),
     ];
     for (get, scale, color) in vectors {
         tips.clear();
@@ -317,8 +317,8 @@ pub struct LegendCache {
 
 const LINE: f64 = 16.0;
 const ROWS: [(&str, &str); 5] = [
-    (U_COLOR, "U attraction (Eq. 2)"),
-    (V_COLOR, "V repulsion (Eq. 4-5), thin: per ray"),
+    (U_COLOR, "U attraction (Eq. (2))"),
+    (V_COLOR, "V repulsion (Eq. (4)-(5)), thin: per ray"),
     (VC_COLOR, "v_c command velocity"),
     (E_COLOR, "e heading error (§5.3)"),
     (RAY_ACTIVE, "ray pushing (inside S)"),
@@ -401,7 +401,7 @@ fn legend(ctx: &Ctx, cache: &LegendCache, world: &World, cam: &Camera, ui: &Ui, 
             len(r.repulsion),
             len(r.v_c),
             r.heading_error.to_degrees(),
-            if r.held { ", held (Eq. 6)" } else { "" }
+            if r.held { ", held (Eq. (6))" } else { "" }
         )
     });
     // One text draw a frame: the sample's label and the values.

@@ -148,7 +148,7 @@ impl Playground {
         self.stale = false;
         // Maps and paths the edit left alone are reused (big maps stay responsive).
         let sc = self.editor.scenario();
-        let world = World::rebuilt(sc, &self.world);
+        let world = World::rebuilt(&sc.world_spec(), &self.world);
         // Compare mode: both runs from the one scene, every controller replaced.
         (self.world, self.twin) = match sc.file.compare {
             Some(c) => (world.clone().with_controller(c.controllers[0]), Some(world.with_controller(c.controllers[1]))),
@@ -458,7 +458,7 @@ pub(super) fn reports_of(w: &World) -> Result<JsValue, JsValue> {
         .reports()
         .into_iter()
         .zip(&w.robots)
-        .map(|(report, r)| convert::MetricsRow { report, k: r.adaptation.k, d: r.adaptation.d })
+        .map(|(report, r)| convert::MetricsRow { report, k: r.control.adaptation.k, d: r.control.adaptation.d })
         .collect();
     to_js(&rows)
 }

@@ -59,7 +59,7 @@ pub fn lattice(n: usize) -> Scenario {
 
 /// Runs a scenario to its time limit (or until all robots arrive).
 pub fn run(sc: &Scenario) -> World {
-    let mut w = World::new(sc);
+    let mut w = World::new(&sc.world_spec());
     w.telemetry_every = 1;
     w.run(sc.file.sim.dt, sc.file.sim.duration_s);
     w

@@ -1,8 +1,8 @@
-//! The static maps a world derives from its scenario (known, inflated, true
+//! The static maps a world derives from its spec (known, inflated, true
 //! world and its distance transform), the exact wall clearance of a robot
 //! disc, and planning a path on the inflated map (§4).
 
-use crate::formats::scenario::Scenario;
+use super::WorldSpec;
 use crate::sim::astar::{AStar, Plan, PlanError};
 use crate::sim::geometry::point_box_distance;
 use crate::sim::grid::{BitGrid, Grid};
@@ -11,7 +11,7 @@ use crate::sim::params::PlannerKind;
 use crate::sim::path::Path;
 use glam::DVec2;
 
-/// The static maps a world derives from its scenario; worlds rebuilt after
+/// The static maps a world derives from its spec; worlds rebuilt after
 /// an edit that left the map alone share them instead of recomputing them.
 #[derive(Debug)]
 pub(super) struct StaticMaps {
@@ -26,14 +26,13 @@ pub(super) struct StaticMaps {
 }
 
 impl StaticMaps {
-    pub(super) fn new(sc: &Scenario) -> StaticMaps {
-        let p = &sc.file.params;
-        let inflation = p.inflation_radius();
-        let known = sc.known.clone();
+    pub(super) fn new(spec: &WorldSpec) -> StaticMaps {
+        let inflation = spec.params.inflation_radius();
+        let known = spec.known.clone();
         let inflated = known.inflate(inflation);
         let inflated_bits = BitGrid::new(&inflated);
         let mut truth = known.clone();
-        let unknown: Vec<[f64; 4]> = sc.file.unknown_obstacles.iter().map(|o| o.bbox).collect();
+        let unknown = spec.unknown.clone();
         for b in &unknown {
             truth.fill_box(b[0], b[1], b[2], b[3]);
         }
@@ -41,13 +40,9 @@ impl StaticMaps {
         StaticMaps { known, inflated, inflated_bits, truth, truth_distance, inflation, unknown }
     }
 
-    /// True when these maps are the ones `sc` would give.
-    pub(super) fn fits(&self, sc: &Scenario) -> bool {
-        let p = &sc.file.params;
-        self.inflation == p.inflation_radius()
-            && self.unknown.len() == sc.file.unknown_obstacles.len()
-            && self.unknown.iter().zip(&sc.file.unknown_obstacles).all(|(a, b)| *a == b.bbox)
-            && self.known == sc.known
+    /// True when these maps are the ones `spec` would give.
+    pub(super) fn fits(&self, spec: &WorldSpec) -> bool {
+        self.inflation == spec.params.inflation_radius() && self.unknown == spec.unknown && self.known == spec.known
     }
 
     /// The distance from `p` to the map's edge, and the distance transform

@@ -2,15 +2,16 @@
 //! advances it with `step(dt)`; deterministic for a given scenario and seed.
 
 mod maps;
+mod spec;
 mod stall;
 mod step;
 
 pub use maps::{plan_path, Planner};
+pub use spec::{RobotSpec, WorldSpec};
 pub use stall::{StallWatch, STALL_DISTANCE};
 
-use crate::formats::scenario::Scenario;
 use crate::sim::astar::PlanError;
-use crate::sim::controller::{Adaptation, ControllerKind, ForceInputs};
+use crate::sim::controller::{ControlState, ControllerKind, ForceInputs};
 use crate::sim::grid::Grid;
 use crate::sim::kinematics::{DriveCommand, Pose};
 use crate::sim::lidar::{scan_angles, Scan};
@@ -35,10 +36,8 @@ pub struct Robot {
     pub goal: DVec2,
     /// Current pose.
     pub pose: Pose,
-    /// The controller's planar velocity v_c (§5.3).
-    pub v_c: DVec2,
-    /// The repulsion V last applied (low-passed when `repulsion_filter_time` is on).
-    pub repulsion: DVec2,
+    /// The controller's state: v_c, the V applied, the adaptation.
+    pub control: ControlState,
     /// The attraction U and the inputs of V of the last step (for display).
     pub forces: ForceInputs,
     /// Last drive command after saturation.
@@ -53,13 +52,11 @@ pub struct Robot {
     pub reference: Reference,
     /// The reference point this step (x_d, xdot_d, cross-track).
     pub ref_state: ReferenceState,
-    /// Adaptive state (reference model, K, D); fixed K, D for the other controllers.
-    pub adaptation: Adaptation,
     /// Latest LiDAR scan.
     pub scan: Scan,
     /// True once the goal is reached.
     pub reached: bool,
-    /// True while the security constraint (Eq. 6) holds the robot.
+    /// True while the security constraint (Eq. (6)) holds the robot.
     pub held: bool,
     /// Metrics so far.
     pub metrics: MetricsAcc,
@@ -76,7 +73,7 @@ impl Robot {
     }
     /// Stiffness and damping in use.
     pub fn gains(&self) -> (f64, f64) {
-        (self.adaptation.k, self.adaptation.d)
+        (self.control.adaptation.k, self.control.adaptation.d)
     }
 }
 
@@ -100,18 +97,18 @@ pub struct World {
 }
 
 impl World {
-    /// Builds the world of a scenario and plans every robot's path (a robot
+    /// Builds the world of `spec` and plans every robot's path (a robot
     /// whose planning fails stays put and reports why: see [`World::plan_errors`]).
-    pub fn new(sc: &Scenario) -> World {
-        World::build(sc, None)
+    pub fn new(spec: &WorldSpec) -> World {
+        World::build(spec, None)
     }
 
-    /// The world of `sc` at its start, like [`World::new`], reusing from
+    /// The world of `spec` at its start, like [`World::new`], reusing from
     /// `previous` (a world of an earlier version of the scene) the maps and
     /// the paths that the edit left unchanged. The result is the same as
     /// [`World::new`]'s; only faster after small edits on big maps.
-    pub fn rebuilt(sc: &Scenario, previous: &World) -> World {
-        World::build(sc, Some(previous))
+    pub fn rebuilt(spec: &WorldSpec, previous: &World) -> World {
+        World::build(spec, Some(previous))
     }
 
     /// The same world with every robot's controller replaced by `kind` (one
@@ -122,33 +119,22 @@ impl World {
         self
     }
 
-    fn build(sc: &Scenario, previous: Option<&World>) -> World {
-        let f = &sc.file;
-        let params = f.params.clone();
-        let reused = previous.filter(|w| w.maps.fits(sc));
+    fn build(spec: &WorldSpec, previous: Option<&World>) -> World {
+        let params = spec.params.clone();
+        let reused = previous.filter(|w| w.maps.fits(spec));
         let maps = match reused {
             Some(w) => Arc::clone(&w.maps),
-            None => Arc::new(StaticMaps::new(sc)),
+            None => Arc::new(StaticMaps::new(spec)),
         };
         let inflated = (&maps.inflated, &maps.inflated_bits);
-        let dynamic = f
-            .dynamic_obstacles
-            .iter()
-            .map(|d| {
-                let wp = d.waypoints.iter().map(|w| DVec2::new(w[0], w[1])).collect();
-                DynamicObstacle::new(d.radius, d.speed, d.mode, d.start_delay_s, wp)
-            })
-            .collect();
+        let dynamic = spec.dynamic.clone();
         let mut planner = Planner::new();
-        let robots = f
+        let robots = spec
             .robots
             .iter()
             .map(|r| {
-                let start = Pose {
-                    position: DVec2::new(r.start[0], r.start[1]),
-                    theta: crate::sim::geometry::wrap_angle(r.start[2]),
-                };
-                let goal = DVec2::new(r.goal[0], r.goal[1]);
+                let start = Pose { position: r.start.position, theta: crate::sim::geometry::wrap_angle(r.start.theta) };
+                let goal = r.goal;
                 // A robot of the previous world with the same start and goal on
                 // the same maps, planned by the same planner, has the very path
                 // it would find again.
@@ -167,8 +153,7 @@ impl World {
                     start,
                     goal,
                     pose: start,
-                    v_c: DVec2::ZERO,
-                    repulsion: DVec2::ZERO,
+                    control: ControlState::new(&params, start.position),
                     forces: ForceInputs::default(),
                     cmd: DriveCommand::default(),
                     planned: path.clone(),
@@ -176,7 +161,6 @@ impl World {
                     plan_error,
                     reference: Reference::new(),
                     ref_state: ReferenceState { position: start.position, velocity: DVec2::ZERO, cross_track: 0.0 },
-                    adaptation: Adaptation::new(&params, start.position),
                     scan: Scan::default(),
                     reached: false,
                     held: false,
@@ -194,7 +178,7 @@ impl World {
             robots,
             time: 0.0,
             steps: 0,
-            rng: Rng::new(f.sim.seed),
+            rng: Rng::new(spec.seed),
             angles,
             telemetry_every: 1,
             scratch: Scratch::default(),

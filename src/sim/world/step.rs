@@ -7,8 +7,8 @@
 //! the telemetry it is asked to record).
 
 use super::World;
-use crate::sim::controller::{attraction, goal_fade, repulsion, ControllerKind, ForceInputs};
-use crate::sim::kinematics::{integrate, track, DriveCommand, Pose};
+use crate::sim::controller::{command, Sensed};
+use crate::sim::kinematics::{integrate, DriveCommand, Pose};
 use crate::sim::lidar::{cast, range_limits, Disc, DiscSet, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
@@ -85,52 +85,30 @@ impl World {
         }
     }
 
-    /// Control: the reference point (§5), the adaptation (Eq. 19-42), the
-    /// impedance law M xddot = U + V (Eq. 1-5) integrated into v_c, the
-    /// security constraint (Eq. 6) and the tracking law (§5.3). A robot at
-    /// its goal stops.
+    /// Control: each acting robot's reference point (§5), then its
+    /// controller ([`command`]: the impedance law, Eq. (1)-(5), the security
+    /// constraint, Eq. (6), and the tracking law, §5.3). A robot at its goal stops.
     fn control(&mut self, dt: f64) {
         let World { params: p, robots, scratch, .. } = self;
         for (r, &active) in robots.iter_mut().zip(&scratch.active) {
             if r.reached {
                 r.cmd = DriveCommand::default();
-                r.v_c = DVec2::ZERO;
+                r.control.v_c = DVec2::ZERO;
             }
             let (true, Some(path)) = (active, r.path.as_ref()) else { continue };
-            let pose = r.pose;
             let t = &p.tracking;
             r.ref_state =
-                r.reference.advance(path, pose.position, (t.nominal_speed, t.lookahead, t.goal_deceleration), dt);
-            let (x_d, xdot_d) = match r.controller {
-                ControllerKind::GoalAttracted => (r.goal, DVec2::ZERO),
-                _ => (r.ref_state.position, r.ref_state.velocity),
+                r.reference.advance(path, r.pose.position, (t.nominal_speed, t.lookahead, t.goal_deceleration), dt);
+            let sensed = Sensed {
+                kind: r.controller,
+                pose: r.pose,
+                goal: r.goal,
+                reference: (r.ref_state.position, r.ref_state.velocity),
+                scan: &r.scan,
+                last_w: r.cmd.w,
             };
-            if r.controller == ControllerKind::Adaptive {
-                r.adaptation.update(p, pose.position, r.v_c, (x_d, xdot_d), &r.scan, dt);
-            }
-            let (k, d) = r.gains();
-            // M xddot = U + V, Eq. (1)-(5), integrated into v_c (§5.3).
-            let u = attraction(k, d, x_d, xdot_d, pose.position, r.v_c);
-            let fade = goal_fade(p, pose.position.distance(r.goal));
-            let v = repulsion(p, pose.theta, &r.scan, r.v_c, fade);
-            r.forces = ForceInputs { attraction: u, theta: pose.theta, v_c: r.v_c, fade };
-            // Beyond the paper (`repulsion_filter_time`): a first-order
-            // low-pass smooths the jumps of a sparse scan's rays sliding on
-            // and off an obstacle's edge.
-            let tau = p.beyond_paper.repulsion_filter_time;
-            r.repulsion = if tau > 0.0 { r.repulsion + (v - r.repulsion) * (dt / tau).min(1.0) } else { v };
-            let v = r.repulsion;
-            r.v_c = (r.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
-            // Security constraint, Eq. (6): hold position while something is
-            // closer than L_block in the sector ahead.
-            let c = &p.conventional;
-            r.held = r
-                .scan
-                .angles
-                .iter()
-                .zip(&r.scan.ranges)
-                .any(|(&a, &dist)| a.abs() <= c.block_half_angle + 1e-12 && dist <= c.block_distance);
-            r.cmd = track(p, r.v_c, pose.theta, !r.held, r.cmd.w);
+            let c = command(p, &sensed, &mut r.control, dt);
+            (r.cmd, r.held, r.forces) = (c.drive, c.held, c.forces);
         }
     }
 
@@ -207,9 +185,9 @@ impl World {
                 w: r.cmd.w,
                 wheel_right: r.cmd.wheel_right,
                 wheel_left: r.cmd.wheel_left,
-                k: r.adaptation.k,
-                d: r.adaptation.d,
-                j: r.adaptation.cost,
+                k: r.control.adaptation.k,
+                d: r.control.adaptation.d,
+                j: r.control.adaptation.cost,
                 cross_track: r.ref_state.cross_track,
                 nearest,
             });
