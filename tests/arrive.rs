@@ -18,6 +18,12 @@ const REMEDIES_OFF: &[(&str, f64)] = &[
     ("gain_leakage", 0.0),
     ("repulsion_filter_time", 0.0),
     ("keep_right_gain", 0.5),
+    ("goal_fade_still_robots", 0.0),
+    ("progress_time", 0.0),
+    ("off_path_replan", 0.0),
+    ("share_state", 0.0),
+    ("yield_time", 0.0),
+    ("reverse_angle", 0.0),
 ];
 
 fn with(name: &str, c: ControllerKind, off: bool) -> Scenario {
@@ -91,6 +97,11 @@ fn the_sixteen_robot_swap_gets_through() {
 /// An 8 m x 4 m room round a known island, with two ways from the start
 /// to the goal; an unknown box closes the lower, shorter one.
 fn blocked_way(controller: &str, stall_time: f64) -> Scenario {
+    blocked_way_with(controller, stall_time, 0.0)
+}
+
+/// [`blocked_way`] with the stall replans of `stall_time` and the progress watch of `progress_time`.
+fn blocked_way_with(controller: &str, stall_time: f64, progress_time: f64) -> Scenario {
     let mut rows = common::room(160, 80);
     // The island: x 2-6 m, y 1.2-2.8 m (rows count from the top).
     for row in rows.iter_mut().take(80 - 24).skip(80 - 56) {
@@ -99,7 +110,7 @@ fn blocked_way(controller: &str, stall_time: f64) -> Scenario {
     let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
     let robots = format!(r#"[{{"start":[1.0,0.65,0.0],"goal":[7.0,0.65],"controller":"{controller}"}}]"#);
     let extra = format!(
-        r#","unknown_obstacles":[{{"box":[3.9,0.05,4.1,1.2]}}],"params":{{"stall_time":{stall_time}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
+        r#","unknown_obstacles":[{{"box":[3.9,0.05,4.1,1.2]}}],"params":{{"stall_time":{stall_time},"progress_time":{progress_time}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
     );
     common::inline(&rows, &robots, &extra)
 }
@@ -116,6 +127,18 @@ fn a_robot_stalled_at_an_unknown_wall_replans_the_other_way() {
         // The new path goes round the island's top (y > 2.8 m).
         let top = w.robots[0].telemetry.iter().map(|t| t.y).fold(0.0, f64::max);
         assert!(top > 2.8, "{c}: went the other way round, up to y = {top}");
+    }
+}
+
+#[test]
+fn the_progress_watch_alone_gets_round_the_unknown_wall() {
+    // No stall replans: only the progress watch (no progress along the path for 15 s).
+    for c in ["conventional", "adaptive"] {
+        let w = common::run(&blocked_way_with(c, 0.0, 15.0));
+        let r = &w.reports()[0];
+        assert!(r.reached_goal && r.collisions == 0, "{c}: {r:?}");
+        assert!(w.robots[0].stall.progress_replans >= 1, "{c}: it got there by a progress replan");
+        assert_eq!(w.robots[0].stall.replans, 0, "{c}: the stall replans are off");
     }
 }
 

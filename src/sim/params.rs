@@ -224,6 +224,20 @@ pub struct BeyondPaperParams {
     pub gain_leakage: f64,
     /// Time constant of a first-order low-pass on the repulsion V, s (0: off, the paper's Eq. (4)-(5) as sensed).
     pub repulsion_filter_time: f64,
+    /// Robots sensed moving slower than this (parked at their goals, or waiting) fade near one's own goal like static obstacles (the goal fade of `goal_repulsion_radius`), so that a goal 0.5 m from a parked neighbour stays the equilibrium; Eq. (6) still holds, m/s (0: off, the paper's law).
+    pub goal_fade_still_robots: f64,
+    /// The progress watch: a robot whose path length left to its goal has not fallen by 0.1 m in this long, whatever holds it (robots, moving things, walls known or not, its own turning), replans from where it stands round what it has seen, s (0: off, the paper's controller).
+    pub progress_time: f64,
+    /// With the progress watch on, a robot farther than this from its path replans from where it stands (at most once every half `progress_time`), m (0: off).
+    pub off_path_replan: f64,
+    /// Robots broadcast their pose, progress and index to each other, as a real team would over its network (0: off, the LiDAR only; 1: on). The right of way (`yield_time`) needs it.
+    pub share_state: f64,
+    /// The right of way: a robot without progress this long, with a robot not at its goal in its security zone that has waited longer (the lower index on a tie), gives way for this long, s (0: off).
+    pub yield_time: f64,
+    /// How far back along its path a robot that gives way is pulled, m.
+    pub yield_distance: f64,
+    /// Reversing: when v_c points behind the robot by more than this and nothing it knows of is close behind, it backs along v_c instead of turning on the spot, rad (0: off, the §5.3 law drives forward only).
+    pub reverse_angle: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -256,6 +270,16 @@ impl Default for BeyondPaperParams {
             stall_time: 6.0,
             gain_leakage: 0.2,
             repulsion_filter_time: 0.6,
+            // Crowded goals (issue 15): chosen on the suite's choose half.
+            goal_fade_still_robots: 0.02,
+            progress_time: 15.0,
+            off_path_replan: 0.6,
+            share_state: 1.0,
+            yield_time: 5.0,
+            yield_distance: 0.8,
+            // Off: backing blind (the paper's seven rays look ahead only) hit an unseen box in the
+            // blocked-way test and slowed the circle swap (docs/arrival.md).
+            reverse_angle: 0.0,
         }
     }
 }
@@ -475,6 +499,62 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         10.0,
         false,
         "Smooths the jumps of sparse rays on obstacle edges: no chatter between pillars."
+    ),
+    info!(
+        beyond_paper.goal_fade_still_robots,
+        "goal fade of still robots (m/s, 0: off)",
+        0.0,
+        1.0,
+        false,
+        "Parked neighbours fade near one's own goal like walls: goals 0.5 m apart are reached."
+    ),
+    info!(
+        beyond_paper.progress_time,
+        "progress watch (s, 0: off)",
+        0.0,
+        600.0,
+        false,
+        "No progress along the path for this long, whatever holds it: replan from where it stands."
+    ),
+    info!(
+        beyond_paper.off_path_replan,
+        "off-path replan distance (m, 0: off)",
+        0.0,
+        10.0,
+        false,
+        "Farther than this from its path (pushed, or pulled along a wall): replan from where it stands."
+    ),
+    info!(
+        beyond_paper.share_state,
+        "share poses and priorities (0: LiDAR only, 1: on)",
+        0.0,
+        1.0,
+        false,
+        "Robots broadcast pose, progress and index over their network (the right of way uses them)."
+    ),
+    info!(
+        beyond_paper.yield_time,
+        "right of way: wait before giving way (s, 0: off)",
+        0.0,
+        600.0,
+        false,
+        "Two robots stuck nose to nose: the one that waited less backs out along its path."
+    ),
+    info!(
+        beyond_paper.yield_distance,
+        "right of way: back-out distance (m)",
+        0.0,
+        10.0,
+        false,
+        "How far back along its path a robot that gives way is pulled."
+    ),
+    info!(
+        beyond_paper.reverse_angle,
+        "reverse when v_c points back more than (rad, 0: off)",
+        0.0,
+        std::f64::consts::PI,
+        false,
+        "Backs away from a push instead of spinning round to face it (the rear must be clear)."
     ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),

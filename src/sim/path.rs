@@ -169,6 +169,19 @@ impl Reference {
     }
 }
 
+impl Reference {
+    /// Holds x_d at arc length `s` (at most the robot's projection), at rest:
+    /// the robot, pulled back along the path it came by, backs out of the way
+    /// (the right of way of `yield_time`, beyond the paper). Once the hold
+    /// ends, [`Reference::advance`] moves x_d on from there.
+    pub fn hold(&mut self, path: &Path, p: DVec2, s: f64) -> ReferenceState {
+        let (s_r, cross) = path.project(p, self.s_robot - PROJECTION_WINDOW, self.s_robot + PROJECTION_WINDOW);
+        self.s_robot = s_r;
+        self.s = s.clamp(0.0, path.length());
+        ReferenceState { position: path.point_at(self.s), velocity: DVec2::ZERO, cross_track: cross }
+    }
+}
+
 impl Default for Reference {
     fn default() -> Self {
         Self::new()

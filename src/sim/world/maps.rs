@@ -94,6 +94,30 @@ impl StaticMaps {
     }
 }
 
+impl StaticMaps {
+    /// Clearance of a robot disc at `p` to the known map's blocked cells and
+    /// its edge, m (what the robot knows; unknown obstacles left out): the
+    /// distance to the nearest within a window of the footprint plus 5 cm,
+    /// minus the footprint (the window's reach when none is nearer).
+    pub(super) fn known_clearance(&self, p: DVec2, footprint: f64) -> f64 {
+        let g = &self.known;
+        let res = g.resolution();
+        let reach = footprint + 0.05;
+        let (o, e) = (g.origin(), g.extent());
+        let mut best = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y).min(reach);
+        let (lo, hi) = (g.cell_of(p - DVec2::splat(reach)), g.cell_of(p + DVec2::splat(reach)));
+        for gy in lo.1..=hi.1 {
+            for gx in lo.0..=hi.0 {
+                if g.contains_cell(gx, gy) && g.blocked(gx, gy) {
+                    let c0 = g.cell_center(gx, gy) - DVec2::new(res / 2.0, res / 2.0);
+                    best = best.min(point_box_distance(p, c0.x, c0.y, c0.x + res, c0.y + res));
+                }
+            }
+        }
+        best - footprint
+    }
+}
+
 /// A path planner of either kind (§4), with the buffers it reuses between queries.
 #[derive(Default)]
 pub struct Planner {

@@ -166,7 +166,10 @@ impl World {
                     held: false,
                     metrics: MetricsAcc::default(),
                     telemetry: Vec::new(),
-                    stall: StallWatch::new(start.position, params.beyond_paper.stall_time > 0.0),
+                    stall: StallWatch::new(
+                        start.position,
+                        params.beyond_paper.stall_time > 0.0 || params.beyond_paper.progress_time > 0.0,
+                    ),
                 }
             })
             .collect();

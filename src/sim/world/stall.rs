@@ -4,9 +4,11 @@
 //! inflated known map, as Nav2's recoveries clear and re-plan a blocked path.
 //! Every controller gets the same rule; with `stall_time` = 0 nothing here runs.
 
-use super::World;
+use super::maps::StaticMaps;
+use super::{Robot, World};
 use crate::sim::grid::{BitGrid, Grid};
 use crate::sim::lidar::Hit;
+use crate::sim::params::Params;
 use crate::sim::params::PlannerKind;
 use crate::sim::world::maps::{plan_path, Planner};
 use glam::DVec2;
@@ -36,6 +38,20 @@ pub struct StallWatch {
     pub replans: u32,
     /// Remembered points of unknown static obstacles.
     pub seen: Vec<DVec2>,
+    /// The least path length left to the goal so far, m (the progress watch of `progress_time`).
+    pub best_left: f64,
+    /// When the path length left last fell by [`STALL_DISTANCE`], s.
+    pub progress_since: f64,
+    /// When the progress watch last replanned, s.
+    pub progress_replanned: f64,
+    /// Replans of the progress watch: no progress along the path, or far off it.
+    pub progress_replans: u32,
+    /// The robot gives way until this time, s (`yield_time`).
+    pub yield_until: f64,
+    /// The arc length its reference point is held at while it gives way, m.
+    pub yield_at: f64,
+    /// Times it gave way.
+    pub yields: u32,
     /// Where the next remembered point goes once the ring is full.
     next: usize,
 }
@@ -45,7 +61,22 @@ impl StallWatch {
     /// (so that a running world does not allocate for it).
     pub fn new(anchor: DVec2, remember: bool) -> Self {
         let seen = Vec::with_capacity(if remember { REMEMBERED_POINTS } else { 0 });
-        StallWatch { since: 0.0, anchor, stalled: false, stalls: 0, replans: 0, seen, next: 0 }
+        StallWatch {
+            since: 0.0,
+            anchor,
+            stalled: false,
+            stalls: 0,
+            replans: 0,
+            seen,
+            best_left: f64::INFINITY,
+            progress_since: 0.0,
+            progress_replanned: f64::NEG_INFINITY,
+            progress_replans: 0,
+            yield_until: f64::NEG_INFINITY,
+            yield_at: 0.0,
+            yields: 0,
+            next: 0,
+        }
     }
 
     fn remember(&mut self, p: DVec2, cell: f64) {
@@ -84,18 +115,34 @@ impl std::fmt::Debug for Replanner {
 }
 
 impl World {
-    /// Resolves stalls at the end of a step (after [`World::evaluate`]).
+    /// Resolves stalls at the end of a step (after [`World::evaluate`]):
+    /// the stall replans of `stall_time`, then the progress watch of `progress_time`.
     pub(super) fn resolve_stalls(&mut self) {
+        if self.params.beyond_paper.yield_time > 0.0 && self.params.beyond_paper.share_state > 0.0 {
+            self.give_way();
+        }
         let stall_time = self.params.beyond_paper.stall_time;
-        if stall_time <= 0.0 {
+        let progress_time = self.params.beyond_paper.progress_time;
+        if stall_time <= 0.0 && progress_time <= 0.0 {
             return;
         }
         let World { params: p, maps, robots, scratch, time, .. } = self;
         let (t, zone) = (*time, p.sensing.security_zone);
-        let inflation = p.inflation_radius();
-        let fp = p.robot.footprint_radius;
         let envelope = p.sensing.sensing_envelope;
         for (r, _) in robots.iter_mut().zip(&scratch.active).filter(|(r, &a)| a && !r.reached) {
+            if progress_time > 0.0 {
+                if t - r.stall.progress_since >= 0.5 * progress_time {
+                    // Without progress, the robot remembers the unknown obstacles it sees
+                    // (as the stall watch does), so that its replans keep clear of them.
+                    remember_unknown(r, maps.inflated.resolution(), envelope);
+                }
+                if let Some(why) = watch_progress(p, r, t) {
+                    replan(p, maps, &mut scratch.replanner, r, why == Why::NoProgress);
+                }
+            }
+            if stall_time <= 0.0 {
+                continue;
+            }
             let pos = r.pose.position;
             let w = &mut r.stall;
             if pos.distance(w.anchor) > STALL_DISTANCE {
@@ -106,14 +153,8 @@ impl World {
             if waited < 0.5 * stall_time {
                 continue;
             }
-            // While it waits, the robot remembers where its rays meet unknown
-            // obstacles (once a cell), placed from the pose it sensed from.
-            let cell = maps.inflated.resolution();
-            for j in 0..r.scan.ranges.len() {
-                if r.scan.ranges[j] < envelope && r.scan.hit(j) == Hit::Unknown {
-                    w.remember(r.scan.hit_point(j), cell);
-                }
-            }
+            remember_unknown(r, maps.inflated.resolution(), envelope);
+            let w = &mut r.stall;
             let blocked = r.scan.unforeseen_within(zone);
             // Half-way through, a blocked robot shows as stalled (it waits;
             // the page rings it), until it has moved again.
@@ -126,87 +167,205 @@ impl World {
                 continue;
             }
             w.stalls += 1;
-            // The known map, inflated, with what the robot has seen stamped
-            // in: a robot as its whole disc (the fleet's footprint is known)
-            // grown by the inflation; unknown obstacles as the remembered
-            // points and the surfaces between adjacent rays, grown by it;
-            // anything else as the hit point grown by it.
-            let rp = &mut scratch.replanner;
-            let map = match &mut rp.map {
-                Some(m) => {
-                    m.copy_from(&maps.inflated);
-                    m
-                }
-                slot => slot.insert(maps.inflated.clone()),
-            };
-            let res = map.resolution();
-            // The robot's own place is free whatever the inflation says
-            // there (it may have been pushed into the band): clear the
-            // cells round it that are free on the known map, so that the
-            // plan can start.
-            let known = &maps.known;
-            let (lo, hi) = (map.cell_of(pos - DVec2::splat(inflation)), map.cell_of(pos + DVec2::splat(inflation)));
-            for gy in lo.1..=hi.1 {
-                for gx in lo.0..=hi.0 {
-                    if map.contains_cell(gx, gy)
-                        && !known.blocked(gx, gy)
-                        && map.cell_center(gx, gy).distance(pos) <= inflation
-                    {
-                        map.set(gx, gy, false);
-                    }
-                }
-            }
-            let clip = |c: DVec2, r: f64| r.min(c.distance(pos) - res);
-            for &q in &w.seen {
-                stamp_disc(map, q, clip(q, inflation));
-            }
-            let mut previous: Option<DVec2> = None;
-            let origin = r.scan.pose;
-            for (j, (&a, &d)) in r.scan.angles.iter().zip(&r.scan.ranges).enumerate() {
-                let hit = r.scan.hit(j);
-                let q = r.scan.hit_point(j);
-                if hit == Hit::Unknown && d < envelope {
-                    if let Some(q0) = previous.filter(|q0| q0.distance(q) < SAME_SURFACE) {
-                        let n = libm::ceil(q0.distance(q) / res) as i64;
-                        for k in 1..n {
-                            let c = q0 + (q - q0) * (k as f64 / n as f64);
-                            stamp_disc(map, c, clip(c, inflation));
-                        }
-                    }
-                    previous = Some(q);
-                } else {
-                    previous = None;
-                }
-                if !(d < zone && hit.is_unforeseen()) {
-                    continue;
-                }
-                let dir = DVec2::from_angle(origin.theta + a);
-                let (centre, radius) = match hit {
-                    Hit::Robot => (origin.position + dir * (d + fp), fp + inflation),
-                    _ => (q, inflation),
-                };
-                // Never over the robot itself: the plan starts where it stands.
-                stamp_disc(map, centre, clip(centre, radius));
-                if hit == Hit::Robot {
-                    // Pass other robots on the right (the roundabout rule of
-                    // Pallottino et al., IEEE T-RO 23(6), 2007): the gap on
-                    // the blocker's far side from our right is closed.
-                    let left = centre + dir.perp() * (2.0 * fp + inflation);
-                    stamp_disc(map, left, clip(left, radius));
-                }
-            }
-            if p.planner == PlannerKind::Jps {
-                rp.bits.refill(map);
-            }
-            if let Ok(path) = plan_path(&mut rp.planner, p.planner, (map, &rp.bits), pos, r.goal) {
-                r.path = Some(path);
-                r.reference = crate::sim::path::Reference::new();
-                // The cross-track error now counts from the new path: an
-                // excursion under way ends here, unmeasured.
-                r.metrics.path_replaced();
-                w.replans += 1;
+            if replan(p, maps, &mut scratch.replanner, r, true) {
+                r.stall.replans += 1;
             }
         }
+    }
+}
+
+impl World {
+    /// The right of way (beyond the paper, `yield_time`; needs `share_state`):
+    /// a robot without progress for `yield_time` whose nearest robot, within
+    /// the security zone, is not at its goal compares their broadcast
+    /// priorities: the one without progress for longer goes first, the
+    /// lower index on a tie (the waiting-time priorities of PIBT, Okumura et
+    /// al., Artificial Intelligence 2022). The other gives way: its reference
+    /// point is held `yield_distance` back along its path for `yield_time`,
+    /// so that it backs out of a door or a gap; a robot that gives way into
+    /// another one that has made no progress makes that one give way in turn
+    /// once its own time comes (the backing out cascades).
+    fn give_way(&mut self) {
+        let World { params: p, robots, scratch, time, .. } = self;
+        let (t, b, fp) = (*time, &p.beyond_paper, p.robot.footprint_radius);
+        let zone = p.sensing.security_zone;
+        let n = robots.len();
+        scratch.yielders.clear();
+        let waited = |r: &Robot| t - r.stall.progress_since;
+        for (i, r) in robots.iter().enumerate() {
+            if !scratch.active[i] || r.reached || r.stall.yield_until > t || waited(r) < b.yield_time {
+                continue;
+            }
+            let pos = r.pose.position;
+            let mut nearest = (f64::INFINITY, usize::MAX);
+            scratch.bodies.least(pos, zone, fp, |j| {
+                let d = if j == i || j >= n {
+                    f64::INFINITY
+                } else {
+                    pos.distance(scratch.bodies.discs[j].center) - 2.0 * fp
+                };
+                if d < nearest.0 {
+                    nearest = (d, j);
+                }
+                d
+            });
+            let (d, j) = nearest;
+            if d >= zone || robots[j].reached {
+                continue;
+            }
+            let (mine, theirs) = (waited(r), if scratch.active[j] { waited(&robots[j]) } else { 0.0 });
+            if theirs > mine || (theirs == mine && j < i) {
+                scratch.yielders.push(i);
+            }
+        }
+        for &i in &scratch.yielders {
+            let r = &mut robots[i];
+            let w = &mut r.stall;
+            (w.yield_until, w.yield_at) = (t + b.yield_time, (r.reference.s_robot - b.yield_distance).max(0.0));
+            (w.progress_since, w.best_left) = (t + b.yield_time, f64::INFINITY);
+            w.yields += 1;
+        }
+    }
+}
+
+/// While it waits, a robot remembers where its rays meet unknown obstacles
+/// (once a `cell`, within the sensing `envelope`), placed from the pose it sensed from.
+fn remember_unknown(r: &mut Robot, cell: f64, envelope: f64) {
+    for j in 0..r.scan.ranges.len() {
+        if r.scan.ranges[j] < envelope && r.scan.hit(j) == Hit::Unknown {
+            r.stall.remember(r.scan.hit_point(j), cell);
+        }
+    }
+}
+
+/// Why the progress watch replans.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Why {
+    /// No progress along the path for `progress_time`.
+    NoProgress,
+    /// Farther than `off_path_replan` from the path.
+    OffPath,
+}
+
+/// The progress watch (beyond the paper, `progress_time`): why robot `r`
+/// should replan now, at time `t`, if it should: the path length left to its goal has
+/// not fallen by [`STALL_DISTANCE`] for `progress_time`, whatever holds it
+/// (robots, moving things, walls known or not, its own turning or
+/// dithering), or it is farther than `off_path_replan` from its path with no
+/// progress for a third of `progress_time`, at most once every half `progress_time`.
+fn watch_progress(p: &Params, r: &mut Robot, t: f64) -> Option<Why> {
+    let path = r.path.as_ref()?;
+    let b = &p.beyond_paper;
+    let w = &mut r.stall;
+    let left = path.length() - r.reference.s_robot;
+    if left < w.best_left - STALL_DISTANCE {
+        (w.best_left, w.progress_since) = (left, t);
+    }
+    let stuck = t - w.progress_since >= b.progress_time;
+    // Far off the path and not getting closer to the goal for a third of the
+    // watch's time (a robot pushed aside in a crowd that still makes way does not replan).
+    let off = b.off_path_replan > 0.0
+        && r.ref_state.cross_track.abs() > b.off_path_replan
+        && t - w.progress_since >= b.progress_time / 3.0
+        && t - w.progress_replanned >= 0.5 * b.progress_time;
+    if !(stuck || off) {
+        return None;
+    }
+    (w.progress_since, w.progress_replanned, w.best_left) = (t, t, f64::INFINITY);
+    w.progress_replans += 1;
+    Some(if stuck { Why::NoProgress } else { Why::OffPath })
+}
+
+/// Replans robot `r`'s path from where it stands round what it has seen, on
+/// a copy of the inflated known map (`movers`: with the robots and moving
+/// things in its security zone; else only the unknown obstacles it has
+/// seen); true when a path was found (it then replaces the robot's path).
+fn replan(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut Robot, movers: bool) -> bool {
+    let zone = p.sensing.security_zone;
+    let inflation = p.inflation_radius();
+    let fp = p.robot.footprint_radius;
+    let envelope = p.sensing.sensing_envelope;
+    let pos = r.pose.position;
+    let w = &r.stall;
+    // The known map, inflated, with what the robot has seen stamped
+    // in: a robot as its whole disc (the fleet's footprint is known)
+    // grown by the inflation; unknown obstacles as the remembered
+    // points and the surfaces between adjacent rays, grown by it;
+    // anything else as the hit point grown by it.
+    let map = match &mut rp.map {
+        Some(m) => {
+            m.copy_from(&maps.inflated);
+            m
+        }
+        slot => slot.insert(maps.inflated.clone()),
+    };
+    let res = map.resolution();
+    // The robot's own place is free whatever the inflation says
+    // there (it may have been pushed into the band): clear the
+    // cells round it that are free on the known map, so that the
+    // plan can start.
+    let known = &maps.known;
+    let (lo, hi) = (map.cell_of(pos - DVec2::splat(inflation)), map.cell_of(pos + DVec2::splat(inflation)));
+    for gy in lo.1..=hi.1 {
+        for gx in lo.0..=hi.0 {
+            if map.contains_cell(gx, gy) && !known.blocked(gx, gy) && map.cell_center(gx, gy).distance(pos) <= inflation
+            {
+                map.set(gx, gy, false);
+            }
+        }
+    }
+    let clip = |c: DVec2, r: f64| r.min(c.distance(pos) - res);
+    for &q in &w.seen {
+        stamp_disc(map, q, clip(q, inflation));
+    }
+    let mut previous: Option<DVec2> = None;
+    let origin = r.scan.pose;
+    for (j, (&a, &d)) in r.scan.angles.iter().zip(&r.scan.ranges).enumerate() {
+        let hit = r.scan.hit(j);
+        let q = r.scan.hit_point(j);
+        if hit == Hit::Unknown && d < envelope {
+            if let Some(q0) = previous.filter(|q0| q0.distance(q) < SAME_SURFACE) {
+                let n = libm::ceil(q0.distance(q) / res) as i64;
+                for k in 1..n {
+                    let c = q0 + (q - q0) * (k as f64 / n as f64);
+                    stamp_disc(map, c, clip(c, inflation));
+                }
+            }
+            previous = Some(q);
+        } else {
+            previous = None;
+        }
+        if !(d < zone && hit.is_unforeseen()) || (!movers && hit != Hit::Unknown) {
+            continue;
+        }
+        let dir = DVec2::from_angle(origin.theta + a);
+        let (centre, radius) = match hit {
+            Hit::Robot => (origin.position + dir * (d + fp), fp + inflation),
+            _ => (q, inflation),
+        };
+        // Never over the robot itself: the plan starts where it stands.
+        stamp_disc(map, centre, clip(centre, radius));
+        if hit == Hit::Robot {
+            // Pass other robots on the right (the roundabout rule of
+            // Pallottino et al., IEEE T-RO 23(6), 2007): the gap on
+            // the blocker's far side from our right is closed.
+            let left = centre + dir.perp() * (2.0 * fp + inflation);
+            stamp_disc(map, left, clip(left, radius));
+        }
+    }
+    if p.planner == PlannerKind::Jps {
+        rp.bits.refill(map);
+    }
+    match plan_path(&mut rp.planner, p.planner, (map, &rp.bits), pos, r.goal) {
+        Ok(path) => {
+            r.path = Some(path);
+            r.reference = crate::sim::path::Reference::new();
+            // The cross-track error now counts from the new path: an
+            // excursion under way ends here, unmeasured.
+            r.metrics.path_replaced();
+            true
+        }
+        Err(_) => false,
     }
 }
 

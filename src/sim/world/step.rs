@@ -8,7 +8,7 @@
 
 use super::World;
 use crate::sim::controller::{command, Sensed};
-use crate::sim::kinematics::{integrate, DriveCommand, Pose};
+use crate::sim::kinematics::{heading_error, integrate, DriveCommand, Pose};
 use crate::sim::lidar::{cast, range_limits, Disc, DiscSet, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
@@ -23,9 +23,11 @@ pub(super) struct Scratch {
     /// Every robot's pose after this step's move.
     next: Vec<Pose>,
     /// The robots' bodies after the move, then the dynamic obstacles, for the clearance.
-    bodies: DiscSet,
+    pub(super) bodies: DiscSet,
     /// The map copy and planner of stall replans.
     pub(super) replanner: super::stall::Replanner,
+    /// The robots that give way this step (`yield_time`), by index.
+    pub(super) yielders: Vec<usize>,
 }
 
 impl World {
@@ -89,16 +91,20 @@ impl World {
     /// controller ([`command`]: the impedance law, Eq. (1)-(5), the security
     /// constraint, Eq. (6), and the tracking law, §5.3). A robot at its goal stops.
     fn control(&mut self, dt: f64) {
-        let World { params: p, robots, scratch, .. } = self;
-        for (r, &active) in robots.iter_mut().zip(&scratch.active) {
+        let World { params: p, maps, robots, scratch, time, .. } = self;
+        for (i, (r, &active)) in robots.iter_mut().zip(&scratch.active).enumerate() {
             if r.reached {
                 r.cmd = DriveCommand::default();
                 r.control.v_c = DVec2::ZERO;
             }
             let (true, Some(path)) = (active, r.path.as_ref()) else { continue };
             let t = &p.tracking;
-            r.ref_state =
-                r.reference.advance(path, r.pose.position, (t.nominal_speed, t.lookahead, t.goal_deceleration), dt);
+            r.ref_state = if r.stall.yield_until > *time {
+                // Beyond the paper (`yield_time`): x_d held back, the robot gives way.
+                r.reference.hold(path, r.pose.position, r.stall.yield_at)
+            } else {
+                r.reference.advance(path, r.pose.position, (t.nominal_speed, t.lookahead, t.goal_deceleration), dt)
+            };
             let sensed = Sensed {
                 kind: r.controller,
                 pose: r.pose,
@@ -106,6 +112,12 @@ impl World {
                 reference: (r.ref_state.position, r.ref_state.velocity),
                 scan: &r.scan,
                 last_w: r.cmd.w,
+                last_v: r.cmd.v,
+                // Only asked when v_c points (nearly) behind: the reversing may follow.
+                rear_clear: p.beyond_paper.reverse_angle > 0.0
+                    && r.control.v_c != DVec2::ZERO
+                    && heading_error(r.control.v_c, r.pose.theta).abs() > std::f64::consts::FRAC_PI_2 - 0.3
+                    && rear_clear(p, maps, &scratch.sensed, i, r),
             };
             let c = command(p, &sensed, &mut r.control, dt);
             (r.cmd, r.held, r.forces) = (c.drive, c.held, c.forces);
@@ -194,3 +206,45 @@ impl World {
         }
     }
 }
+
+/// True when nothing robot `i` knows of lies close behind it (the
+/// reversing of `reverse_angle`, beyond the paper): its disc moved back by
+/// L_block less the footprint keeps 2 cm from every known wall cell, no ray
+/// of its own scan in the rear sector reads L_block or less (a 360-ray scan
+/// sees there), and, with `share_state` on, no other robot's disc (their
+/// broadcast poses, from `discs`) comes within L_block of its centre moved
+/// back so.
+fn rear_clear(
+    p: &crate::sim::params::Params,
+    maps: &super::maps::StaticMaps,
+    discs: &DiscSet,
+    i: usize,
+    r: &super::Robot,
+) -> bool {
+    let (fp, reach) = (p.robot.footprint_radius, p.conventional.block_distance);
+    let half = p.conventional.block_half_angle;
+    let rear = |a: f64| a.abs() >= std::f64::consts::PI - half - 1e-12;
+    if r.scan.angles.iter().zip(&r.scan.ranges).any(|(&a, &d)| rear(a) && d <= reach) {
+        return false;
+    }
+    let behind = r.pose.position - DVec2::from_angle(r.pose.theta) * (reach - fp);
+    if maps.known_clearance(behind, fp) < REVERSE_MARGIN {
+        return false;
+    }
+    if p.beyond_paper.share_state > 0.0 {
+        let near = discs.least(behind, f64::INFINITY, 0.0, |j| {
+            if j == i {
+                return f64::INFINITY;
+            }
+            let d = &discs.discs[j];
+            (d.center.distance(behind) - d.radius).max(0.0)
+        });
+        if near < reach {
+            return false;
+        }
+    }
+    true
+}
+
+/// The least gap a reversing robot keeps from the known walls behind it, m.
+const REVERSE_MARGIN: f64 = 0.02;
