@@ -181,7 +181,8 @@ impl World {
     /// priorities: the one without progress for longer goes first, the
     /// lower index on a tie (the waiting-time priorities of PIBT, Okumura et
     /// al., Artificial Intelligence 2022). The other gives way: its reference
-    /// point is held `yield_distance` back along its path for `yield_time`,
+    /// point is held `yield_distance` back along its path for as long as it
+    /// takes to drive there at the reference speed, and `yield_time` more,
     /// so that it backs out of a door or a gap; a robot that gives way into
     /// another one that has made no progress makes that one give way in turn
     /// once its own time comes (the backing out cascades).
@@ -221,8 +222,10 @@ impl World {
         for &i in &scratch.yielders {
             let r = &mut robots[i];
             let w = &mut r.stall;
-            (w.yield_until, w.yield_at) = (t + b.yield_time, (r.reference.s_robot - b.yield_distance).max(0.0));
-            (w.progress_since, w.best_left) = (t + b.yield_time, f64::INFINITY);
+            // Long enough to drive back there at the reference speed, then to wait `yield_time`.
+            let hold = b.yield_time + b.yield_distance / p.tracking.nominal_speed.max(1e-3);
+            (w.yield_until, w.yield_at) = (t + hold, (r.reference.s_robot - b.yield_distance).max(0.0));
+            (w.progress_since, w.best_left) = (t + hold, f64::INFINITY);
             w.yields += 1;
         }
     }

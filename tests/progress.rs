@@ -1,0 +1,82 @@
+//! The layer beyond the paper that keeps robots getting on (issue 15), one
+//! mechanism at a time, on scenes built here: the goal fade of still robots
+//! (crowded goals) and the right of way (a one-robot-wide passage), each on
+//! and off. (The progress watch: tests/arrive.rs; the paper's controller
+//! with everything off: tests/paper.rs.)
+mod common;
+
+use avi_playground::formats::scenario::Scenario;
+use avi_playground::sim::world::World;
+
+/// A `w_m` x `h_m` m room (0.05 m cells) with the cells `blocked` says, and `robots` as JSON.
+fn scene(w_m: f64, h_m: f64, blocked: impl Fn(f64, f64) -> bool, robots: &str, extra: &str) -> Scenario {
+    let (w, h) = ((w_m / 0.05) as usize, (h_m / 0.05) as usize);
+    let rows: Vec<String> = (0..h)
+        .map(|gy| {
+            (0..w)
+                .map(|gx| {
+                    let (x, y) = ((gx as f64 + 0.5) * 0.05, ((h - 1 - gy) as f64 + 0.5) * 0.05);
+                    let edge = gx == 0 || gy == 0 || gx == w - 1 || gy == h - 1;
+                    if edge || blocked(x, y) {
+                        '#'
+                    } else {
+                        '.'
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+    common::inline(&rows, robots, extra)
+}
+
+fn arrived(w: &World) -> usize {
+    w.reports().iter().filter(|r| r.reached_goal).count()
+}
+
+fn collisions(w: &World) -> u32 {
+    w.reports().iter().map(|r| r.collisions).sum()
+}
+
+/// Three robots park first at goals 0.5 m round the fourth's goal, which comes last.
+fn crowded_goals(controller: &str, fade: f64) -> Scenario {
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64| {
+        format!(r#"{{"start":[{sx},{sy},0.0],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
+    };
+    let robots = [r(1.0, 1.0, 4.0, 1.5), r(1.0, 3.0, 4.0, 2.5), r(1.0, 2.0, 4.5, 2.0), r(0.6, 2.0, 4.0, 2.0)].join(",");
+    let extra =
+        format!(r#","params":{{"goal_fade_still_robots":{fade}}},"sim":{{"dt":0.02,"duration_s":200,"seed":1}}"#);
+    scene(6.0, 4.0, |_, _| false, &format!("[{robots}]"), &extra)
+}
+
+#[test]
+fn a_goal_half_a_metre_from_parked_neighbours_is_reached_with_the_still_robots_fade() {
+    for c in ["adaptive", "conventional"] {
+        let w = common::run(&crowded_goals(c, 0.02));
+        assert_eq!(arrived(&w), 4, "{c}: {:?}", w.reports());
+        assert_eq!(collisions(&w), 0, "{c}");
+        // Off: the parked neighbours push the last robots out of the goal tolerance.
+        let w = common::run(&crowded_goals(c, 0.0));
+        assert!(arrived(&w) < 4, "{c}: without the fade the crowded goal is not reached: {:?}", w.reports());
+    }
+}
+
+/// Two robots meet head-on in a 2 m passage 0.6 m wide (one robot wide for the planner).
+fn narrow_passage(controller: &str, yield_time: f64) -> Scenario {
+    let robots = format!(
+        r#"[{{"start":[0.8,1.5,0.0],"goal":[5.2,1.5],"controller":"{controller}"}},{{"start":[5.2,1.5,3.14159],"goal":[0.8,1.5],"controller":"{controller}"}}]"#
+    );
+    let extra = format!(r#","params":{{"yield_time":{yield_time}}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#);
+    scene(6.0, 3.0, |x, y| x > 2.0 && x < 4.0 && (y - 1.5).abs() > 0.3, &robots, &extra)
+}
+
+#[test]
+fn in_a_one_robot_passage_one_robot_backs_out_and_both_pass() {
+    let w = common::run(&narrow_passage("conventional", 5.0));
+    assert_eq!(arrived(&w), 2, "{:?}", w.reports());
+    assert_eq!(collisions(&w), 0);
+    assert!(w.robots.iter().map(|r| r.stall.yields).sum::<u32>() >= 1, "one of them gave way");
+    // Off: nose to nose in the passage until the time limit.
+    let w = common::run(&narrow_passage("conventional", 0.0));
+    assert_eq!(arrived(&w), 0, "{:?}", w.reports());
+}
