@@ -8,7 +8,7 @@ mod step;
 
 pub use maps::{plan_path, Planner};
 pub use spec::{RobotSpec, WorldSpec};
-pub use stall::{StallWatch, STALL_DISTANCE};
+pub use stall::{LayerState, StallWatch, STALL_DISTANCE};
 
 use crate::sim::astar::PlanError;
 use crate::sim::controller::{ControlState, ControllerKind, ForceInputs};

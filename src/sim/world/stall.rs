@@ -52,6 +52,8 @@ pub struct StallWatch {
     pub yield_at: f64,
     /// Times it gave way.
     pub yields: u32,
+    /// When it last replanned (either watch), s.
+    pub replanned_at: f64,
     /// Where the next remembered point goes once the ring is full.
     next: usize,
 }
@@ -75,6 +77,7 @@ impl StallWatch {
             yield_until: f64::NEG_INFINITY,
             yield_at: 0.0,
             yields: 0,
+            replanned_at: f64::NEG_INFINITY,
             next: 0,
         }
     }
@@ -88,6 +91,57 @@ impl StallWatch {
         } else {
             self.seen[self.next] = p;
             self.next = (self.next + 1) % REMEMBERED_POINTS;
+        }
+    }
+}
+
+/// What the layer beyond the paper is doing with a robot now (for the page's
+/// markers and legend; it changes nothing).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LayerState {
+    /// Nothing: the robot follows its path, or is at its goal.
+    Following,
+    /// No progress for half the progress watch's time, or stalled: it waits.
+    Waiting,
+    /// It replanned within the last two seconds.
+    Replanning,
+    /// It gives way (the right of way): its reference point is held back.
+    Yielding,
+    /// It drives backwards (`reverse_angle`).
+    Reversing,
+}
+
+impl LayerState {
+    /// The name the page shows.
+    pub fn name(self) -> &'static str {
+        match self {
+            LayerState::Following => "following",
+            LayerState::Waiting => "waiting",
+            LayerState::Replanning => "replanning",
+            LayerState::Yielding => "yielding",
+            LayerState::Reversing => "reversing",
+        }
+    }
+}
+
+impl Robot {
+    /// What the layer beyond the paper is doing with this robot at time `t`.
+    pub fn layer_state(&self, p: &Params, t: f64) -> LayerState {
+        let w = &self.stall;
+        if self.reached || self.path.is_none() {
+            LayerState::Following
+        } else if w.yield_until > t {
+            LayerState::Yielding
+        } else if self.cmd.v < 0.0 {
+            LayerState::Reversing
+        } else if t - w.replanned_at < 2.0 {
+            LayerState::Replanning
+        } else if w.stalled
+            || (p.beyond_paper.progress_time > 0.0 && t - w.progress_since >= 0.5 * p.beyond_paper.progress_time)
+        {
+            LayerState::Waiting
+        } else {
+            LayerState::Following
         }
     }
 }
@@ -137,7 +191,7 @@ impl World {
                     remember_unknown(r, maps.inflated.resolution(), envelope);
                 }
                 if let Some(why) = watch_progress(p, r, t) {
-                    replan(p, maps, &mut scratch.replanner, r, why == Why::NoProgress);
+                    replan(p, maps, &mut scratch.replanner, r, why == Why::NoProgress, t);
                 }
             }
             if stall_time <= 0.0 {
@@ -167,7 +221,7 @@ impl World {
                 continue;
             }
             w.stalls += 1;
-            if replan(p, maps, &mut scratch.replanner, r, true) {
+            if replan(p, maps, &mut scratch.replanner, r, true, t) {
                 r.stall.replans += 1;
             }
         }
@@ -282,8 +336,8 @@ fn watch_progress(p: &Params, r: &mut Robot, t: f64) -> Option<Why> {
 /// Replans robot `r`'s path from where it stands round what it has seen, on
 /// a copy of the inflated known map (`movers`: with the robots and moving
 /// things in its security zone; else only the unknown obstacles it has
-/// seen); true when a path was found (it then replaces the robot's path).
-fn replan(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut Robot, movers: bool) -> bool {
+/// seen); true when a path was found (it then replaces the robot's path, at time `t`).
+fn replan(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut Robot, movers: bool, t: f64) -> bool {
     let zone = p.sensing.security_zone;
     let inflation = p.inflation_radius();
     let fp = p.robot.footprint_radius;
@@ -362,6 +416,7 @@ fn replan(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut Robot, move
     match plan_path(&mut rp.planner, p.planner, (map, &rp.bits), pos, r.goal) {
         Ok(path) => {
             r.path = Some(path);
+            r.stall.replanned_at = t;
             r.reference = crate::sim::path::Reference::new();
             // The cross-track error now counts from the new path: an
             // excursion under way ends here, unmeasured.
