@@ -59,6 +59,32 @@ impl TelemetryRow {
     }
 }
 
+/// Below this linear speed a turning robot turns in place, m/s (issue 15: 1 cm/s).
+pub const TURN_IN_PLACE_SPEED: f64 = 0.01;
+/// Above this angular speed a robot below [`TURN_IN_PLACE_SPEED`] turns in place, rad/s.
+pub const TURN_IN_PLACE_RATE: f64 = 0.5;
+/// How far the robot's projection onto its path must pass its best mark so
+/// far to count as progress, m (see [`MetricsAcc::no_progress_max`]).
+pub const PROGRESS_STEP: f64 = 0.1;
+/// The arrival deadline's speed: the reference point's nominal 0.15 m/s (issue 15's target).
+pub const DEADLINE_SPEED: f64 = 0.15;
+/// The arrival deadline's factor on the first plan's length at [`DEADLINE_SPEED`].
+pub const DEADLINE_FACTOR: f64 = 3.0;
+/// The arrival deadline's slack, s.
+pub const DEADLINE_SLACK_S: f64 = 60.0;
+/// A robot not at its goal that has made no progress along its path for
+/// longer than this is stuck (the page marks it), s.
+pub const STUCK_NO_PROGRESS_S: f64 = 20.0;
+/// A robot not at its goal that has turned in place for longer than this at
+/// a stretch is stuck, s (issue 15's target: no robot turns in place for more than 10 s).
+pub const STUCK_TURNING_S: f64 = 10.0;
+
+/// The arrival deadline of a robot whose first plan is `first_plan` m long:
+/// [`DEADLINE_FACTOR`] times its time at [`DEADLINE_SPEED`], plus [`DEADLINE_SLACK_S`], s.
+pub fn arrival_deadline(first_plan: f64) -> f64 {
+    DEADLINE_FACTOR * first_plan / DEADLINE_SPEED + DEADLINE_SLACK_S
+}
+
 /// Running accumulators of §7 for one robot.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MetricsAcc {
@@ -91,6 +117,25 @@ pub struct MetricsAcc {
     last_w: f64,
     abs_turn: f64,
     net_turn: f64,
+    /// The stretch of turning in place under way, s (0 when not turning in place).
+    pub turning_in_place: f64,
+    /// Longest stretch of turning in place (|v| under [`TURN_IN_PLACE_SPEED`],
+    /// |w| over [`TURN_IN_PLACE_RATE`]), s.
+    pub turn_in_place_max: f64,
+    /// The best mark of the robot's projection onto its current path, m
+    /// (None until the first step on a path, and again after a replan).
+    progress_mark: Option<f64>,
+    /// When the robot last made progress (or started), s.
+    pub progress_since: f64,
+    /// Longest stretch without progress along the path, s: the time from
+    /// one progress (or the start) to the next, or to the goal, or to now.
+    /// Progress is the robot's projection onto its current path (the arc
+    /// length of `Reference::s_robot`) passing its best mark by more than
+    /// [`PROGRESS_STEP`]; that projection then becomes the mark. A replan
+    /// starts a new mark on the new path (where the robot stands) but not a
+    /// new stretch: a new path is not progress. A robot that could not plan
+    /// never progresses.
+    pub no_progress_max: f64,
 }
 
 impl Default for MetricsAcc {
@@ -115,6 +160,11 @@ impl Default for MetricsAcc {
             last_w: 0.0,
             abs_turn: 0.0,
             net_turn: 0.0,
+            turning_in_place: 0.0,
+            turn_in_place_max: 0.0,
+            progress_mark: None,
+            progress_since: 0.0,
+            no_progress_max: 0.0,
         }
     }
 }
@@ -137,8 +187,13 @@ pub struct StepSample {
     /// True when something the planner did not know (an unknown obstacle, a
     /// dynamic one, a robot) is inside the security zone and so pushes the robot.
     pub pushed: bool,
+    /// Linear speed, m/s.
+    pub v: f64,
     /// Angular speed, rad/s.
     pub w: f64,
+    /// Arc length of the robot's projection onto its current path, m (the
+    /// one the reference point was placed from this step: `Reference::s_robot`).
+    pub progress: f64,
 }
 
 impl MetricsAcc {
@@ -148,12 +203,20 @@ impl MetricsAcc {
         self.cross_sq += s.cross_track * s.cross_track;
         self.samples += 1;
         self.cross_max = self.cross_max.max(s.cross_track);
-        self.min_clearance = self.min_clearance.min(s.clearance);
-        let colliding = s.clearance < 0.0;
-        if colliding && !self.in_collision {
-            self.collisions += 1;
+        self.clearance(s.clearance);
+        if s.v.abs() < TURN_IN_PLACE_SPEED && s.w.abs() > TURN_IN_PLACE_RATE {
+            self.turning_in_place += s.dt;
+            self.turn_in_place_max = self.turn_in_place_max.max(self.turning_in_place);
+        } else {
+            self.turning_in_place = 0.0;
         }
-        self.in_collision = colliding;
+        // The stretch runs to this step, which may end it.
+        self.no_progress_max = self.no_progress_max.max(s.t - self.progress_since);
+        match self.progress_mark {
+            Some(m) if s.progress <= m + PROGRESS_STEP => {}
+            Some(_) => (self.progress_mark, self.progress_since) = (Some(s.progress), s.t),
+            None => self.progress_mark = Some(s.progress),
+        }
         if s.nearest < security_zone {
             self.security_zone_time += s.dt;
         }
@@ -186,10 +249,41 @@ impl MetricsAcc {
         self.net_turn += s.w * s.dt;
     }
 
-    /// Ends an excursion under way without measuring it: the path it was
-    /// measured from has been replaced (a replan).
+    /// Counts a clearance, m: the least so far, and a collision when it
+    /// goes below zero (every robot at every step: [`MetricsAcc::add`] counts
+    /// it for a robot that acts, the world calls this for the others).
+    pub fn clearance(&mut self, clearance: f64) {
+        self.min_clearance = self.min_clearance.min(clearance);
+        let colliding = clearance < 0.0;
+        if colliding && !self.in_collision {
+            self.collisions += 1;
+        }
+        self.in_collision = colliding;
+    }
+
+    /// A step at time `t` of a robot that could not plan: it makes no progress.
+    pub fn unplanned(&mut self, t: f64) {
+        self.no_progress_max = self.no_progress_max.max(t - self.progress_since);
+    }
+
+    /// Ends an excursion under way without measuring it, and starts a new
+    /// progress mark: the path they were measured on has been replaced (a replan).
     pub fn path_replaced(&mut self) {
         self.in_excursion = false;
+        self.progress_mark = None;
+    }
+
+    /// The stretch without progress under way at time `t`, s (for a robot not at its goal).
+    pub fn no_progress_now(&self, t: f64) -> f64 {
+        t - self.progress_since
+    }
+
+    /// True when a robot not at its goal is stuck at time `t`: no progress
+    /// for longer than [`STUCK_NO_PROGRESS_S`], or turning in place for
+    /// longer than [`STUCK_TURNING_S`], whatever holds it.
+    pub fn stuck(&self, t: f64) -> bool {
+        self.time_to_goal.is_none()
+            && (self.no_progress_now(t) > STUCK_NO_PROGRESS_S || self.turning_in_place > STUCK_TURNING_S)
     }
 
     /// True when an excursion was still under way at the end of the run (or at the goal).
@@ -254,6 +348,20 @@ pub struct RobotReport {
     pub omega_dot_rms: f64,
     /// Excess turning, rad.
     pub excess_turning_rad: f64,
+    /// Longest stretch of turning in place (|v| under 1 cm/s, |w| over 0.5 rad/s), s.
+    pub turn_in_place_max_s: f64,
+    /// Longest stretch without progress along its path, s (see [`MetricsAcc::no_progress_max`]).
+    pub no_progress_max_s: f64,
+    /// Length of its first plan, m (None when it could not plan).
+    pub first_plan_length_m: Option<f64>,
+    /// Its arrival deadline, s: [`arrival_deadline`] of the first plan's length.
+    pub arrival_deadline_s: Option<f64>,
+    /// It reached its goal by the deadline.
+    pub arrived_in_time: bool,
+    /// Stuck at the end of the run: not at its goal, with no progress for
+    /// more than [`STUCK_NO_PROGRESS_S`] or turning in place for more than
+    /// [`STUCK_TURNING_S`] (see [`MetricsAcc::stuck`]).
+    pub stuck: bool,
     /// Pose [x, y, theta] at the end of the run (compares runs bit for bit).
     pub final_pose: [f64; 3],
 }
@@ -264,7 +372,18 @@ mod tests {
 
     fn sample(t: f64, w: f64, cross: f64, nearest: f64) -> StepSample {
         let pushed = nearest < 1.0;
-        StepSample { t, dt: 0.1, moved: 0.01, cross_track: cross, clearance: 1.0, nearest, w, pushed }
+        StepSample {
+            t,
+            dt: 0.1,
+            moved: 0.01,
+            cross_track: cross,
+            clearance: 1.0,
+            nearest,
+            v: 0.1,
+            w,
+            pushed,
+            progress: t,
+        }
     }
 
     fn add(m: &mut MetricsAcc, s: StepSample) {
@@ -316,6 +435,54 @@ mod tests {
         add(&mut m, sample(0.2, 0.0, 0.3, 1.5));
         assert_eq!(m.recovery_time, None);
         assert!(m.recovery_unfinished());
+    }
+
+    /// A sample at time `t` with speeds `v`, `w` and the projection at `progress`.
+    fn moving(t: f64, v: f64, w: f64, progress: f64) -> StepSample {
+        StepSample { v, w, progress, ..sample(t, w, 0.0, 5.0) }
+    }
+
+    #[test]
+    fn turning_in_place_is_the_longest_stretch_slow_and_turning() {
+        let mut m = MetricsAcc::default();
+        // 0.3 s turning in place, a step driving, 0.5 s turning in place, a slow turn.
+        let steps =
+            [(0.0, 1.0), (0.005, -2.8), (0.0, 0.6), (0.1, 1.0)].into_iter().chain([(0.0, 2.0); 5]).chain([(0.0, 0.4)]);
+        for (i, (v, w)) in steps.enumerate() {
+            add(&mut m, moving(0.1 * (i + 1) as f64, v, w, 0.0));
+        }
+        assert!((m.turn_in_place_max - 0.5).abs() < 1e-12, "{}", m.turn_in_place_max);
+        assert_eq!(m.turning_in_place, 0.0, "the slow turn ended the stretch");
+    }
+
+    #[test]
+    fn progress_is_passing_the_mark_by_a_tenth_of_a_metre() {
+        let mut m = MetricsAcc::default();
+        // Dithering by 8 cm about 1 m from the start to 10 s is no progress; then 0.15 m on is.
+        for i in 1..=100 {
+            add(&mut m, moving(0.1 * i as f64, 0.1, 0.0, if i % 2 == 0 { 1.08 } else { 1.0 }));
+        }
+        assert!((m.no_progress_max - 10.0).abs() < 1e-9, "{}", m.no_progress_max);
+        assert!(m.stuck(20.5) && !m.stuck(10.0));
+        add(&mut m, moving(10.1, 0.1, 0.0, 1.15));
+        assert_eq!(m.progress_since, 10.1);
+        assert!((m.no_progress_max - 10.1).abs() < 1e-9, "the stretch ran to the progress: {}", m.no_progress_max);
+        assert!(!m.stuck(25.0), "not stuck 14.9 s later");
+    }
+
+    #[test]
+    fn a_replan_starts_a_new_mark_not_a_new_stretch() {
+        let mut m = MetricsAcc::default();
+        add(&mut m, moving(0.1, 0.1, 0.0, 3.0));
+        add(&mut m, moving(5.0, 0.1, 0.0, 3.05));
+        m.path_replaced();
+        // On the new path the robot stands at 0: that is the new mark, not progress.
+        add(&mut m, moving(5.1, 0.1, 0.0, 0.0));
+        add(&mut m, moving(9.0, 0.1, 0.0, 0.1));
+        assert_eq!(m.progress_since, 0.0);
+        add(&mut m, moving(9.1, 0.1, 0.0, 0.11));
+        assert_eq!(m.progress_since, 9.1);
+        assert!((m.no_progress_max - 9.1).abs() < 1e-9);
     }
 
     #[test]

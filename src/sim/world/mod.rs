@@ -75,6 +75,13 @@ impl Robot {
     pub fn gains(&self) -> (f64, f64) {
         (self.control.adaptation.k, self.control.adaptation.d)
     }
+    /// True when the robot is stuck at time `t` (now, in a running world),
+    /// whatever holds it: not at its goal, and without progress along its
+    /// path for more than `metrics::STUCK_NO_PROGRESS_S` or turning in place
+    /// for more than `metrics::STUCK_TURNING_S` (see [`MetricsAcc::stuck`]).
+    pub fn stuck(&self, t: f64) -> bool {
+        !self.reached && self.metrics.stuck(t)
+    }
 }
 
 /// The simulated world.
@@ -318,6 +325,8 @@ impl World {
             .enumerate()
             .map(|(id, r)| {
                 let m = &r.metrics;
+                let first_plan = r.planned.as_ref().map(Path::length);
+                let deadline = first_plan.map(crate::sim::metrics::arrival_deadline);
                 RobotReport {
                     id,
                     controller: r.controller.name(),
@@ -335,6 +344,15 @@ impl World {
                     omega_sign_reversals: m.omega_sign_reversals,
                     omega_dot_rms: m.omega_dot_rms(),
                     excess_turning_rad: m.excess_turning(),
+                    turn_in_place_max_s: m.turn_in_place_max,
+                    no_progress_max_s: m.no_progress_max,
+                    first_plan_length_m: first_plan,
+                    arrival_deadline_s: deadline,
+                    arrived_in_time: match (m.time_to_goal, deadline) {
+                        (Some(t), Some(d)) => r.reached && t <= d,
+                        _ => false,
+                    },
+                    stuck: r.stuck(self.time),
                     final_pose: [r.pose.position.x, r.pose.position.y, r.pose.theta],
                 }
             })

@@ -126,8 +126,10 @@ impl World {
         }));
     }
 
-    /// Evaluation (§7) at the end of the step: each acting robot's clearance
-    /// to walls, obstacles and the other robots, its metrics, and whether it
+    /// Evaluation (§7) at the end of the step: every robot's clearance to
+    /// walls, obstacles and the other robots (those at their goal and those
+    /// that could not plan included, so that a disc driving through a parked
+    /// robot counts); each acting robot's other metrics, and whether it
     /// reached its goal; the robots take their new poses.
     pub(super) fn evaluate(&mut self, dt: f64) {
         let World { params: p, maps, robots, dynamic, scratch, time, .. } = self;
@@ -136,7 +138,7 @@ impl World {
         let obstacles = dynamic.iter().map(|d| Disc { center: d.position(t), radius: d.radius, velocity: DVec2::ZERO });
         scratch.bodies.rebuild(bodies.chain(obstacles));
         let discs = &scratch.bodies;
-        for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
+        for (i, r) in robots.iter_mut().enumerate() {
             let q = scratch.next[i];
             // The least of the wall clearance and the clearances to every
             // other robot and every dynamic obstacle; the index visits only
@@ -149,13 +151,23 @@ impl World {
                     _ => q.position.distance(c) - discs.discs[j].radius - fp,
                 }
             });
+            if !scratch.active[i] {
+                // Parked at its goal, or without a plan: it stays, and only
+                // its clearance counts (and, without a plan, its lack of progress).
+                r.metrics.clearance(clearance);
+                if r.path.is_none() {
+                    r.metrics.unplanned(t);
+                }
+                continue;
+            }
             let moved = q.position.distance(r.pose.position);
             r.pose = q;
             let nearest = r.nearest();
             let zone = p.sensing.security_zone;
             let pushed = r.scan.unforeseen_within(zone);
             let cross_track = r.ref_state.cross_track;
-            let sample = StepSample { t, dt, moved, cross_track, clearance, nearest, w: r.cmd.w, pushed };
+            let (v, w, progress) = (r.cmd.v, r.cmd.w, r.reference.s_robot);
+            let sample = StepSample { t, dt, moved, cross_track, clearance, nearest, v, w, pushed, progress };
             let e = &p.evaluation;
             r.metrics.add(&sample, zone, e);
             if q.position.distance(r.goal) < e.goal_tolerance {
