@@ -30,6 +30,12 @@ fn run_json_has_every_metric() {
         "omega_sign_reversals",
         "omega_dot_rms",
         "excess_turning_rad",
+        "turn_in_place_max_s",
+        "no_progress_max_s",
+        "first_plan_length_m",
+        "arrival_deadline_s",
+        "arrived_in_time",
+        "stuck",
     ] {
         assert!(robots[0].get(key).is_some(), "missing {key}");
     }

@@ -292,6 +292,44 @@ fn rows_read_back_exactly_from_csv_and_json_lines() {
 }
 
 #[test]
+fn a_row_carries_turning_in_place_no_progress_the_deadline_and_stuck_robots() {
+    // paper-multi with the goal-attracted controller: one robot arrives, the
+    // other three turn in place and get nowhere (measured: 133 s of turning in place).
+    let mut s = spec(&["paper-multi"]);
+    s.controllers = vec!["goal_attracted".into()];
+    let sw = build(&s);
+    let j = sw.jobs()[0];
+    let row = sw.run(&j, &sw.draw(j.scene, j.variant));
+    let w = common::run(&common::preset("paper-multi").with_controller(ControllerKind::GoalAttracted));
+    let rs = w.reports();
+    let max = |f: &dyn Fn(&avi_playground::sim::metrics::RobotReport) -> f64| rs.iter().map(f).fold(0.0, f64::max);
+    assert_eq!(row.metric("arrived_in_time"), Some(rs.iter().filter(|r| r.arrived_in_time).count() as f64));
+    assert_eq!(row.metric("stuck"), Some(rs.iter().filter(|r| r.stuck).count() as f64));
+    assert_eq!(row.metric("turn_in_place_max_s"), Some(max(&|r| r.turn_in_place_max_s)));
+    assert_eq!(row.metric("no_progress_max_s"), Some(max(&|r| r.no_progress_max_s)));
+    let plans: Vec<f64> = rs.iter().filter_map(|r| r.first_plan_length_m).collect();
+    assert_eq!(row.metric("first_plan_length_m"), Some(plans.iter().sum::<f64>() / plans.len() as f64));
+    assert_eq!(
+        (row.metric("reached"), row.metric("arrived_in_time"), row.metric("stuck")),
+        (Some(1.0), Some(1.0), Some(3.0))
+    );
+    assert!(row.metric("turn_in_place_max_s").unwrap() > 100.0, "{row:?}");
+    // The description names the thresholds the core applies.
+    let (_, about) = METRICS[metric_index("stuck").unwrap()];
+    use avi_playground::sim::metrics::{STUCK_NO_PROGRESS_S, STUCK_TURNING_S};
+    assert!(
+        about.contains(&format!("over {STUCK_NO_PROGRESS_S} s"))
+            && about.contains(&format!("over {STUCK_TURNING_S} s")),
+        "{about}"
+    );
+    // The summary's table shows them.
+    let table = summarize(&[row]).unwrap().table();
+    for m in ["arrived_in_time", "stuck", "turn_in_place_max_s", "no_progress_max_s"] {
+        assert!(table.contains(m), "{m}: {table}");
+    }
+}
+
+#[test]
 fn bad_specs_name_what_is_wrong() {
     let with = |f: &dyn Fn(&mut SweepSpec)| {
         let mut s = spec(&["paper-sim1"]);

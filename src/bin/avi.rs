@@ -199,7 +199,7 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 fn print_table(name: &str, t: f64, reports: &[RobotReport]) {
     println!("scenario {name}: {t:.2} s simulated");
     println!(
-        "{:>3} {:<14} {:>7} {:>7} {:>7} {:>8} {:>8} {:>8} {:>4} {:>7} {:>7} {:>5} {:>8} {:>7}",
+        "{:>3} {:<14} {:>7} {:>7} {:>7} {:>8} {:>8} {:>8} {:>4} {:>7} {:>7} {:>5} {:>8} {:>7} {:>7} {:>8} {:>7} {:>8} {:>7} {:>5}",
         "id",
         "controller",
         "reached",
@@ -213,11 +213,17 @@ fn print_table(name: &str, t: f64, reports: &[RobotReport]) {
         "recov_s",
         "w_rev",
         "wdot_rms",
-        "excess"
+        "excess",
+        "spin_s",
+        "noprog_s",
+        "plan_m",
+        "due_s",
+        "in_time",
+        "stuck"
     );
     for r in reports {
         println!(
-            "{:>3} {:<14} {:>7} {:>7} {:>7.2} {:>8.3} {:>8.3} {:>8.3} {:>4} {:>7.2} {:>7} {:>5} {:>8.3} {:>7.3}",
+            "{:>3} {:<14} {:>7} {:>7} {:>7.2} {:>8.3} {:>8.3} {:>8.3} {:>4} {:>7.2} {:>7} {:>5} {:>8.3} {:>7.3} {:>7.2} {:>8.2} {:>7} {:>8} {:>7} {:>5}",
             r.id,
             r.controller,
             if r.reached_goal { "yes" } else { "no" },
@@ -231,7 +237,13 @@ fn print_table(name: &str, t: f64, reports: &[RobotReport]) {
             opt(r.recovery_time_s, 2),
             r.omega_sign_reversals,
             r.omega_dot_rms,
-            r.excess_turning_rad
+            r.excess_turning_rad,
+            r.turn_in_place_max_s,
+            r.no_progress_max_s,
+            opt(r.first_plan_length_m, 2),
+            opt(r.arrival_deadline_s, 1),
+            if r.arrived_in_time { "yes" } else { "no" },
+            if r.stuck { "yes" } else { "no" }
         );
     }
 }

@@ -43,7 +43,9 @@ impl Status {
 pub const METRICS: &[(&str, &str)] = &[
     ("robots", "robots in the scene"),
     ("reached", "robots at their goal (count)"),
-    ("collisions", "collisions (sum over robots)"),
+    ("arrived_in_time", "robots at their goal within 3 x first plan / 0.15 m/s + 60 s (count)"),
+    ("stuck", "robots stuck at the end: no progress for over 20 s or turning in place for over 10 s (count)"),
+    ("collisions", "collisions (sum over robots, parked and unplanned robots included)"),
     ("time_s", "last arrival, s (only when every robot arrived)"),
     ("sim_time_s", "simulated time, s"),
     ("path_length_m", "distance travelled, m"),
@@ -56,6 +58,9 @@ pub const METRICS: &[(&str, &str)] = &[
     ("omega_sign_reversals", "angular speed sign reversals"),
     ("omega_dot_rms", "RMS angular acceleration, rad/s^2"),
     ("excess_turning_rad", "excess turning, rad"),
+    ("turn_in_place_max_s", "longest stretch of turning in place, s (max over robots)"),
+    ("no_progress_max_s", "longest stretch without progress along the path, s (max over robots)"),
+    ("first_plan_length_m", "length of the first plan, m"),
 ];
 
 /// The position of a metric in [`METRICS`] (and in [`Row::metrics`]).
@@ -101,6 +106,12 @@ fn mean(rs: &[RobotReport], f: impl Fn(&RobotReport) -> f64) -> f64 {
     rs.iter().map(f).sum::<f64>() / rs.len() as f64
 }
 
+/// The mean first plan length over the robots that planned (None if none did).
+fn planned_mean(rs: &[RobotReport]) -> Option<f64> {
+    let ls: Vec<f64> = rs.iter().filter_map(|r| r.first_plan_length_m).collect();
+    (!ls.is_empty()).then(|| ls.iter().sum::<f64>() / ls.len() as f64)
+}
+
 /// A run's metrics from its robots' reports and the simulated time `t` (in [`METRICS`] order).
 pub fn metrics_of(rs: &[RobotReport], t: f64) -> Vec<Option<f64>> {
     let all_reached = rs.iter().all(|r| r.reached_goal);
@@ -110,6 +121,8 @@ pub fn metrics_of(rs: &[RobotReport], t: f64) -> Vec<Option<f64>> {
     vec![
         Some(rs.len() as f64),
         Some(rs.iter().filter(|r| r.reached_goal).count() as f64),
+        Some(rs.iter().filter(|r| r.arrived_in_time).count() as f64),
+        Some(rs.iter().filter(|r| r.stuck).count() as f64),
         Some(rs.iter().map(|r| f64::from(r.collisions)).sum()),
         if all_reached && !rs.is_empty() { Some(last) } else { None },
         Some(t),
@@ -123,6 +136,9 @@ pub fn metrics_of(rs: &[RobotReport], t: f64) -> Vec<Option<f64>> {
         Some(mean(rs, |r| f64::from(r.omega_sign_reversals))),
         Some(mean(rs, |r| r.omega_dot_rms)),
         Some(mean(rs, |r| r.excess_turning_rad)),
+        Some(rs.iter().map(|r| r.turn_in_place_max_s).fold(f64::NEG_INFINITY, f64::max)),
+        Some(rs.iter().map(|r| r.no_progress_max_s).fold(f64::NEG_INFINITY, f64::max)),
+        planned_mean(rs),
     ]
     // A value that is not a finite number (the least clearance of robots that
     // never moved, say) is missing: JSON has no infinity, and so CSV, JSON

@@ -239,6 +239,8 @@ fn pair(block: &GroupKey, a: &str, b: &str, by_group: &BTreeMap<(GroupKey, Strin
 /// The metrics the table shows (the JSON has them all).
 pub const TABLE_METRICS: &[&str] = &[
     "reached",
+    "arrived_in_time",
+    "stuck",
     "collisions",
     "time_s",
     "cross_track_rms_m",
@@ -247,6 +249,8 @@ pub const TABLE_METRICS: &[&str] = &[
     "omega_sign_reversals",
     "omega_dot_rms",
     "excess_turning_rad",
+    "turn_in_place_max_s",
+    "no_progress_max_s",
 ];
 
 fn cell(e: &Estimate) -> String {
