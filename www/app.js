@@ -469,6 +469,9 @@ async function boot() {
     return;
   }
   S.info = S.pg.scene_info();
+  // The stuck square's legend line, with the thresholds the core applies.
+  const [noProgress, turning] = S.pg.stuck_thresholds();
+  $('legend-stuck').lastChild.textContent = `stuck: no progress ${noProgress} s or spinning ${turning} s`;
   panels = createPanels(S, avi, inputApi);
   compareUi = createCompare(S, inputApi);
   timeline = createTimeline(S, { pause: () => setPlaying(false), shown: readoutsDue, guard });

@@ -344,8 +344,9 @@ export function createPanels(S, avi, api) {
   function showStalls(el, r) {
     const off = S.pg.param('stall_time') === 0;
     el.textContent = `${plural(r.stalls, 'stall')}, ${plural(r.replans, 'replan')}`
-      + (off ? ' (replans off: stall time 0)' : r.stalled ? ' · stalled now: replanning' : '');
-    el.classList.toggle('stalled', !!r.stalled && !off);
+      + (off ? ' (replans off: stall time 0)' : r.stalled ? ' · stalled now: replanning' : '')
+      + (r.stuck ? ' · stuck' : '');
+    el.classList.toggle('stalled', (!!r.stalled && !off) || !!r.stuck);
     el.title = 'Stalls: times it stood still with something unforeseen in its security zone for the stall time. '
       + 'Replans: those that found a new path round what it saw.';
   }
@@ -363,13 +364,22 @@ export function createPanels(S, avi, api) {
     if (api.compareMetrics()) return; // compare mode: both runs side by side
     $('metrics').className = '';
     const reps = S.pg.reports();
-    const head = ['#', 'ctrl', 'goal', 't goal (s)', 'path (m)', 'e rms', 'e max', 'min clr', 'coll', 'in S (s)', 'recov (s)', 'ω rev', 'K', 'D'];
+    const head = ['#', 'ctrl', 'goal', 't goal (s)', 'path (m)', 'e rms', 'e max', 'min clr', 'coll', 'in S (s)', 'recov (s)', 'ω rev',
+      'spin (s)', 'no prog (s)', 'in time', 'K', 'D'];
+    const [noProgress, turning] = S.pg.stuck_thresholds();
+    const stuckWhy = `stuck: no progress along its path for over ${noProgress} s, or turning in place for over ${turning} s`;
     const rows = reps.slice(0, LIMIT).map((r) => {
+      const goal = r.reached_goal ? ['yes', '✓', ''] : r.stuck ? ['no', 'stuck', stuckWhy] : ['', '…', ''];
+      const due = r.arrival_deadline_s === null ? '' : `deadline ${fmt(r.arrival_deadline_s, 1)} s (3 × first plan ${fmt(r.first_plan_length_m, 2)} m at 0.15 m/s + 60 s)`;
+      const inTime = r.arrived_in_time ? ['yes', '✓'] : r.reached_goal ? ['no', 'late'] : ['', '…'];
       return `<tr><td><span class="swatch" data-robot="${r.id}"></span>${r.id}</td><td>${r.controller.replace('_attracted', '')}</td>`
-        + `<td class="${r.reached_goal ? 'yes' : ''}">${r.reached_goal ? '✓' : '…'}</td>`
+        + `<td class="${goal[0]}" title="${goal[2]}">${goal[1]}</td>`
         + `<td>${fmt(r.time_to_goal_s, 1)}</td><td>${fmt(r.path_length_m, 2)}</td><td>${fmt(r.cross_track_rms_m)}</td>`
         + `<td>${fmt(r.cross_track_max_m)}</td><td>${fmt(r.min_clearance_m)}</td><td class="${r.collisions ? 'no' : ''}">${r.collisions}</td>`
         + `<td>${fmt(r.security_zone_time_s, 1)}</td><td>${fmt(r.recovery_time_s, 1)}</td><td>${r.omega_sign_reversals}</td>`
+        + `<td class="${r.turn_in_place_max_s > turning ? 'no' : ''}" title="longest stretch of turning in place (|v| under 1 cm/s, |ω| over 0.5 rad/s)">${fmt(r.turn_in_place_max_s, 1)}</td>`
+        + `<td class="${r.stuck ? 'no' : ''}" title="longest stretch without progress along its path (0.1 m)">${fmt(r.no_progress_max_s, 1)}</td>`
+        + `<td class="${inTime[0]}" title="${due}">${inTime[1]}</td>`
         + `<td>${fmt(r.k, 2)}</td><td>${fmt(r.d, 2)}</td></tr>`;
     });
     const more = reps.length > LIMIT ? `<tr><td colspan="${head.length}" class="muted">… and ${reps.length - LIMIT} more robots (export CSV for all)</td></tr>` : '';

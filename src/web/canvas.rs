@@ -84,6 +84,11 @@ impl Playground {
         self.renderer.as_ref().map_or(0.0, |r| f64::from(r.stall_rings()))
     }
 
+    /// How many stuck squares the last frame drew (one per stuck robot; for the page tests).
+    pub fn stuck_marks_drawn(&self) -> f64 {
+        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.stuck_marks()))
+    }
+
     /// Leaves the stall rings out of the frames drawn from now on, or puts them back (test
     /// builds only: the page test counts the rings' strokes against the same frame without them).
     #[cfg(feature = "test-hooks")]
@@ -152,7 +157,7 @@ impl Playground {
     }
 
     /// The selection with its details (for the selection panel), or `null`:
-    /// {kind: "robot", index, color, controller, start, goal, plan_error, stalled, stalls, replans} or
+    /// {kind: "robot", index, color, controller, start, goal, plan_error, stalled, stuck, stalls, replans} or
     /// {kind: "dynamic", index, radius, speed, mode, start_delay_s, waypoints}.
     pub fn selection(&self) -> Result<JsValue, JsValue> {
         let file = &self.editor.scenario().file;
@@ -168,6 +173,7 @@ impl Playground {
                     goal: r.goal,
                     plan_error: live.and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
                     stalled: live.is_some_and(|w| w.stall.stalled && !w.reached),
+                    stuck: live.is_some_and(|w| w.stuck(self.world.time())),
                     stalls: stall.map_or(0, |w| w.stalls),
                     replans: stall.map_or(0, |w| w.replans),
                 }

@@ -260,6 +260,9 @@ pub enum SelectionInfo {
         plan_error: Option<String>,
         /// True while it waits stalled (from half the stall time without progress, blocked, until it moves again).
         stalled: bool,
+        /// True while it is stuck, whatever holds it (`Robot::stuck`: no
+        /// progress along its path, or turning in place, for too long).
+        stuck: bool,
         /// Stalls detected so far in this run (each tries a replan).
         stalls: u32,
         /// Replans that found a path so far in this run.

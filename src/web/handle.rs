@@ -368,6 +368,20 @@ impl Playground {
         (0u32..).zip(&self.world.robots).filter(|(_, r)| r.stall.stalled && !r.reached).map(|(i, _)| i).collect()
     }
 
+    /// The robots stuck now, by index, whatever holds them: not at their goal,
+    /// without progress along their path for more than
+    /// `metrics::STUCK_NO_PROGRESS_S` or turning in place for more than
+    /// `metrics::STUCK_TURNING_S` (`Robot::stuck`; the canvas squares them).
+    pub fn stuck_robots(&self) -> Vec<u32> {
+        let t = self.world.time();
+        (0u32..).zip(&self.world.robots).filter(|(_, r)| r.stuck(t)).map(|(i, _)| i).collect()
+    }
+
+    /// The thresholds of [`Playground::stuck_robots`], s: [no progress, turning in place].
+    pub fn stuck_thresholds(&self) -> Vec<f64> {
+        vec![metrics::STUCK_NO_PROGRESS_S, metrics::STUCK_TURNING_S]
+    }
+
     /// The LiDAR ray angles relative to the heading (a copy).
     pub fn ray_angles(&self) -> Vec<f64> {
         crate::sim::lidar::scan_angles(self.world.params.sensing.scan)

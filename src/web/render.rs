@@ -44,6 +44,11 @@ const HELD: &str = "#e0452b";
 /// The stall ring: amber, on a dark-amber outline that keeps it visible on light floor and the inflation band.
 const STALL: &str = "#ffb000";
 const STALL_EDGE: &str = "rgba(122, 74, 0, 0.85)";
+/// The square round a stuck robot (see [`crate::sim::world::Robot::stuck`]) and its dark edge.
+const STUCK: &str = "#e4007c";
+const STUCK_EDGE: &str = "rgba(80, 0, 44, 0.85)";
+/// The stuck square's half-side, in footprints (outside the stall ring's largest radius).
+pub const STUCK_SQUARE: f64 = 2.0;
 /// The stall ring's radius pulses between these multiples of the footprint.
 pub const STALL_RING_MIN: f64 = 1.3;
 /// See [`STALL_RING_MIN`].
@@ -80,6 +85,8 @@ pub struct Renderer {
     raster_builds: u64,
     last: Option<FrameKey>,
     stall_rings: u32,
+    /// How many stuck squares the last frame drew (both views' in compare's split layout).
+    stuck_marks: std::cell::Cell<u32>,
     /// Leaves the stall rings out (test builds set it, to count the rings' strokes
     /// against the same frame without them).
     pub hide_stall_rings: bool,
@@ -226,6 +233,7 @@ impl Renderer {
             raster_builds: 0,
             last: None,
             stall_rings: 0,
+            stuck_marks: std::cell::Cell::new(0),
             hide_stall_rings: false,
             forces_drawn: std::cell::Cell::new(0),
             force_legend: super::forces::LegendCache::new(&doc)?,
@@ -270,6 +278,11 @@ impl Renderer {
         self.stall_rings
     }
 
+    /// How many stuck squares the last frame drew.
+    pub fn stuck_marks(&self) -> u32 {
+        self.stuck_marks.get()
+    }
+
     /// How many robots' forces the last frame drew.
     pub fn forces_drawn(&self) -> u32 {
         self.forces_drawn.get()
@@ -308,6 +321,7 @@ impl Renderer {
         }
         self.update_raster(world, raster)?;
         self.trails.update(world, epoch);
+        self.stuck_marks.set(0);
         self.stall_rings = match compare {
             Some(c) => self.draw_compare(world, &c, cam, ui, epoch)?,
             None => self.draw(world, cam, ui, 0.0)?,
@@ -346,6 +360,7 @@ impl Renderer {
         }
         self.draw_detailed(world, cam, ui)?;
         let rings = self.draw_stalls(world, cam);
+        self.draw_stuck(world, cam);
         self.draw_tool(world, cam, ui);
         self.forces_drawn.set(super::forces::draw(ctx, &self.force_legend, world, cam, ui, self.labelled.get())?);
         self.draw_scale_bar(cam)?;
@@ -376,6 +391,35 @@ impl Renderer {
             stroke(ctx, color, width);
         }
         n
+    }
+
+    /// A magenta square round every robot that is stuck now, whatever holds
+    /// it (no progress along its path, or turning in place, for too long:
+    /// [`crate::sim::world::Robot::stuck`]); steady, so that it reads apart
+    /// from the stall ring's pulse. Two paths whatever the number of robots
+    /// (one in a big crowd).
+    fn draw_stuck(&self, world: &World, cam: &Camera) {
+        let ctx = &self.ctx;
+        let t = world.time();
+        let stuck = || world.robots.iter().filter(|r| r.stuck(t));
+        if stuck().next().is_none() {
+            return;
+        }
+        let body = (world.params.robot.footprint_radius * cam.scale).max(3.5);
+        let half = (body * STUCK_SQUARE).max(body + 8.0);
+        let passes: &[(&str, f64)] =
+            if view::thin_lines(world.robots.len()) { &[(STUCK, 1.0)] } else { &[(STUCK_EDGE, 4.0), (STUCK, 2.0)] };
+        let mut n = 0;
+        for &(color, width) in passes {
+            ctx.begin_path();
+            n = 0;
+            for r in stuck() {
+                square(ctx, cam.to_screen(r.pose.position), half);
+                n += 1;
+            }
+            stroke(ctx, color, width);
+        }
+        self.stuck_marks.set(self.stuck_marks.get() + n);
     }
 
     /// Routes (dashed), route points, and the discs where they are now.
