@@ -472,6 +472,13 @@ async function boot() {
   // The stuck square's legend line, with the thresholds the core applies.
   const [noProgress, turning] = S.pg.stuck_thresholds();
   $('legend-stuck').lastChild.textContent = `stuck: no progress ${noProgress} s or spinning ${turning} s`;
+  // The layer badges' legend: names and colours from the core.
+  for (const [name, color] of S.pg.layer_legend()) {
+    const dot = document.createElement('i');
+    dot.className = 'sw badge';
+    dot.style.background = color;
+    $('legend-layer').append(' ', dot, name);
+  }
   panels = createPanels(S, avi, inputApi);
   compareUi = createCompare(S, inputApi);
   timeline = createTimeline(S, { pause: () => setPlaying(false), shown: readoutsDue, guard });
@@ -536,6 +543,7 @@ async function boot() {
     frameStats,
     resetFrameStats: () => Object.assign(frameStats, { n: 0, work: 0, max: 0, steps: 0, stepMs: 0, renderMs: 0 }),
     redraw: () => S.pg.render(true),
+    select: (sel) => select(sel),
     toScreen: (x, y) => S.pg.to_screen(x, y),
     reset: () => resetRun(),
     fit: () => S.pg.fit_view(),

@@ -345,7 +345,8 @@ export function createPanels(S, avi, api) {
     const off = S.pg.param('stall_time') === 0;
     el.textContent = `${plural(r.stalls, 'stall')}, ${plural(r.replans, 'replan')}`
       + (off ? ' (replans off: stall time 0)' : r.stalled ? ' · stalled now: replanning' : '')
-      + (r.stuck ? ' · stuck' : '');
+      + (r.stuck ? ' · stuck' : '')
+      + (r.layer && r.layer !== 'following' && !r.stalled ? ` · ${r.layer}` : ''); // a stall says it already
     el.classList.toggle('stalled', (!!r.stalled && !off) || !!r.stuck);
     el.title = 'Stalls: times it stood still with something unforeseen in its security zone for the stall time. '
       + 'Replans: those that found a new path round what it saw.';

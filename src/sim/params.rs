@@ -238,6 +238,8 @@ pub struct BeyondPaperParams {
     pub yield_distance: f64,
     /// Reversing: when v_c points behind the robot by more than this and nothing it knows of is close behind, it backs along v_c instead of turning on the spot, rad (0: off, the §5.3 law drives forward only).
     pub reverse_angle: f64,
+    /// The clearance guard: no step forward brings the robot nearer than this to a wall of its map, a ray's hit ahead or (with `share_state`) another robot, nor nearer still once closer, m (0: off).
+    pub clearance_guard: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -280,6 +282,7 @@ impl Default for BeyondPaperParams {
             // Off: backing blind (the paper's seven rays look ahead only) hit an unseen box in the
             // blocked-way test and slowed the circle swap (docs/arrival.md).
             reverse_angle: 0.0,
+            clearance_guard: 0.03,
         }
     }
 }
@@ -555,6 +558,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         std::f64::consts::PI,
         false,
         "Backs away from a push instead of spinning round to face it (the rear must be clear)."
+    ),
+    info!(
+        beyond_paper.clearance_guard,
+        "clearance guard (m, 0: off)",
+        0.0,
+        0.5,
+        false,
+        "No step forward brings the robot nearer than this to what it knows of: at least 2 cm everywhere."
     ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),

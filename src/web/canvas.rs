@@ -89,6 +89,26 @@ impl Playground {
         self.renderer.as_ref().map_or(0.0, |r| f64::from(r.stuck_marks()))
     }
 
+    /// How many layer badges the last frame drew (one per robot the layer is acting on; for the page tests).
+    pub fn layer_badges_drawn(&self) -> f64 {
+        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.layer_badges()))
+    }
+
+    /// The layer badges' legend: [[state name, CSS colour], ...], in drawing order.
+    pub fn layer_legend(&self) -> Vec<js_sys::Array> {
+        super::render::LAYER_BADGES
+            .iter()
+            .map(|(s, c)| js_sys::Array::of2(&JsValue::from_str(s.name()), &JsValue::from_str(c)))
+            .collect()
+    }
+
+    /// What the layer beyond the paper is doing with each robot now, by index
+    /// ("following", "waiting", "replanning", "yielding" or "reversing").
+    pub fn layer_states(&self) -> Vec<String> {
+        let (p, t) = (&self.world.params, self.world.time());
+        self.world.robots.iter().map(|r| r.layer_state(p, t).name().to_string()).collect()
+    }
+
     /// Leaves the stall rings out of the frames drawn from now on, or puts them back (test
     /// builds only: the page test counts the rings' strokes against the same frame without them).
     #[cfg(feature = "test-hooks")]
@@ -174,6 +194,7 @@ impl Playground {
                     plan_error: live.and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
                     stalled: live.is_some_and(|w| w.stall.stalled && !w.reached),
                     stuck: live.is_some_and(|w| w.stuck(self.world.time())),
+                    layer: live.map_or("following", |w| w.layer_state(&self.world.params, self.world.time()).name()),
                     stalls: stall.map_or(0, |w| w.stalls),
                     replans: stall.map_or(0, |w| w.replans),
                 }

@@ -263,6 +263,8 @@ pub enum SelectionInfo {
         /// True while it is stuck, whatever holds it (`Robot::stuck`: no
         /// progress along its path, or turning in place, for too long).
         stuck: bool,
+        /// What the layer beyond the paper is doing with it (`LayerState::name`).
+        layer: &'static str,
         /// Stalls detected so far in this run (each tries a replan).
         stalls: u32,
         /// Replans that found a path so far in this run.

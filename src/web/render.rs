@@ -11,7 +11,7 @@ use super::convert::{err, Tool};
 use super::view::{self, corners, detailed, heading_handle, start_handles_shown, Camera, Trails, Ui};
 use crate::sim::lidar::scan_angles;
 use crate::sim::obstacles::MotionMode;
-use crate::sim::world::{Robot, World};
+use crate::sim::world::{LayerState, Robot, World};
 use glam::DVec2;
 use std::f64::consts::{FRAC_1_SQRT_2, TAU};
 use wasm_bindgen::{Clamped, JsCast, JsValue};
@@ -49,6 +49,14 @@ const STUCK: &str = "#e4007c";
 const STUCK_EDGE: &str = "rgba(80, 0, 44, 0.85)";
 /// The stuck square's half-side, in footprints (outside the stall ring's largest radius).
 pub const STUCK_SQUARE: f64 = 2.0;
+/// The badge of what the layer beyond the paper is doing with a robot
+/// ([`LayerState`]): waiting, replanning, yielding, reversing.
+pub const LAYER_BADGES: [(LayerState, &str); 4] = [
+    (LayerState::Waiting, "#8a8f98"),
+    (LayerState::Replanning, "#1f77ff"),
+    (LayerState::Yielding, "#00a6a6"),
+    (LayerState::Reversing, "#7a3cff"),
+];
 /// The stall ring's radius pulses between these multiples of the footprint.
 pub const STALL_RING_MIN: f64 = 1.3;
 /// See [`STALL_RING_MIN`].
@@ -87,6 +95,8 @@ pub struct Renderer {
     stall_rings: u32,
     /// How many stuck squares the last frame drew (both views' in compare's split layout).
     stuck_marks: std::cell::Cell<u32>,
+    /// How many layer badges the last frame drew.
+    layer_badges: std::cell::Cell<u32>,
     /// Leaves the stall rings out (test builds set it, to count the rings' strokes
     /// against the same frame without them).
     pub hide_stall_rings: bool,
@@ -234,6 +244,7 @@ impl Renderer {
             last: None,
             stall_rings: 0,
             stuck_marks: std::cell::Cell::new(0),
+            layer_badges: std::cell::Cell::new(0),
             hide_stall_rings: false,
             forces_drawn: std::cell::Cell::new(0),
             force_legend: super::forces::LegendCache::new(&doc)?,
@@ -281,6 +292,11 @@ impl Renderer {
     /// How many stuck squares the last frame drew.
     pub fn stuck_marks(&self) -> u32 {
         self.stuck_marks.get()
+    }
+
+    /// How many layer badges the last frame drew (one view).
+    pub fn layer_badges(&self) -> u32 {
+        self.layer_badges.get()
     }
 
     /// How many robots' forces the last frame drew.
@@ -361,6 +377,7 @@ impl Renderer {
         self.draw_detailed(world, cam, ui)?;
         let rings = self.draw_stalls(world, cam);
         self.draw_stuck(world, cam);
+        self.draw_layer_badges(world, cam);
         self.draw_tool(world, cam, ui);
         self.forces_drawn.set(super::forces::draw(ctx, &self.force_legend, world, cam, ui, self.labelled.get())?);
         self.draw_scale_bar(cam)?;
@@ -420,6 +437,32 @@ impl Renderer {
             stroke(ctx, color, width);
         }
         self.stuck_marks.set(self.stuck_marks.get() + n);
+    }
+
+    /// A small dot at every robot's upper right in the colour of what the
+    /// layer beyond the paper is doing with it ([`LAYER_BADGES`]; none while it
+    /// simply follows its path): one path per state, whatever the number of robots.
+    fn draw_layer_badges(&self, world: &World, cam: &Camera) {
+        let ctx = &self.ctx;
+        let (t, p) = (world.time(), &world.params);
+        let body = (p.robot.footprint_radius * cam.scale).max(3.5);
+        let (offset, radius) = (DVec2::new(body * 0.9, -body * 0.9), (body * 0.35).clamp(2.5, 6.0));
+        let mut drawn = 0;
+        for (state, color) in LAYER_BADGES {
+            let mut any = false;
+            for r in world.robots.iter().filter(|r| r.layer_state(p, t) == state) {
+                if !any {
+                    ctx.begin_path();
+                    any = true;
+                }
+                circle(ctx, cam.to_screen(r.pose.position) + offset, radius);
+                drawn += 1;
+            }
+            if any {
+                fill(ctx, color);
+            }
+        }
+        self.layer_badges.set(drawn);
     }
 
     /// Routes (dashed), route points, and the discs where they are now.

@@ -50,7 +50,7 @@ test('Beyond the paper: its own section, every remedy with its note and off valu
   assert.ok(await section.locator('.beyond-title').isVisible());
   const table = await page.evaluate(() => window.__avi.avi.param_table());
   const remedies = table.filter((p) => p.group === 'beyond_paper');
-  assert.equal(remedies.length, 8);
+  assert.equal(remedies.length, 16);
   assert.ok(table.filter((p) => p.group !== 'beyond_paper').every((p) => p.off === null), 'the paper\'s own parameters have no off value');
   for (const p of remedies) {
     assert.ok(p.note.length > 10 && typeof p.off === 'number', `${p.name}: note and off value in the table`);
@@ -126,10 +126,10 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 0 of 8 off, 1 away from its default/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 0 of 16 off, 1 away from its default/);
   await page.fill('#param-keep_right_gain', '0');
   await page.press('#param-keep_right_gain', 'Enter');
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 1 of 8 off \(marked below\), 1 away/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 1 of 16 off \(marked below\), 1 away/);
   assert.ok(await page.locator('label[for=param-keep_right_gain]').evaluate((el) => el.classList.contains('is-off')));
   await sw.click();
   s = await switchState(page);
@@ -334,6 +334,64 @@ test('stall rings are batched: two strokes whatever the number of stalled robots
   assert.equal(counts.strokes - counts.without, 2, `the rings cost two strokes (${counts.strokes} against ${counts.without})`);
   await page.evaluate(() => window.__avi.stepN(0)); // the clock and metrics catch up
   await shot(page, 'stall-crowd');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+/** tests/progress.rs `narrow_passage`: two conventional robots meet head-on in a 2 m passage 0.6 m wide. */
+function narrowPassage() {
+  const w = 120, h = 60;
+  const rows = [];
+  for (let gy = h - 1; gy >= 0; gy--) {
+    let row = '';
+    for (let gx = 0; gx < w; gx++) {
+      const [x, y] = [(gx + 0.5) * 0.05, (gy + 0.5) * 0.05];
+      const edge = gx === 0 || gy === 0 || gx === w - 1 || gy === h - 1;
+      row += edge || (x > 2 && x < 4 && Math.abs(y - 1.5) > 0.3) ? '#' : '.';
+    }
+    rows.push(row);
+  }
+  return JSON.stringify({
+    version: 1, name: 'narrow-passage', description: 'Head-on in a one-robot passage',
+    map: { resolution: 0.05, origin: [0, 0], rows },
+    robots: [
+      { start: [0.8, 1.5, 0.0], goal: [5.2, 1.5], controller: 'conventional' },
+      { start: [5.2, 1.5, 3.14159], goal: [0.8, 1.5], controller: 'conventional' },
+    ],
+    sim: { dt: 0.02, duration_s: 300, seed: 1 },
+  });
+}
+
+test('the layer beyond the paper shows per robot: a badge in its colour, the legend, the selection', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  const legend = await page.locator('#legend-layer').textContent();
+  for (const name of ['waiting', 'replanning', 'yielding', 'reversing']) assert.ok(legend.includes(name), legend);
+  const seen = await page.evaluate((t) => {
+    const a = window.__avi;
+    a.pause();
+    a.loadJson(t);
+    const first = {};
+    // Until one of the two gives way (the right of way), or the run ends.
+    while (!a.pg.finished()) {
+      a.pg.step(5);
+      const states = Array.from(a.pg.layer_states());
+      a.redraw();
+      const acting = states.filter((s) => s !== 'following').length;
+      for (const s of states) if (s !== 'following' && !(s in first)) first[s] = { acting, badges: a.pg.layer_badges_drawn() };
+      if (states.includes('yielding')) return { states, first, badges: a.pg.layer_badges_drawn(), acting };
+    }
+    return { states: [], first, badges: 0, acting: 0 };
+  }, narrowPassage());
+  assert.ok(seen.states.includes('yielding'), JSON.stringify(seen));
+  assert.ok('waiting' in seen.first, `it waited before it gave way: ${JSON.stringify(seen.first)}`);
+  assert.equal(seen.badges, seen.acting, 'one badge per robot the layer acts on');
+  for (const { acting, badges } of Object.values(seen.first)) assert.equal(badges, acting);
+  // The selection names what the layer does with the robot that gives way.
+  const k = seen.states.indexOf('yielding');
+  await page.evaluate((i) => { window.__avi.select({ kind: 'robot', index: i }); window.__avi.stepN(0); }, k);
+  assert.match(await page.locator('#sel-stalls').textContent(), /yielding/);
+  await shot(page, 'layer-yielding');
   assert.deepEqual(errors, []);
   await ctx.close();
 });

@@ -1,6 +1,7 @@
 //! The world: owns all state (maps, obstacles, robots, clock, RNG) and
 //! advances it with `step(dt)`; deterministic for a given scenario and seed.
 
+mod guard;
 mod maps;
 mod spec;
 mod stall;

@@ -120,7 +120,8 @@ impl World {
                     && rear_clear(p, maps, &scratch.sensed, i, r),
             };
             let c = command(p, &sensed, &mut r.control, dt);
-            (r.cmd, r.held, r.forces) = (c.drive, c.held, c.forces);
+            let drive = super::guard::guard(p, maps, &scratch.sensed, i, r, c.drive, dt);
+            (r.cmd, r.held, r.forces) = (drive, c.held, c.forces);
         }
     }
 

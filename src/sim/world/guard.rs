@@ -1,0 +1,65 @@
+//! The clearance guard (beyond the paper, `clearance_guard`): the last check
+//! on a drive command before the robot moves. No step forward may bring the
+//! robot's disc nearer than the guard to anything it knows of, or nearer
+//! still where it already is closer: the walls of its own map, what its
+//! scan sees ahead, and, with `share_state` on, the other robots' broadcast
+//! positions (each allowing for the other's own step at top speed). Turning
+//! on the spot never changes a disc's clearance, so only the forward speed
+//! is cut; the robot then turns, and the controller finds another way.
+
+use super::maps::StaticMaps;
+use super::Robot;
+use crate::sim::kinematics::{saturate, DriveCommand};
+use crate::sim::lidar::DiscSet;
+use crate::sim::params::Params;
+use glam::DVec2;
+
+/// `cmd` for robot `i` (its forward speed cut to zero if the step would break the guard).
+pub(super) fn guard(
+    p: &Params,
+    maps: &StaticMaps,
+    discs: &DiscSet,
+    i: usize,
+    r: &Robot,
+    cmd: DriveCommand,
+    dt: f64,
+) -> DriveCommand {
+    let margin = p.beyond_paper.clearance_guard;
+    if margin <= 0.0 || cmd.v <= 0.0 {
+        return cmd;
+    }
+    let fp = p.robot.footprint_radius;
+    let dir = DVec2::from_angle(r.pose.theta);
+    let (now, next) = (r.pose.position, r.pose.position + dir * (cmd.v * dt));
+    // A gap may not fall below the margin, nor fall at all once below it.
+    let breaks = |before: f64, after: f64| after < margin && after < before;
+    if breaks(maps.known_clearance(now, fp), maps.known_clearance(next, fp)) {
+        return saturate(p, 0.0, cmd.w);
+    }
+    let step = cmd.v * dt;
+    for (&a, &d) in r.scan.angles.iter().zip(&r.scan.ranges) {
+        let toward = libm::cos(a);
+        if d.is_finite() && toward > 0.0 && breaks(d - fp, d - fp - step * toward) {
+            return saturate(p, 0.0, cmd.w);
+        }
+    }
+    if p.beyond_paper.share_state > 0.0 {
+        // The other may step towards us too, at most at top speed.
+        let theirs = p.robot.max_linear_speed * dt;
+        let mut hit = false;
+        discs.least(now, margin + fp + step + theirs, fp, |j| {
+            if j == i || j >= discs.discs.len() {
+                return f64::INFINITY;
+            }
+            let q = &discs.discs[j];
+            let before = now.distance(q.center) - q.radius - fp;
+            let after = next.distance(q.center) - q.radius - fp - theirs;
+            hit |= breaks(before, after);
+            (before - step).max(0.0)
+        });
+        if hit {
+            return saturate(p, 0.0, cmd.w);
+        }
+    }
+    cmd
+}
