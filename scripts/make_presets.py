@@ -42,7 +42,7 @@ def scenario(name, desc, m, robots, unknown=(), dynamic=(), params=None, duratio
 # "Beyond the paper"), keep the keep-right gain their tables were measured
 # with and plan with the paper's A*, so they reproduce the paper's controller
 # and paths.
-PAPER = {"goal_repulsion_radius": 0.0, "goal_fade_still_robots": 0.0, "progress_time": 0.0, "off_path_replan": 0.0, "share_state": 0.0, "yield_time": 0.0, "yield_distance": 0.0, "reverse_angle": 0.0, "clearance_guard": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
+PAPER = {"goal_repulsion_radius": 0.0, "goal_fade_still_robots": 0.0, "progress_time": 0.0, "off_path_replan": 0.0, "share_state": 0.0, "yield_time": 0.0, "yield_distance": 0.0, "clearance_guard": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
          "repulsion_filter_time": 0.0, "keep_right_gain": 0.5, "planner": "astar"}
 
 def robot(x, y, th, gx, gy, c="adaptive"):

@@ -23,7 +23,6 @@ const REMEDIES_OFF: &[(&str, f64)] = &[
     ("off_path_replan", 0.0),
     ("share_state", 0.0),
     ("yield_time", 0.0),
-    ("reverse_angle", 0.0),
     ("clearance_guard", 0.0),
 ];
 

@@ -2,7 +2,7 @@
 //! the path), goal-attracted conventional, and adaptive (reference model with
 //! gradient adaptation of K and D).
 
-use crate::sim::kinematics::{heading_error, saturate, track, DriveCommand, Pose};
+use crate::sim::kinematics::{track, DriveCommand, Pose};
 use crate::sim::lidar::{Hit, Scan};
 use crate::sim::params::Params;
 use glam::DVec2;
@@ -200,10 +200,6 @@ pub struct Sensed<'a> {
     pub scan: &'a Scan,
     /// The angular rate of its last command, rad/s (the tracking law keeps a committed turn).
     pub last_w: f64,
-    /// The speed of its last command, m/s (negative while it reverses).
-    pub last_v: f64,
-    /// True when nothing it knows of is close behind it (the reversing of `reverse_angle`).
-    pub rear_clear: bool,
 }
 
 /// What the controller decided in a step.
@@ -246,35 +242,7 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     let v = state.repulsion;
     state.v_c = (state.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
     let held = security_hold(p, s.scan);
-    let drive = match reverse(p, s, state.v_c) {
-        Some(d) => d,
-        None => track(p, state.v_c, s.pose.theta, !held, s.last_w),
-    };
-    Command { drive, held, forces }
-}
-
-/// Beyond the paper (`reverse_angle`): when v_c points behind the robot by
-/// more than `reverse_angle` (and, once reversing, while it points behind
-/// at all), and nothing it knows of is close behind, the robot backs along
-/// v_c, its rear leading, at most half its top speed, instead of turning on
-/// the spot to face it (the §5.3 law drives forward only). A robot pushed
-/// back at a door or by a neighbour then gives way without spinning in place.
-fn reverse(p: &Params, s: &Sensed, v_c: DVec2) -> Option<DriveCommand> {
-    let angle = p.beyond_paper.reverse_angle;
-    let speed = v_c.length();
-    if angle <= 0.0 || !s.rear_clear || speed < p.beyond_paper.min_tracked_speed.max(1e-9) {
-        return None;
-    }
-    let e = heading_error(v_c, s.pose.theta);
-    let reversing = s.last_v < 0.0 && e.abs() > std::f64::consts::FRAC_PI_2;
-    if !(e.abs() > angle || reversing) {
-        return None;
-    }
-    let e_rear = crate::sim::geometry::wrap_angle(e - std::f64::consts::PI);
-    let max_w = p.robot.max_angular_speed;
-    let w = (p.tracking.heading_gain * e_rear).clamp(-max_w, max_w);
-    let v = -(speed * libm::cos(e_rear)).clamp(0.0, 0.5 * p.robot.max_linear_speed);
-    Some(saturate(p, v, w))
+    Command { drive: track(p, state.v_c, s.pose.theta, !held, s.last_w), held, forces }
 }
 
 /// The security constraint of Eq. (6): true while a ray in the sector ahead

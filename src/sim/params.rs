@@ -236,8 +236,6 @@ pub struct BeyondPaperParams {
     pub yield_time: f64,
     /// How far back along its path a robot that gives way is pulled, m.
     pub yield_distance: f64,
-    /// Reversing: when v_c points behind the robot by more than this and nothing it knows of is close behind, it backs along v_c instead of turning on the spot, rad (0: off, the §5.3 law drives forward only).
-    pub reverse_angle: f64,
     /// The clearance guard: no step forward brings the robot nearer than this to a wall of its map, a ray's hit ahead or (with `share_state`) another robot, nor nearer still once closer, m (0: off).
     pub clearance_guard: f64,
 }
@@ -279,9 +277,6 @@ impl Default for BeyondPaperParams {
             share_state: 1.0,
             yield_time: 5.0,
             yield_distance: 0.8,
-            // Off: backing blind (the paper's seven rays look ahead only) hit an unseen box in the
-            // blocked-way test and slowed the circle swap (docs/arrival.md).
-            reverse_angle: 0.0,
             clearance_guard: 0.03,
         }
     }
@@ -550,14 +545,6 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         10.0,
         false,
         "How far back along its path a robot that gives way is pulled."
-    ),
-    info!(
-        beyond_paper.reverse_angle,
-        "reverse when v_c points back more than (rad, 0: off)",
-        0.0,
-        std::f64::consts::PI,
-        false,
-        "Backs away from a push instead of spinning round to face it (the rear must be clear)."
     ),
     info!(
         beyond_paper.clearance_guard,

@@ -103,7 +103,7 @@ impl Playground {
     }
 
     /// What the layer beyond the paper is doing with each robot now, by index
-    /// ("following", "waiting", "replanning", "yielding" or "reversing").
+    /// ("following", "waiting", "replanning" or "yielding").
     pub fn layer_states(&self) -> Vec<String> {
         let (p, t) = (&self.world.params, self.world.time());
         self.world.robots.iter().map(|r| r.layer_state(p, t).name().to_string()).collect()

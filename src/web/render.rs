@@ -50,13 +50,9 @@ const STUCK_EDGE: &str = "rgba(80, 0, 44, 0.85)";
 /// The stuck square's half-side, in footprints (outside the stall ring's largest radius).
 pub const STUCK_SQUARE: f64 = 2.0;
 /// The badge of what the layer beyond the paper is doing with a robot
-/// ([`LayerState`]): waiting, replanning, yielding, reversing.
-pub const LAYER_BADGES: [(LayerState, &str); 4] = [
-    (LayerState::Waiting, "#8a8f98"),
-    (LayerState::Replanning, "#1f77ff"),
-    (LayerState::Yielding, "#00a6a6"),
-    (LayerState::Reversing, "#7a3cff"),
-];
+/// ([`LayerState`]): waiting, replanning, yielding.
+pub const LAYER_BADGES: [(LayerState, &str); 3] =
+    [(LayerState::Waiting, "#8a8f98"), (LayerState::Replanning, "#1f77ff"), (LayerState::Yielding, "#00a6a6")];
 /// The stall ring's radius pulses between these multiples of the footprint.
 pub const STALL_RING_MIN: f64 = 1.3;
 /// See [`STALL_RING_MIN`].

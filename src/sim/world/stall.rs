@@ -107,8 +107,6 @@ pub enum LayerState {
     Replanning,
     /// It gives way (the right of way): its reference point is held back.
     Yielding,
-    /// It drives backwards (`reverse_angle`).
-    Reversing,
 }
 
 impl LayerState {
@@ -119,7 +117,6 @@ impl LayerState {
             LayerState::Waiting => "waiting",
             LayerState::Replanning => "replanning",
             LayerState::Yielding => "yielding",
-            LayerState::Reversing => "reversing",
         }
     }
 }
@@ -132,8 +129,6 @@ impl Robot {
             LayerState::Following
         } else if w.yield_until > t {
             LayerState::Yielding
-        } else if self.cmd.v < 0.0 {
-            LayerState::Reversing
         } else if t - w.replanned_at < 2.0 {
             LayerState::Replanning
         } else if w.stalled

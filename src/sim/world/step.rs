@@ -8,7 +8,7 @@
 
 use super::World;
 use crate::sim::controller::{command, Sensed};
-use crate::sim::kinematics::{heading_error, integrate, DriveCommand, Pose};
+use crate::sim::kinematics::{integrate, DriveCommand, Pose};
 use crate::sim::lidar::{cast, range_limits, Disc, DiscSet, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
@@ -112,12 +112,6 @@ impl World {
                 reference: (r.ref_state.position, r.ref_state.velocity),
                 scan: &r.scan,
                 last_w: r.cmd.w,
-                last_v: r.cmd.v,
-                // Only asked when v_c points (nearly) behind: the reversing may follow.
-                rear_clear: p.beyond_paper.reverse_angle > 0.0
-                    && r.control.v_c != DVec2::ZERO
-                    && heading_error(r.control.v_c, r.pose.theta).abs() > std::f64::consts::FRAC_PI_2 - 0.3
-                    && rear_clear(p, maps, &scratch.sensed, i, r),
             };
             let c = command(p, &sensed, &mut r.control, dt);
             let drive = super::guard::guard(p, maps, &scratch.sensed, i, r, c.drive, dt);
@@ -219,45 +213,3 @@ impl World {
         }
     }
 }
-
-/// True when nothing robot `i` knows of lies close behind it (the
-/// reversing of `reverse_angle`, beyond the paper): its disc moved back by
-/// L_block less the footprint keeps 2 cm from every known wall cell, no ray
-/// of its own scan in the rear sector reads L_block or less (a 360-ray scan
-/// sees there), and, with `share_state` on, no other robot's disc (their
-/// broadcast poses, from `discs`) comes within L_block of its centre moved
-/// back so.
-fn rear_clear(
-    p: &crate::sim::params::Params,
-    maps: &super::maps::StaticMaps,
-    discs: &DiscSet,
-    i: usize,
-    r: &super::Robot,
-) -> bool {
-    let (fp, reach) = (p.robot.footprint_radius, p.conventional.block_distance);
-    let half = p.conventional.block_half_angle;
-    let rear = |a: f64| a.abs() >= std::f64::consts::PI - half - 1e-12;
-    if r.scan.angles.iter().zip(&r.scan.ranges).any(|(&a, &d)| rear(a) && d <= reach) {
-        return false;
-    }
-    let behind = r.pose.position - DVec2::from_angle(r.pose.theta) * (reach - fp);
-    if maps.known_clearance(behind, fp) < REVERSE_MARGIN {
-        return false;
-    }
-    if p.beyond_paper.share_state > 0.0 {
-        let near = discs.least(behind, f64::INFINITY, 0.0, |j| {
-            if j == i {
-                return f64::INFINITY;
-            }
-            let d = &discs.discs[j];
-            (d.center.distance(behind) - d.radius).max(0.0)
-        });
-        if near < reach {
-            return false;
-        }
-    }
-    true
-}
-
-/// The least gap a reversing robot keeps from the known walls behind it, m.
-const REVERSE_MARGIN: f64 = 0.02;
