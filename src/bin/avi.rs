@@ -1,4 +1,4 @@
-//! `avi`: the headless runner. `avi run`, `avi plan`, `avi scen`, `avi sweep`; see `avi help`.
+//! `avi`: the headless runner. `avi run`, `avi plan`, `avi scen`, `avi sweep`, `avi suite`; see `avi help`.
 
 use avi_playground::formats::movingai::{parse_scen, ScenQuery};
 use avi_playground::formats::scenario::{load_map, DirSource, MapSpec, Scenario};
@@ -8,6 +8,7 @@ use avi_playground::sim::grid::Grid;
 use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
 use avi_playground::sim::world::World;
 use avi_playground::sweep::rows::{read_rows, Format, Row, RowWriter};
+use avi_playground::sweep::suite::{family_results, family_table, generate, Half, Manifest, Options, Split};
 use avi_playground::sweep::summary::{summarize, summarize_arrived, Summary};
 use avi_playground::sweep::variants::Drawn;
 use avi_playground::sweep::{apply_setting, Job, Shard, Sweep, SweepSpec, MAX_RUNS_PER_PROCESS};
@@ -21,6 +22,8 @@ const USAGE: &str = "usage:
   avi scen FILE.map.scen [--map FILE.map] [--json]
   avi sweep [SCENE...] [--file SWEEP.json] [--controllers C,C] [--seeds LIST] [--set NAME=V1,V2]... [--variants N --vary NAME=A]... [--variant-seed S] [--duration S] [--shard K/N] [--threads N] [--csv FILE|-] [--jsonl FILE|-] [--only-arrived] [--summary-json FILE] [--export-variants DIR] [--quiet]
   avi sweep --summarize FILE... [--only-arrived] [--summary-json FILE]
+  avi suite generate --out DIR [--seed S] [--half choose|report|all] [--count N] [--max-robots N] [--max-plan M]
+  avi suite summarize --manifest DIR/manifest.json ROWS... [--json FILE]
   avi help";
 
 /// How `avi scen` decides a match.
@@ -58,6 +61,7 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
         Some("plan") => plan(&args[1..]),
         Some("scen") => scen(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
+        Some("suite") => suite(&args[1..]),
         Some("help") | Some("--help") | Some("-h") => {
             println!("{USAGE}");
             Ok(())
@@ -705,4 +709,111 @@ fn execute(
     _: &mut dyn FnMut(Row) -> Result<(), Fail>,
 ) -> Result<(), Fail> {
     Err(bad("avi sweep runs natively only"))
+}
+
+fn suite(args: &[String]) -> Result<(), Fail> {
+    match args.first().map(String::as_str) {
+        Some("generate") => suite_generate(&args[1..]),
+        Some("summarize") => suite_summarize(&args[1..]),
+        Some(other) => Err(bad(format!("suite {other:?}: expected generate or summarize"))),
+        None => Err(bad("suite: expected generate or summarize")),
+    }
+}
+
+/// A whole number option: `--name N` with N at least 1.
+fn whole(o: &Opts, name: &str) -> Result<Option<usize>, Fail> {
+    o.value(name)
+        .map(|v| {
+            v.parse::<usize>()
+                .ok()
+                .filter(|&n| n >= 1)
+                .ok_or_else(|| bad(format!("--{name}: {v:?} must be a whole number of at least 1")))
+        })
+        .transpose()
+}
+
+/// `avi suite generate`: the scenes of the split's halves in DIR/scenes (the
+/// benchmark maps they name in DIR/scenes/maps), and DIR/manifest.json.
+fn suite_generate(args: &[String]) -> Result<(), Fail> {
+    let o = parse_opts(args, &["quiet"], &["out", "seed", "half", "count", "max-robots", "max-plan"])?;
+    if let Some(p) = o.positional.first() {
+        return Err(bad(format!("unexpected argument {p:?}")));
+    }
+    let out = PathBuf::from(o.value("out").ok_or_else(|| bad("--out DIR is required"))?);
+    let mut opts = Options::default();
+    if let Some(s) = o.value("seed") {
+        opts.seed = s.parse().map_err(|_| bad(format!("--seed: {s:?} is not a whole number")))?;
+    }
+    if let Some(h) = o.value("half") {
+        opts.halves = Half::parse_list(h).map_err(|e| bad(format!("--half: {e}")))?;
+    }
+    opts.count = whole(&o, "count")?;
+    opts.max_robots = whole(&o, "max-robots")?;
+    if let Some(m) = o.value("max-plan") {
+        opts.max_plan_m = Some(m.parse().map_err(|_| bad(format!("--max-plan: {m:?} is not a number of metres")))?);
+    }
+    opts.validate().map_err(|e| bad(format!("--{e}")))?;
+    let split = Split::committed().map_err(|e| Fail(1, e))?;
+    let scenes = out.join("scenes");
+    let held = std::fs::read_dir(&scenes)
+        .map(|d| d.filter_map(Result::ok).any(|e| e.path().extension().is_some_and(|x| x == "json")))
+        .unwrap_or(false);
+    if held {
+        return Err(bad(format!(
+            "--out {}: {} holds scenes already; give a new or empty folder",
+            out.display(),
+            scenes.display()
+        )));
+    }
+    let started = std::time::Instant::now();
+    let suite = generate(&split, &opts).map_err(|e| Fail(1, e))?;
+    let write = |path: &Path, text: &str| -> Result<(), Fail> {
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| Fail(1, format!("{}: {e}", dir.display())))?;
+        }
+        std::fs::write(path, text).map_err(|e| Fail(1, format!("{}: {e}", path.display())))
+    };
+    for (name, text) in &suite.map_files {
+        write(&scenes.join(name), text)?;
+    }
+    for s in &suite.scenes {
+        write(&scenes.join(s.file_name()), &s.json())?;
+    }
+    let manifest = suite.manifest();
+    let text = serde_json::to_string_pretty(&manifest).map_err(|e| Fail(1, format!("manifest: {e}")))?;
+    write(&out.join("manifest.json"), &(text + "\n"))?;
+    if !o.flag("quiet") {
+        print!("{}", manifest.totals_table());
+        let robots: usize = manifest.scenes.iter().map(|s| s.robots).sum();
+        eprintln!(
+            "avi: {} scenes ({robots} robots) in {}, their manifest in {}, in {:.1} s; run them with avi sweep {}/*.json",
+            suite.scenes.len(),
+            scenes.display(),
+            out.join("manifest.json").display(),
+            started.elapsed().as_secs_f64(),
+            scenes.display()
+        );
+    }
+    Ok(())
+}
+
+/// `avi suite summarize`: a sweep's rows of suite scenes, per family (from the manifest) and controller.
+fn suite_summarize(args: &[String]) -> Result<(), Fail> {
+    let o = parse_opts(args, &[], &["manifest", "json"])?;
+    let path = o.value("manifest").ok_or_else(|| bad("--manifest DIR/manifest.json is required"))?;
+    let manifest = Manifest::parse(&read_text(Path::new(path))?).map_err(|e| bad(format!("{path}: {e}")))?;
+    if o.positional.is_empty() {
+        return Err(bad("suite summarize needs the CSV or JSON-lines rows of a sweep of the suite's scenes"));
+    }
+    let mut rows = vec![];
+    for f in &o.positional {
+        rows.extend(read_rows(&read_text(Path::new(f))?, f).map_err(bad)?);
+    }
+    let results = family_results(&rows, &manifest).map_err(bad)?;
+    print!("{}", family_table(&results));
+    if let Some(f) = o.value("json") {
+        let text = serde_json::to_string_pretty(&results).map_err(|e| Fail(1, format!("--json: {e}")))?;
+        std::fs::write(f, text + "\n").map_err(|e| Fail(1, format!("--json {f}: {e}")))?;
+    }
+    Ok(())
 }

@@ -51,6 +51,18 @@ pub fn parse_map(text: &str, resolution: f64, origin: DVec2) -> Result<Grid, Str
     Ok(g)
 }
 
+/// A grid as a Moving AI `.map` file (`type octile`, `height`, `width`,
+/// `map`, then the rows top first, `.` free and `@` blocked); [`parse_map`]
+/// reads it back to the same cells at any resolution and origin it is given.
+pub fn write_map(grid: &Grid) -> String {
+    let mut s = format!("type octile\nheight {}\nwidth {}\nmap\n", grid.height(), grid.width());
+    for row in grid.to_rows() {
+        s.push_str(&row.replace('#', "@"));
+        s.push('\n');
+    }
+    s
+}
+
 /// One benchmark query.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScenQuery {
@@ -132,6 +144,14 @@ pub fn parse_scen(text: &str) -> Result<Vec<ScenQuery>, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_written_map_reads_back() {
+        let g = Grid::from_rows(&["..@", "T..", "..."], 0.1, DVec2::new(1.0, 2.0)).unwrap();
+        let text = write_map(&g);
+        assert!(text.starts_with("type octile\nheight 3\nwidth 3\nmap\n..@\n@..\n"), "{text}");
+        assert_eq!(parse_map(&text, 0.1, DVec2::new(1.0, 2.0)).unwrap(), g);
+    }
 
     #[test]
     fn lengths_match_at_the_printed_precision() {

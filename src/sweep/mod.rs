@@ -7,6 +7,7 @@
 
 pub mod rows;
 pub mod stats;
+pub mod suite;
 pub mod summary;
 pub mod variants;
 
