@@ -545,11 +545,12 @@ impl Placer {
         self.inflated.contains(p) && !self.inflated.blocked(gx, gy)
     }
 
-    /// Takes the robot when the pair passes every check; else counts why not.
-    fn try_add(&mut self, start: DVec2, heading: f64, goal: DVec2) -> bool {
+    /// Takes the robot when the pair passes every check (None); else counts
+    /// and returns why not.
+    fn try_add(&mut self, start: DVec2, heading: f64, goal: DVec2) -> Option<&'static str> {
         // A hair under the separation still counts as the separation (lattices).
         let near = |a: DVec2, b: DVec2, d: f64| a.distance(b) < d - 1e-9;
-        let why = if !self.free(start) {
+        let mut why = if !self.free(start) {
             Some("start in the inflated margin")
         } else if !self.free(goal) {
             Some("goal in the inflated margin")
@@ -562,25 +563,18 @@ impl Placer {
         } else {
             None
         };
+        if why.is_none() {
+            let maps = (&self.inflated, &self.bits);
+            match plan_path(&mut self.planner, self.params.planner, maps, start, goal) {
+                Err(_) => why = Some("goal unreachable"),
+                Ok(p) if self.max_plan.is_some_and(|m| p.length() > m) => why = Some("plan longer than max-plan"),
+                Ok(path) => self.robots.push(Placed { start, heading, goal, path }),
+            }
+        }
         if let Some(w) = why {
             self.refuse(w);
-            return false;
         }
-        let maps = (&self.inflated, &self.bits);
-        match plan_path(&mut self.planner, self.params.planner, maps, start, goal) {
-            Err(_) => {
-                self.refuse("goal unreachable");
-                false
-            }
-            Ok(p) if self.max_plan.is_some_and(|m| p.length() > m) => {
-                self.refuse("plan longer than max-plan");
-                false
-            }
-            Ok(path) => {
-                self.robots.push(Placed { start, heading, goal, path });
-                true
-            }
-        }
+        why
     }
 
     /// Draws pairs from `draw` until `n` robots stand, at most
@@ -596,7 +590,7 @@ impl Placer {
             let mut taken = false;
             for _ in 0..MAX_ITEM_DRAWS {
                 let (s, h, g) = draw(r, i);
-                if self.try_add(s, h, g) {
+                if self.try_add(s, h, g).is_none() {
                     taken = true;
                     break;
                 }
@@ -711,8 +705,8 @@ fn draw_blocks(s: f64, o: &Options, r: &mut Rng) -> Result<Draft, String> {
             let lattice = DVec2::new(gi - 0.5 * (cols - 1) as f64, gj - 0.5 * (rows - 1) as f64) * ROOM_SEPARATION;
             let goal = c - q * DVec2::splat(75.0 * s) + lattice;
             let h = heading(r);
-            if !placer.try_add(start, h, goal) {
-                return Err("a robot of the blocks layout was refused".into());
+            if let Some(why) = placer.try_add(start, h, goal) {
+                return Err(format!("a robot of the blocks layout was refused: {why}"));
             }
         }
     }
@@ -785,8 +779,8 @@ fn draw_bottleneck(gap: f64, o: &Options, r: &mut Rng) -> Result<Draft, String> 
         let goal =
             DVec2::new(x1 + 1.0 + c * ROOM_SEPARATION, yc + (row - 0.5 * (goal_rows - 1) as f64) * ROOM_SEPARATION);
         let hd = uniform(r, -0.3, 0.3);
-        if !placer.try_add(start, hd, goal) {
-            return Err("a robot of the column was refused".into());
+        if let Some(why) = placer.try_add(start, hd, goal) {
+            return Err(format!("a robot of the column was refused: {why}"));
         }
     }
     Ok(Draft {
