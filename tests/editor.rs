@@ -114,7 +114,7 @@ fn an_invalid_edit_is_refused_and_changes_nothing() {
 #[test]
 fn add_and_remove_robots() {
     let mut ed = editor();
-    let i = ed.add_robot([1.0, 1.0, 0.0], [2.0, 1.0], ControllerKind::Conventional).unwrap();
+    let i = ed.add_robot([1.0, 0.6, 0.0], [2.0, 1.0], ControllerKind::Conventional).unwrap();
     assert_eq!(i, 1);
     assert_eq!(ed.build_world().robots.len(), 2);
     ed.remove_robot(0).unwrap();
@@ -124,7 +124,7 @@ fn add_and_remove_robots() {
 #[test]
 fn controller_for_one_or_all() {
     let mut ed = editor();
-    ed.add_robot([1.0, 1.0, 0.0], [2.0, 1.0], ControllerKind::Adaptive).unwrap();
+    ed.add_robot([1.0, 0.6, 0.0], [2.0, 1.0], ControllerKind::Adaptive).unwrap();
     ed.set_controller(Some(1), ControllerKind::GoalAttracted).unwrap();
     let kinds: Vec<_> = ed.scenario().file.robots.iter().map(|r| r.controller).collect();
     assert_eq!(kinds, [ControllerKind::Adaptive, ControllerKind::GoalAttracted]);
@@ -161,9 +161,9 @@ fn dynamic_obstacle_placement_route_and_settings() {
     assert_eq!(d.waypoints, vec![[2.0, 2.0], [4.5, 2.0], [4.0, 4.0]]);
     assert_eq!((d.radius, d.speed, d.mode, d.start_delay_s), (0.3, 0.2, MotionMode::Loop, 1.5));
     assert!(ed.set_dynamic(i, -1.0, 0.2, MotionMode::Loop, 0.0).unwrap_err().contains("radius"));
-    ed.set_route(i, &[[1.0, 1.0], [2.0, 2.0]]).unwrap();
+    ed.set_route(i, &[[1.0, 2.0], [2.0, 2.0]]).unwrap();
     let w = ed.build_world();
-    assert_eq!(w.dynamic[i].position(0.0), DVec2::new(1.0, 1.0));
+    assert_eq!(w.dynamic[i].position(0.0), DVec2::new(1.0, 2.0));
     ed.remove_dynamic(i).unwrap();
     assert_eq!(ed.scenario().file.dynamic_obstacles.len(), n);
 }
@@ -339,4 +339,42 @@ fn regression_a_huge_heading_is_refused_not_wrapped() {
     assert_eq!(ed.scenario(), &before);
     ed.set_robot_heading(0, 7.0).unwrap();
     assert!((ed.scenario().file.robots[0].start[2] - (7.0 - 2.0 * std::f64::consts::PI)).abs() < 1e-3);
+}
+
+#[test]
+fn an_edit_that_would_overlap_is_refused_with_the_scenario_message_and_nothing_is_lost() {
+    let mut ed = editor();
+    // paper-sim1's robot starts at (1.0, 1.2) and heads for (7.0, 4.6).
+    ed.add_robot([1.0, 0.6, 0.0], [2.0, 1.0], ControllerKind::Adaptive).unwrap();
+    let (before, undo, version) = (ed.scenario().clone(), ed.undo_len(), ed.version());
+    let refused = |ed: &mut Editor, r: Result<(), String>, want: &str| {
+        let e = r.unwrap_err();
+        assert!(e.starts_with(want), "expected {want:?}, got {e:?}");
+        assert_eq!(ed.scenario(), &before, "{want}: the scene is as it was");
+        assert_eq!((ed.undo_len(), ed.version()), (undo, version), "{want}: nothing recorded");
+    };
+    let r = ed.set_robot_start(1, 1.0, 1.1);
+    refused(&mut ed, r, "robots[0].start: overlaps robots[1].start (0.1 m apart; robot discs need 0.21 m)");
+    let r = ed.add_robot([1.05, 1.25, 0.0], [3.0, 1.0], ControllerKind::Adaptive).map(|_| ());
+    refused(&mut ed, r, "robots[0].start: overlaps robots[2].start");
+    let r = ed.set_robot_goal(1, 7.0, 4.5);
+    refused(&mut ed, r, "robots[0].goal: overlaps robots[1].goal (0.1 m apart; goals need two footprints, 0.21 m)");
+    let r = ed.paint(Layer::Known, 1.0, 1.2, 0.0, true).map(|_| ());
+    refused(&mut ed, r, "robots[0].start: the robot's disc overlaps a wall of the map");
+    let r = ed.paint(Layer::Unknown, 1.1, 1.2, 0.0, true).map(|_| ());
+    refused(&mut ed, r, "robots[0].start: overlaps unknown_obstacles[");
+    let r = ed.add_dynamic(1.2, 1.2, 0.2, 0.1, MotionMode::Loop).map(|_| ());
+    refused(&mut ed, r, "robots[0].start: overlaps dynamic_obstacles[");
+    let want = "robots[0].start: overlaps robots[1].start (0.6 m apart; robot discs need 0.8 m)";
+    assert!(ed.check_param("footprint_radius", 0.4).unwrap_err().starts_with(want));
+    let r = ed.set_param("footprint_radius", 0.4);
+    refused(&mut ed, r, want);
+    // A drag stops where it would overlap: the last good position stays, one undo step.
+    ed.begin_stroke();
+    ed.set_robot_start(1, 1.0, 0.8).unwrap();
+    assert!(ed.set_robot_start(1, 1.0, 1.0).unwrap_err().contains("overlaps robots[1].start"));
+    ed.end_stroke();
+    assert_eq!(ed.scenario().file.robots[1].start[..2], [1.0, 0.8]);
+    assert!(ed.undo());
+    assert_eq!(ed.scenario(), &before);
 }

@@ -197,8 +197,60 @@ fn build_scene(parts: Parts) -> Scenario {
         sc.file.params = Params::default();
         (sc.file.params.sensing.scan, sc.file.params.sensing.range_noise_std) = (scan, noise);
     }
+    settle(&mut sc);
     sc.validate().expect("a generated scene is valid");
     sc
+}
+
+/// Makes a generated scene's setup valid (the scenario refuses overlaps): a
+/// footprint that fits inside the border walls, every start moved inside
+/// them with the cells under its disc cleared, then the robots whose start or
+/// goal overlaps an earlier one's dropped (the first stays), and the unknown
+/// boxes and moving discs that overlap a start dropped.
+fn settle(sc: &mut Scenario) {
+    let g = &mut sc.known;
+    let (o, e, res) = (g.origin(), g.extent(), g.resolution());
+    let fp = &mut sc.file.params.robot.footprint_radius;
+    *fp = fp.min(0.45 * (e.x.min(e.y) - 2.0 * res)).max(0.01);
+    let r = *fp;
+    let pad = res + r * 1.000_001 + 1e-9;
+    for rb in &mut sc.file.robots {
+        rb.start[0] = rb.start[0].clamp(o.x + pad, o.x + e.x - pad);
+        rb.start[1] = rb.start[1].clamp(o.y + pad, o.y + e.y - pad);
+        let s = DVec2::new(rb.start[0], rb.start[1]);
+        let (w, h) = (g.width() as i64, g.height() as i64);
+        for gy in 1..h - 1 {
+            for gx in 1..w - 1 {
+                let c0 = g.cell_center(gx, gy) - DVec2::splat(res / 2.0);
+                let d = avi_playground::sim::geometry::point_box_distance(s, c0.x, c0.y, c0.x + res, c0.y + res);
+                if d < r * 1.000_001 + 1e-9 {
+                    g.set(gx, gy, false);
+                }
+            }
+        }
+    }
+    let f = &mut sc.file;
+    let pt = |a: &[f64]| DVec2::new(a[0], a[1]);
+    let mut kept: Vec<RobotSpec> = Vec::new();
+    for rb in std::mem::take(&mut f.robots) {
+        let clear = kept.iter().all(|k| {
+            pt(&k.start).distance(pt(&rb.start)) >= 2.0 * r * 1.000_001
+                && pt(&k.goal).distance(pt(&rb.goal)) >= 2.0 * r * 1.000_001
+        });
+        if kept.is_empty() || clear {
+            kept.push(rb);
+        }
+    }
+    f.robots = kept;
+    let near = |p: DVec2, b: &[f64; 4]| {
+        avi_playground::sim::geometry::point_box_distance(p, b[0], b[1], b[2], b[3]) < r * 1.000_001 + 1e-9
+    };
+    let robots = &f.robots;
+    f.unknown_obstacles.retain(|u| robots.iter().all(|rb| !near(pt(&rb.start), &u.bbox)));
+    f.dynamic_obstacles.retain(|d| {
+        let w = pt(&d.waypoints[0]);
+        robots.iter().all(|rb| pt(&rb.start).distance(w) >= (r + d.radius) * 1.000_001)
+    });
 }
 
 proptest! {

@@ -8,7 +8,7 @@ const GOOD: &str = r#"{ "version": 1, "name": "t", "description": "d",
   "unknown_obstacles": [ { "box": [0.3, 0.0, 0.4, 0.05] } ],
   "dynamic_obstacles": [ { "radius": 0.05, "speed": 0.3, "mode": "ping_pong", "start_delay_s": 0.0, "waypoints": [[0.1,0.1],[0.4,0.1]] } ],
   "robots": [ { "start": [0.025, 0.025, 0.0], "goal": [0.475, 0.125], "controller": "adaptive" } ],
-  "params": { "stiffness": 3.0 },
+  "params": { "stiffness": 3.0, "footprint_radius": 0.02 },
   "sim": { "dt": 0.02, "duration_s": 120.0, "seed": 1 } }"#;
 
 fn err(text: &str) -> String {
@@ -97,9 +97,12 @@ fn missing_robots_and_map() {
 }
 
 #[test]
-fn a_robot_inside_a_wall_is_reported_by_the_world() {
+fn a_robot_inside_a_wall_is_refused_and_one_in_the_margin_is_reported_by_the_world() {
+    let e = err(&GOOD.replace("\"start\": [0.025, 0.025, 0.0]", "\"start\": [0.125, 0.075, 0.0]"));
+    assert!(e.starts_with("robots[0].start: the robot's disc overlaps a wall of the map"), "{e}");
+    // Clear of the wall (0.025 m from it, footprint 0.02 m) but in the inflated margin: the world says why it stays.
     let s = Scenario::from_json(
-        &GOOD.replace("\"start\": [0.025, 0.025, 0.0]", "\"start\": [0.125, 0.075, 0.0]"),
+        &GOOD.replace("\"start\": [0.025, 0.025, 0.0]", "\"start\": [0.125, 0.025, 0.0]"),
         &NoFiles,
     )
     .unwrap();
@@ -107,6 +110,65 @@ fn a_robot_inside_a_wall_is_reported_by_the_world() {
     let errs = w.plan_errors();
     assert_eq!(errs.len(), 1);
     assert!(errs[0].1.to_string().contains("start is inside an obstacle"));
+}
+
+/// A 4 x 3 m room with two robots; `edit` moves things about before loading.
+fn two_robots(edit: impl FnOnce(&mut serde_json::Value)) -> Result<Scenario, String> {
+    let mut v = serde_json::json!({
+        "version": 1, "name": "two",
+        "map": { "resolution": 0.05, "rows": common::room(80, 60) },
+        "robots": [
+            { "start": [1.0, 1.0, 0.0], "goal": [3.0, 2.0] },
+            { "start": [1.0, 2.0, 0.0], "goal": [3.0, 1.0] }
+        ]
+    });
+    edit(&mut v);
+    Scenario::from_json(&v.to_string(), &NoFiles)
+}
+
+/// A change of a scene's JSON.
+type Edit = fn(&mut serde_json::Value);
+
+#[test]
+fn overlapping_setups_are_refused_naming_both() {
+    two_robots(|_| {}).unwrap();
+    let cases: [(&str, Edit); 7] = [
+        ("robots[0].start: overlaps robots[1].start (0.05 m apart; robot discs need 0.21 m)", |v| {
+            v["robots"][1]["start"] = serde_json::json!([1.05, 1.0, 0.0])
+        }),
+        ("robots[0].goal: overlaps robots[1].goal (0.2 m apart; goals need two footprints, 0.21 m)", |v| {
+            v["robots"][1]["goal"] = serde_json::json!([3.0, 1.8])
+        }),
+        ("robots[1].start: the robot's disc overlaps a wall of the map (its centre is 0.05 m from it", |v| {
+            v["robots"][1]["start"] = serde_json::json!([0.1, 2.0, 0.0])
+        }),
+        ("robots[1].start: the robot's disc crosses the map's edge", |v| {
+            v["map"]["rows"] = serde_json::json!(vec![".".repeat(80); 60]);
+            v["robots"][1]["start"] = serde_json::json!([0.05, 2.0, 0.0])
+        }),
+        ("robots[0].start: overlaps unknown_obstacles[1] (its centre is 0.05 m from the box", |v| {
+            v["unknown_obstacles"] =
+                serde_json::json!([{ "box": [2.0, 2.0, 2.5, 2.5] }, { "box": [1.05, 0.5, 1.5, 1.5] }])
+        }),
+        (
+            "robots[1].start: overlaps dynamic_obstacles[0]'s start (0.3 m apart; the robot and the disc need 0.355 m)",
+            |v| v["dynamic_obstacles"] = serde_json::json!([{ "radius": 0.25, "speed": 0.2, "mode": "loop", "waypoints": [[1.3, 2.0], [3.0, 2.0]] }]),
+        ),
+        // A bigger footprint makes the same robots overlap.
+        ("robots[0].start: overlaps robots[1].start (1 m apart; robot discs need 1.2 m)", |v| {
+            v["params"] = serde_json::json!({ "footprint_radius": 0.6 })
+        }),
+    ];
+    for (want, edit) in cases {
+        let e = two_robots(edit).unwrap_err();
+        assert!(e.starts_with(want), "expected {want:?}, got {e:?}");
+    }
+    // Discs just clear of each other.
+    two_robots(|v| v["robots"][1]["start"] = serde_json::json!([1.25, 1.0, 0.0])).unwrap();
+    // A goal on an unknown box loads (its robot cannot arrive: a scene to show); the sweep's variants refuse it.
+    let on_box = two_robots(|v| v["unknown_obstacles"] = serde_json::json!([{ "box": [3.1, 0.5, 3.5, 1.5] }])).unwrap();
+    let e = avi_playground::sweep::variants::invalid_reason(&on_box).unwrap();
+    assert!(e.starts_with("robots[1].goal: within a footprint of unknown_obstacles[0] (0.1 m from the box"), "{e}");
 }
 
 #[test]

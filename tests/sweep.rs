@@ -131,8 +131,17 @@ fn invalid_draws_are_redrawn_or_reported_never_dropped() {
     let drawn: Vec<_> = (1..=40).map(|k| sw.draw(0, k)).collect();
     assert!(drawn.iter().all(|d| d.scene.is_ok()), "every variant found a valid draw");
     assert!(drawn.iter().any(|d| d.draws > 1), "some needed a re-draw");
-    // A start inside the box whatever is drawn: reported as invalid rows.
-    let inside = boxed_start("[0.3,0.8,0.7,1.2]");
+    // A goal walled off whatever is drawn: reported as invalid rows. (A start
+    // inside the box no longer loads at all: the scenario refuses it.)
+    let mut walled: Vec<String> = common::room(60, 40);
+    for row in &mut walled {
+        row.replace_range(40..41, "#");
+    }
+    let inside = common::inline(
+        &walled.iter().map(String::as_str).collect::<Vec<_>>(),
+        "[{\"start\":[0.5,1.0,0],\"goal\":[2.5,1.0]}]",
+        "",
+    );
     let mut s = spec(&["inside"]);
     s.variants = Some(2);
     s.vary = Vary { heading: 0.3, ..Default::default() };
@@ -141,7 +150,7 @@ fn invalid_draws_are_redrawn_or_reported_never_dropped() {
     assert_eq!(rows.len(), 4);
     for r in &rows {
         assert_eq!((r.status, r.draws), (Status::Invalid, MAX_DRAWS), "{r:?}");
-        assert!(r.error.contains("overlaps unknown_obstacles[0]"), "{}", r.error);
+        assert!(r.error.contains("robots[0]: no path connects the start to the goal"), "{}", r.error);
     }
     let sum = summarize(&rows).unwrap();
     assert_eq!((sum.invalid, sum.invalid_variants, sum.ok), (4, 2, 0));

@@ -441,17 +441,24 @@ impl Editor {
 
     /// Replaces the known map (e.g. a loaded ROS or Moving AI map): the
     /// previous scene's unknown and dynamic obstacles are dropped, robots off
-    /// the new map or on a wall are dropped, and if none is left one robot is
+    /// the new map or on a wall (their start or goal in its inflated margin,
+    /// or their disc on a wall) are dropped, and if none is left one robot is
     /// placed on free cells far apart.
     pub fn replace_map(&mut self, grid: Grid, name: &str) -> Result<(), String> {
         let inflated = grid.inflate(self.scenario.file.params.inflation_radius());
+        let footprint = self.scenario.file.params.robot.footprint_radius;
         let free = |p: DVec2| grid.contains(p) && !inflated.blocked(inflated.cell_of(p).0, inflated.cell_of(p).1);
         let mut robots: Vec<RobotSpec> = self
             .scenario
             .file
             .robots
             .iter()
-            .filter(|r| free(DVec2::new(r.start[0], r.start[1])) && free(DVec2::new(r.goal[0], r.goal[1])))
+            .filter(|r| {
+                let s = DVec2::new(r.start[0], r.start[1]);
+                free(s)
+                    && free(DVec2::new(r.goal[0], r.goal[1]))
+                    && crate::formats::setup::wall_overlap(&grid, s, footprint).is_none()
+            })
             .cloned()
             .collect();
         if robots.is_empty() {

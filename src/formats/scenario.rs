@@ -332,7 +332,9 @@ impl Scenario {
         Ok(s)
     }
 
-    /// Checks values and setup (everything but path feasibility, which the world reports).
+    /// Checks values and setup (everything but path feasibility, which the
+    /// world reports): each value on its own, then robots overlapping one
+    /// another, walls, unknown boxes or moving discs ([`crate::formats::setup`]).
     pub fn validate(&self) -> Result<(), String> {
         let f = &self.file;
         f.params.validate()?;
@@ -441,7 +443,7 @@ impl Scenario {
                 ));
             }
         }
-        Ok(())
+        crate::formats::setup::check(f, g)
     }
 
     /// The scene of one run: every robot under `kind`, compare mode off (the

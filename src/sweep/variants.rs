@@ -5,10 +5,8 @@
 //! given to every controller (pairing).
 
 use crate::formats::scenario::Scenario;
-use crate::sim::geometry::point_box_distance;
 use crate::sim::rng::Rng;
 use crate::sim::world::World;
-use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// Draws tried for one variant before it is reported invalid.
@@ -184,33 +182,13 @@ fn draw_once(base: &Scenario, vary: &Vary, r: &mut Rng) -> Scenario {
 }
 
 /// Why a scene cannot be run as a fair variant (None when it can): the file's
-/// own checks, a start or goal on or by an unknown box, two robots starting
-/// or ending on one another, or a robot that cannot plan.
+/// own checks, setup included (a start on a wall, an unknown box, a moving
+/// disc's start or another robot; a goal on another:
+/// [`crate::formats::setup`]), a goal by an unknown box, or a robot that
+/// cannot plan.
 pub fn invalid_reason(sc: &Scenario) -> Option<String> {
-    if let Err(e) = sc.validate() {
+    if let Err(e) = sc.validate().and_then(|()| crate::formats::setup::goals_clear_of_unknown(&sc.file)) {
         return Some(e);
-    }
-    let f = &sc.file;
-    let radius = f.params.robot.footprint_radius;
-    for (i, r) in f.robots.iter().enumerate() {
-        let (s, g) = (DVec2::new(r.start[0], r.start[1]), DVec2::new(r.goal[0], r.goal[1]));
-        for (j, o) in f.unknown_obstacles.iter().enumerate() {
-            let b = o.bbox;
-            if point_box_distance(s, b[0], b[1], b[2], b[3]) < radius {
-                return Some(format!("robots[{i}].start overlaps unknown_obstacles[{j}]"));
-            }
-            if point_box_distance(g, b[0], b[1], b[2], b[3]) < radius {
-                return Some(format!("robots[{i}].goal is within a footprint of unknown_obstacles[{j}]"));
-            }
-        }
-        for (j, q) in f.robots.iter().enumerate().skip(i + 1) {
-            if s.distance(DVec2::new(q.start[0], q.start[1])) < 2.0 * radius {
-                return Some(format!("robots[{i}] and robots[{j}] start overlapping"));
-            }
-            if g.distance(DVec2::new(q.goal[0], q.goal[1])) < 2.0 * radius {
-                return Some(format!("robots[{i}] and robots[{j}] have overlapping goals"));
-            }
-        }
     }
     let world = World::new(&sc.world_spec());
     world.plan_errors().into_iter().next().map(|(i, e)| format!("robots[{i}]: {e}"))

@@ -106,7 +106,8 @@ export function generatedScene(k, { robots: nRobots, duration = 100 } = {}) {
   const dynamic = [];
   for (let i = r.int(1, 3); i > 0; i--) {
     const pts = [];
-    for (let j = r.int(2, 4); j > 0; j--) pts.push(freePoint(0.4, 0));
+    // The route's first point (where the disc starts) clear of every robot's start and goal; the rest anywhere free.
+    for (let j = r.int(2, 4); j > 0; j--) pts.push(freePoint(0.4, pts.length === 0 ? 0.45 : 0));
     dynamic.push({
       radius: round(r.range(0.12, 0.3)),
       speed: round(r.range(0.1, 0.4)),
@@ -139,8 +140,9 @@ export function generatedScene(k, { robots: nRobots, duration = 100 } = {}) {
 }
 
 /** A 20 m room (400 x 400 cells) with `n` robots on a grid, each crossing to
- * the mirror point across the room, and one person walking to and fro: the
- * crowd of the page tests and of scripts/bench-web.mjs. */
+ * the mirror point across the room, and one person walking to and fro from
+ * the wall on the left (clear of the robots): the crowd of the page tests and
+ * of scripts/bench-web.mjs. */
 export function crowd(n, name = `crowd-${n}`) {
   const cells = 400, res = 0.05, side = cells * res;
   const rows = [];
@@ -156,7 +158,8 @@ export function crowd(n, name = `crowd-${n}`) {
   return {
     version: 1, name, description: `${n} robots crossing a 20 m room`,
     map: { resolution: res, origin: [0, 0], rows },
-    dynamic_obstacles: [{ radius: 0.25, speed: 0.2, mode: 'ping_pong', waypoints: [[2, 10], [18, 10]] }],
+    // The person starts by the wall, left of every robot (a start on a robot is refused).
+    dynamic_obstacles: [{ radius: 0.25, speed: 0.2, mode: 'ping_pong', waypoints: [[0.5, 10], [19.5, 10]] }],
     robots, sim: { dt: 0.02, duration_s: 600, seed: 1 },
   };
 }
