@@ -81,7 +81,7 @@ fn small_scenes() -> Vec<String> {
             r#"{{"version":1,"name":"seed {i}","description":"d","map":{{"resolution":0.05,"origin":[-0.5,0.25],"rows":[{rows}]}},
 "unknown_obstacles":[{{"box":[0.2,0.6,0.3,0.7]}}],
 "dynamic_obstacles":[{{"radius":0.05,"speed":0.2,"mode":"{mode}","start_delay_s":0.1,"waypoints":[[0.0,0.5],[0.5,0.8]]}}],
-"robots":[{{"start":[-0.3,0.45,0.0],"goal":[0.5,0.9],"controller":"{controller}"}},{{"start":[0.5,0.45,3.1],"goal":[-0.3,0.9]}}],
+"robots":[{{"start":[-0.3,0.45,0.0],"goal":[0.4,0.8],"controller":"{controller}"}},{{"start":[0.4,0.45,3.1],"goal":[-0.3,0.8]}}],
 "params":{{"scan":"{scan}","range_noise_std":0.01,"stall_time":0.5,"keep_right_gain":1.0}},"sim":{{"dt":0.05,"duration_s":3.0,"seed":{i}}}}}"#
         ));
     }

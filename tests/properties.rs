@@ -169,6 +169,7 @@ fn build_scene(parts: Parts) -> Scenario {
     }
     let file = ScenarioFile {
         version: 1,
+        defaults: avi_playground::sim::defaults::CURRENT_DEFAULTS,
         name,
         description,
         map: MapSpec::default(),

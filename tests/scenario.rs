@@ -18,6 +18,7 @@ fn err(text: &str) -> String {
 #[test]
 fn the_issue_example_shape_parses() {
     let s = Scenario::from_json(GOOD, &NoFiles).unwrap();
+    assert_eq!(s.file.defaults, 1, "no `defaults`: version 1");
     assert_eq!(s.known.width(), 10);
     assert_eq!(s.known.height(), 3);
     assert!(s.known.blocked(1, 1) && !s.known.blocked(0, 2));
@@ -68,6 +69,9 @@ fn bad_values_name_their_field() {
         ("\"goal\": [0.475, 0.125]", "\"goal\": [0.475, -1]", "robots[0].goal"),
         ("\"box\": [0.3, 0.0, 0.4, 0.05]", "\"box\": [0.4, 0.0, 0.3, 0.05]", "unknown_obstacles[0].box"),
         ("\"version\": 1", "\"version\": 7", "version"),
+        ("\"version\": 1", "\"version\": 1, \"defaults\": 99", "defaults: 99 is not a version of the defaults"),
+        ("\"version\": 1", "\"version\": 1, \"defaults\": 0", "defaults: 0"),
+        ("\"version\": 1", "\"version\": 1, \"defaults\": \"new\"", "defaults"),
         ("\"rows\": [\"..........\", \".####.....\"", "\"rows\": [\"..........\", \".####....\"", "map.rows"),
         ("\"rows\": [\"..........\", \".####.....\"", "\"rows\": [\"..........\", \".####x....\"", "map.rows"),
         ("\"waypoints\": [[0.1,0.1],[0.4,0.1]]", "\"waypoints\": []", "dynamic_obstacles[0].waypoints"),

@@ -52,6 +52,7 @@ fn typical_scene() -> Scenario {
     (params.conventional.stiffness, params.adaptive.adaptation_rate) = (4.0, 0.8);
     let file = ScenarioFile {
         version: 1,
+        defaults: avi_playground::sim::defaults::CURRENT_DEFAULTS,
         name: "typical".into(),
         description: "A 10 m room with three walls.".into(),
         map: MapSpec::default(),
@@ -164,4 +165,17 @@ fn regression_padding_in_the_middle_of_a_link_is_refused() {
     let good = avi_playground::formats::share::encode(&avi_playground::formats::presets::load("paper-sim1").unwrap());
     let bad = format!("{good}=garbage");
     assert!(avi_playground::formats::share::decode(&bad).is_err());
+}
+
+#[test]
+fn a_link_from_before_the_defaults_had_versions_opens_with_version_1() {
+    let text = include_str!("data/link-before-defaults.txt");
+    let sc = share::decode(text.trim()).unwrap();
+    assert_eq!(sc.file.defaults, 1);
+    let mut want = avi_playground::sim::params::Params::defaults(1).unwrap();
+    (want.conventional.stiffness, want.beyond_paper.stall_time) = (4.5, 3.0);
+    assert_eq!(sc.file.params, want);
+    // Links and exports made now record the version.
+    assert!(share::link_json(&sc).contains("\"defaults\":1"));
+    assert!(sc.to_json().contains("\"defaults\": 1"));
 }

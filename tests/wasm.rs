@@ -379,3 +379,20 @@ fn path_corners_draw_the_same_line() {
     assert_eq!(corners(&[]).count(), 0);
     assert_eq!(corners(&[DVec2::ONE]).count(), 1);
 }
+
+#[wasm_bindgen_test]
+fn the_defaults_versions_cross_and_an_up_to_date_scene_has_nothing_to_upgrade() {
+    use avi_playground::sim::defaults::CURRENT_DEFAULTS;
+    let mut pg = Playground::new().unwrap();
+    let d = pg.defaults_versions().unwrap();
+    // The presets record no version: version 1.
+    assert_eq!(get(&d, "scene").as_f64(), Some(1.0));
+    assert_eq!(get(&d, "current").as_f64(), Some(f64::from(CURRENT_DEFAULTS)));
+    let changes = js_sys::Array::from(&get(&d, "changes"));
+    assert_eq!(changes.length(), CURRENT_DEFAULTS - 1, "a line per version after the scene's");
+    let undo = pg.undo_len();
+    let upgraded = pg.upgrade_defaults().unwrap();
+    assert_eq!(upgraded, CURRENT_DEFAULTS > 1);
+    assert_eq!(get(&pg.defaults_versions().unwrap(), "scene").as_f64(), Some(f64::from(CURRENT_DEFAULTS)));
+    assert_eq!(pg.undo_len(), undo + usize::from(upgraded));
+}

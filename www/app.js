@@ -138,6 +138,7 @@ function changed(fromPreset = false) {
   teach?.sceneChanged();
   // The menu names the preset only while the scene is that preset, unedited.
   $('preset').value = fromPreset && [...$('preset').options].some((o) => o.value === S.info.name) ? S.info.name : '';
+  offerDefaults();
   $('undo').disabled = pg.undo_len() === 0;
   $('redo').disabled = pg.redo_len() === 0;
   panels.updateParams();
@@ -151,6 +152,14 @@ function changed(fromPreset = false) {
   else clearTopic('plan');
   clearTimeout(autosaveTimer);
   autosaveTimer = setTimeout(autosave, 300);
+}
+
+// A scene made with older defaults replays with them; the offer moves it to this build's in one click.
+function offerDefaults() {
+  const d = S.pg.defaults_versions();
+  $('defaults-offer').hidden = d.scene >= d.current;
+  $('defaults-text').textContent = `Made with the defaults of version ${d.scene}, and replayed with them. `
+    + `This build's are version ${d.current}: ${d.changes.join('; ')}.`;
 }
 
 // Browser storage, which may be blocked (privacy settings) or full: never fatal.
@@ -361,6 +370,9 @@ function wire() {
   $('speed').addEventListener('change', (e) => setSpeed(Number(e.target.value)));
   $('undo').addEventListener('click', () => { if (S.pg.undo()) changed(); });
   $('redo').addEventListener('click', () => { if (S.pg.redo()) changed(); });
+  $('upgrade-defaults').addEventListener('click', () => {
+    if (act(() => S.pg.upgrade_defaults())) message('The new defaults are in; the parameters this scene changed stay. The run restarts (undo: Ctrl+Z).', 'ok', undefined, 'defaults');
+  });
   $('copy-link').addEventListener('click', () => files.copyLink());
   for (const b of document.querySelectorAll('#tools button')) b.addEventListener('click', () => setTool(b.dataset.tool));
   $('brush').addEventListener('input', (e) => setBrush(Number(e.target.value)));

@@ -131,7 +131,7 @@ fn run(args: &[String]) -> Result<(), Fail> {
     // is only valid together can be given in either order).
     for (k, v) in o.values.iter().filter(|(k, _)| k == "set") {
         let (name, value) = v.split_once('=').ok_or_else(|| bad(format!("--{k} {v:?}: expected NAME=VALUE")))?;
-        apply_setting(&mut sc.file.params, name, value).map_err(|e| bad(format!("--set {e}")))?;
+        apply_setting(&mut sc.file.params, sc.file.defaults, name, value).map_err(|e| bad(format!("--set {e}")))?;
     }
     sc.validate().map_err(|e| bad(format!("--set: {e}")))?;
     if let Some(c) = o.value("controller") {

@@ -524,21 +524,46 @@ impl Editor {
         })
     }
 
-    /// Restores model.md's default parameters.
+    /// Restores the default parameters of the scene's version of the defaults
+    /// ([`Editor::upgrade_defaults`] moves to this build's).
     pub fn reset_params(&mut self) -> Result<(), String> {
+        let p = Params::defaults(self.scenario.file.defaults)?;
         self.edit(|s| {
-            s.file.params = Params::default();
+            s.file.params = p;
             Ok(())
         })
     }
 
-    /// Switches every parameter beyond the paper to its default (`on`) or off
-    /// (the paper's controller), as one undoable edit.
+    /// Switches every parameter beyond the paper to its default (`on`, in the
+    /// scene's version of the defaults) or off (the paper's controller), as
+    /// one undoable edit.
     pub fn set_beyond_paper(&mut self, on: bool) -> Result<(), String> {
-        let p = self.scenario.file.params.with_beyond_paper(on);
+        let p = self.scenario.file.params.with_beyond_paper_for(on, self.scenario.file.defaults);
         self.edit(|s| {
             s.file.params = p;
             Ok(())
+        })
+    }
+
+    /// The scene's version of the defaults and this build's.
+    pub fn defaults_versions(&self) -> (u32, u32) {
+        (self.scenario.file.defaults, crate::sim::defaults::CURRENT_DEFAULTS)
+    }
+
+    /// Moves the scene to this build's defaults, as one undoable edit: every
+    /// parameter at its old default takes the new one, the parameters the
+    /// scene changed and everything else stay ([`Params::rebased`]). Returns
+    /// false (and records nothing) when the scene has this build's defaults already.
+    pub fn upgrade_defaults(&mut self) -> Result<bool, String> {
+        let (from, to) = self.defaults_versions();
+        if from == to {
+            return Ok(false);
+        }
+        let p = self.scenario.file.params.rebased(from, to)?;
+        self.edit(|s| {
+            s.file.params = p;
+            s.file.defaults = to;
+            Ok(true)
         })
     }
 

@@ -1,12 +1,13 @@
 //! The scenario file (JSON, version 1): map, unknown and dynamic obstacles,
-//! robots, parameters and sim settings; parsed with messages that name the
-//! field, validated, and written back.
+//! robots, parameters (over the version of the defaults the scene records)
+//! and sim settings; parsed with messages that name the field, validated, and
+//! written back.
 
 use crate::sim::controller::ControllerKind;
 use crate::sim::grid::Grid;
 use crate::sim::kinematics::Pose;
 use crate::sim::obstacles::{DynamicObstacle, MotionMode};
-use crate::sim::params::Params;
+use crate::sim::params::{ParamOverrides, Params};
 use crate::sim::world::{RobotSpec as WorldRobot, WorldSpec};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -160,12 +161,16 @@ impl Default for CompareSpec {
     }
 }
 
-/// The file as written (before the map is loaded).
+/// The file as written (before the map is loaded). Its `params` are read over
+/// the defaults of the version in `defaults` (see [`crate::sim::defaults`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(try_from = "RawFile")]
 pub struct ScenarioFile {
     /// Format version (1).
     pub version: u32,
+    /// The version of the defaults the scene was made with (absent: 1): what
+    /// `params` leaves out takes that version's values.
+    pub defaults: u32,
     /// Short name.
     pub name: String,
     /// What the scene shows.
@@ -181,15 +186,62 @@ pub struct ScenarioFile {
     pub dynamic_obstacles: Vec<DynamicSpec>,
     /// The robots.
     pub robots: Vec<RobotSpec>,
-    /// Overrides of model.md's defaults.
-    #[serde(default)]
+    /// Every parameter: the file's overrides over the defaults of version `defaults`.
     pub params: Params,
     /// Step, duration, seed.
-    #[serde(default)]
     pub sim: SimSpec,
     /// Compare mode (absent: off): the pair of controllers and the layout.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub compare: Option<CompareSpec>,
+}
+
+fn first_defaults() -> u32 {
+    1
+}
+
+/// [`ScenarioFile`] as read, its `params` not yet laid over the defaults of
+/// its `defaults` version.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile {
+    version: u32,
+    #[serde(default = "first_defaults")]
+    defaults: u32,
+    name: String,
+    #[serde(default)]
+    description: String,
+    map: MapSpec,
+    #[serde(default)]
+    unknown_obstacles: Vec<UnknownObstacle>,
+    #[serde(default)]
+    dynamic_obstacles: Vec<DynamicSpec>,
+    robots: Vec<RobotSpec>,
+    #[serde(default)]
+    params: ParamOverrides,
+    #[serde(default)]
+    sim: SimSpec,
+    #[serde(default)]
+    compare: Option<CompareSpec>,
+}
+
+impl TryFrom<RawFile> for ScenarioFile {
+    type Error = String;
+    fn try_from(r: RawFile) -> Result<ScenarioFile, String> {
+        let params = r.params.over(&Params::defaults(r.defaults)?);
+        Ok(ScenarioFile {
+            version: r.version,
+            defaults: r.defaults,
+            name: r.name,
+            description: r.description,
+            map: r.map,
+            unknown_obstacles: r.unknown_obstacles,
+            dynamic_obstacles: r.dynamic_obstacles,
+            robots: r.robots,
+            params,
+            sim: r.sim,
+            compare: r.compare,
+        })
+    }
 }
 
 /// A loaded, validated scenario: the file with its map turned into a grid.
@@ -337,6 +389,7 @@ impl Scenario {
     /// another, walls, unknown boxes or moving discs ([`crate::formats::setup`]).
     pub fn validate(&self) -> Result<(), String> {
         let f = &self.file;
+        crate::sim::defaults::check_version(f.defaults)?;
         f.params.validate()?;
         let sim = &f.sim;
         if !(sim.dt.is_finite() && (1e-4..=0.2).contains(&sim.dt)) {

@@ -1,5 +1,6 @@
 //! Sharing a scene as a link fragment: the scenario as compact JSON (the map
-//! run-length encoded, only the parameters that differ from the defaults),
+//! run-length encoded, only the parameters that differ from the defaults of
+//! the version the link records in `defaults`; absent in older links: 1),
 //! deflated and written in base64url without padding, after a version prefix.
 //!
 //! `v1.` + base64url(deflate(json)), where json is the scenario file with its
@@ -117,8 +118,9 @@ pub fn link_json(sc: &Scenario) -> String {
             "grid".into(),
             json!({"w": g.width(), "h": g.height(), "res": g.resolution(), "org": [g.origin().x, g.origin().y], "rle": rle(g)}),
         );
-        // Only the parameters that differ from the defaults.
-        let defaults = serde_json::to_value(Params::default()).unwrap_or(Value::Null);
+        // Only the parameters that differ from the defaults of the scene's version (which the link records).
+        let defaults =
+            serde_json::to_value(Params::defaults(sc.file.defaults).unwrap_or_default()).unwrap_or(Value::Null);
         if let Some(Value::Object(params)) = obj.get_mut("params") {
             params.retain(|k, val| defaults.get(k) != Some(val));
         }
@@ -225,6 +227,68 @@ mod tests {
         let rows = vec!["#..#", "....", "####"];
         let g = Grid::from_rows(&rows, 0.1, DVec2::ZERO).unwrap();
         assert_eq!(unrle(&rle(&g), 4, 3).unwrap(), rows);
+    }
+
+    /// A scene made before links recorded the version of the defaults (by
+    /// this code before `defaults` existed): its parameters are the ones that
+    /// differed from version 1, stiffness 4.5 and stall time 3 s.
+    const OLD_LINK: &str = include_str!("../../tests/data/link-before-defaults.txt");
+
+    #[test]
+    fn an_old_link_replays_with_its_defaults_and_upgrades_to_the_new() {
+        use crate::sim::defaults::CURRENT_DEFAULTS;
+        // In the crate's unit tests this build's defaults are a test version
+        // after the real ones, whose stall time is 4 s (version 1: 6 s).
+        let (v1, now) = (Params::defaults(1).unwrap(), Params::default());
+        const { assert!(CURRENT_DEFAULTS > 1) };
+        assert_eq!((v1.beyond_paper.stall_time, now.beyond_paper.stall_time), (6.0, 4.0));
+        let old = decode(OLD_LINK.trim()).unwrap();
+        assert_eq!(old.file.defaults, 1);
+        let mut want = v1.clone();
+        (want.conventional.stiffness, want.beyond_paper.stall_time) = (4.5, 3.0);
+        assert_eq!(old.file.params, want, "the old link's parameters over version 1");
+        // Its link and its export record version 1 and give it back.
+        assert!(link_json(&old).contains("\"defaults\":1"));
+        assert_eq!(decode(&encode(&old)), Ok(old.clone()));
+        assert!(old.to_json().contains("\"defaults\": 1"));
+        assert_eq!(from_json(&old.to_json()), Ok(old.clone()));
+        // A parameter a version-1 file leaves out takes version 1's value, not this build's.
+        let mut v = serde_json::to_value(&old.file).unwrap();
+        v["params"] = json!({ "stiffness": 4.5 });
+        v["map"] = serde_json::to_value(MapSpec { rows: Some(old.known.to_rows()), ..old.file.map.clone() }).unwrap();
+        v.as_object_mut().unwrap().remove("defaults");
+        let file = from_json(&v.to_string()).unwrap();
+        assert_eq!((file.file.defaults, file.file.params.beyond_paper.stall_time), (1, 6.0));
+        // Upgrading: this build's defaults, the scene's own stiffness kept; one undoable edit.
+        let mut ed = crate::edit::editor::Editor::new(file.clone());
+        assert_eq!(ed.defaults_versions(), (1, CURRENT_DEFAULTS));
+        assert_eq!(ed.upgrade_defaults(), Ok(true));
+        let up = ed.scenario().clone();
+        assert_eq!(up.file.defaults, CURRENT_DEFAULTS);
+        assert_eq!((up.file.params.beyond_paper.stall_time, up.file.params.conventional.stiffness), (4.0, 4.5));
+        assert_eq!(up.file.robots, file.file.robots);
+        assert_eq!(up.known, file.known);
+        assert_eq!(ed.upgrade_defaults(), Ok(false), "nothing left to upgrade");
+        // The upgraded scene's link leaves out this build's defaults and gives them back.
+        assert!(!link_json(&up).contains("stall_time"));
+        assert_eq!(decode(&encode(&up)).map(|s| s.file.params), Ok(up.file.params.clone()));
+        assert!(ed.undo());
+        assert_eq!(ed.scenario().file, normalized(file).file);
+        // Reset and the switch beyond the paper follow the scene's version.
+        ed.reset_params().unwrap();
+        assert_eq!(ed.scenario().file.params, v1);
+        ed.set_beyond_paper(false).unwrap();
+        ed.set_beyond_paper(true).unwrap();
+        assert_eq!(ed.scenario().file.params, v1);
+        // A version this build does not know is refused, in a file and in a link.
+        let mut v = serde_json::to_value(&up.file).unwrap();
+        v["defaults"] = json!(CURRENT_DEFAULTS + 1);
+        v["map"] = serde_json::to_value(MapSpec { rows: Some(up.known.to_rows()), ..up.file.map.clone() }).unwrap();
+        let e = from_json(&v.to_string()).unwrap_err();
+        assert!(e.starts_with(&format!("defaults: {} is not a version", CURRENT_DEFAULTS + 1)), "{e}");
+        let mut bad = up.clone();
+        bad.file.defaults = 0;
+        assert!(decode(&encode(&bad)).unwrap_err().contains("defaults: 0 is not a version"));
     }
 
     #[test]

@@ -25,11 +25,12 @@ pub enum PlannerKind {
     Astar,
 }
 
-/// All model parameters, grouped as the model is; `Default` gives the
-/// defaults of docs/model.md. In scenario files they are one flat object
-/// (`params.stiffness`, not `params.conventional.stiffness`), read and
+/// All model parameters, grouped as the model is; `Default` gives this
+/// build's defaults, the newest version of [`crate::sim::defaults`] (the
+/// groups' own `Default`s are version 1). In scenario files they are one flat
+/// object (`params.stiffness`, not `params.conventional.stiffness`), read and
 /// written through [`PARAM_TABLE`].
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     /// The robot: TurtleBot3 Burger drive (Table 1, Eq. (7)-(9)) and its footprint.
     pub robot: RobotParams,
@@ -298,10 +299,48 @@ impl Serialize for Params {
     }
 }
 
+/// The parameters a `params` object sets, by name, before they are laid over
+/// a version of the defaults ([`ParamOverrides::over`]): a scenario file
+/// leaves out what it does not change, and what it leaves out takes the
+/// defaults of the version it records.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ParamOverrides {
+    /// Numeric parameters set: index in [`PARAM_TABLE`] and value, in the order written.
+    numbers: Vec<(usize, f64)>,
+    /// The LiDAR layout, if set.
+    scan: Option<ScanKind>,
+    /// The planner, if set.
+    planner: Option<PlannerKind>,
+}
+
+impl ParamOverrides {
+    /// `base` with these parameters set (unchecked: [`Params::validate`] checks).
+    pub fn over(&self, base: &Params) -> Params {
+        let mut p = base.clone();
+        for &(i, v) in &self.numbers {
+            (PARAM_TABLE[i].set)(&mut p, v);
+        }
+        if let Some(scan) = self.scan {
+            p.sensing.scan = scan;
+        }
+        if let Some(planner) = self.planner {
+            p.planner = planner;
+        }
+        p
+    }
+}
+
 impl<'de> Deserialize<'de> for Params {
-    /// One flat object; any field may be left out (the default stands), an
-    /// unknown or repeated one is an error naming it.
+    /// One flat object (see [`ParamOverrides`]) over this build's defaults.
     fn deserialize<D: serde::Deserializer<'de>>(de: D) -> Result<Params, D::Error> {
+        ParamOverrides::deserialize(de).map(|o| o.over(&Params::default()))
+    }
+}
+
+impl<'de> Deserialize<'de> for ParamOverrides {
+    /// One flat object; any field may be left out, an unknown or repeated one
+    /// is an error naming it.
+    fn deserialize<D: serde::Deserializer<'de>>(de: D) -> Result<ParamOverrides, D::Error> {
         /// A key of the object: its index in [`PARAM_NAMES`]. An unknown
         /// name fails while the key is read, so the error's path names it.
         struct Name;
@@ -322,25 +361,25 @@ impl<'de> Deserialize<'de> for Params {
         }
         struct Flat;
         impl<'de> serde::de::Visitor<'de> for Flat {
-            type Value = Params;
+            type Value = ParamOverrides;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
                 f.write_str("an object of parameters")
             }
-            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Params, A::Error> {
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<ParamOverrides, A::Error> {
                 use serde::de::Error;
-                let mut p = Params::default();
+                let mut o = ParamOverrides::default();
                 let mut seen = [false; PARAM_NAMES.len()];
                 while let Some(i) = map.next_key_seed(Name)? {
                     if std::mem::replace(&mut seen[i], true) {
                         return Err(A::Error::duplicate_field(PARAM_NAMES[i]));
                     }
                     match PARAM_TABLE.get(i) {
-                        Some(info) => (info.set)(&mut p, map.next_value()?),
-                        None if PARAM_NAMES[i] == "scan" => p.sensing.scan = map.next_value()?,
-                        None => p.planner = map.next_value()?,
+                        Some(_) => o.numbers.push((i, map.next_value()?)),
+                        None if PARAM_NAMES[i] == "scan" => o.scan = Some(map.next_value()?),
+                        None => o.planner = Some(map.next_value()?),
                     }
                 }
-                Ok(p)
+                Ok(o)
             }
         }
         de.deserialize_map(Flat)
@@ -560,11 +599,18 @@ impl Params {
         }
     }
 
-    /// A copy with every parameter beyond the paper at its default (`on`) or
-    /// at its off setting: with `on` false, the paper's controller exactly.
+    /// A copy with every parameter beyond the paper at this build's default
+    /// (`on`) or at its off setting: with `on` false, the paper's controller
+    /// exactly. See [`Params::with_beyond_paper_for`] for a scene's own version.
     pub fn with_beyond_paper(&self, on: bool) -> Params {
+        self.with_beyond_paper_for(on, crate::sim::defaults::CURRENT_DEFAULTS)
+    }
+
+    /// As [`Params::with_beyond_paper`], with the defaults of version
+    /// `defaults` (this build's for a version it does not know).
+    pub fn with_beyond_paper_for(&self, on: bool, defaults: u32) -> Params {
         let mut p = self.clone();
-        let defaults = Params::default();
+        let defaults = Params::defaults(defaults).unwrap_or_default();
         for info in PARAM_TABLE {
             if let Some(off) = Params::off_value(info) {
                 (info.set)(&mut p, if on { (info.get)(&defaults) } else { off });
@@ -573,10 +619,15 @@ impl Params {
         p
     }
 
-    /// Whether the parameters beyond the paper are all at their defaults
-    /// (Some(true)), all off (Some(false)), or mixed (None).
+    /// Whether the parameters beyond the paper are all at this build's
+    /// defaults (Some(true)), all off (Some(false)), or mixed (None).
     pub fn beyond_paper(&self) -> Option<bool> {
-        [true, false].into_iter().find(|&on| self.with_beyond_paper(on) == *self)
+        self.beyond_paper_for(crate::sim::defaults::CURRENT_DEFAULTS)
+    }
+
+    /// As [`Params::beyond_paper`], against the defaults of version `defaults`.
+    pub fn beyond_paper_for(&self, defaults: u32) -> Option<bool> {
+        [true, false].into_iter().find(|&on| self.with_beyond_paper_for(on, defaults) == *self)
     }
 
     /// The radius by which the known map is inflated for planning: the

@@ -30,9 +30,10 @@ pub const MAX_RUNS_PER_PROCESS: usize = 2_000_000;
 /// Sets one parameter of `params` from text, as `--set NAME=VALUE` and a
 /// sweep's grid do (`scan` takes `paper7` or `full360`; `planner` takes `jps`
 /// or `astar`; `beyond_paper` takes
-/// `on`, every remedy at its default, or `off`, the paper's law); the caller checks
+/// `on`, every remedy at its default in version `defaults` of the defaults
+/// (the scene's), or `off`, the paper's law); the caller checks
 /// the whole scene afterwards, so pairs valid only together can come in any order.
-pub fn apply_setting(params: &mut Params, name: &str, value: &str) -> Result<(), String> {
+pub fn apply_setting(params: &mut Params, defaults: u32, name: &str, value: &str) -> Result<(), String> {
     let (name, value) = (name.trim(), value.trim());
     if name == "scan" {
         params.sensing.scan = match value {
@@ -52,8 +53,8 @@ pub fn apply_setting(params: &mut Params, name: &str, value: &str) -> Result<(),
     }
     if name == "beyond_paper" {
         *params = match value {
-            "on" => params.with_beyond_paper(true),
-            "off" => params.with_beyond_paper(false),
+            "on" => params.with_beyond_paper_for(true, defaults),
+            "off" => params.with_beyond_paper_for(false, defaults),
             _ => return Err(format!("beyond_paper: {value:?} is not on or off")),
         };
         return Ok(());
@@ -231,7 +232,8 @@ impl Sweep {
             for p in &points {
                 let mut sc = s.scenario.clone();
                 for (name, value) in set_names.iter().zip(p) {
-                    apply_setting(&mut sc.file.params, name, value).map_err(|e| format!("set {e}"))?;
+                    apply_setting(&mut sc.file.params, sc.file.defaults, name, value)
+                        .map_err(|e| format!("set {e}"))?;
                 }
                 sc.validate().map_err(|e| format!("set {}: {}: {e}", describe_point(&set_names, p), s.label))?;
             }
@@ -342,7 +344,7 @@ impl Sweep {
         };
         for (name, value) in self.set_names.iter().zip(&self.points[job.point]) {
             // Checked on every scene by Sweep::new.
-            if let Err(e) = apply_setting(&mut sc.file.params, name, value) {
+            if let Err(e) = apply_setting(&mut sc.file.params, sc.file.defaults, name, value) {
                 row.status = Status::Failed;
                 row.error = e;
                 return row;

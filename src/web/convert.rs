@@ -282,6 +282,17 @@ pub enum SelectionInfo {
     },
 }
 
+/// The versions of the defaults: the scene's and this build's, and what changed between them.
+#[derive(Clone, Debug, Serialize)]
+pub struct DefaultsInfo {
+    /// The version the scene records.
+    pub scene: u32,
+    /// This build's version.
+    pub current: u32,
+    /// What each version after the scene's changed, oldest first.
+    pub changes: Vec<&'static str>,
+}
+
 /// A message about one robot (a planning failure, a goal warning).
 #[derive(Clone, Debug, Serialize)]
 pub struct RobotMessage {

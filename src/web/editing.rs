@@ -1,7 +1,7 @@
 //! The handle's edits: each goes through the [`crate::edit::editor::Editor`]
 //! (validated, undoable) and restarts the run on a rebuilt world.
 
-use super::convert::{self, err, index, whole_seed};
+use super::convert::{self, err, index, to_js, whole_seed};
 use super::handle::Playground;
 use wasm_bindgen::prelude::*;
 
@@ -215,10 +215,30 @@ impl Playground {
         self.done(r)
     }
 
-    /// Whether the parameters beyond the paper are all on (true), all off
-    /// (false) or mixed (undefined).
+    /// Whether the parameters beyond the paper are all on (true: at the
+    /// defaults of the scene's version), all off (false) or mixed (undefined).
     pub fn beyond_paper(&self) -> Option<bool> {
-        self.editor.scenario().file.params.beyond_paper()
+        let f = &self.editor.scenario().file;
+        f.params.beyond_paper_for(f.defaults)
+    }
+
+    /// The scene's version of the defaults and this build's:
+    /// {scene, current, changes}, `changes` a line for each version after the
+    /// scene's (empty when the scene has this build's defaults).
+    pub fn defaults_versions(&self) -> Result<JsValue, JsValue> {
+        let (scene, current) = self.editor.defaults_versions();
+        to_js(&convert::DefaultsInfo { scene, current, changes: crate::sim::defaults::changes_since(scene) })
+    }
+
+    /// Moves the scene to this build's defaults, keeping the parameters it
+    /// changed and everything else (one undoable edit; the run restarts);
+    /// false when it has them already.
+    pub fn upgrade_defaults(&mut self) -> Result<bool, JsValue> {
+        let changed = self.editor.upgrade_defaults().map_err(err)?;
+        if changed {
+            self.rebuild();
+        }
+        Ok(changed)
     }
 
     /// Sets seed, duration (s) and dt (s).
