@@ -26,8 +26,14 @@ class Map:
     def rows(self):
         return ["".join("#" if c else "." for c in self.cells[gy]) for gy in reversed(range(self.h))]
 
+# The newest version of the defaults (src/sim/defaults.rs, CURRENT_DEFAULTS).
+DEFAULTS = 2
+
 def scenario(name, desc, m, robots, unknown=(), dynamic=(), params=None, duration=120.0):
     s = {"version": 1, "name": name, "description": desc,
+         # The paper's presets keep version 1 of the defaults (src/sim/defaults.rs), where
+         # every later remedy is off; the others are made with this build's defaults.
+         "defaults": 1 if params is PAPER else DEFAULTS,
          "map": {"resolution": RES, "origin": [0.0, 0.0], "rows": m.rows()},
          "unknown_obstacles": [{"box": list(b)} for b in unknown],
          "dynamic_obstacles": list(dynamic),
@@ -42,7 +48,7 @@ def scenario(name, desc, m, robots, unknown=(), dynamic=(), params=None, duratio
 # "Beyond the paper"), keep the keep-right gain their tables were measured
 # with and plan with the paper's A*, so they reproduce the paper's controller
 # and paths.
-PAPER = {"goal_repulsion_radius": 0.0, "goal_fade_still_robots": 0.0, "progress_time": 0.0, "off_path_replan": 0.0, "share_state": 0.0, "yield_time": 0.0, "yield_distance": 0.0, "clearance_guard": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
+PAPER = {"goal_repulsion_radius": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
          "repulsion_filter_time": 0.0, "keep_right_gain": 0.5, "planner": "astar"}
 
 def robot(x, y, th, gx, gy, c="adaptive"):

@@ -6,9 +6,11 @@
 mod common;
 
 use avi_playground::formats::scenario::Scenario;
+use avi_playground::sim::defaults::CURRENT_DEFAULTS;
 use avi_playground::sim::world::World;
 
-/// A `w_m` x `h_m` m room (0.05 m cells) with the cells `blocked` says, and `robots` as JSON.
+/// A `w_m` x `h_m` m room (0.05 m cells) with the cells `blocked` says, and `robots` as JSON
+/// (`extra` should name this build's defaults: an unversioned scene is version 1, without the layer).
 fn scene(w_m: f64, h_m: f64, blocked: impl Fn(f64, f64) -> bool, robots: &str, extra: &str) -> Scenario {
     let (w, h) = ((w_m / 0.05) as usize, (h_m / 0.05) as usize);
     let rows: Vec<String> = (0..h)
@@ -44,8 +46,9 @@ fn crowded_goals(controller: &str, fade: f64) -> Scenario {
         format!(r#"{{"start":[{sx},{sy},0.0],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
     };
     let robots = [r(1.0, 1.0, 4.0, 1.5), r(1.0, 3.0, 4.0, 2.5), r(1.0, 2.0, 4.5, 2.0), r(0.6, 2.0, 4.0, 2.0)].join(",");
-    let extra =
-        format!(r#","params":{{"goal_fade_still_robots":{fade}}},"sim":{{"dt":0.02,"duration_s":200,"seed":1}}"#);
+    let extra = format!(
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"goal_fade_still_robots":{fade}}},"sim":{{"dt":0.02,"duration_s":200,"seed":1}}"#
+    );
     scene(6.0, 4.0, |_, _| false, &format!("[{robots}]"), &extra)
 }
 
@@ -66,7 +69,9 @@ fn narrow_passage(controller: &str, yield_time: f64) -> Scenario {
     let robots = format!(
         r#"[{{"start":[0.8,1.5,0.0],"goal":[5.2,1.5],"controller":"{controller}"}},{{"start":[5.2,1.5,3.14159],"goal":[0.8,1.5],"controller":"{controller}"}}]"#
     );
-    let extra = format!(r#","params":{{"yield_time":{yield_time}}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#);
+    let extra = format!(
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"yield_time":{yield_time}}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#
+    );
     scene(6.0, 3.0, |x, y| x > 2.0 && x < 4.0 && (y - 1.5).abs() > 0.3, &robots, &extra)
 }
 
