@@ -352,7 +352,8 @@ function narrowPassage() {
     rows.push(row);
   }
   return JSON.stringify({
-    version: 1, name: 'narrow-passage', description: 'Head-on in a one-robot passage',
+    // Version 2 of the defaults (src/sim/defaults.rs): the layer with the right of way.
+    version: 1, defaults: 2, name: 'narrow-passage', description: 'Head-on in a one-robot passage',
     map: { resolution: 0.05, origin: [0, 0], rows },
     robots: [
       { start: [0.8, 1.5, 0.0], goal: [5.2, 1.5], controller: 'conventional' },
