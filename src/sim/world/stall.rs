@@ -17,6 +17,9 @@ use glam::DVec2;
 pub const STALL_DISTANCE: f64 = 0.1;
 /// How many sensed points of unknown static obstacles a robot remembers for its replans.
 pub const REMEMBERED_POINTS: usize = 256;
+/// Two robots meet head-on for the right of way when their paths' directions
+/// where they stand make a cosine below minus this (more than about 120 degrees apart).
+const HEAD_ON: f64 = 0.5;
 /// Adjacent rays' hits on unknown obstacles closer than this are taken as one surface, m.
 const SAME_SURFACE: f64 = 0.6;
 
@@ -226,7 +229,8 @@ impl World {
 impl World {
     /// The right of way (beyond the paper, `yield_time`; needs `share_state`):
     /// a robot without progress for `yield_time` whose nearest robot, within
-    /// the security zone, is not at its goal compares their broadcast
+    /// the security zone, is not at its goal and meets it head-on (their
+    /// paths run against each other where they stand) compares their broadcast
     /// priorities: the one without progress for longer goes first, the
     /// lower index on a tie (the waiting-time priorities of PIBT, Okumura et
     /// al., Artificial Intelligence 2022). The other gives way: its reference
@@ -261,6 +265,15 @@ impl World {
             });
             let (d, j) = nearest;
             if d >= zone || robots[j].reached {
+                continue;
+            }
+            // Only robots that meet head-on (their paths run against each other where they
+            // stand) settle the right of way: in a crowd going one way nobody backs out.
+            let heading = |k: usize| {
+                let q = &robots[k];
+                q.path.as_ref().map_or(DVec2::ZERO, |path| path.tangent_at(q.reference.s_robot))
+            };
+            if heading(i).dot(heading(j)) > -HEAD_ON {
                 continue;
             }
             let (mine, theirs) = (waited(r), if scratch.active[j] { waited(&robots[j]) } else { 0.0 });
