@@ -24,6 +24,7 @@ const REMEDIES_OFF: &[(&str, f64)] = &[
     ("share_state", 0.0),
     ("yield_time", 0.0),
     ("clearance_guard", 0.0),
+    ("spin_limit", 0.0),
 ];
 
 fn with(name: &str, c: ControllerKind, off: bool) -> Scenario {

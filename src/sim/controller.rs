@@ -176,12 +176,14 @@ pub struct ControlState {
     pub repulsion: DVec2,
     /// Adaptive state (reference model, K, D); fixed K, D for the other controllers.
     pub adaptation: Adaptation,
+    /// How long the robot has been turning on the spot, s (the `spin_limit` of beyond the paper).
+    pub spinning: f64,
 }
 
 impl ControlState {
     /// At rest at `start`, with the parameters' K and D.
     pub fn new(p: &Params, start: DVec2) -> ControlState {
-        ControlState { v_c: DVec2::ZERO, repulsion: DVec2::ZERO, adaptation: Adaptation::new(p, start) }
+        ControlState { v_c: DVec2::ZERO, repulsion: DVec2::ZERO, adaptation: Adaptation::new(p, start), spinning: 0.0 }
     }
 }
 
@@ -242,7 +244,25 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     let v = state.repulsion;
     state.v_c = (state.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
     let held = security_hold(p, s.scan);
-    Command { drive: track(p, state.v_c, s.pose.theta, !held, s.last_w), held, forces }
+    let mut drive = track(p, state.v_c, s.pose.theta, !held, s.last_w);
+    // Beyond the paper (`spin_limit`): a robot that has turned on the spot for this
+    // long stops chasing v_c (whose direction turns with what the forward-looking scan
+    // sees as the robot turns) and turns to face its reference point x_d instead.
+    let limit = p.beyond_paper.spin_limit;
+    if limit > 0.0 {
+        if state.spinning >= limit {
+            let to = x_d - x;
+            let e =
+                if to.length() > 1e-9 { crate::sim::geometry::wrap_angle(to.to_angle() - s.pose.theta) } else { 0.0 };
+            let max_w = p.robot.max_angular_speed;
+            drive = crate::sim::kinematics::saturate(p, 0.0, (p.tracking.heading_gain * e).clamp(-max_w, max_w));
+        }
+        // Turning on the spot as the metrics count it.
+        use crate::sim::metrics::{TURN_IN_PLACE_RATE, TURN_IN_PLACE_SPEED};
+        let spins = drive.v.abs() < TURN_IN_PLACE_SPEED && drive.w.abs() > TURN_IN_PLACE_RATE;
+        state.spinning = if spins { state.spinning + dt } else { 0.0 };
+    }
+    Command { drive, held, forces }
 }
 
 /// The security constraint of Eq. (6): true while a ray in the sector ahead

@@ -42,7 +42,7 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             b.goal_fade_still_robots = 0.02;
             (b.progress_time, b.off_path_replan) = (15.0, 0.6);
             (b.share_state, b.yield_time, b.yield_distance) = (1.0, 5.0, 0.8);
-            b.clearance_guard = 0.03;
+            (b.clearance_guard, b.spin_limit) = (0.03, 4.0);
         },
     },
 ];

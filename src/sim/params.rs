@@ -239,6 +239,8 @@ pub struct BeyondPaperParams {
     pub yield_distance: f64,
     /// The clearance guard: no step forward brings the robot nearer than this to a wall of its map, a ray's hit ahead or (with `share_state`) another robot, nor nearer still once closer, m (0: off).
     pub clearance_guard: f64,
+    /// A robot that has turned on the spot (under 1 cm/s, over 0.5 rad/s) for this long turns to face its reference point instead of chasing v_c, until it stops turning, s (0: off).
+    pub spin_limit: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -280,6 +282,7 @@ impl Default for BeyondPaperParams {
             yield_time: 0.0,
             yield_distance: 0.0,
             clearance_guard: 0.0,
+            spin_limit: 0.0,
         }
     }
 }
@@ -593,6 +596,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         0.5,
         false,
         "No step forward brings the robot nearer than this to what it knows of: at least 2 cm everywhere."
+    ),
+    info!(
+        beyond_paper.spin_limit,
+        "spin limit (s, 0: off)",
+        0.0,
+        600.0,
+        false,
+        "Turning on the spot this long: face the reference point instead of chasing v_c round."
     ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
