@@ -64,13 +64,15 @@ fn a_goal_half_a_metre_from_parked_neighbours_is_reached_with_the_still_robots_f
     }
 }
 
-/// Two robots meet head-on in a 2 m passage 0.6 m wide (one robot wide for the planner).
+/// Two robots meet head-on in a 2 m passage 0.6 m wide (one robot wide for the planner),
+/// with the right of way of `yield_time` and without the spin limit (which alone
+/// also gets them past each other here).
 fn narrow_passage(controller: &str, yield_time: f64) -> Scenario {
     let robots = format!(
         r#"[{{"start":[0.8,1.5,0.0],"goal":[5.2,1.5],"controller":"{controller}"}},{{"start":[5.2,1.5,3.14159],"goal":[0.8,1.5],"controller":"{controller}"}}]"#
     );
     let extra = format!(
-        r#","defaults":{CURRENT_DEFAULTS},"params":{{"yield_time":{yield_time}}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"yield_time":{yield_time},"spin_limit":0}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#
     );
     scene(6.0, 3.0, |x, y| x > 2.0 && x < 4.0 && (y - 1.5).abs() > 0.3, &robots, &extra)
 }
