@@ -359,6 +359,7 @@ function narrowPassage() {
       { start: [0.8, 1.5, 0.0], goal: [5.2, 1.5], controller: 'conventional' },
       { start: [5.2, 1.5, 3.14159], goal: [0.8, 1.5], controller: 'conventional' },
     ],
+    params: { spin_limit: 0 }, // the right of way alone (as in tests/progress.rs)
     sim: { dt: 0.02, duration_s: 300, seed: 1 },
   });
 }
