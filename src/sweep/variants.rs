@@ -7,6 +7,7 @@
 use crate::formats::scenario::Scenario;
 use crate::sim::rng::Rng;
 use crate::sim::world::World;
+use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 /// Draws tried for one variant before it is reported invalid.
@@ -102,7 +103,8 @@ pub const VARY_TABLE: &[VaryInfo] = &[
     },
     VaryInfo {
         name: "line",
-        what: "dynamic obstacles' routes moved sideways (perpendicular to the first-to-last waypoint line) by up to A m",
+        what:
+            "dynamic obstacles' routes moved sideways (perpendicular to the first-to-last waypoint line) by up to A m",
         max: 10.0,
         get: |v| v.line,
         set: |v, a| v.line = a,
