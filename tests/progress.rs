@@ -87,3 +87,69 @@ fn in_a_one_robot_passage_one_robot_backs_out_and_both_pass() {
     let w = common::run(&narrow_passage("conventional", 0.0));
     assert_eq!(arrived(&w), 0, "{:?}", w.reports());
 }
+
+/// A small random scene: a 5 x 4 m room with up to two known boxes, 2 to 5 robots on free
+/// starts and goals at least 0.5 m from each other and 0.3 m from every wall.
+fn small_scene(seed: u64, controller: &str) -> Option<Scenario> {
+    let mut rng = avi_playground::sim::rng::Rng::new(seed);
+    let boxes: Vec<[f64; 4]> = (0..(rng.uniform() * 3.0) as usize)
+        .map(|_| {
+            let (x, y) = (1.0 + rng.uniform() * 3.0, 0.8 + rng.uniform() * 2.4);
+            [x, y, x + 0.2 + rng.uniform() * 0.6, y + 0.2 + rng.uniform() * 0.6]
+        })
+        .collect();
+    let inside =
+        |x: f64, y: f64, m: f64| boxes.iter().any(|b| x > b[0] - m && x < b[2] + m && y > b[1] - m && y < b[3] + m);
+    let n = 2 + (rng.uniform() * 4.0) as usize;
+    let mut points: Vec<(f64, f64)> = Vec::new();
+    for _ in 0..400 {
+        if points.len() == 2 * n {
+            break;
+        }
+        let (x, y) = (0.4 + rng.uniform() * 4.2, 0.4 + rng.uniform() * 3.2);
+        if !inside(x, y, 0.3) && points.iter().all(|&(a, b)| (a - x).hypot(b - y) >= 0.5) {
+            points.push((x, y));
+        }
+    }
+    if points.len() < 2 * n {
+        return None;
+    }
+    let robots: Vec<String> = (0..n)
+        .map(|k| {
+            let ((sx, sy), (gx, gy)) = (points[2 * k], points[2 * k + 1]);
+            let th = rng.uniform() * 6.28 - 3.14;
+            format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
+        })
+        .collect();
+    let extra = format!(r#","defaults":{CURRENT_DEFAULTS},"sim":{{"dt":0.02,"duration_s":600,"seed":{seed}}}"#);
+    Some(scene(5.0, 4.0, |x, y| inside(x, y, 0.0), &format!("[{}]", robots.join(",")), &extra))
+}
+
+#[test]
+fn random_small_scenes_have_no_collision_and_arrive_in_bounded_time() {
+    // Property over seeded random scenes (the layer on, both path followers): no collision,
+    // at least 2 cm from everything, and every robot at its goal within 3 x its first
+    // plan at 0.15 m/s plus 60 s (the issue's bound).
+    let cases: u64 = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(12);
+    let mut ran = 0;
+    for seed in 0..cases * 2 {
+        for c in ["adaptive", "conventional"] {
+            let Some(sc) = small_scene(seed, c) else { continue };
+            let w = World::new(&sc.world_spec());
+            if !w.plan_errors().is_empty() {
+                continue;
+            }
+            let w = common::run(&sc);
+            ran += 1;
+            for r in w.reports() {
+                assert_eq!(r.collisions, 0, "seed {seed} {c}: {r:?}");
+                assert!(r.min_clearance_m >= 0.02, "seed {seed} {c}: {r:?}");
+                assert!(r.arrived_in_time, "seed {seed} {c}: {r:?}");
+            }
+        }
+        if ran >= 2 * cases {
+            break;
+        }
+    }
+    assert!(ran >= cases, "only {ran} scenes ran");
+}
