@@ -117,7 +117,7 @@ fn small_scene(seed: u64, controller: &str) -> Option<Scenario> {
     let robots: Vec<String> = (0..n)
         .map(|k| {
             let ((sx, sy), (gx, gy)) = (points[2 * k], points[2 * k + 1]);
-            let th = rng.uniform() * 6.28 - 3.14;
+            let th = (rng.uniform() - 0.5) * std::f64::consts::TAU;
             format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
         })
         .collect();
