@@ -26,14 +26,15 @@ const ROW_BUDGET = 1e6; // TELEMETRY_ROW_BUDGET of src/web/handle.rs
 // pushing the robots off their goals, so they keep moving to the end.
 function longScene(presetJson) {
   const sc = JSON.parse(presetJson);
-  const ring = Array.from({ length: 16 }, (_, i) => [5.5 + 4 * Math.cos((i * Math.PI) / 8), 5.5 + 4 * Math.sin((i * Math.PI) / 8)]);
+  // The ring's points lie half-way between the robots' starts (a disc may not start on a robot).
+  const ring = Array.from({ length: 16 }, (_, i) => [5.5 + 4 * Math.cos(((i + 0.5) * Math.PI) / 8), 5.5 + 4 * Math.sin(((i + 0.5) * Math.PI) / 8)]);
   sc.name = 'circle-swap-16-long';
   sc.params.goal_tolerance = 1e-300;
   sc.sim.duration_s = MINUTES * 60;
   sc.dynamic_obstacles = [
     { radius: 0.2, speed: 0.3, mode: 'loop', start_delay_s: 60, waypoints: ring },
     { radius: 0.2, speed: 0.3, mode: 'loop', start_delay_s: 100, waypoints: [...ring].reverse() },
-    { radius: 0.2, speed: 0.2, mode: 'ping_pong', start_delay_s: 5, waypoints: [[1.5, 5.5], [9.5, 5.5]] },
+    { radius: 0.2, speed: 0.2, mode: 'ping_pong', start_delay_s: 5, waypoints: [[2.5, 5.5], [8.5, 5.5]] },
   ];
   return JSON.stringify(sc);
 }
