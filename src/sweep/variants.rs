@@ -1,6 +1,6 @@
 //! Randomised variants of a scene: the unknown boxes moved and resized, the
 //! starts, headings and goals jittered, the dynamic obstacles' delay and
-//! speed changed, each drawn from the world's seeded [`Rng`] so that variant
+//! speed changed, their routes moved sideways and reversed, each drawn from the world's seeded [`Rng`] so that variant
 //! k of a scene is the same on every machine, shard and thread count, and is
 //! given to every controller (pairing).
 
@@ -32,6 +32,11 @@ pub struct Vary {
     pub delay: f64,
     /// Each dynamic obstacle's speed scaled by U(1 - a, 1 + a).
     pub speed: f64,
+    /// Each dynamic obstacle's route moved perpendicular to itself (to the
+    /// line from its first to its last waypoint) by U(-a, a) m.
+    pub line: f64,
+    /// Each dynamic obstacle's route reversed with probability a / 2 (1: a fair coin).
+    pub flip: f64,
 }
 
 /// One randomisation: its name, what it does, and its largest accepted half-width.
@@ -96,6 +101,20 @@ pub const VARY_TABLE: &[VaryInfo] = &[
         max: 0.9,
         get: |v| v.speed,
         set: |v, a| v.speed = a,
+    },
+    VaryInfo {
+        name: "line",
+        what: "dynamic obstacles' routes moved sideways (perpendicular to the first-to-last waypoint line) by up to A m",
+        max: 10.0,
+        get: |v| v.line,
+        set: |v, a| v.line = a,
+    },
+    VaryInfo {
+        name: "flip",
+        what: "dynamic obstacles' routes reversed with probability A/2 (1: half of them)",
+        max: 1.0,
+        get: |v| v.flip,
+        set: |v, a| v.flip = a,
     },
 ];
 
@@ -180,7 +199,37 @@ fn draw_once(base: &Scenario, vary: &Vary, r: &mut Rng) -> Scenario {
         d.start_delay_s = (d.start_delay_s + signed(r) * vary.delay).max(0.0);
         d.speed *= 1.0 + signed(r) * vary.speed;
     }
+    // Drawn after all the others, so that adding them left the earlier
+    // randomisations' draws as they were.
+    for d in &mut f.dynamic_obstacles {
+        let shift = signed(r) * vary.line;
+        let flip = r.uniform() < 0.5 * vary.flip;
+        if let Some(side) = route_normal(&d.waypoints) {
+            for w in &mut d.waypoints {
+                (w[0], w[1]) = (w[0] + side.x * shift, w[1] + side.y * shift);
+            }
+        }
+        if flip {
+            d.waypoints.reverse();
+        }
+    }
     sc
+}
+
+/// The unit normal (to the left) of a route's line from its first to its
+/// last waypoint, or of its first segment of some length when those two
+/// coincide (a closed loop); None for a route that stays at one point.
+fn route_normal(waypoints: &[[f64; 2]]) -> Option<DVec2> {
+    let at = |w: &[f64; 2]| DVec2::new(w[0], w[1]);
+    let first = at(waypoints.first()?);
+    let chord = at(waypoints.last()?) - first;
+    let along = if chord.length() > 1e-9 {
+        chord
+    } else {
+        waypoints.iter().map(|w| at(w) - first).find(|d| d.length() > 1e-9)?
+    };
+    let u = along.normalize();
+    Some(DVec2::new(-u.y, u.x))
 }
 
 /// Why a scene cannot be run as a fair variant (None when it can): the file's
