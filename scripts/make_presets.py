@@ -43,7 +43,7 @@ def scenario(name, desc, m, robots, unknown=(), dynamic=(), params=None, duratio
 # with and plan with the paper's A*, so they reproduce the paper's controller
 # and paths.
 PAPER = {"goal_repulsion_radius": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
-         "repulsion_filter_time": 0.0, "keep_right_gain": 0.5, "planner": "astar"}
+         "repulsion_filter_time": 0.0, "crossing_yield": 0.0, "keep_right_gain": 0.5, "planner": "astar"}
 
 def robot(x, y, th, gx, gy, c="adaptive"):
     return {"start": [x, y, th], "goal": [gx, gy], "controller": c}

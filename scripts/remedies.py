@@ -18,6 +18,7 @@ REMEDIES = {
     "stall_time": (6.0, 0.0),
     "gain_leakage": (0.2, 0.0),
     "repulsion_filter_time": (0.6, 0.0),
+    "crossing_yield": (4.0, 0.0),
 }
 PRESETS = ["paper-sim1", "paper-sim2", "paper-multi", "u-trap", "corridor", "circle-swap", "circle-swap-16", "arena"]
 CONTROLLERS = ["conventional", "adaptive", "goal_attracted"]

@@ -111,6 +111,41 @@ fn variants_are_deterministic_bounded_and_independent() {
     assert_ne!(build(&other).draw(0, 1).scene.unwrap().file, a.draw(0, 1).scene.unwrap().file);
 }
 
+#[test]
+fn routes_move_sideways_and_turn_round_and_leave_the_other_draws_alone() {
+    let mut s = spec(&["paper-sim2"]);
+    s.variants = Some(200);
+    s.vary = Vary { delay: 4.0, speed: 0.25, line: 0.6, flip: 1.0, ..Default::default() };
+    let sw = build(&s);
+    let base = &sw.scenes[0].scenario.file.dynamic_obstacles[0];
+    // paper-sim2's person walks x = 4.1 from y = 0.3 to 3.8: the line moves in x only.
+    let (mut flipped, mut shifts) = (0, vec![]);
+    let mut only_timing = s.clone();
+    only_timing.vary = Vary { delay: 4.0, speed: 0.25, ..Default::default() };
+    let timing = build(&only_timing);
+    for k in 1..=200 {
+        let d = sw.draw(0, k).scene.unwrap().file.dynamic_obstacles[0].clone();
+        let (a, b) = (d.waypoints[0], d.waypoints[1]);
+        assert_eq!(a[0], b[0], "variant {k}: the route stays parallel to itself");
+        let shift = a[0] - base.waypoints[0][0];
+        assert!(shift.abs() <= 0.6 + 1e-12, "variant {k}: moved {shift} m");
+        shifts.push(shift);
+        let up = a[1] < b[1];
+        flipped += usize::from(!up);
+        assert_eq!([a[1].min(b[1]), a[1].max(b[1])], [0.3, 3.8], "variant {k}: the same crossing, either way");
+        // The line and the flip are drawn after everything else.
+        let t = timing.draw(0, k).scene.unwrap().file.dynamic_obstacles[0].clone();
+        assert_eq!((t.start_delay_s, t.speed), (d.start_delay_s, d.speed), "variant {k}");
+    }
+    assert!((70..=130).contains(&flipped), "about half reversed: {flipped} of 200");
+    assert!(shifts.iter().any(|x| *x < -0.4) && shifts.iter().any(|x| *x > 0.4), "the whole range is drawn");
+    // flip above 1 is refused, with the range in the message.
+    let mut bad = s.clone();
+    bad.vary.flip = 2.0;
+    let e = Sweep::new(&bad, presets::load).unwrap_err();
+    assert!(e.contains("vary.flip") && e.contains("between 0 and 1"), "{e}");
+}
+
 /// A room with a box right by the robot's start.
 fn boxed_start(box_json: &str) -> Scenario {
     common::inline(

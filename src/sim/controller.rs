@@ -2,6 +2,8 @@
 //! the path), goal-attracted conventional, and adaptive (reference model with
 //! gradient adaptation of K and D).
 
+use crate::sim::crossing::{yield_drive, Tracker};
+use crate::sim::grid::Grid;
 use crate::sim::kinematics::{track, DriveCommand, Pose};
 use crate::sim::lidar::{Hit, Scan};
 use crate::sim::params::Params;
@@ -171,12 +173,19 @@ pub struct ControlState {
     pub repulsion: DVec2,
     /// Adaptive state (reference model, K, D); fixed K, D for the other controllers.
     pub adaptation: Adaptation,
+    /// The tracks of moving discs the crossing yield keeps (empty while `crossing_yield` is off).
+    pub tracker: Tracker,
 }
 
 impl ControlState {
     /// At rest at `start`, with the parameters' K and D.
     pub fn new(p: &Params, start: DVec2) -> ControlState {
-        ControlState { v_c: DVec2::ZERO, repulsion: DVec2::ZERO, adaptation: Adaptation::new(p, start) }
+        let tracker = if p.beyond_paper.crossing_yield > 0.0 {
+            Tracker::with_capacity(crate::sim::lidar::scan_angles(p.sensing.scan).len())
+        } else {
+            Tracker::default()
+        };
+        ControlState { v_c: DVec2::ZERO, repulsion: DVec2::ZERO, adaptation: Adaptation::new(p, start), tracker }
     }
 }
 
@@ -195,6 +204,10 @@ pub struct Sensed<'a> {
     pub scan: &'a Scan,
     /// The angular rate of its last command, rad/s (the tracking law keeps a committed turn).
     pub last_w: f64,
+    /// Its known map, for the crossing yield's look behind before it backs up (None: no map).
+    pub map: Option<&'a Grid>,
+    /// What its teammates broadcast, when `sharing` is on (None: the LiDAR only).
+    pub team: Option<crate::sim::crossing::Team<'a>>,
 }
 
 /// What the controller decided in a step.
@@ -206,6 +219,8 @@ pub struct Command {
     pub held: bool,
     /// U and the inputs of V (for display).
     pub forces: ForceInputs,
+    /// True when the crossing yield replaced the tracking law's command (beyond the paper).
+    pub yielding: bool,
 }
 
 /// One robot's controller for one step: what it senses to its drive command.
@@ -215,13 +230,18 @@ pub struct Command {
 /// beyond the paper, the low-pass of `repulsion_filter_time`; the impedance
 /// law M xddot = U + V of Eq. (1) integrated into v_c; the security
 /// constraint of Eq. (6), which holds the robot while something is closer
-/// than L_block in the sector ahead; and the tracking law (§5.3).
+/// than L_block in the sector ahead; the tracking law (§5.3); and, beyond
+/// the paper (`crossing_yield`), the tracking of moving discs in the scans
+/// and the yield to them ([`crate::sim::crossing`]), which may replace the
+/// drive command.
 pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Command {
     let (x_d, xdot_d) = match s.kind {
         ControllerKind::GoalAttracted => (s.goal, DVec2::ZERO),
         _ => s.reference,
     };
     let x = s.pose.position;
+    // Kept to be put back if the crossing yield takes the step over.
+    let adaptation = (p.beyond_paper.crossing_yield > 0.0).then(|| state.adaptation.clone());
     if s.kind == ControllerKind::Adaptive {
         state.adaptation.update(p, x, state.v_c, (x_d, xdot_d), s.scan, dt);
     }
@@ -237,7 +257,21 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     let v = state.repulsion;
     state.v_c = (state.v_c + (u + v) * (dt / p.conventional.virtual_mass)).clamp_length_max(p.robot.max_linear_speed);
     let held = security_hold(p, s.scan);
-    Command { drive: track(p, state.v_c, s.pose.theta, !held, s.last_w), held, forces }
+    let mut drive = track(p, state.v_c, s.pose.theta, !held, s.last_w);
+    let mut yielding = false;
+    if p.beyond_paper.crossing_yield > 0.0 {
+        state.tracker.update(s.scan, p.sensing.sensing_envelope, dt, s.team);
+        if let Some(d) = yield_drive(p, &mut state.tracker, s, drive, held, dt) {
+            (drive, yielding) = (d, true);
+            // The yield's motion is not the impedance law's: the adaptation
+            // does not learn from it, and v_c restarts from what the robot does.
+            if let Some(a) = adaptation {
+                state.adaptation = a;
+            }
+            state.v_c = DVec2::from_angle(s.pose.theta) * d.v;
+        }
+    }
+    Command { drive, held, forces, yielding }
 }
 
 /// The security constraint of Eq. (6): true while a ray in the sector ahead

@@ -5,6 +5,7 @@
 
 pub mod astar;
 pub mod controller;
+pub mod crossing;
 pub mod geometry;
 pub mod grid;
 pub mod jps;

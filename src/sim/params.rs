@@ -224,6 +224,10 @@ pub struct BeyondPaperParams {
     pub gain_leakage: f64,
     /// Time constant of a first-order low-pass on the repulsion V, s (0: off, the paper's Eq. (4)-(5) as sensed).
     pub repulsion_filter_time: f64,
+    /// Horizon of the crossing yield: moving discs are tracked from the robot's own scans, and when the drive command would meet one within this time at constant velocities, the robot brakes, stops or backs out of its way (velocity obstacles, Fiorini and Shiller 1998), s (0: off, the paper's law).
+    pub crossing_yield: f64,
+    /// 1: the robots broadcast their poses and velocities, and a robot knows which of the discs it sees are teammates (the crossing yield leaves those to the impedance law, and backs into none); 0: each robot knows only its own LiDAR and map.
+    pub sharing: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -256,6 +260,8 @@ impl Default for BeyondPaperParams {
             stall_time: 6.0,
             gain_leakage: 0.2,
             repulsion_filter_time: 0.6,
+            crossing_yield: 4.0,
+            sharing: 1.0,
         }
     }
 }
@@ -476,6 +482,22 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         false,
         "Smooths the jumps of sparse rays on obstacle edges: no chatter between pillars."
     ),
+    info!(
+        beyond_paper.crossing_yield,
+        "crossing yield horizon (s, 0: off)",
+        0.0,
+        30.0,
+        false,
+        "Tracks moving discs in the scans; brakes or backs out of the way of one that would hit within this time (velocity obstacles)."
+    ),
+    info!(
+        beyond_paper.sharing,
+        "robots share poses and velocities (1: on, 0: LiDAR only)",
+        0.0,
+        1.0,
+        false,
+        "Teammates broadcast where they are: the crossing yield tells them from people and backs into none."
+    ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
@@ -526,6 +548,9 @@ impl Params {
         }
         if self.sensing.security_zone > self.sensing.sensing_envelope {
             return Err("params.security_zone: must not exceed sensing_envelope".into());
+        }
+        if self.beyond_paper.sharing != 0.0 && self.beyond_paper.sharing != 1.0 {
+            return Err(format!("params.sharing: {} must be 0 (LiDAR only) or 1 (shared)", self.beyond_paper.sharing));
         }
         if self.evaluation.excursion_threshold < self.evaluation.recovery_tolerance {
             return Err("params.excursion_threshold: must not be below recovery_tolerance".into());

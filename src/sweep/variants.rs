@@ -104,7 +104,8 @@ pub const VARY_TABLE: &[VaryInfo] = &[
     },
     VaryInfo {
         name: "line",
-        what: "dynamic obstacles' routes moved sideways (perpendicular to the first-to-last waypoint line) by up to A m",
+        what:
+            "dynamic obstacles' routes moved sideways (perpendicular to the first-to-last waypoint line) by up to A m",
         max: 10.0,
         get: |v| v.line,
         set: |v, a| v.line = a,
@@ -282,4 +283,20 @@ pub fn draw(base: &Scenario, vary: &Vary, variant_seed: u64, k: u32) -> Drawn {
 /// The scene as written, as variant 0 (checked like a drawn one).
 pub fn as_written(base: &Scenario) -> Drawn {
     Drawn { k: 0, draws: 1, scene: invalid_reason(base).map_or_else(|| Ok(base.clone()), Err) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::route_normal;
+
+    #[test]
+    fn a_route_moves_square_to_its_line_or_its_first_leg() {
+        let n = route_normal(&[[0.0, 0.0], [2.0, 0.0], [4.0, 0.0]]).unwrap();
+        assert!((n.x - 0.0).abs() < 1e-12 && (n.y - 1.0).abs() < 1e-12, "left of +x is +y: {n:?}");
+        // A closed loop (last = first): its first leg of some length.
+        let n = route_normal(&[[1.0, 1.0], [1.0, 1.0], [1.0, 3.0], [1.0, 1.0]]).unwrap();
+        assert!((n.x + 1.0).abs() < 1e-12 && n.y.abs() < 1e-12, "left of +y is -x: {n:?}");
+        assert_eq!(route_normal(&[[2.0, 2.0]]), None, "a route that stays put is not moved");
+        assert_eq!(route_normal(&[]), None);
+    }
 }

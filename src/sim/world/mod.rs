@@ -58,6 +58,8 @@ pub struct Robot {
     pub reached: bool,
     /// True while the security constraint (Eq. (6)) holds the robot.
     pub held: bool,
+    /// True while the crossing yield replaces its command (beyond the paper, `crossing_yield`).
+    pub yielding: bool,
     /// Metrics so far.
     pub metrics: MetricsAcc,
     /// Telemetry samples (when recording).
@@ -164,6 +166,7 @@ impl World {
                     scan: Scan::default(),
                     reached: false,
                     held: false,
+                    yielding: false,
                     metrics: MetricsAcc::default(),
                     telemetry: Vec::new(),
                     stall: StallWatch::new(start.position, params.beyond_paper.stall_time > 0.0),

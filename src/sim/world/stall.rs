@@ -98,6 +98,12 @@ impl World {
         for (r, _) in robots.iter_mut().zip(&scratch.active).filter(|(r, &a)| a && !r.reached) {
             let pos = r.pose.position;
             let w = &mut r.stall;
+            // Ground the crossing yield made (beyond the paper) is not progress:
+            // while it yields, the watch moves its anchor along without restarting.
+            if r.yielding {
+                w.anchor = pos;
+                continue;
+            }
             if pos.distance(w.anchor) > STALL_DISTANCE {
                 (w.since, w.anchor, w.stalled) = (t, pos, false);
                 continue;

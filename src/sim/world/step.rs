@@ -89,8 +89,11 @@ impl World {
     /// controller ([`command`]: the impedance law, Eq. (1)-(5), the security
     /// constraint, Eq. (6), and the tracking law, §5.3). A robot at its goal stops.
     fn control(&mut self, dt: f64) {
-        let World { params: p, robots, scratch, .. } = self;
-        for (r, &active) in robots.iter_mut().zip(&scratch.active) {
+        let World { params: p, maps, robots, scratch, .. } = self;
+        // The sensed discs of this step, robots first, hold the robots'
+        // broadcast poses and velocities, when they share them.
+        let (n, shared) = (robots.len(), p.beyond_paper.sharing > 0.0);
+        for (me, (r, &active)) in robots.iter_mut().zip(&scratch.active).enumerate() {
             if r.reached {
                 r.cmd = DriveCommand::default();
                 r.control.v_c = DVec2::ZERO;
@@ -106,9 +109,11 @@ impl World {
                 reference: (r.ref_state.position, r.ref_state.velocity),
                 scan: &r.scan,
                 last_w: r.cmd.w,
+                map: Some(&maps.known),
+                team: shared.then_some(crate::sim::crossing::Team { discs: &scratch.sensed, robots: n, me }),
             };
             let c = command(p, &sensed, &mut r.control, dt);
-            (r.cmd, r.held, r.forces) = (c.drive, c.held, c.forces);
+            (r.cmd, r.held, r.forces, r.yielding) = (c.drive, c.held, c.forces, c.yielding);
         }
     }
 

@@ -1,0 +1,168 @@
+//! The crossing yield (beyond the paper, `crossing_yield`): moving discs
+//! tracked from the robot's own scans, the robot kept out of the way of one
+//! that does not avoid it, teammates told apart by what they share, and
+//! nothing of it when it is off.
+mod common;
+
+use avi_playground::formats::scenario::Scenario;
+use avi_playground::sim::crossing::Tracker;
+use avi_playground::sim::grid::Grid;
+use avi_playground::sim::kinematics::Pose;
+use avi_playground::sim::lidar::{cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
+use avi_playground::sim::params::{Params, ScanKind};
+use avi_playground::sim::world::World;
+use glam::DVec2;
+
+/// An open 8 m x 4 m room; a robot from (1, 2) to (7, 2), heading +x, and a
+/// disc of radius 0.25 m crossing its way at right angles along x = 3.5, at
+/// 0.4 m/s, from below (`up`) or from above, after `delay` s.
+fn crossing(controller: &str, up: bool, delay: f64) -> Scenario {
+    let rows = common::room(160, 80);
+    let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+    let robots = format!(r#"[{{"start":[1.0,2.0,0.0],"goal":[7.0,2.0],"controller":"{controller}"}}]"#);
+    let (from, to) = if up { (0.3, 3.7) } else { (3.7, 0.3) };
+    let extra = format!(
+        r#","dynamic_obstacles":[{{"radius":0.25,"speed":0.4,"mode":"once","start_delay_s":{delay},"waypoints":[[3.5,{from}],[3.5,{to}]]}}],"sim":{{"dt":0.02,"duration_s":90,"seed":1}}"#
+    );
+    common::inline(&rows, &robots, &extra)
+}
+
+/// Runs `sc` to its end, and whether the robot yielded at any step.
+fn run_watching(sc: &Scenario) -> (World, bool) {
+    let mut w = World::new(&sc.world_spec());
+    let (dt, mut yielded) = (sc.file.sim.dt, false);
+    while !w.finished(dt, sc.file.sim.duration_s) {
+        w.step(dt);
+        yielded |= w.robots[0].yielding;
+    }
+    (w, yielded)
+}
+
+#[test]
+fn a_disc_crossing_at_right_angles_is_yielded_to_without_contact() {
+    // Timings at which the disc walks into the robot with the yield off.
+    // (Of the 16 timings from 8 to 15 s either way, 6 hit with the yield off
+    // and 3 with it on, for both controllers together 12 and 3: docs/model.md.)
+    for controller in ["conventional", "adaptive"] {
+        for (up, delay) in [(true, 12.0), (true, 13.0), (false, 13.0)] {
+            let sc = crossing(controller, up, delay);
+            let mut off = sc.clone();
+            off.file.params.beyond_paper.crossing_yield = 0.0;
+            let r = common::run(&off).reports()[0].clone();
+            assert!(r.collisions > 0, "{controller} up={up} {delay} s: the scene is a test: {r:?}");
+            let (w, yielded) = run_watching(&sc);
+            let r = &w.reports()[0];
+            assert!(yielded, "{controller} up={up} {delay} s: it yielded");
+            assert!(r.collisions == 0 && r.min_clearance_m > 0.0, "{controller} up={up} {delay} s: {r:?}");
+            assert!(r.reached_goal, "{controller} up={up} {delay} s: and went on to its goal: {r:?}");
+        }
+    }
+}
+
+#[test]
+fn with_the_yield_off_nothing_of_it_runs_and_the_paper_law_is_untouched() {
+    // The paper's law, and the paper's law with only the new switch changed,
+    // step for step the same, with every tracker empty.
+    for controller in ["conventional", "adaptive"] {
+        let mut paper = crossing(controller, true, 12.0);
+        paper.file.params = paper.file.params.with_beyond_paper(false);
+        assert_eq!((paper.file.params.beyond_paper.crossing_yield, paper.file.params.beyond_paper.sharing), (0.0, 0.0));
+        let mut shared = paper.clone();
+        shared.file.params.beyond_paper.sharing = 1.0;
+        let (mut a, mut b) = (World::new(&paper.world_spec()), World::new(&shared.world_spec()));
+        for _ in 0..2000 {
+            a.step(0.02);
+            b.step(0.02);
+            assert!(a.robots.iter().all(|r| r.control.tracker.tracks.is_empty() && !r.yielding));
+        }
+        assert_eq!(a.state_text(), b.state_text(), "{controller}");
+        // The defaults with the yield at 0: the same with or without sharing.
+        let mut on = crossing(controller, true, 12.0);
+        on.file.params.beyond_paper.crossing_yield = 0.0;
+        let mut lidar = on.clone();
+        lidar.file.params.beyond_paper.sharing = 0.0;
+        assert_eq!(common::run(&on).state_text(), common::run(&lidar).state_text(), "{controller}");
+    }
+}
+
+/// Feeds `tracker` `steps` scans of `dt` from `pose` (turning at `w`) of one
+/// disc of radius 0.25 m starting at `at` and moving at `v`, in an empty
+/// 10 m room; the scan of the last step is returned.
+fn track_disc(tracker: &mut Tracker, kind: ScanKind, pose: Pose, w: f64, at: DVec2, v: DVec2, steps: usize) -> Scan {
+    let mut p = Params::default();
+    p.sensing.scan = kind;
+    let grid = Grid::new(200, 200, 0.05, DVec2::new(-5.0, -5.0)).unwrap();
+    let (angles, limits) = (scan_angles(kind), range_limits(&p));
+    let mut scan = Scan::default();
+    let dt = 0.02;
+    for k in 0..steps {
+        let t = k as f64 * dt;
+        let discs = DiscSet::new(vec![Disc { center: at + v * t, radius: 0.25, velocity: v }]);
+        let pose = Pose { position: pose.position, theta: pose.theta + w * t };
+        cast_scan(&grid, &discs, None, pose, (&angles, limits), &mut scan);
+        tracker.update(&scan, p.sensing.sensing_envelope, dt, None);
+    }
+    scan
+}
+
+#[test]
+fn a_walking_disc_is_tracked_from_the_scans_alone() {
+    // Straight at the robot, and across in front of it, with the full scan:
+    // within 0.1 m/s after 1.5 s.
+    for v in [DVec2::new(-0.4, 0.0), DVec2::new(0.0, 0.4)] {
+        let mut tracker = Tracker::with_capacity(360);
+        let start = DVec2::new(1.8, -0.3 * v.y / 0.4);
+        track_disc(&mut tracker, ScanKind::Full360, Pose::default(), 0.0, start, v, 75);
+        let moving: Vec<_> = tracker.tracks.iter().filter(|t| t.moving()).collect();
+        assert_eq!(moving.len(), 1, "{v:?}: {:?}", tracker.tracks);
+        assert!(moving[0].velocity.distance(v) < 0.1, "{v:?}: {:?}", moving[0]);
+    }
+    // With the paper's seven rays, the part along the line of sight.
+    let mut tracker = Tracker::with_capacity(7);
+    let v = DVec2::new(-0.4, 0.0);
+    track_disc(&mut tracker, ScanKind::Paper7, Pose::default(), 0.0, DVec2::new(1.8, 0.0), v, 75);
+    let t = tracker.tracks.iter().find(|t| t.moving()).expect("tracked");
+    assert!((t.velocity.x - v.x).abs() < 0.1, "{t:?}");
+}
+
+#[test]
+fn a_standing_disc_is_not_taken_for_a_moving_one() {
+    // Seen from a robot that stands, and from one that turns slowly.
+    for (kind, w) in [(ScanKind::Full360, 0.0), (ScanKind::Full360, 0.3), (ScanKind::Paper7, 0.0)] {
+        let mut tracker = Tracker::with_capacity(360);
+        track_disc(&mut tracker, kind, Pose::default(), w, DVec2::new(1.2, 0.3), DVec2::ZERO, 150);
+        assert!(tracker.tracks.iter().all(|t| !t.moving()), "{kind:?} turning {w}: {:?}", tracker.tracks);
+    }
+}
+
+#[test]
+fn teammates_that_share_their_poses_make_no_tracks() {
+    // The head-on corridor and the eight-robot swap: with sharing on (the
+    // default) no robot tracks another, so the yield leaves them to the
+    // impedance law.
+    for name in ["corridor", "circle-swap"] {
+        let sc = common::preset(name);
+        assert_eq!(sc.file.params.beyond_paper.sharing, 1.0);
+        let mut w = World::new(&sc.world_spec());
+        let mut saw_robots = false;
+        while !w.finished(sc.file.sim.dt, sc.file.sim.duration_s) {
+            w.step(sc.file.sim.dt);
+            saw_robots |= w.robots.iter().any(|r| r.scan.hits.contains(&avi_playground::sim::lidar::Hit::Robot));
+            assert!(
+                w.robots.iter().all(|r| r.control.tracker.tracks.is_empty() && !r.yielding),
+                "{name} at {}",
+                w.time()
+            );
+        }
+        assert!(saw_robots, "{name}: the robots did see one another");
+    }
+}
+
+#[test]
+fn sharing_is_a_switch() {
+    let p = Params::default();
+    let e = p.with("sharing", 0.5).unwrap_err();
+    assert!(e.contains("params.sharing"), "{e}");
+    assert_eq!(p.with("sharing", 0.0).unwrap().beyond_paper.sharing, 0.0);
+    assert_eq!(p.with_beyond_paper(false).beyond_paper.sharing, 0.0, "the paper's robots share nothing");
+}
