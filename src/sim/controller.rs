@@ -259,7 +259,7 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     let held = security_hold(p, s.scan);
     let mut drive = track(p, state.v_c, s.pose.theta, !held, s.last_w);
     let mut yielding = false;
-    if p.beyond_paper.crossing_yield > 0.0 {
+    if p.beyond_paper.crossing_yield > 0.0 && crate::sim::crossing::can_yield(s) {
         state.tracker.update(s.scan, p.sensing.sensing_envelope, dt, s.team);
         if let Some(d) = yield_drive(p, &mut state.tracker, s, drive, held, dt) {
             (drive, yielding) = (d, true);

@@ -117,19 +117,6 @@ pub struct Team<'a> {
 }
 
 impl Team<'_> {
-    /// True when `p` lies within [`TEAMMATE_MATCH`] of a teammate's disc.
-    pub fn near_mate(&self, p: DVec2) -> bool {
-        let (set, robots, me) = (self.discs, self.robots, self.me);
-        let near = set.least(p, TEAMMATE_MATCH, 0.0, |i| {
-            if i < robots && i != me {
-                (p.distance(set.discs[i].center) - set.discs[i].radius).max(0.0)
-            } else {
-                f64::INFINITY
-            }
-        });
-        near < TEAMMATE_MATCH
-    }
-
     /// How far a ray from `o` along unit `d` runs before it meets a
     /// teammate's disc, within `max` (None when it meets none). Only the
     /// robots' discs are read.
@@ -446,7 +433,10 @@ impl Tracker {
             d.is_finite()
                 && d < envelope
                 && scan.hit(j) != Hit::Known
-                && !team.is_some_and(|t| t.near_mate(scan.hit_point(j)))
+                // With sharing on, a hit on a teammate is known for one: it
+                // lies on a broadcast disc. (The ray's own record of what it
+                // hit says the same, and is cheaper than matching the point.)
+                && !(team.is_some() && scan.hit(j) == Hit::Robot)
         };
         let mut previous: Option<DVec2> = None;
         for j in 0..n {
@@ -609,8 +599,6 @@ pub const COMMIT: f64 = 0.5;
 /// top speed to be yielded to: anything slower may be a teammate, which
 /// avoids by itself.
 pub const LIDAR_ONLY_SPEED_FACTOR: f64 = 1.1;
-/// With sharing on, a hit this near a teammate's broadcast disc (beyond its radius) is on that teammate, m.
-pub const TEAMMATE_MATCH: f64 = 0.15;
 
 /// (first contact within the horizon, least gap) of a robot moving as
 /// `at(t)` against every track the yield reckons with ([`Track::threat`]):
@@ -638,6 +626,15 @@ fn judge(tracker: &Tracker, reach: f64, horizon: f64, at: impl Fn(f64) -> DVec2)
         }
     }
     (None, least)
+}
+
+/// Whether the robot that senses `s` may yield at all. Without the team's
+/// broadcast, a robot whose scan does not see behind it (the paper's seven
+/// rays) cannot back out, knowing nothing of what is there, teammates
+/// included; and braking alone does not keep it out of the way of what does
+/// not avoid. It then neither tracks nor yields.
+pub fn can_yield(s: &Sensed) -> bool {
+    s.team.is_some() || s.scan.angles.iter().any(|a| a.abs() > 2.0 * std::f64::consts::FRAC_PI_3)
 }
 
 /// Marks the tracks the yield reckons with ([`Track::threat`]): those that
@@ -678,13 +675,8 @@ pub fn yield_drive(
     let horizon = p.beyond_paper.crossing_yield;
     let reach = p.robot.footprint_radius + CLEARANCE;
     let pose = s.pose;
-    // Without the team's broadcast, a robot whose scan does not see behind
-    // it cannot back out (it knows nothing of what is there, teammates
-    // included), and braking alone does not keep it out of the way of what
-    // does not avoid: it does not yield.
-    let sees_behind = s.scan.angles.iter().any(|a| a.abs() > 2.0 * std::f64::consts::FRAC_PI_3);
     if horizon <= 0.0
-        || (s.team.is_none() && !sees_behind)
+        || !can_yield(s)
         || !mark_threats(p, tracker, s)
         || judge(tracker, reach, horizon, |t| arc(pose, drive.v, drive.w, t)).0.is_none()
     {
