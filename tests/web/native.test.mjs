@@ -105,7 +105,7 @@ for (let k = 0; k < GENERATED; k++) {
   const scene = generatedScene(k);
   const what = `${scene.robots.length} robots, ${scene.dynamic_obstacles.map((d) => d.mode).join('/')}, `
     + `${scene.params.scan === 'full360' ? '360 rays' : '7 rays'}, noise ${scene.params.range_noise_std ?? 0}, `
-    + `${remediesOff(scene)} of 8 remedies off, dt ${scene.sim.dt}`;
+    + `${remediesOff(scene)} of ${Object.keys(REMEDIES_OFF).length} remedies off, dt ${scene.sim.dt}`;
   test(`generated scene ${k} (${what}): browser and native agree to the bit at ${GEN_TIMES.join(', ')} s`, async () => {
     const json = JSON.stringify(scene);
     const file = path.join(tmp, `generated-${k}.json`);

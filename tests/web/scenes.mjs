@@ -32,6 +32,8 @@ export const REMEDIES_OFF = {
   stall_time: 0,
   gain_leakage: 0,
   repulsion_filter_time: 0,
+  crossing_yield: 0,
+  sharing: 0,
 };
 
 const round = (v, d = 3) => Number(v.toFixed(d));
