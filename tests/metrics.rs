@@ -70,7 +70,10 @@ fn a_robot_whose_way_is_walled_off_counts_no_progress_and_is_stuck() {
             let robots = format!(r#"[{{"start":[1.0,1.0,0.0],"goal":[5.0,1.0],"controller":"{c}"}}]"#);
             let extra =
                 r#","unknown_obstacles":[{"box":[3.0,0.0,3.2,2.0]}],"sim":{"dt":0.02,"duration_s":120,"seed":1}"#;
-            let sc = remedies(scene(6.0, 2.0, &robots, extra), on);
+            let mut sc = remedies(scene(6.0, 2.0, &robots, extra), on);
+            // The crossing yield takes the unknown wall's edge for a moving thing now and
+            // then (docs/arrival.md) and moves the robot about: the metric is the subject here.
+            sc.file.params.beyond_paper.crossing_yield = 0.0;
             let w = common::run(&sc);
             let r = &w.reports()[0];
             assert!(!r.reached_goal, "{c} remedies {on}: {r:?}");

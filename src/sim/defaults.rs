@@ -35,7 +35,7 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
         apply: |_| {},
     },
     DefaultsVersion {
-        what: "the layer that keeps robots getting on (docs/arrival.md): goal fade of still robots, progress watch, right of way, clearance guard",
+        what: "the layer that keeps robots getting on (docs/arrival.md): goal fade of still robots, progress watch, right of way, clearance guard, spin limit, crossing yield",
         apply: |p| {
             // Chosen on the generalisation suite's choose half (docs/arrival.md).
             let b = &mut p.beyond_paper;
@@ -43,6 +43,8 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             (b.progress_time, b.off_path_replan) = (15.0, 0.6);
             (b.share_state, b.yield_time, b.yield_distance) = (1.0, 5.0, 0.8);
             (b.clearance_guard, b.spin_limit) = (0.03, 4.0);
+            // Chosen on the person's choose variants (sweeps/person-choose.json; docs/arrival.md).
+            b.crossing_yield = 4.0;
         },
     },
 ];

@@ -231,7 +231,7 @@ pub struct BeyondPaperParams {
     pub progress_time: f64,
     /// With the progress watch on, a robot farther than this from its path replans from where it stands (at most once every half `progress_time`), m (0: off).
     pub off_path_replan: f64,
-    /// Robots broadcast their pose, progress and index to each other, as a real team would over its network (0: off, the LiDAR only; 1: on). The right of way (`yield_time`) needs it.
+    /// Robots broadcast their pose, velocity, progress and index to each other, as a real team would over its network (0: off, the LiDAR only; 1: on). The right of way (`yield_time`) and the clearance guard's robot check need it; with it the crossing yield knows its teammates from people.
     pub share_state: f64,
     /// The right of way: a robot without progress this long, with a robot not at its goal in its security zone that has waited longer (the lower index on a tie), gives way for this long, s (0: off).
     pub yield_time: f64,
@@ -241,6 +241,8 @@ pub struct BeyondPaperParams {
     pub clearance_guard: f64,
     /// A robot that has turned on the spot (under 1 cm/s, over 0.5 rad/s) for this long turns to face its reference point instead of chasing v_c, until it stops turning, s (0: off).
     pub spin_limit: f64,
+    /// Horizon of the crossing yield: moving discs are tracked from the robot's own scans, and when the drive command would meet one within this time at constant velocities, the robot brakes, stops or backs out of its way (velocity obstacles, Fiorini and Shiller 1998), s (0: off, the paper's law).
+    pub crossing_yield: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -283,6 +285,7 @@ impl Default for BeyondPaperParams {
             yield_distance: 0.0,
             clearance_guard: 0.0,
             spin_limit: 0.0,
+            crossing_yield: 0.0,
         }
     }
 }
@@ -605,6 +608,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         false,
         "Turning on the spot this long: face the reference point instead of chasing v_c round."
     ),
+    info!(
+        beyond_paper.crossing_yield,
+        "crossing yield horizon (s, 0: off)",
+        0.0,
+        30.0,
+        false,
+        "Tracks moving discs in the scans; brakes or backs out of the way of one that would hit within this time (velocity obstacles)."
+    ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
@@ -655,6 +666,12 @@ impl Params {
         }
         if self.sensing.security_zone > self.sensing.sensing_envelope {
             return Err("params.security_zone: must not exceed sensing_envelope".into());
+        }
+        if self.beyond_paper.share_state != 0.0 && self.beyond_paper.share_state != 1.0 {
+            return Err(format!(
+                "params.share_state: {} must be 0 (LiDAR only) or 1 (shared)",
+                self.beyond_paper.share_state
+            ));
         }
         if self.evaluation.excursion_threshold < self.evaluation.recovery_tolerance {
             return Err("params.excursion_threshold: must not be below recovery_tolerance".into());

@@ -15,10 +15,12 @@ use crate::sim::params::Params;
 use glam::DVec2;
 
 /// `cmd` for robot `i` (its forward speed cut to zero if the step would break the guard).
+/// `discs` holds the robots' broadcast discs first, `robots` of them; what follows (the
+/// moving obstacles) is never read: a moving thing is known only through the scan.
 pub(super) fn guard(
     p: &Params,
     maps: &StaticMaps,
-    discs: &DiscSet,
+    (discs, robots): (&DiscSet, usize),
     i: usize,
     r: &Robot,
     cmd: DriveCommand,
@@ -48,7 +50,7 @@ pub(super) fn guard(
         let theirs = p.robot.max_linear_speed * dt;
         let mut hit = false;
         discs.least(now, margin + fp + step + theirs, fp, |j| {
-            if j == i || j >= discs.discs.len() {
+            if j == i || j >= robots {
                 return f64::INFINITY;
             }
             let q = &discs.discs[j];

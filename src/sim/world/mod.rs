@@ -59,6 +59,8 @@ pub struct Robot {
     pub reached: bool,
     /// True while the security constraint (Eq. (6)) holds the robot.
     pub held: bool,
+    /// True while the crossing yield replaces its command (beyond the paper, `crossing_yield`).
+    pub yielding: bool,
     /// Metrics so far.
     pub metrics: MetricsAcc,
     /// Telemetry samples (when recording).
@@ -172,6 +174,7 @@ impl World {
                     scan: Scan::default(),
                     reached: false,
                     held: false,
+                    yielding: false,
                     metrics: MetricsAcc::default(),
                     telemetry: Vec::new(),
                     stall: StallWatch::new(

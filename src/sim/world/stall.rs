@@ -108,7 +108,8 @@ pub enum LayerState {
     Waiting,
     /// It replanned within the last two seconds.
     Replanning,
-    /// It gives way (the right of way): its reference point is held back.
+    /// It gives way: to a robot (the right of way: its reference point is held back),
+    /// or to a moving thing (the crossing yield).
     Yielding,
 }
 
@@ -130,7 +131,7 @@ impl Robot {
         let w = &self.stall;
         if self.reached || self.path.is_none() {
             LayerState::Following
-        } else if w.yield_until > t {
+        } else if w.yield_until > t || self.yielding {
             LayerState::Yielding
         } else if t - w.replanned_at < 2.0 {
             LayerState::Replanning
@@ -197,6 +198,12 @@ impl World {
             }
             let pos = r.pose.position;
             let w = &mut r.stall;
+            // Ground the crossing yield made (beyond the paper) is not progress:
+            // while it yields, the watch moves its anchor along without restarting.
+            if r.yielding {
+                w.anchor = pos;
+                continue;
+            }
             if pos.distance(w.anchor) > STALL_DISTANCE {
                 (w.since, w.anchor, w.stalled) = (t, pos, false);
                 continue;

@@ -92,7 +92,10 @@ impl World {
     /// constraint, Eq. (6), and the tracking law, §5.3). A robot at its goal stops.
     fn control(&mut self, dt: f64) {
         let World { params: p, maps, robots, scratch, time, .. } = self;
-        for (i, (r, &active)) in robots.iter_mut().zip(&scratch.active).enumerate() {
+        // The sensed discs of this step, robots first, hold the robots'
+        // broadcast poses and velocities, when they share them.
+        let (n, shared) = (robots.len(), p.beyond_paper.share_state > 0.0);
+        for (me, (r, &active)) in robots.iter_mut().zip(&scratch.active).enumerate() {
             if r.reached {
                 r.cmd = DriveCommand::default();
                 r.control.v_c = DVec2::ZERO;
@@ -112,10 +115,12 @@ impl World {
                 reference: (r.ref_state.position, r.ref_state.velocity),
                 scan: &r.scan,
                 last_w: r.cmd.w,
+                map: Some(&maps.known),
+                team: shared.then_some(crate::sim::crossing::Team { discs: &scratch.sensed, robots: n, me }),
             };
             let c = command(p, &sensed, &mut r.control, dt);
-            let drive = super::guard::guard(p, maps, &scratch.sensed, i, r, c.drive, dt);
-            (r.cmd, r.held, r.forces) = (drive, c.held, c.forces);
+            let drive = super::guard::guard(p, maps, (&scratch.sensed, n), me, r, c.drive, dt);
+            (r.cmd, r.held, r.forces, r.yielding) = (drive, c.held, c.forces, c.yielding);
         }
     }
 
