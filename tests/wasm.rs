@@ -107,7 +107,7 @@ fn editing_resets_the_run_and_changes_the_plan() {
     assert!(pg.sync());
     assert!(!pg.sync());
     pg.end_stroke();
-    let i = pg.add_robot(1.0, 1.0, 0.0, 2.0, 1.0, s("conventional")).unwrap();
+    let i = pg.add_robot(1.0, 0.5, 0.0, 2.0, 0.5, s("conventional")).unwrap();
     assert_eq!(i, 1);
     pg.set_controller(-1.0, s("goal_attracted")).unwrap();
     let robots = js_sys::Array::from(&get(&pg.scene_info().unwrap(), "robots"));
@@ -253,7 +253,7 @@ fn the_view_draws_hits_handles_and_rebuilds_the_raster_only_for_map_edits() {
 fn beyond_the_paper_switches_as_one_undoable_edit() {
     let table: Vec<ParamRow> = serde_wasm_bindgen::from_value(param_table().unwrap()).unwrap();
     let remedies: Vec<&ParamRow> = table.iter().filter(|p| p.group == "beyond_paper").collect();
-    assert_eq!(remedies.len(), 8);
+    assert_eq!(remedies.len(), 17);
     for p in &remedies {
         let off = p.off.unwrap_or_else(|| panic!("{}: an off value", p.name));
         assert!(!p.note.is_empty() && off >= p.min && off <= p.max, "{}: note and off value", p.name);
