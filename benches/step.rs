@@ -12,6 +12,24 @@ use std::time::{Duration, Instant};
 /// Steps timed on one copy of the mid-run world before the next copy.
 const STEPS_PER_COPY: u64 = 50;
 
+/// The time of `iters` steps taken on copies of `world`, [`STEPS_PER_COPY`] a copy,
+/// each copy after one untimed step (see the comment in [`bench`]).
+fn steps_on_copies(world: &World, iters: u64) -> Duration {
+    let (mut total, mut left) = (Duration::ZERO, iters);
+    while left > 0 {
+        let mut w = world.clone();
+        w.step(0.02);
+        let k = left.min(STEPS_PER_COPY);
+        let start = Instant::now();
+        for _ in 0..k {
+            w.step(0.02);
+        }
+        total += start.elapsed();
+        left -= k;
+    }
+    total
+}
+
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("world_step");
     group.sample_size(20);
@@ -27,21 +45,7 @@ fn bench(c: &mut Criterion) {
         // step first, so that the time is that of a step after a step, not
         // of the copy's first touch of its freshly cloned memory.
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter_custom(|iters| {
-                let (mut total, mut left) = (Duration::ZERO, iters);
-                while left > 0 {
-                    let mut w = world.clone();
-                    w.step(0.02);
-                    let k = left.min(STEPS_PER_COPY);
-                    let start = Instant::now();
-                    for _ in 0..k {
-                        w.step(0.02);
-                    }
-                    total += start.elapsed();
-                    left -= k;
-                }
-                total
-            })
+            b.iter_custom(|iters| steps_on_copies(&world, iters))
         });
     }
     group.finish();
@@ -55,23 +59,7 @@ fn bench(c: &mut Criterion) {
         for _ in 0..50 {
             world.step(0.02);
         }
-        group.bench_function(label, |b| {
-            b.iter_custom(|iters| {
-                let (mut total, mut left) = (Duration::ZERO, iters);
-                while left > 0 {
-                    let mut w = world.clone();
-                    w.step(0.02);
-                    let k = left.min(STEPS_PER_COPY);
-                    let start = Instant::now();
-                    for _ in 0..k {
-                        w.step(0.02);
-                    }
-                    total += start.elapsed();
-                    left -= k;
-                }
-                total
-            })
-        });
+        group.bench_function(label, |b| b.iter_custom(|iters| steps_on_copies(&world, iters)));
     }
     group.finish();
 }

@@ -220,6 +220,27 @@ fn raster_pixels(world: &World) -> Vec<u8> {
     px
 }
 
+/// Strokes a `mark` at every point `at` gives, once a pass of (colour, width): one
+/// path a pass whatever the number of marks; returns how many marks a pass drew.
+fn outline_marks<I: Iterator<Item = DVec2>>(
+    ctx: &Ctx,
+    passes: &[(&str, f64)],
+    at: impl Fn() -> I,
+    mark: impl Fn(DVec2),
+) -> u32 {
+    let mut n = 0;
+    for &(color, width) in passes {
+        ctx.begin_path();
+        n = 0;
+        for p in at() {
+            mark(p);
+            n += 1;
+        }
+        stroke(ctx, color, width);
+    }
+    n
+}
+
 impl Renderer {
     /// A renderer drawing on `canvas`.
     pub fn new(canvas: HtmlCanvasElement) -> Result<Renderer, JsValue> {
@@ -393,17 +414,7 @@ impl Renderer {
         // most of a software-rendered frame).
         let passes: &[(&str, f64)] =
             if view::thin_lines(world.robots.len()) { &[(STALL, 1.0)] } else { &[(STALL_EDGE, 4.5), (STALL, 2.5)] };
-        let mut n = 0;
-        for &(color, width) in passes {
-            ctx.begin_path();
-            n = 0;
-            for r in stalled() {
-                circle(ctx, cam.to_screen(r.pose.position), radius);
-                n += 1;
-            }
-            stroke(ctx, color, width);
-        }
-        n
+        outline_marks(ctx, passes, || stalled().map(|r| cam.to_screen(r.pose.position)), |at| circle(ctx, at, radius))
     }
 
     /// A magenta square round every robot that is stuck now, whatever holds
@@ -422,16 +433,8 @@ impl Renderer {
         let half = (body * STUCK_SQUARE).max(body + 8.0);
         let passes: &[(&str, f64)] =
             if view::thin_lines(world.robots.len()) { &[(STUCK, 1.0)] } else { &[(STUCK_EDGE, 4.0), (STUCK, 2.0)] };
-        let mut n = 0;
-        for &(color, width) in passes {
-            ctx.begin_path();
-            n = 0;
-            for r in stuck() {
-                square(ctx, cam.to_screen(r.pose.position), half);
-                n += 1;
-            }
-            stroke(ctx, color, width);
-        }
+        let n =
+            outline_marks(ctx, passes, || stuck().map(|r| cam.to_screen(r.pose.position)), |at| square(ctx, at, half));
         self.stuck_marks.set(self.stuck_marks.get() + n);
     }
 
