@@ -317,6 +317,9 @@ test('stall rings are batched: two strokes whatever the number of stalled robots
       try { a.redraw(); } finally { proto.stroke = orig; }
       return strokes;
     };
+    // One frame first: what the first frame builds once (the force legend's offscreen
+    // cache, drawn with strokes too) is then out of the counts.
+    a.redraw();
     const with_ = strokesOf();
     const rings = a.pg.stall_rings_drawn();
     a.pg.hide_stall_rings(true);
