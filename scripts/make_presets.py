@@ -44,8 +44,8 @@ def scenario(name, desc, m, robots, unknown=(), dynamic=(), params=None, duratio
         json.dump(s, f, indent=1)
         f.write("\n")
 
-# The paper's presets switch off every remedy beyond the paper (README,
-# "Beyond the paper"), keep the keep-right gain their tables were measured
+# The paper's presets switch off every remedy beyond the paper
+# (docs/remedies.md), keep the keep-right gain their tables were measured
 # with and plan with the paper's A*, so they reproduce the paper's controller
 # and paths.
 PAPER = {"goal_repulsion_radius": 0.0, "known_wall_zone": 0.0, "stall_time": 0.0, "gain_leakage": 0.0,
@@ -117,7 +117,7 @@ scenario("corridor",
          m, [robot(2.0, 1.5, 0.0, 6.0, 1.5), robot(6.0, 1.5, math.pi, 2.0, 1.5)], duration=120.0)
 
 # Robots swapping places across a 4 m circle, as in RVO2's Circle example
-# (the ORCA comparison of the README uses the same circle).
+# (the ORCA comparison of docs/remedies.md uses the same circle).
 def circle_swap(name, n, desc):
     m = Map(11.0, 11.0)  # goals 1.5 m from the walls, outside the security zone
     robots = []

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Measures the remedies beyond the paper (README, "Beyond the paper").
+"""Measures the remedies beyond the paper (docs/remedies.md).
 
 Runs every preset with each path-following controller (and the
 goal-attracted one) with all remedies on (their defaults), all off (the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The generalisation suite (README, "The generalisation suite"): generates a
+# The generalisation suite (docs/suite.md): generates a
 # half of it, runs its scenes through `avi sweep` (both controllers unless
 # told otherwise) and writes the table per family and controller. Outside
 # CI: a whole half takes hours on a 2-core machine; CI runs the slice of

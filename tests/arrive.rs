@@ -1,5 +1,4 @@
-//! Robots that arrive (the remedies beyond the paper, README "Beyond the
-//! paper"): head-on meetings in a corridor, circle swaps of 8 and 16, and the
+//! Robots that arrive (the remedies beyond the paper, docs/remedies.md): head-on meetings in a corridor, circle swaps of 8 and 16, and the
 //! pillar arena, with the defaults; and with the remedies off, the paper's
 //! controller as it was (the stall, the chatter).
 mod common;

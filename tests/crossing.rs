@@ -44,7 +44,7 @@ fn a_disc_crossing_at_right_angles_is_yielded_to_without_contact() {
     // Timings at which the disc walks into the robot with the yield off.
     // (Of the 32 runs started 8 to 15 s in, both ways, both controllers, 12
     // hit with the yield off and 3 with it on, all three started at 14 s:
-    // README, "Moving things that do not avoid".)
+    // docs/remedies.md, "Moving things that do not avoid".)
     for controller in ["conventional", "adaptive"] {
         for (up, delay) in [(true, 12.0), (true, 13.0), (false, 13.0)] {
             let sc = crossing(controller, up, delay);

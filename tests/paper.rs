@@ -108,7 +108,7 @@ fn with_scan(name: &str, c: ControllerKind, scan: avi_playground::sim::params::S
 /// The paper's claim (model.md §6.4): adaptive impedance oscillates less than
 /// conventional on the same scene. Measured on three presets; asserted on the
 /// multi-robot one, where this implementation reproduces it. On simulations 1
-/// and 2 it does not (see README, "Measured"), and the test only prints them.
+/// and 2 it does not (see docs/measured.md), and the test only prints them.
 #[test]
 fn adaptive_oscillates_less_than_conventional_where_reproduced() {
     for name in ["paper-sim1", "paper-sim2", "paper-multi"] {

@@ -6,7 +6,7 @@ mod common;
 use avi_playground::formats::presets;
 use avi_playground::formats::scenario::Scenario;
 use avi_playground::sim::controller::ControllerKind;
-use avi_playground::sweep::rows::{metric_index, read_rows, Format, Row, RowWriter, Status, METRICS};
+use avi_playground::sweep::rows::{metric_index, read_rows, Format, Row, RowWriter, Status, METRICS, ROW_SCHEMA};
 use avi_playground::sweep::stats::Verdict;
 use avi_playground::sweep::summary::{summarize, summarize_arrived};
 use avi_playground::sweep::variants::{Vary, MAX_DRAWS};
@@ -329,6 +329,30 @@ fn rows_read_back_exactly_from_csv_and_json_lines() {
         drop(w);
         let back = read_rows(&std::fs::read_to_string(&path).unwrap(), name).unwrap();
         assert_eq!(back, rows, "{name}");
+        // Every row says its layout's version; another version is refused, by
+        // name, and rows written before the field existed read as version 1.
+        let text = std::fs::read_to_string(&path).unwrap();
+        let schema = format!("\"schema\":{ROW_SCHEMA}");
+        assert!(if format == Format::Csv {
+            text.lines().next().unwrap().ends_with(",schema")
+        } else {
+            text.contains(&schema)
+        });
+        let other = if format == Format::Csv {
+            text.replace(&format!(",{ROW_SCHEMA}\n"), ",7\n")
+        } else {
+            text.replace(&schema, "\"schema\":7")
+        };
+        let e = read_rows(&other, name).unwrap_err();
+        let first = if format == Format::Csv { "line 2" } else { "line 1" };
+        assert!(e.contains(first) && e.contains("schema \"7\"; this avi reads schema 1"), "{e}");
+        let unversioned = if format == Format::Csv {
+            text.replace(",schema\n", "\n").replace(&format!(",{ROW_SCHEMA}\n"), "\n")
+        } else {
+            text.replace(&format!(",{schema}"), "")
+        };
+        assert!(!unversioned.contains("schema"));
+        assert_eq!(read_rows(&unversioned, name).unwrap(), rows, "{name} without its schema");
     }
     let e = read_rows("index,of\n1,x\n", "f.csv").unwrap_err();
     assert!(e.contains("f.csv") && e.contains("line 2"), "{e}");

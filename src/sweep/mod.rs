@@ -5,6 +5,8 @@
 //! intervals and paired differences. Pure and deterministic: the runner
 //! (`avi sweep`) adds the threads, the progress bar and the files.
 
+#[cfg(not(target_arch = "wasm32"))]
+pub mod report;
 pub mod rows;
 pub mod stats;
 pub mod suite;

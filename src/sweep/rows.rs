@@ -148,6 +148,11 @@ pub fn metrics_of(rs: &[RobotReport], t: f64) -> Vec<Option<f64>> {
     .collect()
 }
 
+/// The version of the rows' layout, written last in every row (the `schema`
+/// column, and key, so that the index stays first for `sort -n`). Rows written before the field existed have the layout of
+/// version 1 and are read as such; rows of another version are refused.
+pub const ROW_SCHEMA: u32 = 1;
+
 /// Prefix of a grid parameter's column.
 const SET_PREFIX: &str = "set:";
 /// The key columns before the grid's.
@@ -169,6 +174,7 @@ pub fn csv_header(set_names: &[String]) -> Vec<String> {
     h.push("status".into());
     h.extend(METRICS.iter().map(|(n, _)| n.to_string()));
     h.push("error".into());
+    h.push("schema".into());
     h
 }
 
@@ -193,6 +199,7 @@ impl Row {
         f.push(self.status.name().into());
         f.extend((0..METRICS.len()).map(|i| num(self.metrics.get(i).copied().flatten())));
         f.push(self.error.clone());
+        f.push(ROW_SCHEMA.to_string());
         f
     }
 
@@ -217,6 +224,7 @@ impl Row {
             parts.push((name, j(v.map_or(serde_json::Value::Null, |x| x.into()))));
         }
         parts.push(("error", j(self.error.clone().into())));
+        parts.push(("schema", j(ROW_SCHEMA.into())));
         let body: Vec<String> = parts.iter().map(|(k, v)| format!("\"{k}\":{v}")).collect();
         format!("{{{}}}", body.join(","))
     }
@@ -276,6 +284,11 @@ fn parse_field<T: std::str::FromStr>(get: Get, name: &str) -> Result<T, String> 
 
 /// A row from its fields by column name (`get`), with the grid's names `set_names`.
 fn row_from(get: Get, set_names: &[String]) -> Result<Row, String> {
+    if let Some(v) = get("schema") {
+        if v != ROW_SCHEMA.to_string() {
+            return Err(format!("rows of schema {v:?}; this avi reads schema {ROW_SCHEMA}"));
+        }
+    }
     let mut metrics = vec![];
     for (name, _) in METRICS {
         let s = field(get, name)?;

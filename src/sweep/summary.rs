@@ -64,9 +64,14 @@ pub struct Paired {
     pub metrics: Vec<MetricDifference>,
 }
 
+/// The version of the summary's JSON layout (its `schema` field).
+pub const SUMMARY_SCHEMA: u32 = 1;
+
 /// The summary of a sweep.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
+    /// The layout's version, [`SUMMARY_SCHEMA`].
+    pub schema: u32,
     /// Rows read.
     pub rows: usize,
     /// Runs in the whole sweep (the rows' `of`).
@@ -173,6 +178,7 @@ pub fn summarize(rows: &[Row]) -> Result<Summary, String> {
         }
     }
     Ok(Summary {
+        schema: SUMMARY_SCHEMA,
         rows: sorted.len(),
         of,
         ok: count(Status::Ok),

@@ -1,0 +1,131 @@
+//! `avi sweep --report`: the figures and the page of a sweep's rows
+//! (`avi_playground::sweep::report`), on rows made by hand, whose paired
+//! differences are known, and on a real sweep.
+#![cfg(not(target_arch = "wasm32"))]
+
+use avi_playground::formats::presets;
+use avi_playground::sweep::report::{build, regroup, ReportMeta, REPORT_METRICS};
+use avi_playground::sweep::rows::{Row, Status, METRICS};
+use avi_playground::sweep::summary::summarize;
+use avi_playground::sweep::variants::Vary;
+use avi_playground::sweep::{Sweep, SweepSpec};
+
+/// A row of `scene` with every metric `base`, `time_s` `time`.
+fn row(index: usize, scene: &str, variant: u32, controller: &str, time: f64, base: f64) -> Row {
+    let metrics = METRICS
+        .iter()
+        .map(|(m, _)| match *m {
+            "time_s" => Some(time),
+            "robots" => Some(2.0),
+            "reached" => Some(if controller == "adaptive" { 2.0 } else { 1.0 }),
+            "collisions" => Some(0.0),
+            _ => Some(base + variant as f64 * 0.01),
+        })
+        .collect();
+    Row {
+        index,
+        of: 12,
+        scene: scene.into(),
+        variant,
+        draws: 1,
+        controller: controller.into(),
+        seed: 1,
+        set: vec![],
+        status: Status::Ok,
+        error: String::new(),
+        metrics,
+    }
+}
+
+/// Three variants of two scenes: adaptive arrives 5 s sooner on "a", and
+/// the two are the same (up to noise) on "b".
+fn known_rows() -> Vec<Row> {
+    let mut rows = vec![];
+    for (s, scene) in ["dir/a.json", "b"].iter().enumerate() {
+        for v in 1..=3u32 {
+            let i = s * 6 + (v as usize - 1) * 2;
+            let noise = [0.3, -0.2, -0.1][v as usize - 1];
+            let lead = if s == 0 { 5.0 } else { noise };
+            rows.push(row(i, scene, v, "adaptive", 50.0 - lead + v as f64, 1.0));
+            rows.push(row(i + 1, scene, v, "conventional", 50.0 + v as f64, 1.0));
+        }
+    }
+    rows
+}
+
+fn meta() -> ReportMeta {
+    ReportMeta { title: "test <report>".into(), command: "avi sweep a b --report out".into(), versions: vec![] }
+}
+
+#[test]
+fn three_figures_inline_in_one_page() {
+    let rows = known_rows();
+    let r = build(&rows, &summarize(&rows).unwrap(), &meta()).unwrap();
+    let files: Vec<&str> = r.figures.iter().map(|f| f.file.as_str()).collect();
+    assert_eq!(files, ["differences.svg", "distributions.svg", "arrivals.svg"]);
+    for f in &r.figures {
+        assert!(f.svg.contains("<svg") && f.svg.trim_end().ends_with("</svg>"), "{} is an SVG document", f.file);
+        assert!(r.html.contains(&f.svg[f.svg.find("<svg").unwrap()..]), "{} is inline in the page", f.file);
+    }
+    assert!(r.html.contains("test &lt;report&gt;"), "the title is escaped");
+    assert!(r.html.contains("avi sweep a b --report out"));
+    assert!(r.html.contains("12 rows of 12: 12 ok"));
+    assert!(!r.html.contains("<script"), "the page runs nothing");
+}
+
+#[test]
+fn the_forest_plot_marks_each_verdict_by_shape() {
+    let rows = known_rows();
+    let r = build(&rows, &summarize(&rows).unwrap(), &meta()).unwrap();
+    let svg = &r.figures[0].svg;
+    // Scene labels are file names without .json, one row each.
+    assert!(svg.contains(">\na\n<") && svg.contains(">\nb\n<"), "row labels a and b");
+    // time_s: "a" is lower (one filled circle); reached: adaptive 1 higher on
+    // both scenes, with no spread (two filled squares); every other metric
+    // and scene: no clear difference (hollow circles).
+    let filled = svg.matches("<circle").count() - svg.matches("fill=\"none\" stroke=\"#828C98\"").count();
+    assert_eq!(filled, 1, "one lower verdict, a filled circle");
+    assert_eq!(svg.matches("fill=\"#C8501E\" stroke=\"none\"").count(), 2, "two higher verdicts, squares");
+    let hollow = svg.matches("<circle").count() - filled;
+    assert_eq!(hollow, REPORT_METRICS.len() * 2 - 3, "the rest: hollow circles");
+}
+
+#[test]
+fn the_same_rows_give_the_same_report() {
+    let rows = known_rows();
+    let mut shuffled = rows.clone();
+    shuffled.reverse();
+    let a = build(&rows, &summarize(&rows).unwrap(), &meta()).unwrap();
+    let b = build(&shuffled, &summarize(&shuffled).unwrap(), &meta()).unwrap();
+    assert_eq!(a.html, b.html);
+}
+
+#[test]
+fn regrouped_rows_pair_within_their_family() {
+    let rows = known_rows();
+    let family = |s: &str| Ok::<_, String>(if s.contains('a') { "fa".to_string() } else { "fb".to_string() });
+    let g = regroup(&rows, family).unwrap();
+    let s = summarize(&g).unwrap();
+    assert_eq!(s.paired.len(), 2);
+    assert_eq!(s.paired[0].pairs, 3, "three pairs of family fa");
+    let bad = regroup(&rows, |s: &str| Err(format!("{s} has no family")));
+    assert_eq!(bad.unwrap_err(), "dir/a.json has no family");
+}
+
+#[test]
+fn a_real_sweep_reports_every_metric() {
+    let spec = SweepSpec {
+        scenes: vec!["paper-sim1".into()],
+        variants: Some(4),
+        vary: Vary { heading: 0.5, start: 0.1, ..Default::default() },
+        ..Default::default()
+    };
+    let sw = Sweep::new(&spec, presets::load).unwrap();
+    let rows: Vec<Row> = sw.jobs().iter().map(|j| sw.run(j, &sw.draw(j.scene, j.variant))).collect();
+    let r = build(&rows, &summarize(&rows).unwrap(), &meta()).unwrap();
+    for (_, axis) in REPORT_METRICS {
+        let shown = axis.replace('&', "&amp;");
+        assert!(r.figures[1].svg.contains(&shown), "the distributions show {axis}");
+    }
+    assert!(r.figures[2].svg.contains("adaptive") && r.figures[2].svg.contains("conventional"));
+}
