@@ -16,7 +16,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 
-TARGETS_ALL=(scenario_json share_link movingai_map movingai_scen ros_yaml pgm ros_pair editor)
+TARGETS_ALL=(scenario_json share_link movingai_map movingai_scen ros_yaml pgm ros_pair editor lesson)
 
 # What the script needs: nightly and cargo-fuzz.
 if ! rustup run nightly rustc --version >/dev/null 2>&1; then

@@ -11,6 +11,7 @@
 
 pub mod edit;
 pub mod formats;
+pub mod lesson;
 pub mod sim;
 pub mod sweep;
 #[cfg(target_arch = "wasm32")]

@@ -17,6 +17,7 @@ use arbitrary::{Arbitrary, Unstructured};
 use avi_playground::edit::editor::{Editor, Layer};
 use avi_playground::formats::scenario::{NoFiles, Scenario};
 use avi_playground::formats::{movingai, presets, ros, share};
+use avi_playground::lesson::{Lesson, LessonState};
 use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::obstacles::MotionMode;
@@ -51,6 +52,7 @@ pub const TARGETS: &[(&str, Target)] = &[
     ("pgm", pgm),
     ("ros_pair", ros_pair),
     ("editor", editor),
+    ("lesson", lesson),
 ];
 
 /// True when a world of `sc` is within [`WORLD_CELLS`] and [`PLAN_WORK`].
@@ -568,4 +570,22 @@ pub fn editor(data: &[u8]) {
         let mut w = World::rebuilt(&sc.world_spec(), first);
         step_world(&mut w, &sc);
     }
+}
+
+/// A lesson file (`Lesson::from_json`): what loads exports to JSON that loads
+/// to the same file, and every step's status (its parsed text and task) can
+/// be shown. Nothing is run: checks need finished runs.
+pub fn lesson(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(lesson) = Lesson::from_json(text) else { return };
+    let again = Lesson::from_json(&lesson.to_json());
+    assert_eq!(again.as_ref().map(|l| &l.file).ok(), Some(&lesson.file), "an exported lesson does not reload");
+    let n = lesson.file.steps.len();
+    let mut state = LessonState::new(lesson, 0);
+    for k in 0..n {
+        assert!(state.open(k).is_ok());
+        let s = state.status();
+        assert_eq!((s.step, s.of), (k, n));
+    }
+    assert!(state.open(n).is_err());
 }
