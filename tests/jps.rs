@@ -6,7 +6,7 @@
 //! world plans paths of the same lengths with either planner.
 mod common;
 
-use avi_playground::formats::movingai::{parse_map, parse_scen};
+use avi_playground::formats::movingai::{parse_map, parse_scen, Steps, Verdict};
 use avi_playground::sim::astar::AStar;
 use avi_playground::sim::grid::{BitGrid, Grid};
 use avi_playground::sim::jps::Jps;
@@ -133,7 +133,7 @@ fn the_same_costs_as_a_star_in_rooms_and_mazes() {
 #[test]
 fn every_moving_ai_query_has_a_stars_cost_and_the_published_optimum() {
     let dir = common::repo("tests/data/movingai");
-    for name in ["arena", "den312d", "den520d"] {
+    for name in ["arena", "den312d", "den520d", "Paris_1_256", "random512-20-0", "maze512-2-5"] {
         let text = |f: String| std::fs::read_to_string(dir.join(f)).unwrap();
         let grid = parse_map(&text(format!("{name}.map")), 1.0, DVec2::ZERO).unwrap();
         let queries = parse_scen(&text(format!("{name}.map.scen"))).unwrap();
@@ -144,10 +144,12 @@ fn every_moving_ai_query_has_a_stars_cost_and_the_published_optimum() {
             let (s, t) = ((q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1));
             let (pa, pj) = (a.plan(&grid, s, t).unwrap(), j.plan(&bits, s, t).unwrap());
             assert!((pa.cost - pj.cost).abs() < 1e-9, "{name} {q:?}: A* {} JPS {}", pa.cost, pj.cost);
-            // The den files' lengths were summed in single precision: 6 of
-            // den520d's 888 lie just past half a unit of their last decimal.
-            let single = q.optimal * f64::from(f32::EPSILON);
-            assert!((pj.cost - q.optimal).abs() <= q.tolerance() + single, "{name} {q:?}: got {}", pj.cost);
+            // Judged on its exact step counts, with the tolerance of the
+            // print and the generator's shortened sqrt 2 (formats::movingai).
+            let steps = Steps::of_cells(&pj.cells);
+            assert!((steps.length() - pj.cost).abs() < 1e-9, "{name} {q:?}: the cells' steps give the cost");
+            assert_eq!(q.judge(steps), Verdict::Optimal, "{name} {q:?}: got {steps:?}, {}", pj.cost);
+            assert_eq!(q.lengths_within(), [steps], "{name} {q:?}: the printed length allows one octile length");
             assert_eq!((pj.cells.first(), pj.cells.last()), (Some(&s), Some(&t)));
             assert_valid(&grid, &pj.cells, pj.cost);
         }

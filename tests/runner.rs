@@ -77,17 +77,69 @@ fn bad_input_exits_2_with_one_line() {
         (vec!["run", "maps/nope.json"], "nope.json"),
         (vec!["run", syntax.to_str().unwrap()], "line 2"),
         (vec!["run", wall.to_str().unwrap()], "robots[0]"),
-        (vec!["run", "maps/paper-sim1.json", "--controller", "pid"], "--controller"),
-        (vec!["run", "maps/paper-sim1.json", "--duration", "-1"], "--duration"),
-        (vec!["run", "maps/paper-sim1.json", "--frobnicate"], "--frobnicate"),
         (vec!["run", "maps/paper-sim1.json", "--set", "planner=dijkstra"], "jps or astar"),
-        (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "1,1", "--to", "x"], "--to"),
         (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "100,1", "--to", "2,2"], "off the map"),
         (vec!["scen", "maps/paper-sim1.json"], "line"),
-        (vec!["fly"], "unknown command"),
-        (vec![], "no command"),
+        (
+            vec!["scen", "tests/data/movingai/arena.map.scen", "--map", "tests/data/movingai/den312d.map"],
+            "does not fit",
+        ),
     ];
     common::assert_usage_errors(&cases);
+}
+
+#[test]
+fn bad_options_exit_2_with_clap_s_message() {
+    // Options are clap's: its message runs to several lines (the error, a usage line, a pointer to --help).
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["run", "maps/paper-sim1.json", "--controller", "pid"], "--controller"),
+        (vec!["run", "maps/paper-sim1.json", "--controller", "pid"], "adaptive, conventional or goal_attracted"),
+        (vec!["run", "maps/paper-sim1.json", "--duration", "-1"], "--duration"),
+        (vec!["run", "maps/paper-sim1.json", "--frobnicate"], "--frobnicate"),
+        (vec!["run"], "<SCENARIO>"),
+        (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "1,1", "--to", "x"], "--to"),
+        (vec!["plan", "--map", "maps/paper-sim1.json", "--from", "1,1"], "--to"),
+        (vec!["plan", "--map", "m.map", "--from", "1,1", "--to", "2,2", "--planner", "dijkstra"], "jps, astar"),
+        (vec!["scen", "a.scen", "--planner", "bfs"], "--planner"),
+        (vec!["fly"], "fly"),
+        (vec![], "Commands:"),
+    ];
+    common::assert_option_errors(&cases);
+}
+
+#[test]
+fn every_command_has_help_listing_the_accepted_values() {
+    use avi_playground::sim::params::PARAM_NAMES;
+    use avi_playground::sweep::variants::VARY_TABLE;
+    let help = |args: &[&str]| {
+        let (code, out, err) = common::avi(args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        assert!(out.contains("Usage: avi"), "{args:?}: {out}");
+        out
+    };
+    for cmd in ["run", "plan", "scen", "sweep", "suite", "completions"] {
+        assert_eq!(help(&[cmd, "-h"]).lines().next(), help(&[cmd, "--help"]).lines().next(), "{cmd}");
+    }
+    help(&["suite", "generate", "-h"]);
+    help(&["suite", "summarize", "--help"]);
+    let top = help(&["--help"]);
+    assert!(["run", "plan", "scen", "sweep", "suite"].iter().all(|c| top.contains(c)), "{top}");
+    let run = help(&["run", "--help"]);
+    assert!(run.contains("adaptive, conventional, goal_attracted"), "{run}");
+    let sweep = help(&["sweep", "-h"]);
+    for name in PARAM_NAMES.iter().copied().chain(VARY_TABLE.iter().map(|v| v.name)) {
+        assert!(sweep.contains(name), "sweep -h lists {name}: {sweep}");
+    }
+    let long = help(&["sweep", "--help"]);
+    assert!(VARY_TABLE.iter().all(|v| long.contains(v.what)), "{long}");
+    assert!(help(&["scen", "-h"]).contains("jps or astar"));
+}
+
+#[test]
+fn completions_for_bash() {
+    let (code, out, err) = common::avi(&["completions", "bash"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("_avi()") && out.contains("--controller") && out.contains("completions"), "{out}");
 }
 
 #[test]
@@ -110,12 +162,42 @@ fn plan_in_metres_and_in_cells() {
 
 #[test]
 fn scen_json_matches_all() {
-    let (code, out, err) = common::avi(&["scen", "tests/data/movingai/arena.map.scen", "--json"]);
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert_eq!(v["queries"], v["matched"]);
-    assert!(v["worst_abs_error"].as_f64().unwrap() <= 1e-4);
-    assert!(v["plan_ms_total"].as_f64().is_some());
+    for planner in ["jps", "astar"] {
+        let (code, out, err) =
+            common::avi(&["scen", "tests/data/movingai/arena.map.scen", "--json", "--planner", planner]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["planner"], planner);
+        assert_eq!(v["queries"], 160);
+        assert_eq!(v["optimal"], 160);
+        assert_eq!(v["pinned"], 160, "5 decimals pin every arena length down");
+        assert_eq!((v["shorter"].as_u64(), v["longer"].as_u64()), (Some(0), Some(0)));
+        assert!(v["worst_abs_error"].as_f64().unwrap() <= 1e-4);
+        assert!(v["plan_ms_total"].as_f64().is_some());
+        assert!(v["rule"].as_str().unwrap().contains("diagonal"));
+    }
+    let (code, out, _) = common::avi(&["scen", "tests/data/movingai/arena.map.scen"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("planner jps") && out.contains("160 optimal") && out.contains("rule:"), "{out}");
+}
+
+#[test]
+fn plan_names_its_planner_and_both_find_the_same_cost() {
+    let arena = "tests/data/movingai/arena.map";
+    let cost = |planner: &[&str]| {
+        let mut args = vec!["plan", "--map", arena, "--from", "1,13", "--to", "40,30", "--cells", "--json"];
+        args.extend_from_slice(planner);
+        let (code, out, err) = common::avi(&args);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        (v["planner"].as_str().unwrap().to_string(), v["cost"].as_f64().unwrap())
+    };
+    let (jps, astar) = (cost(&[]), cost(&["--planner", "astar"]));
+    assert_eq!(jps.0, "jps", "JPS is the default, as in the world");
+    assert_eq!(astar.0, "astar");
+    assert!((jps.1 - astar.1).abs() < 1e-9, "{jps:?} {astar:?}");
+    let (_, out, _) = common::avi(&["plan", "--map", arena, "--from", "1,13", "--to", "40,30", "--cells"]);
+    assert!(out.starts_with("path found (jps)"), "{out}");
 }
 
 #[test]

@@ -326,18 +326,22 @@ fn avi_suite_names_bad_input() {
     let o = d.join("x");
     let o = o.to_str().unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
-        (vec!["suite"], "generate or summarize"),
-        (vec!["suite", "fly"], "generate or summarize"),
-        (vec!["suite", "generate"], "--out"),
         (vec!["suite", "generate", "--out", o, "--half", "both"], "--half"),
-        (vec!["suite", "generate", "--out", o, "--count", "0"], "--count"),
-        (vec!["suite", "generate", "--out", o, "--max-robots", "x"], "--max-robots"),
         (vec!["suite", "generate", "--out", o, "--max-plan", "1"], "--max-plan"),
         (vec!["suite", "generate", "--out", o, "--seed", "-1"], "--seed"),
-        (vec!["suite", "summarize", "rows.jsonl"], "--manifest"),
         (vec!["suite", "summarize", "--manifest", "maps/paper-sim1.json", "x.jsonl"], "paper-sim1.json"),
     ];
     common::assert_usage_errors(&cases);
+    // Refused by the command line's parser, with its several-line message.
+    let options: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["suite"], "generate"),
+        (vec!["suite", "fly"], "fly"),
+        (vec!["suite", "generate"], "--out"),
+        (vec!["suite", "generate", "--out", o, "--count", "0"], "--count"),
+        (vec!["suite", "generate", "--out", o, "--max-robots", "x"], "--max-robots"),
+        (vec!["suite", "summarize", "rows.jsonl"], "--manifest"),
+    ];
+    common::assert_option_errors(&options);
     let _ = std::fs::remove_dir_all(&d);
 }
 

@@ -501,7 +501,6 @@ fn bad_sweep_input_exits_2_with_one_line() {
         (vec!["sweep", "paper-sim1", "--variants", "x"], "--variants"),
         (vec!["sweep", "paper-sim1", "--variants", "2", "--vary", "wobble=1"], "no such randomisation"),
         (vec!["sweep", "paper-sim1", "--vary", "heading=0.2"], "--variants N"),
-        (vec!["sweep", "paper-sim1", "--threads", "0"], "--threads"),
         (
             vec!["sweep", "paper-sim1", "--seeds", "1-999999", "--set", "stiffness=1,2,3"],
             "split the sweep with --shard",
@@ -514,6 +513,8 @@ fn bad_sweep_input_exits_2_with_one_line() {
         (vec!["sweep", "--summarize", "Cargo.toml", "--threads", "2"], "does not apply"),
     ];
     common::assert_usage_errors(&cases);
+    // Refused by the command line's parser, with its several-line message.
+    common::assert_option_errors(&[(vec!["sweep", "paper-sim1", "--threads", "0"], "--threads")]);
 }
 
 #[test]

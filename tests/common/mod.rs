@@ -123,3 +123,18 @@ pub fn assert_usage_errors(cases: &[(Vec<&str>, &str)]) {
         assert!(err.contains(want), "{args:?}: expected {want:?} in {err:?}");
     }
 }
+
+/// Asserts that each of `cases` (arguments, a part of the message) is a bad
+/// option that the command line's parser (clap) refuses: exit code 2, its
+/// message on stderr (several lines: the error, often a usage line, a
+/// pointer to `--help`) holding the part, nothing on stdout.
+pub fn assert_option_errors(cases: &[(Vec<&str>, &str)]) {
+    for (args, want) in cases {
+        let (code, out, err) = avi(args);
+        assert_eq!(code, 2, "{args:?}: {out} {err}");
+        assert!(out.is_empty(), "{args:?}: nothing on stdout: {out}");
+        assert!(err.starts_with("error: ") || err.contains("Usage:"), "{args:?}: clap's message: {err}");
+        assert!(err.contains("--help"), "{args:?}: clap's message says where the help is: {err}");
+        assert!(err.contains(want), "{args:?}: expected {want:?} in {err:?}");
+    }
+}
