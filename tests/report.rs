@@ -3,6 +3,8 @@
 //! differences are known, and on a real sweep.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
 use avi_playground::formats::presets;
 use avi_playground::sweep::report::{build, regroup, ReportMeta, REPORT_METRICS};
 use avi_playground::sweep::rows::{Row, Status, METRICS};
@@ -128,4 +130,29 @@ fn a_real_sweep_reports_every_metric() {
         assert!(r.figures[1].svg.contains(&shown), "the distributions show {axis}");
     }
     assert!(r.figures[2].svg.contains("adaptive") && r.figures[2].svg.contains("conventional"));
+}
+
+#[test]
+fn avi_sweep_writes_the_report_and_rows_read_back_give_the_same_figures() {
+    let dir = std::env::temp_dir().join(format!("avi-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (direct, again, rows) = (dir.join("direct"), dir.join("again"), dir.join("rows.csv"));
+    let (d, r) = (direct.to_str().unwrap(), rows.to_str().unwrap());
+    let args =
+        ["sweep", "paper-sim1", "--variants", "3", "--vary", "heading=0.5", "--quiet", "--csv", r, "--report", d];
+    let (code, _, err) = common::avi(&args);
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = common::avi(&["sweep", "--summarize", r, "--report", again.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    for f in ["differences.svg", "distributions.svg", "arrivals.svg"] {
+        let a = std::fs::read_to_string(direct.join(f)).unwrap();
+        assert_eq!(a, std::fs::read_to_string(again.join(f)).unwrap(), "{f}");
+    }
+    let html = std::fs::read_to_string(direct.join("index.html")).unwrap();
+    assert!(html.contains("avi sweep paper-sim1 --variants 3") && html.contains("defaults of paper-sim1"));
+    // A folder that cannot be made is an error of the run, not a panic.
+    let (code, _, err) = common::avi(&["sweep", "--summarize", r, "--report", "/proc/no/such/dir"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("--report /proc/no/such/dir"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -137,6 +137,17 @@ fn err<E: std::fmt::Display>(e: E) -> String {
     format!("drawing the report: {e}")
 }
 
+/// A tick label: at most three decimals, no trailing zeros, no "-0".
+fn tick(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
+}
+
 /// The x range of values, with 0 in it when `with_zero`, padded by 6 %.
 fn span(values: impl Iterator<Item = f64>, with_zero: bool) -> (f64, f64) {
     let (mut lo, mut hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
@@ -168,7 +179,8 @@ fn panel<DB: DrawingBackend>(
         .y_label_area_size(LABEL_W)
         .build_cartesian_2d(x.0..x.1, (0..n).into_segmented())
         .map_err(err)?
-        .set_secondary_coord(x.0..x.1, 0.0..n as f64);
+        // Segmented 0..n has n + 1 segments: rows take the first n, the top one stays empty.
+        .set_secondary_coord(x.0..x.1, 0.0..(n + 1) as f64);
     let label_of = |v: &SegmentValue<i32>| match v {
         SegmentValue::CenterOf(i) => labels.get((n - 1 - i) as usize).cloned().unwrap_or_default(),
         _ => String::new(),
@@ -178,6 +190,7 @@ fn panel<DB: DrawingBackend>(
         .y_labels(labels.len())
         .y_label_formatter(&label_of)
         .x_labels(5)
+        .x_label_formatter(&|v: &f64| tick(*v))
         .light_line_style(RGBColor(236, 239, 243))
         .bold_line_style(RGBColor(215, 220, 227))
         .label_style(("sans-serif", 13).into_font().color(&INK))
@@ -517,6 +530,11 @@ mod tests {
         assert_eq!((lo, q1, med, q3, hi), (1.0, 2.0, 3.0, 4.0, 4.0));
         assert_eq!(mean, 22.0);
         assert_eq!(out, vec![100.0]);
+    }
+
+    #[test]
+    fn tick_labels_are_short() {
+        assert_eq!([tick(-0.0001), tick(0.5), tick(-20.0), tick(0.30000000000000004)], ["0", "0.5", "-20", "0.3"]);
     }
 
     #[test]

@@ -2,8 +2,10 @@
 //! a sweep of them summarized per family.
 
 use crate::cli::{bad, read_text, Fail};
+use avi_playground::sweep::report::regroup;
 use avi_playground::sweep::rows::read_rows;
 use avi_playground::sweep::suite::{family_results, family_table, generate, Half, Manifest, Options, Split};
+use avi_playground::sweep::summary::summarize;
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
 
@@ -56,6 +58,9 @@ pub struct SummarizeArgs {
     /// Writes the per-family results as JSON to FILE too.
     #[arg(long, value_name = "FILE")]
     json: Option<String>,
+    /// Writes a report to DIR (as `avi sweep --report`), a row per family.
+    #[arg(long, value_name = "DIR")]
+    report: Option<PathBuf>,
 }
 
 /// A whole number of at least 1.
@@ -152,6 +157,17 @@ fn suite_summarize(a: &SummarizeArgs) -> Result<(), Fail> {
     if let Some(f) = &a.json {
         let text = serde_json::to_string_pretty(&results).map_err(|e| Fail(1, format!("--json: {e}")))?;
         std::fs::write(f, text + "\n").map_err(|e| Fail(1, format!("--json {f}: {e}")))?;
+    }
+    if let Some(dir) = &a.report {
+        let family = |label: &str| {
+            let file = label.rsplit(['/', '\\']).next().unwrap_or(label);
+            let sc = manifest.scenes.iter().find(|s| s.file == file);
+            sc.map(|s| s.family.name().to_string()).ok_or_else(|| format!("scene {file:?} is not in the manifest"))
+        };
+        let by_family = regroup(&rows, family).map_err(bad)?;
+        let s = summarize(&by_family).map_err(bad)?;
+        let versions = vec![("suite manifest".into(), manifest.version.to_string())];
+        crate::report::write(dir, &by_family, &s, "avi suite report: per family", versions, false)?;
     }
     Ok(())
 }

@@ -67,6 +67,9 @@ pub struct SweepArgs {
     /// Reads the rows files given as SCENEs back and summarizes them (with --only-arrived and --summary-json only).
     #[arg(long)]
     pub summarize: bool,
+    /// Writes a report to DIR: index.html with SVG figures (paired differences as forest plots, each controller's runs as box plots, arrivals and collisions per scene), and each figure as an SVG file.
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
 }
 
 fn controllers_help() -> String {
@@ -245,7 +248,14 @@ fn summarize_files(a: &SweepArgs) -> Result<(), Fail> {
     if rows.len() < s.of {
         eprintln!("avi: warning: {} of the sweep's {} runs are in these files", rows.len(), s.of);
     }
-    write_summary(&s, a, false)
+    write_summary(&s, a, false)?;
+    report(a, &rows, &s, vec![])
+}
+
+/// `--report DIR`, when given; `defaults` are the scenes' versions of the defaults (when known).
+fn report(a: &SweepArgs, rows: &[Row], s: &Summary, defaults: Vec<(String, String)>) -> Result<(), Fail> {
+    let Some(dir) = &a.report else { return Ok(()) };
+    crate::report::write(dir, rows, s, "avi sweep report", defaults, a.quiet)
 }
 
 /// The row writers of `--csv` and `--jsonl`, with their paths.
@@ -329,7 +339,10 @@ pub fn sweep(a: &SweepArgs) -> Result<(), Fail> {
     }
     let s = summary_of(&rows, a).map_err(|e| Fail(1, e))?;
     let stdout_taken = [&a.csv, &a.jsonl].iter().any(|p| p.as_deref() == Some("-"));
-    write_summary(&s, a, stdout_taken)
+    write_summary(&s, a, stdout_taken)?;
+    let defaults =
+        sweep.scenes.iter().map(|sc| (format!("defaults of {}", sc.label), sc.scenario.file.defaults.to_string()));
+    report(a, &rows, &s, defaults.collect())
 }
 
 /// A progress bar of `n` runs on stderr when it is a terminal and `progress` is set; else a hidden one.
