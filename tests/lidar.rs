@@ -1,9 +1,10 @@
 //! LiDAR (model.md §3): exact grid traversal, ray-disc hits, envelope, layouts.
 
+use avi_playground::sim::discs::{Disc, DiscSet};
 use avi_playground::sim::geometry::ray_disc;
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::kinematics::Pose;
-use avi_playground::sim::lidar::{cast_grid, cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
+use avi_playground::sim::lidar::{cast_grid, cast_scan, range_limits, scan_angles, Scan};
 use avi_playground::sim::params::{Params, ScanKind};
 use avi_playground::sim::rng::Rng;
 use glam::DVec2;

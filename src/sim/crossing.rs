@@ -36,8 +36,9 @@
 //! a given time away. The way taken is kept while it stays clear.
 
 use crate::sim::controller::Sensed;
+use crate::sim::discs::DiscSet;
 use crate::sim::kinematics::{saturate, DriveCommand, Pose};
-use crate::sim::lidar::{DiscSet, Hit, Scan};
+use crate::sim::lidar::{Hit, Scan};
 
 use crate::sim::params::Params;
 use glam::DVec2;

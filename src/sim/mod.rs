@@ -7,6 +7,7 @@ pub mod astar;
 pub mod controller;
 pub mod crossing;
 pub mod defaults;
+pub mod discs;
 pub mod geometry;
 pub mod grid;
 pub mod jps;

@@ -9,8 +9,8 @@
 
 use super::maps::StaticMaps;
 use super::Robot;
+use crate::sim::discs::DiscSet;
 use crate::sim::kinematics::{saturate, DriveCommand};
-use crate::sim::lidar::DiscSet;
 use crate::sim::params::Params;
 use glam::DVec2;
 

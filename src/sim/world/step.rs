@@ -8,8 +8,9 @@
 
 use super::World;
 use crate::sim::controller::{command, Sensed};
+use crate::sim::discs::{Disc, DiscSet};
 use crate::sim::kinematics::{integrate, DriveCommand, Pose};
-use crate::sim::lidar::{cast, range_limits, Disc, DiscSet, SensedWorld};
+use crate::sim::lidar::{cast, range_limits, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
 
