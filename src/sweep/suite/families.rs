@@ -232,52 +232,7 @@ pub(super) fn draw_discs(radius: f64, o: &Options, r: &mut Rng) -> Result<Draft,
     for i in 0..placer.robots.len() {
         let discs = int(r, 1, 2);
         for _ in 0..discs {
-            let mut placed = None;
-            for _ in 0..MAX_ITEM_DRAWS {
-                let path = &placer.robots[i].path;
-                let len = path.length();
-                let s_meet = uniform(r, 1.0, (len - 1.0).max(1.0));
-                let t_meet = s_meet / BOUND_SPEED + uniform(r, -2.0, 2.0);
-                let p = path.point_at(s_meet);
-                let tau = path.tangent_at(s_meet);
-                let side_sign = if r.uniform() < 0.5 { 1.0 } else { -1.0 };
-                let angle = side_sign * (0.5 * PI + uniform(r, -0.25 * PI, 0.25 * PI));
-                let u = DVec2::from_angle(angle).rotate(tau);
-                let speed = uniform(r, 0.25, 0.5);
-                let (approach, exit) = (reach(p, -u).min(uniform(r, 1.5, 4.0)), reach(p, u).min(uniform(r, 1.5, 4.0)));
-                // Late to the meeting: start nearer, at once.
-                let approach = approach.min(speed * t_meet.max(0.0));
-                let delay = (t_meet - approach / speed).max(0.0);
-                let (a, b) = (p - u * approach, p + u * exit);
-                let why = if approach < keep + 0.3 {
-                    Some("disc has no room to approach")
-                } else if exit < keep {
-                    Some("disc has no room to leave")
-                } else if placer.robots.iter().any(|q| {
-                    q.start.distance(a) < keep || q.goal.distance(a) < keep || path_distance(a, &q.path) < keep
-                }) {
-                    Some("disc waits near a robot's start, goal or path")
-                } else if placer.robots.iter().any(|q| {
-                    q.start.distance(b) < keep || q.goal.distance(b) < keep || path_distance(b, &q.path) < keep
-                }) {
-                    Some("disc rests near a robot's start, goal or path")
-                } else {
-                    None
-                };
-                match why {
-                    Some(w) => placer.refuse(w),
-                    None => {
-                        placed = Some(DynamicSpec {
-                            radius,
-                            speed,
-                            mode: MotionMode::Once,
-                            start_delay_s: delay,
-                            waypoints: vec![[a.x, a.y], [b.x, b.y]],
-                        });
-                        break;
-                    }
-                }
-            }
+            let placed = (0..MAX_ITEM_DRAWS).find_map(|_| draw_crossing(r, &mut placer, i, radius, keep, &reach));
             dynamic.push(placed.ok_or_else(|| format!("no place for a disc crossing robot {i}"))?);
         }
     }
@@ -291,4 +246,64 @@ pub(super) fn draw_discs(radius: f64, o: &Options, r: &mut Rng) -> Result<Draft,
         placer,
         dynamic,
     })
+}
+
+/// One draw of a disc of `radius` that crosses robot `i`'s path square to
+/// it, give or take 45°, timed to meet the robot there: None (the refusal
+/// counted) when it has no room to approach or to leave, or waits or rests
+/// within `keep` of a robot's start, goal or path. `reach(p, u)` is how far
+/// from `p` along `u` a disc stays in the room.
+fn draw_crossing(
+    r: &mut Rng,
+    placer: &mut Placer,
+    i: usize,
+    radius: f64,
+    keep: f64,
+    reach: &dyn Fn(DVec2, DVec2) -> f64,
+) -> Option<DynamicSpec> {
+    let path = &placer.robots[i].path;
+    let len = path.length();
+    let s_meet = uniform(r, 1.0, (len - 1.0).max(1.0));
+    let t_meet = s_meet / BOUND_SPEED + uniform(r, -2.0, 2.0);
+    let p = path.point_at(s_meet);
+    let tau = path.tangent_at(s_meet);
+    let side_sign = if r.uniform() < 0.5 { 1.0 } else { -1.0 };
+    let angle = side_sign * (0.5 * PI + uniform(r, -0.25 * PI, 0.25 * PI));
+    let u = DVec2::from_angle(angle).rotate(tau);
+    let speed = uniform(r, 0.25, 0.5);
+    let (approach, exit) = (reach(p, -u).min(uniform(r, 1.5, 4.0)), reach(p, u).min(uniform(r, 1.5, 4.0)));
+    // Late to the meeting: start nearer, at once.
+    let approach = approach.min(speed * t_meet.max(0.0));
+    let delay = (t_meet - approach / speed).max(0.0);
+    let (a, b) = (p - u * approach, p + u * exit);
+    let near = |x: DVec2| {
+        placer
+            .robots
+            .iter()
+            .any(|q| q.start.distance(x) < keep || q.goal.distance(x) < keep || path_distance(x, &q.path) < keep)
+    };
+    let why = if approach < keep + 0.3 {
+        Some("disc has no room to approach")
+    } else if exit < keep {
+        Some("disc has no room to leave")
+    } else if near(a) {
+        Some("disc waits near a robot's start, goal or path")
+    } else if near(b) {
+        Some("disc rests near a robot's start, goal or path")
+    } else {
+        None
+    };
+    match why {
+        Some(w) => {
+            placer.refuse(w);
+            None
+        }
+        None => Some(DynamicSpec {
+            radius,
+            speed,
+            mode: MotionMode::Once,
+            start_delay_s: delay,
+            waypoints: vec![[a.x, a.y], [b.x, b.y]],
+        }),
+    }
 }

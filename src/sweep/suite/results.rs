@@ -39,6 +39,25 @@ pub struct FamilyResult {
 }
 
 impl FamilyResult {
+    /// No runs yet of `family` under `controller`.
+    fn none(family: Family, controller: &str) -> FamilyResult {
+        FamilyResult {
+            family,
+            controller: controller.to_string(),
+            runs: 0,
+            ok: 0,
+            robots: 0,
+            arrived: 0,
+            all_arrived: 0,
+            collisions: 0.0,
+            runs_with_collision: 0,
+            min_clearance_m: None,
+            runs_under_2cm: 0,
+            excess_turning_rad: None,
+            draws_refused: 0,
+        }
+    }
+
     /// Robots that arrived, percent of all.
     pub fn arrived_percent(&self) -> f64 {
         if self.robots == 0 {
@@ -70,21 +89,7 @@ pub fn family_results(rows: &[Row], manifest: &Manifest) -> Result<Vec<FamilyRes
         let i = match out.iter().position(|f| f.family == sc.family && f.controller == row.controller) {
             Some(i) => i,
             None => {
-                out.push(FamilyResult {
-                    family: sc.family,
-                    controller: row.controller.clone(),
-                    runs: 0,
-                    ok: 0,
-                    robots: 0,
-                    arrived: 0,
-                    all_arrived: 0,
-                    collisions: 0.0,
-                    runs_with_collision: 0,
-                    min_clearance_m: None,
-                    runs_under_2cm: 0,
-                    excess_turning_rad: None,
-                    draws_refused: 0,
-                });
+                out.push(FamilyResult::none(sc.family, &row.controller));
                 turning.push(vec![]);
                 out.len() - 1
             }
