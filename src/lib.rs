@@ -10,6 +10,7 @@
 #![warn(missing_docs)]
 
 pub mod edit;
+pub mod error;
 pub mod formats;
 pub mod sim;
 pub mod sweep;

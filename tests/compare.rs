@@ -90,7 +90,7 @@ fn scene(extra: &str) -> Result<Scenario, String> {
     let text = format!(
         r#"{{"version":1,"name":"t","map":{{"resolution":0.1,"rows":["....................","....................","....................","...................."]}},"robots":{ROBOT}{extra}}}"#
     );
-    Scenario::from_json(&text, &NoFiles)
+    Scenario::from_json(&text, &NoFiles).map_err(String::from)
 }
 
 #[test]

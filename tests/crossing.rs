@@ -168,7 +168,8 @@ fn teammates_that_share_their_poses_make_no_tracks() {
 fn sharing_is_a_switch() {
     let p = Params::default();
     let e = p.with("share_state", 0.5).unwrap_err();
-    assert!(e.contains("params.share_state"), "{e}");
+    assert_eq!(e.path.as_deref(), Some("params.share_state"), "{e}");
+    assert_eq!(e.problem, "0.5 must be 0 (LiDAR only) or 1 (shared)");
     assert_eq!(p.with("share_state", 0.0).unwrap().beyond_paper.share_state, 0.0);
     assert_eq!(p.with_beyond_paper(false).beyond_paper.share_state, 0.0, "the paper's robots share nothing");
 }

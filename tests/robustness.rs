@@ -119,7 +119,7 @@ fn mutated_scenarios_never_panic() {
             }
             Err(e) => {
                 rejected += 1;
-                assert!(!e.is_empty());
+                assert!(!e.problem.is_empty());
             }
         }
     }

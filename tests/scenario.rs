@@ -12,7 +12,7 @@ const GOOD: &str = r#"{ "version": 1, "name": "t", "description": "d",
   "sim": { "dt": 0.02, "duration_s": 120.0, "seed": 1 } }"#;
 
 fn err(text: &str) -> String {
-    Scenario::from_json(text, &NoFiles).unwrap_err()
+    Scenario::from_json(text, &NoFiles).unwrap_err().to_string()
 }
 
 #[test]
@@ -127,7 +127,7 @@ fn two_robots(edit: impl FnOnce(&mut serde_json::Value)) -> Result<Scenario, Str
         ]
     });
     edit(&mut v);
-    Scenario::from_json(&v.to_string(), &NoFiles)
+    Scenario::from_json(&v.to_string(), &NoFiles).map_err(String::from)
 }
 
 /// A change of a scene's JSON.
@@ -172,6 +172,8 @@ fn overlapping_setups_are_refused_naming_both() {
     // A goal on an unknown box loads (its robot cannot arrive: a scene to show); the sweep's variants refuse it.
     let on_box = two_robots(|v| v["unknown_obstacles"] = serde_json::json!([{ "box": [3.1, 0.5, 3.5, 1.5] }])).unwrap();
     let e = avi_playground::sweep::variants::invalid_reason(&on_box).unwrap();
+    assert!(e.is_in("robots[1]"), "{e}");
+    let e = e.to_string();
     assert!(e.starts_with("robots[1].goal: within a footprint of unknown_obstacles[0] (0.1 m from the box"), "{e}");
 }
 

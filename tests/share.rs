@@ -156,7 +156,7 @@ fn regression_huge_run_lengths_are_an_error_not_a_panic() {
     for n in ["4294967295", "18446744073709551615"] {
         let json = format!(r#"{{"grid":{{"w":2,"h":1,"res":0.05,"org":[0,0],"rle":"1,{n}"}}}}"#);
         let e = avi_playground::formats::share::from_link_json(&json).unwrap_err();
-        assert!(e.contains("grid.rle"), "{e}");
+        assert_eq!(e.path.as_deref(), Some("grid.rle"), "{e}");
     }
 }
 

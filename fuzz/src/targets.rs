@@ -99,7 +99,7 @@ pub fn scenario_json(data: &[u8]) {
 /// the same scene, and runs.
 pub fn share_link(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
-    for decoded in [share::decode(&text), share::from_link_json(&text)] {
+    for decoded in [share::decode(&text), share::from_link_json(&text).map_err(String::from)] {
         let Ok(sc) = decoded else { continue };
         let back = share::decode(&share::encode(&sc));
         assert_eq!(back.as_ref().ok(), Some(&sc), "a decoded link does not round-trip: {:?}", back.as_ref().err());
@@ -512,7 +512,7 @@ pub fn apply(ed: &mut Editor, cmd: &Command) {
                     }
                     ed.replace_map(grid, "fuzzed map")
                 }
-                Err(e) => Err(e),
+                Err(e) => Err(e.to_string()),
             }
         }
         Command::SetParam { index, value } => {

@@ -487,7 +487,7 @@ impl Editor {
     pub fn check_param(&self, name: &str, value: f64) -> Result<(), String> {
         let mut next = self.scenario.clone();
         next.file.params = next.file.params.with(name, value)?;
-        next.validate()
+        Ok(next.validate()?)
     }
 
     /// Checks what [`Editor::set_sim`] would do, without changing anything.
@@ -496,7 +496,7 @@ impl Editor {
         next.file.sim.seed = seed;
         next.file.sim.duration_s = duration_s;
         next.file.sim.dt = dt;
-        next.validate()
+        Ok(next.validate()?)
     }
 
     /// Sets a parameter by name (validated).

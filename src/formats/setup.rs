@@ -11,6 +11,7 @@
 //! (touching is allowed). Pairs are found through a sorted bucket index, so a
 //! scene of thousands of robots is checked in a few milliseconds.
 
+use crate::error::FieldError;
 use crate::formats::scenario::ScenarioFile;
 use crate::sim::geometry::point_box_distance;
 use crate::sim::grid::Grid;
@@ -164,37 +165,39 @@ fn goals_of(f: &ScenarioFile) -> Vec<DVec2> {
 /// The sweep's variants' extra rule (not the scenario's: a goal on an unknown
 /// box is a scene the page may show, one whose robot cannot arrive): no goal
 /// within a footprint of an unknown box, so a drawn variant stays fair.
-pub fn goals_clear_of_unknown(f: &ScenarioFile) -> Result<(), String> {
+pub fn goals_clear_of_unknown(f: &ScenarioFile) -> Result<(), FieldError> {
     let r = f.params.robot.footprint_radius;
     let boxes: Vec<[f64; 4]> = f.unknown_obstacles.iter().map(|o| o.bbox).collect();
     match first_near_box(&goals_of(f), &boxes, r) {
-        Some((i, j, d)) => Err(format!(
-            "robots[{i}].goal: within a footprint of unknown_obstacles[{j}] ({} m from the box; a robot's disc, radius {} m, cannot stand there)",
+        Some((i, j, d)) => Err(FieldError::new(format!("robots[{i}].goal"), format!("within a footprint of unknown_obstacles[{j}] ({} m from the box; a robot's disc, radius {} m, cannot stand there)",
             metres(d, r),
             metres(r, r)
-        )),
+        ))),
         None => Ok(()),
     }
 }
 
 /// Checks the setup of a scene whose values are each valid: see the module's
-/// documentation. The message names the robot's field and what it overlaps,
+/// documentation. The error names the robot's field and what it overlaps,
 /// as `robots[3].start: overlaps robots[5].start (0.05 m apart; robot discs need 0.21 m)`.
-pub fn check(f: &ScenarioFile, known: &Grid) -> Result<(), String> {
+pub fn check(f: &ScenarioFile, known: &Grid) -> Result<(), FieldError> {
     let r = f.params.robot.footprint_radius;
     let starts: Vec<DVec2> = f.robots.iter().map(|b| DVec2::new(b.start[0], b.start[1])).collect();
     let goals = goals_of(f);
     for (i, &s) in starts.iter().enumerate() {
         if let Some(why) = wall_overlap(known, s, r) {
-            return Err(format!("robots[{i}].start: {why}"));
+            return Err(FieldError::new(format!("robots[{i}].start"), why));
         }
     }
     let boxes: Vec<[f64; 4]> = f.unknown_obstacles.iter().map(|o| o.bbox).collect();
     if let Some((i, j, d)) = first_near_box(&starts, &boxes, r) {
-        return Err(format!(
-            "robots[{i}].start: overlaps unknown_obstacles[{j}] (its centre is {} m from the box; the footprint radius is {} m)",
-            metres(d, r),
-            metres(r, r)
+        return Err(FieldError::new(
+            format!("robots[{i}].start"),
+            format!(
+                "overlaps unknown_obstacles[{j}] (its centre is {} m from the box; the footprint radius is {} m)",
+                metres(d, r),
+                metres(r, r)
+            ),
         ));
     }
     if !f.dynamic_obstacles.is_empty() {
@@ -211,26 +214,35 @@ pub fn check(f: &ScenarioFile, known: &Grid) -> Result<(), String> {
             });
         }
         if let Some((i, j, d, need)) = best {
-            return Err(format!(
-                "robots[{i}].start: overlaps dynamic_obstacles[{j}]'s start ({} m apart; the robot and the disc need {} m)",
-                metres(d, need),
-                metres(need, need)
+            return Err(FieldError::new(
+                format!("robots[{i}].start"),
+                format!(
+                    "overlaps dynamic_obstacles[{j}]'s start ({} m apart; the robot and the disc need {} m)",
+                    metres(d, need),
+                    metres(need, need)
+                ),
             ));
         }
     }
     let need = 2.0 * r;
     if let Some((i, j, d)) = first_close_pair(&starts, need) {
-        return Err(format!(
-            "robots[{i}].start: overlaps robots[{j}].start ({} m apart; robot discs need {} m)",
-            metres(d, need),
-            metres(need, need)
+        return Err(FieldError::new(
+            format!("robots[{i}].start"),
+            format!(
+                "overlaps robots[{j}].start ({} m apart; robot discs need {} m)",
+                metres(d, need),
+                metres(need, need)
+            ),
         ));
     }
     if let Some((i, j, d)) = first_close_pair(&goals, need) {
-        return Err(format!(
-            "robots[{i}].goal: overlaps robots[{j}].goal ({} m apart; goals need two footprints, {} m)",
-            metres(d, need),
-            metres(need, need)
+        return Err(FieldError::new(
+            format!("robots[{i}].goal"),
+            format!(
+                "overlaps robots[{j}].goal ({} m apart; goals need two footprints, {} m)",
+                metres(d, need),
+                metres(need, need)
+            ),
         ));
     }
     Ok(())

@@ -7,6 +7,7 @@
 //! `map` replaced by `grid: {w, h, res, org, rle}`; `rle` lists the lengths of
 //! alternating free/blocked runs over the rows, top row first, starting free.
 
+use crate::error::FieldError;
 use crate::formats::scenario::{MapSpec, NoFiles, Scenario, ScenarioFile};
 use crate::sim::grid::Grid;
 use crate::sim::params::Params;
@@ -88,22 +89,23 @@ fn rle(grid: &Grid) -> String {
 }
 
 /// Rows ('.' / '#', top first) from run lengths.
-fn unrle(text: &str, w: usize, h: usize) -> Result<Vec<String>, String> {
-    let total = w.checked_mul(h).ok_or("grid: size overflows")?;
+fn unrle(text: &str, w: usize, h: usize) -> Result<Vec<String>, FieldError> {
+    let total = w.checked_mul(h).ok_or_else(|| FieldError::new("grid", "size overflows"))?;
     let mut flat = String::with_capacity(total);
     let mut blocked = false;
+    let rle = |problem: String| FieldError::new("grid.rle", problem);
     for part in text.split(',') {
-        let n: usize = part.trim().parse().map_err(|_| format!("grid.rle: {part:?} is not a run length"))?;
+        let n: usize = part.trim().parse().map_err(|_| rle(format!("{part:?} is not a run length")))?;
         // `n > total - len` rather than `len + n > total`: a crafted run
         // length must not overflow.
         if n > total - flat.len() {
-            return Err(format!("grid.rle: runs cover more than the {w}x{h} cells"));
+            return Err(rle(format!("runs cover more than the {w}x{h} cells")));
         }
         flat.extend(std::iter::repeat_n(if blocked { '#' } else { '.' }, n));
         blocked = !blocked;
     }
     if flat.len() != total {
-        return Err(format!("grid.rle: runs cover {} cells, the {w}x{h} grid has {total}", flat.len()));
+        return Err(rle(format!("runs cover {} cells, the {w}x{h} grid has {total}", flat.len())));
     }
     Ok((0..h).map(|r| flat[r * w..(r + 1) * w].to_string()).collect())
 }
@@ -159,36 +161,47 @@ pub fn decode(link: &str) -> Result<Scenario, String> {
     from_link_json(&text).map_err(|e| format!("the link's scene is invalid: {e}"))
 }
 
-/// Parses the compact link JSON back into a scenario.
-pub fn from_link_json(text: &str) -> Result<Scenario, String> {
-    let mut v: Value = serde_json::from_str(text).map_err(|e| format!("not JSON ({e})"))?;
-    let obj = v.as_object_mut().ok_or("not a JSON object")?;
-    let grid = obj.remove("grid").ok_or("grid: missing")?;
-    let num = |k: &str| {
-        grid.get(k)
-            .and_then(Value::as_u64)
-            .and_then(|n| usize::try_from(n).ok())
-            .ok_or(format!("grid.{k}: missing or not a whole number"))
-    };
-    let (w, h) = (num("w")?, num("h")?);
-    if w == 0 || h == 0 || w > crate::sim::grid::MAX_SIDE || h > crate::sim::grid::MAX_SIDE {
-        return Err(format!("grid: size {w}x{h} is out of range"));
-    }
-    let res = grid.get("res").and_then(Value::as_f64).ok_or("grid.res: missing")?;
-    let org = grid.get("org").and_then(Value::as_array).ok_or("grid.org: missing")?;
-    let ox = org.first().and_then(Value::as_f64).ok_or("grid.org: needs [x, y]")?;
-    let oy = org.get(1).and_then(Value::as_f64).ok_or("grid.org: needs [x, y]")?;
-    let rows = unrle(grid.get("rle").and_then(Value::as_str).ok_or("grid.rle: missing")?, w, h)?;
-    let known = Grid::from_rows(&rows, res, DVec2::new(ox, oy))?;
-    let map = MapSpec { resolution: Some(res), origin: Some([ox, oy]), rows: None, file: None, unknown_as_free: false };
-    obj.insert("map".into(), serde_json::to_value(&map).map_err(|e| e.to_string())?);
+/// Parses the compact link JSON back into a scenario. The error names the
+/// field (`grid.rle: ...`, `robots[0].goal: ...`).
+pub fn from_link_json(text: &str) -> Result<Scenario, FieldError> {
+    let mut v: Value = serde_json::from_str(text).map_err(|e| FieldError::whole(format!("not JSON ({e})")))?;
+    let obj = v.as_object_mut().ok_or_else(|| FieldError::whole("not a JSON object"))?;
+    let grid = obj.remove("grid").ok_or_else(|| FieldError::new("grid", "missing"))?;
+    let known = link_grid(&grid)?;
+    let (res, org) = (known.resolution(), known.origin());
+    let map =
+        MapSpec { resolution: Some(res), origin: Some([org.x, org.y]), rows: None, file: None, unknown_as_free: false };
+    obj.insert("map".into(), serde_json::to_value(&map).map_err(|e| FieldError::whole(e.to_string()))?);
     let file: ScenarioFile = crate::formats::scenario::parse_json(&v.to_string())?;
     if file.version != crate::formats::scenario::VERSION {
-        return Err(format!("version: {} is not supported", file.version));
+        return Err(FieldError::new("version", format!("{} is not supported", file.version)));
     }
     let sc = Scenario { file, known };
     sc.validate()?;
     Ok(sc)
+}
+
+/// The known map of a link's `grid` object: size, resolution, origin and run lengths.
+fn link_grid(grid: &Value) -> Result<Grid, FieldError> {
+    let num = |k: &str| {
+        grid.get(k)
+            .and_then(Value::as_u64)
+            .and_then(|n| usize::try_from(n).ok())
+            .ok_or_else(|| FieldError::new(format!("grid.{k}"), "missing or not a whole number"))
+    };
+    let (w, h) = (num("w")?, num("h")?);
+    if w == 0 || h == 0 || w > crate::sim::grid::MAX_SIDE || h > crate::sim::grid::MAX_SIDE {
+        return Err(FieldError::new("grid", format!("size {w}x{h} is out of range")));
+    }
+    let res = grid.get("res").and_then(Value::as_f64).ok_or_else(|| FieldError::new("grid.res", "missing"))?;
+    let org = grid.get("org").and_then(Value::as_array).ok_or_else(|| FieldError::new("grid.org", "missing"))?;
+    let coord =
+        |i: usize| org.get(i).and_then(Value::as_f64).ok_or_else(|| FieldError::new("grid.org", "needs [x, y]"));
+    let (ox, oy) = (coord(0)?, coord(1)?);
+    let rle = grid.get("rle").and_then(Value::as_str).ok_or_else(|| FieldError::new("grid.rle", "missing"))?;
+    let rows = unrle(rle, w, h)?;
+    // The grid's message names its own value (`resolution 0: ...`).
+    Grid::from_rows(&rows, res, DVec2::new(ox, oy)).map_err(|e| FieldError::whole(e.to_string()))
 }
 
 /// Normalises a scenario as the editor keeps it: the map spec holds only the
@@ -206,7 +219,7 @@ pub fn normalized(mut sc: Scenario) -> Scenario {
 }
 
 /// Parses scenario JSON as exported (inline rows) and normalises it.
-pub fn from_json(text: &str) -> Result<Scenario, String> {
+pub fn from_json(text: &str) -> Result<Scenario, FieldError> {
     Scenario::from_json(text, &NoFiles).map(normalized)
 }
 
@@ -284,7 +297,7 @@ mod tests {
         let mut v = serde_json::to_value(&up.file).unwrap();
         v["defaults"] = json!(CURRENT_DEFAULTS + 1);
         v["map"] = serde_json::to_value(MapSpec { rows: Some(up.known.to_rows()), ..up.file.map.clone() }).unwrap();
-        let e = from_json(&v.to_string()).unwrap_err();
+        let e = from_json(&v.to_string()).unwrap_err().to_string();
         assert!(e.starts_with(&format!("defaults: {} is not a version", CURRENT_DEFAULTS + 1)), "{e}");
         let mut bad = up.clone();
         bad.file.defaults = 0;

@@ -13,6 +13,7 @@
 //! Version 1 never changes: `tests/data/defaults-v1.json` holds it, and
 //! `defaults_v1_never_changes` below compares.
 
+use crate::error::FieldError;
 use crate::sim::params::{
     AdaptiveParams, BeyondPaperParams, ConventionalParams, EvaluationParams, Params, PlannerKind, RobotParams,
     SensingParams, TrackingParams, PARAM_TABLE,
@@ -67,13 +68,14 @@ fn versions() -> impl Iterator<Item = &'static DefaultsVersion> {
 }
 
 /// Checks that this build knows version `version` of the defaults.
-pub fn check_version(version: u32) -> Result<(), String> {
+pub fn check_version(version: u32) -> Result<(), FieldError> {
     if (1..=CURRENT_DEFAULTS).contains(&version) {
         Ok(())
     } else {
         let why = if version > CURRENT_DEFAULTS { "; a newer build made this scene" } else { "" };
-        Err(format!(
-            "defaults: {version} is not a version of the defaults this build knows (1 to {CURRENT_DEFAULTS}){why}"
+        Err(FieldError::new(
+            "defaults",
+            format!("{version} is not a version of the defaults this build knows (1 to {CURRENT_DEFAULTS}){why}"),
         ))
     }
 }
@@ -115,7 +117,7 @@ impl Default for Params {
 
 impl Params {
     /// The defaults of version `version` (1 to [`CURRENT_DEFAULTS`]).
-    pub fn defaults(version: u32) -> Result<Params, String> {
+    pub fn defaults(version: u32) -> Result<Params, FieldError> {
         check_version(version)?;
         Ok(first(version as usize))
     }
@@ -123,7 +125,7 @@ impl Params {
     /// A copy moved from the defaults of version `from` to those of `to`,
     /// keeping what the scene changed: a parameter at `from`'s default takes
     /// `to`'s, any other keeps its value.
-    pub fn rebased(&self, from: u32, to: u32) -> Result<Params, String> {
+    pub fn rebased(&self, from: u32, to: u32) -> Result<Params, FieldError> {
         let (old, new) = (Params::defaults(from)?, Params::defaults(to)?);
         let mut p = self.clone();
         for info in PARAM_TABLE {
@@ -170,7 +172,8 @@ mod tests {
             Params::defaults(v).unwrap().validate().unwrap();
         }
         assert_eq!(Params::defaults(CURRENT_DEFAULTS).unwrap(), Params::default());
-        assert!(Params::defaults(0).unwrap_err().starts_with("defaults: 0 is not"));
+        assert!(Params::defaults(0).unwrap_err().to_string().starts_with("defaults: 0 is not"));
+        assert_eq!(Params::defaults(0).unwrap_err().path.as_deref(), Some("defaults"));
         assert!(Params::defaults(CURRENT_DEFAULTS + 1).is_err());
         assert_eq!(changes_since(CURRENT_DEFAULTS), Vec::<&str>::new());
         assert_eq!(changes_since(0).len(), CURRENT_DEFAULTS as usize);

@@ -4,6 +4,7 @@
 //! k of a scene is the same on every machine, shard and thread count, and is
 //! given to every controller (pairing).
 
+use crate::error::FieldError;
 use crate::formats::scenario::Scenario;
 use crate::sim::rng::Rng;
 use crate::sim::world::World;
@@ -237,12 +238,12 @@ fn route_normal(waypoints: &[[f64; 2]]) -> Option<DVec2> {
 /// disc's start or another robot; a goal on another:
 /// [`crate::formats::setup`]), a goal by an unknown box, or a robot that
 /// cannot plan.
-pub fn invalid_reason(sc: &Scenario) -> Option<String> {
+pub fn invalid_reason(sc: &Scenario) -> Option<FieldError> {
     if let Err(e) = sc.validate().and_then(|()| crate::formats::setup::goals_clear_of_unknown(&sc.file)) {
         return Some(e);
     }
     let world = World::new(&sc.world_spec());
-    world.plan_errors().into_iter().next().map(|(i, e)| format!("robots[{i}]: {e}"))
+    world.plan_errors().into_iter().next().map(|(i, e)| FieldError::new(format!("robots[{i}]"), e.to_string()))
 }
 
 /// Variant `k` (from 1) of `base`: draws until one is valid (see
@@ -253,7 +254,7 @@ pub fn draw(base: &Scenario, vary: &Vary, variant_seed: u64, k: u32) -> Drawn {
         let sc = draw_once(base, vary, &mut stream(variant_seed, k, attempt));
         match invalid_reason(&sc) {
             None => return Drawn { k, draws: attempt + 1, scene: Ok(sc) },
-            Some(e) => last = e,
+            Some(e) => last = e.to_string(),
         }
     }
     Drawn { k, draws: MAX_DRAWS, scene: Err(format!("no valid draw in {MAX_DRAWS}: the last was rejected: {last}")) }
@@ -261,7 +262,7 @@ pub fn draw(base: &Scenario, vary: &Vary, variant_seed: u64, k: u32) -> Drawn {
 
 /// The scene as written, as variant 0 (checked like a drawn one).
 pub fn as_written(base: &Scenario) -> Drawn {
-    Drawn { k: 0, draws: 1, scene: invalid_reason(base).map_or_else(|| Ok(base.clone()), Err) }
+    Drawn { k: 0, draws: 1, scene: invalid_reason(base).map_or_else(|| Ok(base.clone()), |e| Err(e.to_string())) }
 }
 
 #[cfg(test)]

@@ -125,7 +125,7 @@ pub(super) fn scene(
             Ok(sc) => sc,
             Err(e) => {
                 *refused.entry("scene refused by the scenario's checks".into()).or_default() += 1;
-                last = e;
+                last = e.to_string();
                 continue;
             }
         };
@@ -133,7 +133,7 @@ pub(super) fn scene(
         sc.file.sim.duration_s = time_bound(&World::new(&sc.world_spec()));
         if let Some(e) = invalid_reason(&sc) {
             *refused.entry("scene refused by the sweep's check".into()).or_default() += 1;
-            last = e;
+            last = e.to_string();
             continue;
         }
         return Ok(SuiteScene { name, family, half, index: k, map, layout, scenario: sc, refused });

@@ -1,8 +1,9 @@
 //! The scenario file (JSON, version 1): map, unknown and dynamic obstacles,
 //! robots, parameters (over the version of the defaults the scene records)
-//! and sim settings; parsed with messages that name the field, validated, and
-//! written back.
+//! and sim settings; parsed with messages that name the field, validated
+//! ([`checks`]), and written back. Its map is read in [`map`].
 
+use crate::error::FieldError;
 use crate::sim::controller::ControllerKind;
 use crate::sim::grid::Grid;
 use crate::sim::kinematics::Pose;
@@ -11,6 +12,11 @@ use crate::sim::params::{ParamOverrides, Params};
 use crate::sim::world::{RobotSpec as WorldRobot, WorldSpec};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
+
+pub mod checks;
+pub mod map;
+
+pub use map::{load_map, DirSource, FileSource, NoFiles};
 
 /// The only scenario format version so far.
 pub const VERSION: u32 = 1;
@@ -24,6 +30,10 @@ pub const MAX_DYNAMIC: usize = 1000;
 pub const MAX_WAYPOINTS: usize = 1000;
 /// Largest seed: a whole number a JavaScript number holds exactly, so links and the page keep it.
 pub const MAX_SEED: u64 = (1 << 53) - 1;
+/// Longest time limit of a run, s (a day).
+pub const MAX_DURATION_S: f64 = 86_400.0;
+/// Largest start heading, rad, either way: a huge angle has lost its fraction of a turn.
+pub const MAX_HEADING_RAD: f64 = 1000.0;
 
 /// The map as written in a scenario: inline rows or a file.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -225,8 +235,8 @@ struct RawFile {
 }
 
 impl TryFrom<RawFile> for ScenarioFile {
-    type Error = String;
-    fn try_from(r: RawFile) -> Result<ScenarioFile, String> {
+    type Error = FieldError;
+    fn try_from(r: RawFile) -> Result<ScenarioFile, FieldError> {
         let params = r.params.over(&Params::defaults(r.defaults)?);
         Ok(ScenarioFile {
             version: r.version,
@@ -253,86 +263,17 @@ pub struct Scenario {
     pub known: Grid,
 }
 
-/// Reads files a scenario refers to (relative names), for `map.file`.
-pub trait FileSource {
-    /// The bytes of `name`, or a readable error.
-    fn read(&self, name: &str) -> Result<Vec<u8>, String>;
-}
-
-/// A source that has no files (for scenarios with inline maps).
-pub struct NoFiles;
-impl FileSource for NoFiles {
-    fn read(&self, name: &str) -> Result<Vec<u8>, String> {
-        Err(format!("map.file: cannot open {name:?} here (no file access); inline the map as rows"))
-    }
-}
-
-/// Files relative to a folder on disk.
-pub struct DirSource(pub std::path::PathBuf);
-impl FileSource for DirSource {
-    fn read(&self, name: &str) -> Result<Vec<u8>, String> {
-        let p = self.0.join(name);
-        std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))
-    }
-}
-
-fn finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
-}
-
-/// Loads the map of a scenario's `map` spec.
-pub fn load_map(spec: &MapSpec, files: &dyn FileSource) -> Result<Grid, String> {
-    let res = spec.resolution.unwrap_or(0.05);
-    let org = spec.origin.unwrap_or([0.0, 0.0]);
-    if !finite(&org) {
-        return Err("map.origin: must be two finite numbers".into());
-    }
-    let origin = DVec2::new(org[0], org[1]);
-    if !(res.is_finite() && res > 0.0) {
-        return Err(format!("map.resolution: {res} must be a positive number of metres per cell"));
-    }
-    match (&spec.rows, &spec.file) {
-        (Some(_), Some(_)) => Err("map: give either `rows` or `file`, not both".into()),
-        (None, None) => Err("map: needs `rows` (inline) or `file`".into()),
-        (Some(rows), None) => Grid::from_rows(rows, res, origin).map_err(|e| format!("map.rows: {e}")),
-        (None, Some(name)) => {
-            let lower = name.to_ascii_lowercase();
-            if lower.ends_with(".yaml") || lower.ends_with(".yml") {
-                if spec.resolution.is_some() || spec.origin.is_some() {
-                    return Err(
-                        "map: a ROS map gives its own resolution and origin; remove map.resolution and map.origin"
-                            .into(),
-                    );
-                }
-                let yaml = files.read(name)?;
-                let yaml = String::from_utf8(yaml).map_err(|_| format!("map.file: {name} is not UTF-8 text"))?;
-                let meta = crate::formats::ros::parse_ros_yaml(&yaml, name)?;
-                let dir = std::path::Path::new(name).parent().map(|p| p.to_path_buf()).unwrap_or_default();
-                let img_name = dir.join(&meta.image);
-                let img = files.read(&img_name.to_string_lossy())?;
-                let pgm = crate::formats::ros::decode_pgm(&img, &meta.image)?;
-                let opts = crate::formats::ros::RosMapOptions { unknown_as_free: spec.unknown_as_free };
-                Ok(crate::formats::ros::ros_map_from_parts(&meta, &pgm, opts, name)?.grid)
-            } else {
-                let bytes = files.read(name)?;
-                let text = String::from_utf8(bytes).map_err(|_| format!("map.file: {name} is not UTF-8 text"))?;
-                crate::formats::movingai::parse_map(&text, res, origin).map_err(|e| format!("map.file {name}: {e}"))
-            }
-        }
-    }
-}
-
 /// Parses JSON text into a value of `T`, naming the field on error and the
-/// line/column on syntax errors.
-pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, String> {
+/// line/column on syntax errors (an error of no one field).
+pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, FieldError> {
     let de = &mut serde_json::Deserializer::from_str(text);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let inner = e.into_inner();
+        let inner = e.into_inner().to_string();
         if path.is_empty() || path == "." {
-            inner.to_string()
+            FieldError::whole(inner)
         } else {
-            format!("{path}: {inner}")
+            FieldError::new(path, inner)
         }
     })
 }
@@ -368,135 +309,21 @@ impl Scenario {
     }
 
     /// Parses and validates scenario JSON; `files` resolves `map.file`.
-    pub fn from_json(text: &str, files: &dyn FileSource) -> Result<Scenario, String> {
+    pub fn from_json(text: &str, files: &dyn FileSource) -> Result<Scenario, FieldError> {
         let file: ScenarioFile = parse_json(text)?;
         Scenario::from_file(file, files)
     }
 
     /// Validates a parsed file and loads its map.
-    pub fn from_file(file: ScenarioFile, files: &dyn FileSource) -> Result<Scenario, String> {
+    pub fn from_file(file: ScenarioFile, files: &dyn FileSource) -> Result<Scenario, FieldError> {
         if file.version != VERSION {
-            return Err(format!("version: {} is not supported (this build reads version {VERSION})", file.version));
+            let problem = format!("{} is not supported (this build reads version {VERSION})", file.version);
+            return Err(FieldError::new("version", problem));
         }
         let known = load_map(&file.map, files)?;
         let s = Scenario { file, known };
         s.validate()?;
         Ok(s)
-    }
-
-    /// Checks values and setup (everything but path feasibility, which the
-    /// world reports): each value on its own, then robots overlapping one
-    /// another, walls, unknown boxes or moving discs ([`crate::formats::setup`]).
-    pub fn validate(&self) -> Result<(), String> {
-        let f = &self.file;
-        crate::sim::defaults::check_version(f.defaults)?;
-        f.params.validate()?;
-        let sim = &f.sim;
-        if !(sim.dt.is_finite() && (1e-4..=0.2).contains(&sim.dt)) {
-            return Err(format!("sim.dt: {} must be between 0.0001 and 0.2 s", sim.dt));
-        }
-        // The explicit updates must stay stable at this step.
-        let p = &f.params;
-        let checks = [
-            ("reference_natural_frequency", p.reference_omega() * sim.dt, 0.5, "w_n dt (w_n = sqrt(K/M) when 0)"),
-            (
-                "damping_max",
-                p.adaptive.damping_max.max(p.conventional.damping) * sim.dt / p.conventional.virtual_mass,
-                1.0,
-                "D_max dt / M",
-            ),
-            ("heading_gain", p.tracking.heading_gain * sim.dt, 1.0, "k_theta dt"),
-        ];
-        for (name, value, max, what) in checks {
-            if value > max {
-                return Err(format!(
-                    "params.{name}: {what} = {value:.3} with sim.dt = {} must be at most {max}; lower it or the step",
-                    sim.dt
-                ));
-            }
-        }
-        if !(sim.duration_s.is_finite() && sim.duration_s > 0.0 && sim.duration_s <= 86_400.0) {
-            return Err(format!("sim.duration_s: {} must be above 0 and at most 86400 s", sim.duration_s));
-        }
-        if sim.seed > MAX_SEED {
-            return Err(format!("sim.seed: {} is above the largest seed, 2^53 - 1", sim.seed));
-        }
-        if f.unknown_obstacles.len() > MAX_UNKNOWN {
-            return Err(format!("unknown_obstacles: {} boxes, at most {MAX_UNKNOWN}", f.unknown_obstacles.len()));
-        }
-        if f.dynamic_obstacles.len() > MAX_DYNAMIC {
-            return Err(format!("dynamic_obstacles: {} obstacles, at most {MAX_DYNAMIC}", f.dynamic_obstacles.len()));
-        }
-        if let Some(i) = f.dynamic_obstacles.iter().position(|d| d.waypoints.len() > MAX_WAYPOINTS) {
-            return Err(format!("dynamic_obstacles[{i}].waypoints: at most {MAX_WAYPOINTS} points"));
-        }
-        if let Some(c) = &f.compare {
-            if c.controllers[0] == c.controllers[1] {
-                return Err(format!(
-                    "compare.controllers: both are {}; compare needs two different controllers",
-                    c.controllers[0].name()
-                ));
-            }
-        }
-        if f.robots.is_empty() {
-            return Err("robots: a scenario needs at least one robot".into());
-        }
-        if f.robots.len() > MAX_ROBOTS {
-            return Err(format!("robots: {} robots, at most {MAX_ROBOTS}", f.robots.len()));
-        }
-        let g = &self.known;
-        for (i, r) in f.robots.iter().enumerate() {
-            if !finite(&r.start) || r.start[2].abs() > 1000.0 {
-                return Err(format!(
-                    "robots[{i}].start: must be three finite numbers [x, y, theta], |theta| <= 1000 rad"
-                ));
-            }
-            if !finite(&r.goal) {
-                return Err(format!("robots[{i}].goal: must be two finite numbers [x, y]"));
-            }
-            let s = DVec2::new(r.start[0], r.start[1]);
-            if !g.contains(s) {
-                return Err(format!("robots[{i}].start: ({}, {}) is off the map", r.start[0], r.start[1]));
-            }
-            let t = DVec2::new(r.goal[0], r.goal[1]);
-            if !g.contains(t) {
-                return Err(format!("robots[{i}].goal: ({}, {}) is off the map", r.goal[0], r.goal[1]));
-            }
-        }
-        for (i, o) in f.unknown_obstacles.iter().enumerate() {
-            let b = o.bbox;
-            if !finite(&b) || b[0] >= b[2] || b[1] >= b[3] {
-                return Err(format!("unknown_obstacles[{i}].box: must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1"));
-            }
-        }
-        for (i, d) in f.dynamic_obstacles.iter().enumerate() {
-            if !(d.radius.is_finite() && d.radius > 0.0 && d.radius <= 10.0) {
-                return Err(format!("dynamic_obstacles[{i}].radius: {} must be above 0 and at most 10 m", d.radius));
-            }
-            if !(d.speed.is_finite() && d.speed >= 0.0 && d.speed <= 10.0) {
-                return Err(format!("dynamic_obstacles[{i}].speed: {} must be between 0 and 10 m/s", d.speed));
-            }
-            if !(d.start_delay_s.is_finite() && d.start_delay_s >= 0.0) {
-                return Err(format!("dynamic_obstacles[{i}].start_delay_s: {} must be 0 or more", d.start_delay_s));
-            }
-            if d.waypoints.is_empty() {
-                return Err(format!("dynamic_obstacles[{i}].waypoints: needs at least one point"));
-            }
-            let (o, e) = (g.origin(), g.extent());
-            let near_map = |w: &[f64; 2]| {
-                finite(w)
-                    && w[0] >= o.x - 100.0
-                    && w[0] <= o.x + e.x + 100.0
-                    && w[1] >= o.y - 100.0
-                    && w[1] <= o.y + e.y + 100.0
-            };
-            if !d.waypoints.iter().all(near_map) {
-                return Err(format!(
-                    "dynamic_obstacles[{i}].waypoints: every point must be two finite numbers within 100 m of the map"
-                ));
-            }
-        }
-        crate::formats::setup::check(f, g)
     }
 
     /// The scene of one run: every robot under `kind`, compare mode off (the
