@@ -224,7 +224,7 @@ impl Sweep {
             Some(n) => (1..=n).collect(),
         };
         if let Some(d) = spec.duration_s {
-            if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
+            if !(d.is_finite() && d > 0.0 && d <= crate::formats::scenario::MAX_DURATION_S) {
                 return Err(format!("duration: {d} must be a number of seconds above 0 and at most 86400"));
             }
         }
