@@ -1,63 +1,14 @@
-//! Per-robot metrics (model.md §7) and the telemetry time series.
+//! Per-robot metrics (model.md §7) as a run goes: the accumulator
+//! ([`MetricsAcc`]) of each step's sample; the report at the end in
+//! [`report`], the telemetry rows in [`telemetry`].
 
 use crate::sim::params::EvaluationParams;
-use serde::Serialize;
 
-/// One telemetry sample of one robot.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
-pub struct TelemetryRow {
-    /// Sim time, s.
-    pub t: f64,
-    /// Position x, m.
-    pub x: f64,
-    /// Position y, m.
-    pub y: f64,
-    /// Heading, rad.
-    pub theta: f64,
-    /// Linear speed V, m/s.
-    pub v: f64,
-    /// Angular speed w, rad/s.
-    pub w: f64,
-    /// Right wheel speed, rad/s.
-    pub wheel_right: f64,
-    /// Left wheel speed, rad/s.
-    pub wheel_left: f64,
-    /// Stiffness K in use.
-    pub k: f64,
-    /// Damping D in use.
-    pub d: f64,
-    /// Adaptive cost J (Eq. (27); 0 for the conventional controllers).
-    pub j: f64,
-    /// Cross-track error from the planned path, m.
-    pub cross_track: f64,
-    /// Nearest sensed distance, m (infinite when nothing is sensed).
-    pub nearest: f64,
-}
+pub mod report;
+pub mod telemetry;
 
-/// CSV header matching [`TelemetryRow::csv`], with the robot id first.
-pub const CSV_HEADER: &str = "robot,t,x,y,theta,v,w,wheel_right,wheel_left,k,d,j,cross_track,nearest";
-
-impl TelemetryRow {
-    /// The row as CSV (empty field for an infinite nearest distance).
-    pub fn csv(&self, robot: usize) -> String {
-        let nearest = if self.nearest.is_finite() { format!("{:.6}", self.nearest) } else { String::new() };
-        format!(
-            "{robot},{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{nearest}",
-            self.t,
-            self.x,
-            self.y,
-            self.theta,
-            self.v,
-            self.w,
-            self.wheel_right,
-            self.wheel_left,
-            self.k,
-            self.d,
-            self.j,
-            self.cross_track
-        )
-    }
-}
+pub use report::RobotReport;
+pub use telemetry::{TelemetryRow, CSV_HEADER};
 
 /// Below this linear speed a turning robot turns in place, m/s (issue 15: 1 cm/s).
 pub const TURN_IN_PLACE_SPEED: f64 = 0.01;
@@ -311,59 +262,6 @@ impl MetricsAcc {
     pub fn excess_turning(&self) -> f64 {
         self.abs_turn - self.net_turn.abs()
     }
-}
-
-/// The metrics of one robot as reported by the runner and the page.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct RobotReport {
-    /// Robot index.
-    pub id: usize,
-    /// Controller name.
-    pub controller: &'static str,
-    /// Goal reached within tolerance before the time limit.
-    pub reached_goal: bool,
-    /// Time to goal, s.
-    pub time_to_goal_s: Option<f64>,
-    /// Distance travelled, m.
-    pub path_length_m: f64,
-    /// RMS cross-track error, m.
-    pub cross_track_rms_m: f64,
-    /// Largest cross-track error, m.
-    pub cross_track_max_m: f64,
-    /// Smallest clearance, m.
-    pub min_clearance_m: f64,
-    /// Collisions (clearance went below zero).
-    pub collisions: u32,
-    /// Time with something inside the security zone, s.
-    pub security_zone_time_s: f64,
-    /// Longest completed recovery back to the path, s.
-    pub recovery_time_s: Option<f64>,
-    /// A recovery was still under way when the run ended or the goal was reached.
-    pub recovery_unfinished: bool,
-    /// Completed excursions (avoidances of something unforeseen, and back on the path).
-    pub excursions: u32,
-    /// Angular speed sign reversals above the dead band.
-    pub omega_sign_reversals: u32,
-    /// RMS angular acceleration, rad/s^2.
-    pub omega_dot_rms: f64,
-    /// Excess turning, rad.
-    pub excess_turning_rad: f64,
-    /// Longest stretch of turning in place (|v| under 1 cm/s, |w| over 0.5 rad/s), s.
-    pub turn_in_place_max_s: f64,
-    /// Longest stretch without progress along its path, s (see [`MetricsAcc::no_progress_max`]).
-    pub no_progress_max_s: f64,
-    /// Length of its first plan, m (None when it could not plan).
-    pub first_plan_length_m: Option<f64>,
-    /// Its arrival deadline, s: [`arrival_deadline`] of the first plan's length.
-    pub arrival_deadline_s: Option<f64>,
-    /// It reached its goal by the deadline.
-    pub arrived_in_time: bool,
-    /// Stuck at the end of the run: not at its goal, with no progress for
-    /// more than [`STUCK_NO_PROGRESS_S`] or turning in place for more than
-    /// [`STUCK_TURNING_S`] (see [`MetricsAcc::stuck`]).
-    pub stuck: bool,
-    /// Pose [x, y, theta] at the end of the run (compares runs bit for bit).
-    pub final_pose: [f64; 3],
 }
 
 #[cfg(test)]
