@@ -200,29 +200,8 @@ pub fn check(f: &ScenarioFile, known: &Grid) -> Result<(), FieldError> {
             ),
         ));
     }
-    if !f.dynamic_obstacles.is_empty() {
-        let index = Buckets::new(&starts, 2.0 * r);
-        let mut best: Option<(usize, usize, f64, f64)> = None;
-        for (j, o) in f.dynamic_obstacles.iter().enumerate() {
-            let Some(w) = o.waypoints.first() else { continue };
-            let (c, need) = (DVec2::new(w[0], w[1]), r + o.radius);
-            index.near(c - DVec2::splat(need), c + DVec2::splat(need), |i| {
-                let d = starts[i].distance(c);
-                if d < need && best.is_none_or(|(bi, bj, ..)| (i, j) < (bi, bj)) {
-                    best = Some((i, j, d, need));
-                }
-            });
-        }
-        if let Some((i, j, d, need)) = best {
-            return Err(FieldError::new(
-                format!("robots[{i}].start"),
-                format!(
-                    "overlaps dynamic_obstacles[{j}]'s start ({} m apart; the robot and the disc need {} m)",
-                    metres(d, need),
-                    metres(need, need)
-                ),
-            ));
-        }
+    if let Some(e) = start_on_a_disc(f, &starts) {
+        return Err(e);
     }
     let need = 2.0 * r;
     if let Some((i, j, d)) = first_close_pair(&starts, need) {
@@ -246,6 +225,36 @@ pub fn check(f: &ScenarioFile, known: &Grid) -> Result<(), FieldError> {
         ));
     }
     Ok(())
+}
+
+/// The first robot start (lowest robot, then lowest disc) that overlaps the
+/// start of a dynamic obstacle, as the error of [`check`].
+fn start_on_a_disc(f: &ScenarioFile, starts: &[DVec2]) -> Option<FieldError> {
+    if f.dynamic_obstacles.is_empty() {
+        return None;
+    }
+    let r = f.params.robot.footprint_radius;
+    let index = Buckets::new(starts, 2.0 * r);
+    let mut best: Option<(usize, usize, f64, f64)> = None;
+    for (j, o) in f.dynamic_obstacles.iter().enumerate() {
+        let Some(w) = o.waypoints.first() else { continue };
+        let (c, need) = (DVec2::new(w[0], w[1]), r + o.radius);
+        index.near(c - DVec2::splat(need), c + DVec2::splat(need), |i| {
+            let d = starts[i].distance(c);
+            if d < need && best.is_none_or(|(bi, bj, ..)| (i, j) < (bi, bj)) {
+                best = Some((i, j, d, need));
+            }
+        });
+    }
+    let (i, j, d, need) = best?;
+    Some(FieldError::new(
+        format!("robots[{i}].start"),
+        format!(
+            "overlaps dynamic_obstacles[{j}]'s start ({} m apart; the robot and the disc need {} m)",
+            metres(d, need),
+            metres(need, need)
+        ),
+    ))
 }
 
 #[cfg(test)]

@@ -1,15 +1,18 @@
 //! The world: owns all state (maps, obstacles, robots, clock, RNG) and
 //! advances it with `step(dt)`; deterministic for a given scenario and seed.
 
+mod give_way;
+mod goals;
 mod guard;
 mod maps;
+mod replan;
 mod spec;
 mod stall;
 mod step;
 
 pub use maps::{plan_path, Planner};
 pub use spec::{RobotSpec, WorldSpec};
-pub use stall::{LayerState, StallWatch, STALL_DISTANCE};
+pub use stall::{LayerState, StallWatch, REMEMBERED_POINTS, STALL_DISTANCE};
 
 use crate::sim::astar::PlanError;
 use crate::sim::controller::{ControlState, ControllerKind, ForceInputs};
@@ -70,6 +73,40 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// A robot at rest at `start`, heading for `goal` along `path` (None,
+    /// with the reason, when planning failed), nothing sensed or measured yet.
+    fn at_start(
+        params: &Params,
+        controller: ControllerKind,
+        start: Pose,
+        goal: DVec2,
+        path: Option<Path>,
+        plan_error: Option<PlanError>,
+    ) -> Robot {
+        let remember = params.beyond_paper.stall_time > 0.0 || params.beyond_paper.progress_time > 0.0;
+        Robot {
+            controller,
+            start,
+            goal,
+            pose: start,
+            control: ControlState::new(params, start.position),
+            forces: ForceInputs::default(),
+            cmd: DriveCommand::default(),
+            planned: path.clone(),
+            path,
+            plan_error,
+            reference: Reference::new(),
+            ref_state: ReferenceState { position: start.position, velocity: DVec2::ZERO, cross_track: 0.0 },
+            scan: Scan::default(),
+            reached: false,
+            held: false,
+            yielding: false,
+            metrics: MetricsAcc::default(),
+            telemetry: Vec::new(),
+            stall: StallWatch::new(start.position, remember),
+        }
+    }
+
     /// Nearest sensed distance of the latest scan (infinite when nothing is sensed).
     pub fn nearest(&self) -> f64 {
         self.scan.ranges.iter().copied().fold(f64::INFINITY, f64::min)
@@ -158,30 +195,7 @@ impl World {
                         Err(e) => (None, Some(e)),
                     },
                 };
-                Robot {
-                    controller: r.controller,
-                    start,
-                    goal,
-                    pose: start,
-                    control: ControlState::new(&params, start.position),
-                    forces: ForceInputs::default(),
-                    cmd: DriveCommand::default(),
-                    planned: path.clone(),
-                    path,
-                    plan_error,
-                    reference: Reference::new(),
-                    ref_state: ReferenceState { position: start.position, velocity: DVec2::ZERO, cross_track: 0.0 },
-                    scan: Scan::default(),
-                    reached: false,
-                    held: false,
-                    yielding: false,
-                    metrics: MetricsAcc::default(),
-                    telemetry: Vec::new(),
-                    stall: StallWatch::new(
-                        start.position,
-                        params.beyond_paper.stall_time > 0.0 || params.beyond_paper.progress_time > 0.0,
-                    ),
-                }
+                Robot::at_start(&params, r.controller, start, goal, path, plan_error)
             })
             .collect();
         let angles = scan_angles(params.sensing.scan);
@@ -231,80 +245,6 @@ impl World {
     pub fn plan_errors(&self) -> Vec<(usize, PlanError)> {
         self.robots.iter().enumerate().filter_map(|(i, r)| r.plan_error.clone().map(|e| (i, e))).collect()
     }
-    /// Goals that the robot will likely stop short of: walls within the
-    /// security zone S beyond the goal, in the direction the path arrives
-    /// in, push back. For a robot `e` metres short of its goal, facing along
-    /// the arrival, the scan's rays give the repulsion of Eq. (4) along the
-    /// path (with the goal fade of `goal_repulsion_radius`, if on) and the
-    /// spring of Eq. (2) pulls with K e; coming from afar, the robot stops
-    /// at the largest e where the push reaches the pull. A warning names the
-    /// robots where that e reaches the goal tolerance.
-    pub fn goal_warnings(&self) -> Vec<(usize, String)> {
-        let p = &self.params;
-        let zone = p.sensing.security_zone;
-        let mut out = vec![];
-        for (i, r) in self.robots.iter().enumerate() {
-            let Some(path) = &r.path else { continue };
-            // The arrival direction over the last half metre (the very last
-            // segment, from a cell centre to the exact goal, may be skewed).
-            let back = r.goal - path.point_at(path.length() - 0.5);
-            if back.length() < 1e-6 {
-                continue;
-            }
-            let ahead = back * (1.0 / back.length());
-            let Some(d) = crate::sim::lidar::cast_grid(&self.maps.truth, r.goal, ahead, zone) else {
-                continue;
-            };
-            let gap = self.stop_short(r.goal, ahead);
-            if gap >= p.evaluation.goal_tolerance {
-                out.push((
-                    i,
-                    format!(
-                        "a wall {d:.2} m beyond the goal, inside the {zone:.1} m security zone, may hold the robot about {gap:.2} m short (move the goal into the open, {}, or lower security_zone)",
-                        if p.beyond_paper.goal_repulsion_radius > 0.0 {
-                            "widen goal_repulsion_radius"
-                        } else {
-                            "turn on goal_repulsion_radius"
-                        }
-                    ),
-                ));
-            }
-        }
-        out
-    }
-
-    /// How far short of `goal` a robot arriving along unit `ahead` comes to
-    /// rest against the static world (see [`World::goal_warnings`]), m.
-    fn stop_short(&self, goal: DVec2, ahead: DVec2) -> f64 {
-        let p = &self.params;
-        let (zone, heading) = (p.sensing.security_zone, ahead.to_angle());
-        let w = crate::sim::lidar::ray_weight(p.sensing.scan);
-        let (k, k_e) = (p.conventional.stiffness, p.conventional.obstacle_stiffness);
-        // From the edge of the zone in, 5 mm at a time.
-        let steps = libm::ceil(zone / 0.005) as i64;
-        for n in (1..=steps).rev() {
-            let e = n as f64 * 0.005;
-            let at = goal - ahead * e;
-            let push: f64 = self
-                .angles
-                .iter()
-                .filter_map(|&a| {
-                    let dir = DVec2::from_angle(heading + a);
-                    let (d, (cx, cy)) = crate::sim::lidar::cast_grid_cell(&self.maps.truth, at, dir, zone)?;
-                    // A known wall pushes inside its own zone when known_wall_zone is on.
-                    let kz = p.beyond_paper.known_wall_zone;
-                    let s = if kz > 0.0 && self.maps.known.blocked(cx, cy) { zone.min(kz) } else { zone };
-                    // The repulsion n_j = -dir, along -ahead: dir . ahead.
-                    Some(w * k_e * (s - d).max(0.0) * dir.dot(ahead).max(0.0))
-                })
-                .sum();
-            if push * crate::sim::controller::goal_fade(p, e) >= k * e {
-                return e;
-            }
-        }
-        0.0
-    }
-
     /// True when every robot with a plan has reached its goal.
     pub fn all_reached(&self) -> bool {
         self.robots.iter().all(|r| r.reached || r.path.is_none())

@@ -5,23 +5,16 @@
 //! Every controller gets the same rule; with `stall_time` = 0 nothing here runs.
 
 use super::maps::StaticMaps;
+use super::replan::{replan, Replanner};
 use super::{Robot, World};
-use crate::sim::grid::{BitGrid, Grid};
 use crate::sim::lidar::Hit;
 use crate::sim::params::Params;
-use crate::sim::params::PlannerKind;
-use crate::sim::world::maps::{plan_path, Planner};
 use glam::DVec2;
 
 /// Net displacement below which a robot is not making progress, m.
 pub const STALL_DISTANCE: f64 = 0.1;
 /// How many sensed points of unknown static obstacles a robot remembers for its replans.
 pub const REMEMBERED_POINTS: usize = 256;
-/// Two robots meet head-on for the right of way when their paths' directions
-/// where they stand make a cosine below minus this (more than about 120 degrees apart).
-const HEAD_ON: f64 = 0.5;
-/// Adjacent rays' hits on unknown obstacles closer than this are taken as one surface, m.
-const SAME_SURFACE: f64 = 0.6;
 
 /// A robot's watch for stalls: where it stood when the watch last restarted,
 /// and the points of unknown static obstacles its scans have met (a ring of
@@ -145,28 +138,6 @@ impl Robot {
     }
 }
 
-/// The buffers a replan reuses: the map copy with the blockers stamped in,
-/// its bit lines (for Jump Point Search), and the planner.
-#[derive(Default)]
-pub(super) struct Replanner {
-    map: Option<Grid>,
-    bits: BitGrid,
-    planner: Planner,
-}
-
-/// Scratch only: a cloned world starts with empty buffers.
-impl Clone for Replanner {
-    fn clone(&self) -> Self {
-        Replanner::default()
-    }
-}
-
-impl std::fmt::Debug for Replanner {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Replanner").finish_non_exhaustive()
-    }
-}
-
 impl World {
     /// Resolves stalls at the end of a step (after [`World::evaluate`]):
     /// the stall replans of `stall_time`, then the progress watch of `progress_time`.
@@ -180,7 +151,7 @@ impl World {
             return;
         }
         let World { params: p, maps, robots, scratch, time, .. } = self;
-        let (t, zone) = (*time, p.sensing.security_zone);
+        let t = *time;
         let envelope = p.sensing.sensing_envelope;
         for (r, _) in robots.iter_mut().zip(&scratch.active).filter(|(r, &a)| a && !r.reached) {
             if progress_time > 0.0 {
@@ -193,110 +164,50 @@ impl World {
                     replan(p, maps, &mut scratch.replanner, r, why == Why::NoProgress, t);
                 }
             }
-            if stall_time <= 0.0 {
-                continue;
-            }
-            let pos = r.pose.position;
-            let w = &mut r.stall;
-            // Ground the crossing yield made (beyond the paper) is not progress:
-            // while it yields, the watch moves its anchor along without restarting.
-            if r.yielding {
-                w.anchor = pos;
-                continue;
-            }
-            if pos.distance(w.anchor) > STALL_DISTANCE {
-                (w.since, w.anchor, w.stalled) = (t, pos, false);
-                continue;
-            }
-            let waited = t - w.since;
-            if waited < 0.5 * stall_time {
-                continue;
-            }
-            remember_unknown(r, maps.inflated.resolution(), envelope);
-            let w = &mut r.stall;
-            let blocked = r.scan.unforeseen_within(zone);
-            // Half-way through, a blocked robot shows as stalled (it waits;
-            // the page rings it), until it has moved again.
-            w.stalled |= blocked;
-            if waited < stall_time {
-                continue;
-            }
-            (w.since, w.anchor) = (t, pos);
-            if !blocked {
-                continue;
-            }
-            w.stalls += 1;
-            if replan(p, maps, &mut scratch.replanner, r, true, t) {
-                r.stall.replans += 1;
+            if stall_time > 0.0 {
+                watch_stall(p, maps, &mut scratch.replanner, r, t, stall_time);
             }
         }
     }
 }
 
-impl World {
-    /// The right of way (beyond the paper, `yield_time`; needs `share_state`):
-    /// a robot without progress for `yield_time` whose nearest robot, within
-    /// the security zone, is not at its goal and meets it head-on (their
-    /// paths run against each other where they stand) compares their broadcast
-    /// priorities: the one without progress for longer goes first, the
-    /// lower index on a tie (the waiting-time priorities of PIBT, Okumura et
-    /// al., Artificial Intelligence 2022). The other gives way: its reference
-    /// point is held `yield_distance` back along its path for as long as it
-    /// takes to drive there at the reference speed, and `yield_time` more,
-    /// so that it backs out of a door or a gap; a robot that gives way into
-    /// another one that has made no progress makes that one give way in turn
-    /// once its own time comes (the backing out cascades).
-    fn give_way(&mut self) {
-        let World { params: p, robots, scratch, time, .. } = self;
-        let (t, b, fp) = (*time, &p.beyond_paper, p.robot.footprint_radius);
-        let zone = p.sensing.security_zone;
-        let n = robots.len();
-        scratch.yielders.clear();
-        let waited = |r: &Robot| t - r.stall.progress_since;
-        for (i, r) in robots.iter().enumerate() {
-            if !scratch.active[i] || r.reached || r.stall.yield_until > t || waited(r) < b.yield_time {
-                continue;
-            }
-            let pos = r.pose.position;
-            let mut nearest = (f64::INFINITY, usize::MAX);
-            scratch.bodies.least(pos, zone, fp, |j| {
-                let d = if j == i || j >= n {
-                    f64::INFINITY
-                } else {
-                    pos.distance(scratch.bodies.discs[j].center) - 2.0 * fp
-                };
-                if d < nearest.0 {
-                    nearest = (d, j);
-                }
-                d
-            });
-            let (d, j) = nearest;
-            if d >= zone || robots[j].reached {
-                continue;
-            }
-            // Only robots that meet head-on (their paths run against each other where they
-            // stand) settle the right of way: in a crowd going one way nobody backs out.
-            let heading = |k: usize| {
-                let q = &robots[k];
-                q.path.as_ref().map_or(DVec2::ZERO, |path| path.tangent_at(q.reference.s_robot))
-            };
-            if heading(i).dot(heading(j)) > -HEAD_ON {
-                continue;
-            }
-            let (mine, theirs) = (waited(r), if scratch.active[j] { waited(&robots[j]) } else { 0.0 });
-            if theirs > mine || (theirs == mine && j < i) {
-                scratch.yielders.push(i);
-            }
-        }
-        for &i in &scratch.yielders {
-            let r = &mut robots[i];
-            let w = &mut r.stall;
-            // Long enough to drive back there at the reference speed, then to wait `yield_time`.
-            let hold = b.yield_time + b.yield_distance / p.tracking.nominal_speed.max(1e-3);
-            (w.yield_until, w.yield_at) = (t + hold, (r.reference.s_robot - b.yield_distance).max(0.0));
-            (w.progress_since, w.best_left) = (t + hold, f64::INFINITY);
-            w.yields += 1;
-        }
+/// The stall watch of `stall_time` for robot `r` at time `t`: a robot that
+/// has moved less than [`STALL_DISTANCE`] for half of it remembers the
+/// unknown obstacles it sees and, with something unforeseen in its security
+/// zone, shows as stalled; after all of it, it replans round what it has seen.
+fn watch_stall(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut Robot, t: f64, stall_time: f64) {
+    let pos = r.pose.position;
+    let w = &mut r.stall;
+    // Ground the crossing yield made (beyond the paper) is not progress:
+    // while it yields, the watch moves its anchor along without restarting.
+    if r.yielding {
+        w.anchor = pos;
+        return;
+    }
+    if pos.distance(w.anchor) > STALL_DISTANCE {
+        (w.since, w.anchor, w.stalled) = (t, pos, false);
+        return;
+    }
+    let waited = t - w.since;
+    if waited < 0.5 * stall_time {
+        return;
+    }
+    remember_unknown(r, maps.inflated.resolution(), p.sensing.sensing_envelope);
+    let w = &mut r.stall;
+    let blocked = r.scan.unforeseen_within(p.sensing.security_zone);
+    // Half-way through, a blocked robot shows as stalled (it waits;
+    // the page rings it), until it has moved again.
+    w.stalled |= blocked;
+    if waited < stall_time {
+        return;
+    }
+    (w.since, w.anchor) = (t, pos);
+    if !blocked {
+        return;
+    }
+    w.stalls += 1;
+    if replan(p, maps, rp, r, true, t) {
+        r.stall.replans += 1;
     }
 }
 
@@ -346,114 +257,4 @@ fn watch_progress(p: &Params, r: &mut Robot, t: f64) -> Option<Why> {
     (w.progress_since, w.progress_replanned, w.best_left) = (t, t, f64::INFINITY);
     w.progress_replans += 1;
     Some(if stuck { Why::NoProgress } else { Why::OffPath })
-}
-
-/// Replans robot `r`'s path from where it stands round what it has seen, on
-/// a copy of the inflated known map (`movers`: with the robots and moving
-/// things in its security zone; else only the unknown obstacles it has
-/// seen); true when a path was found (it then replaces the robot's path, at time `t`).
-fn replan(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut Robot, movers: bool, t: f64) -> bool {
-    let zone = p.sensing.security_zone;
-    let inflation = p.inflation_radius();
-    let fp = p.robot.footprint_radius;
-    let envelope = p.sensing.sensing_envelope;
-    let pos = r.pose.position;
-    let w = &r.stall;
-    // The known map, inflated, with what the robot has seen stamped
-    // in: a robot as its whole disc (the fleet's footprint is known)
-    // grown by the inflation; unknown obstacles as the remembered
-    // points and the surfaces between adjacent rays, grown by it;
-    // anything else as the hit point grown by it.
-    let map = match &mut rp.map {
-        Some(m) => {
-            m.copy_from(&maps.inflated);
-            m
-        }
-        slot => slot.insert(maps.inflated.clone()),
-    };
-    let res = map.resolution();
-    // The robot's own place is free whatever the inflation says
-    // there (it may have been pushed into the band): clear the
-    // cells round it that are free on the known map, so that the
-    // plan can start.
-    let known = &maps.known;
-    let (lo, hi) = (map.cell_of(pos - DVec2::splat(inflation)), map.cell_of(pos + DVec2::splat(inflation)));
-    for gy in lo.1..=hi.1 {
-        for gx in lo.0..=hi.0 {
-            if map.contains_cell(gx, gy) && !known.blocked(gx, gy) && map.cell_center(gx, gy).distance(pos) <= inflation
-            {
-                map.set(gx, gy, false);
-            }
-        }
-    }
-    let clip = |c: DVec2, r: f64| r.min(c.distance(pos) - res);
-    for &q in &w.seen {
-        stamp_disc(map, q, clip(q, inflation));
-    }
-    let mut previous: Option<DVec2> = None;
-    let origin = r.scan.pose;
-    for (j, (&a, &d)) in r.scan.angles.iter().zip(&r.scan.ranges).enumerate() {
-        let hit = r.scan.hit(j);
-        let q = r.scan.hit_point(j);
-        if hit == Hit::Unknown && d < envelope {
-            if let Some(q0) = previous.filter(|q0| q0.distance(q) < SAME_SURFACE) {
-                let n = libm::ceil(q0.distance(q) / res) as i64;
-                for k in 1..n {
-                    let c = q0 + (q - q0) * (k as f64 / n as f64);
-                    stamp_disc(map, c, clip(c, inflation));
-                }
-            }
-            previous = Some(q);
-        } else {
-            previous = None;
-        }
-        if !(d < zone && hit.is_unforeseen()) || (!movers && hit != Hit::Unknown) {
-            continue;
-        }
-        let dir = DVec2::from_angle(origin.theta + a);
-        let (centre, radius) = match hit {
-            Hit::Robot => (origin.position + dir * (d + fp), fp + inflation),
-            _ => (q, inflation),
-        };
-        // Never over the robot itself: the plan starts where it stands.
-        stamp_disc(map, centre, clip(centre, radius));
-        if hit == Hit::Robot {
-            // Pass other robots on the right (the roundabout rule of
-            // Pallottino et al., IEEE T-RO 23(6), 2007): the gap on
-            // the blocker's far side from our right is closed.
-            let left = centre + dir.perp() * (2.0 * fp + inflation);
-            stamp_disc(map, left, clip(left, radius));
-        }
-    }
-    if p.planner == PlannerKind::Jps {
-        rp.bits.refill(map);
-    }
-    match plan_path(&mut rp.planner, p.planner, (map, &rp.bits), pos, r.goal) {
-        Ok(path) => {
-            r.path = Some(path);
-            r.stall.replanned_at = t;
-            r.reference = crate::sim::path::Reference::new();
-            // The cross-track error now counts from the new path: an
-            // excursion under way ends here, unmeasured.
-            r.metrics.path_replaced();
-            true
-        }
-        Err(_) => false,
-    }
-}
-
-/// Blocks every cell whose centre lies within `radius` of `c`.
-fn stamp_disc(g: &mut Grid, c: DVec2, radius: f64) {
-    if radius.is_nan() || radius <= 0.0 {
-        return;
-    }
-    let res = g.resolution();
-    let (lo, hi) = (g.cell_of(c - DVec2::splat(radius)), g.cell_of(c + DVec2::splat(radius)));
-    for gy in lo.1..=hi.1 {
-        for gx in lo.0..=hi.0 {
-            if g.contains_cell(gx, gy) && g.cell_center(gx, gy).distance(c) <= radius + 1e-9 * res {
-                g.set(gx, gy, true);
-            }
-        }
-    }
 }

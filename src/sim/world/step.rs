@@ -26,7 +26,7 @@ pub(super) struct Scratch {
     /// The robots' bodies after the move, then the dynamic obstacles, for the clearance.
     pub(super) bodies: DiscSet,
     /// The map copy and planner of stall replans.
-    pub(super) replanner: super::stall::Replanner,
+    pub(super) replanner: super::replan::Replanner,
     /// The robots that give way this step (`yield_time`), by index.
     pub(super) yielders: Vec<usize>,
 }

@@ -1,0 +1,76 @@
+//! The right of way between robots that meet head-on (beyond the paper,
+//! `yield_time`; needs `share_state`).
+
+use super::{Robot, World};
+use glam::DVec2;
+
+/// Two robots meet head-on for the right of way when their paths' directions
+/// where they stand make a cosine below minus this (more than about 120 degrees apart).
+const HEAD_ON: f64 = 0.5;
+
+impl World {
+    /// The right of way (beyond the paper, `yield_time`; needs `share_state`):
+    /// a robot without progress for `yield_time` whose nearest robot, within
+    /// the security zone, is not at its goal and meets it head-on (their
+    /// paths run against each other where they stand) compares their broadcast
+    /// priorities: the one without progress for longer goes first, the
+    /// lower index on a tie (the waiting-time priorities of PIBT, Okumura et
+    /// al., Artificial Intelligence 2022). The other gives way: its reference
+    /// point is held `yield_distance` back along its path for as long as it
+    /// takes to drive there at the reference speed, and `yield_time` more,
+    /// so that it backs out of a door or a gap; a robot that gives way into
+    /// another one that has made no progress makes that one give way in turn
+    /// once its own time comes (the backing out cascades).
+    pub(super) fn give_way(&mut self) {
+        let World { params: p, robots, scratch, time, .. } = self;
+        let (t, b, fp) = (*time, &p.beyond_paper, p.robot.footprint_radius);
+        let zone = p.sensing.security_zone;
+        let n = robots.len();
+        scratch.yielders.clear();
+        let waited = |r: &Robot| t - r.stall.progress_since;
+        for (i, r) in robots.iter().enumerate() {
+            if !scratch.active[i] || r.reached || r.stall.yield_until > t || waited(r) < b.yield_time {
+                continue;
+            }
+            let pos = r.pose.position;
+            let mut nearest = (f64::INFINITY, usize::MAX);
+            scratch.bodies.least(pos, zone, fp, |j| {
+                let d = if j == i || j >= n {
+                    f64::INFINITY
+                } else {
+                    pos.distance(scratch.bodies.discs[j].center) - 2.0 * fp
+                };
+                if d < nearest.0 {
+                    nearest = (d, j);
+                }
+                d
+            });
+            let (d, j) = nearest;
+            if d >= zone || robots[j].reached {
+                continue;
+            }
+            // Only robots that meet head-on (their paths run against each other where they
+            // stand) settle the right of way: in a crowd going one way nobody backs out.
+            let heading = |k: usize| {
+                let q = &robots[k];
+                q.path.as_ref().map_or(DVec2::ZERO, |path| path.tangent_at(q.reference.s_robot))
+            };
+            if heading(i).dot(heading(j)) > -HEAD_ON {
+                continue;
+            }
+            let (mine, theirs) = (waited(r), if scratch.active[j] { waited(&robots[j]) } else { 0.0 });
+            if theirs > mine || (theirs == mine && j < i) {
+                scratch.yielders.push(i);
+            }
+        }
+        for &i in &scratch.yielders {
+            let r = &mut robots[i];
+            let w = &mut r.stall;
+            // Long enough to drive back there at the reference speed, then to wait `yield_time`.
+            let hold = b.yield_time + b.yield_distance / p.tracking.nominal_speed.max(1e-3);
+            (w.yield_until, w.yield_at) = (t + hold, (r.reference.s_robot - b.yield_distance).max(0.0));
+            (w.progress_since, w.best_left) = (t + hold, f64::INFINITY);
+            w.yields += 1;
+        }
+    }
+}
