@@ -19,6 +19,19 @@ impl Scenario {
     /// world reports): each value on its own, then robots overlapping one
     /// another, walls, unknown boxes or moving discs ([`crate::formats::setup`]).
     /// The error names the field, as `robots[2].goal: (9, 1) is off the map`.
+    ///
+    /// ```
+    /// use avi_playground::formats::presets;
+    ///
+    /// let mut sc = presets::load("paper-sim1").unwrap();
+    /// assert!(sc.validate().is_ok());
+    /// sc.file.sim.dt = 0.5;
+    /// assert_eq!(sc.validate().unwrap_err().to_string(), "sim.dt: 0.5 must be between 0.0001 and 0.2 s");
+    /// sc.file.sim.dt = 0.02;
+    /// sc.file.robots[0].start[2] = 2000.0;
+    /// let e = sc.validate().unwrap_err();
+    /// assert!(e.is_in("robots[0]"), "{e}");
+    /// ```
     pub fn validate(&self) -> Result<(), FieldError> {
         let f = &self.file;
         crate::sim::defaults::check_version(f.defaults)?;

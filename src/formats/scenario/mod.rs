@@ -281,6 +281,26 @@ pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Field
 impl Scenario {
     /// What the core builds a world from: this scene's maps, obstacles,
     /// robots, parameters and seed, in the core's own types.
+    ///
+    /// ```
+    /// use avi_playground::formats::scenario::{NoFiles, Scenario};
+    /// use avi_playground::sim::world::World;
+    /// use glam::DVec2;
+    ///
+    /// let text = r#"{
+    ///   "version": 1, "name": "two cells apart",
+    ///   "map": { "resolution": 0.1, "rows": ["..........", "..........", ".........."] },
+    ///   "robots": [ { "start": [0.2, 0.15, 0.0], "goal": [0.8, 0.15] } ],
+    ///   "sim": { "seed": 3 }
+    /// }"#;
+    /// let sc = Scenario::from_json(text, &NoFiles).unwrap();
+    /// let spec = sc.world_spec();
+    /// assert_eq!((spec.seed, spec.robots.len()), (3, 1));
+    /// assert_eq!(spec.robots[0].goal, DVec2::new(0.8, 0.15));
+    /// assert_eq!(spec.known, sc.known);
+    /// let world = World::new(&spec);
+    /// assert_eq!(world.params, sc.file.params);
+    /// ```
     pub fn world_spec(&self) -> WorldSpec {
         let f = &self.file;
         WorldSpec {
@@ -308,13 +328,45 @@ impl Scenario {
         }
     }
 
-    /// Parses and validates scenario JSON; `files` resolves `map.file`.
+    /// Parses and validates scenario JSON; `files` resolves `map.file`. The
+    /// error names the field that is wrong.
+    ///
+    /// ```
+    /// use avi_playground::formats::scenario::{NoFiles, Scenario};
+    ///
+    /// let text = r#"{
+    ///   "version": 1, "name": "two cells apart",
+    ///   "map": { "resolution": 0.1, "rows": ["..........", "..........", ".........."] },
+    ///   "robots": [ { "start": [0.2, 0.15, 0.0], "goal": [0.8, 0.15] } ],
+    ///   "sim": { "seed": 3 }
+    /// }"#;
+    /// let sc = Scenario::from_json(text, &NoFiles).unwrap();
+    /// assert_eq!((sc.known.width(), sc.known.height()), (10, 3));
+    /// let e = Scenario::from_json(&text.replace("0.8, 0.15", "9.0, 0.15"), &NoFiles).unwrap_err();
+    /// assert_eq!(e.path.as_deref(), Some("robots[0].goal"));
+    /// assert_eq!(e.to_string(), "robots[0].goal: (9, 0.15) is off the map");
+    /// let e = Scenario::from_json(&text.replace(r#""seed": 3"#, r#""seed": -3"#), &NoFiles).unwrap_err();
+    /// assert_eq!(e.path.as_deref(), Some("sim.seed"));
+    /// ```
     pub fn from_json(text: &str, files: &dyn FileSource) -> Result<Scenario, FieldError> {
         let file: ScenarioFile = parse_json(text)?;
         Scenario::from_file(file, files)
     }
 
     /// Validates a parsed file and loads its map.
+    ///
+    /// ```
+    /// use avi_playground::formats::scenario::{parse_json, NoFiles, Scenario, ScenarioFile};
+    ///
+    /// let text = r#"{ "version": 1, "name": "t", "map": { "resolution": 0.1, "rows": ["....", "....", "...."] },
+    ///                "robots": [ { "start": [0.2, 0.15, 0.0], "goal": [0.25, 0.15] } ] }"#;
+    /// let file: ScenarioFile = parse_json(text).unwrap();
+    /// assert!(Scenario::from_file(file.clone(), &NoFiles).is_ok());
+    /// let mut two = file;
+    /// two.version = 2;
+    /// let e = Scenario::from_file(two, &NoFiles).unwrap_err();
+    /// assert_eq!(e.to_string(), "version: 2 is not supported (this build reads version 1)");
+    /// ```
     pub fn from_file(file: ScenarioFile, files: &dyn FileSource) -> Result<Scenario, FieldError> {
         if file.version != VERSION {
             let problem = format!("{} is not supported (this build reads version {VERSION})", file.version);

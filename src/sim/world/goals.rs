@@ -13,6 +13,32 @@ impl World {
     /// spring of Eq. (2) pulls with K e; coming from afar, the robot stops
     /// at the largest e where the push reaches the pull. A warning names the
     /// robots where that e reaches the goal tolerance.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![RobotSpec {
+    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
+    /// #         goal: DVec2::new(2.5, 0.5),
+    /// #         controller: ControllerKind::Adaptive,
+    /// #     }],
+    /// #     seed: 1,
+    /// # };
+    /// assert!(World::new(&spec).goal_warnings().is_empty(), "a goal in the open");
+    /// // A goal 0.2 m before the room's end wall, with the goal fade off.
+    /// let mut near = spec.clone();
+    /// near.robots[0].goal = DVec2::new(2.8, 0.5);
+    /// near.params.beyond_paper.goal_repulsion_radius = 0.0;
+    /// let warnings = World::new(&near).goal_warnings();
+    /// assert_eq!(warnings.len(), 1);
+    /// assert!(warnings[0].1.starts_with("a wall 0.20 m beyond the goal"), "{}", warnings[0].1);
+    /// ```
     pub fn goal_warnings(&self) -> Vec<(usize, String)> {
         let p = &self.params;
         let zone = p.sensing.security_zone;

@@ -108,10 +108,54 @@ impl Robot {
     }
 
     /// Nearest sensed distance of the latest scan (infinite when nothing is sensed).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![RobotSpec {
+    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
+    /// #         goal: DVec2::new(2.5, 0.5),
+    /// #         controller: ControllerKind::Adaptive,
+    /// #     }],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// assert_eq!(world.robots[0].nearest(), f64::INFINITY, "nothing sensed before the first step");
+    /// world.step(0.02);
+    /// // The paper's seven rays over the front half-plane: the side walls, 0.5 m away.
+    /// assert!((world.robots[0].nearest() - 0.5).abs() < 1e-9);
+    /// ```
     pub fn nearest(&self) -> f64 {
         self.scan.ranges.iter().copied().fold(f64::INFINITY, f64::min)
     }
     /// Stiffness and damping in use.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![RobotSpec {
+    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
+    /// #         goal: DVec2::new(2.5, 0.5),
+    /// #         controller: ControllerKind::Adaptive,
+    /// #     }],
+    /// #     seed: 1,
+    /// # };
+    /// let world = World::new(&spec);
+    /// let p = &world.params.conventional;
+    /// assert_eq!(world.robots[0].gains(), (p.stiffness, p.damping), "the adaptation starts at K and D");
+    /// ```
     pub fn gains(&self) -> (f64, f64) {
         (self.control.adaptation.k, self.control.adaptation.d)
     }
@@ -119,6 +163,27 @@ impl Robot {
     /// whatever holds it: not at its goal, and without progress along its
     /// path for more than `metrics::STUCK_NO_PROGRESS_S` or turning in place
     /// for more than `metrics::STUCK_TURNING_S` (see [`MetricsAcc::stuck`]).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![RobotSpec {
+    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
+    /// #         goal: DVec2::new(2.5, 0.5),
+    /// #         controller: ControllerKind::Adaptive,
+    /// #     }],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// world.run(0.02, 60.0);
+    /// assert!(!world.robots[0].stuck(world.time()), "a robot at its goal is not stuck");
+    /// ```
     pub fn stuck(&self, t: f64) -> bool {
         !self.reached && self.metrics.stuck(t)
     }
@@ -146,6 +211,38 @@ pub struct World {
 impl World {
     /// Builds the world of `spec` and plans every robot's path (a robot
     /// whose planning fails stays put and reports why: see [`World::plan_errors`]).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let world = World::new(&spec);
+    /// assert!(world.plan_errors().is_empty());
+    /// let r = &world.robots[0];
+    /// assert_eq!(r.pose, r.start);
+    /// assert!(r.planned.as_ref().is_some_and(|p| (p.length() - 2.0).abs() < 0.1), "about 2 m along the room");
+    /// // A goal inside a wall's inflated band cannot be planned to; the robot stays put.
+    /// let mut walled = spec.clone();
+    /// walled.known.fill_box(2.0, 0.0, 3.0, 1.0);
+    /// let world = World::new(&walled);
+    /// assert_eq!(world.plan_errors().len(), 1);
+    /// assert!(world.robots[0].path.is_none());
+    /// ```
     pub fn new(spec: &WorldSpec) -> World {
         World::build(spec, None)
     }
@@ -154,6 +251,33 @@ impl World {
     /// `previous` (a world of an earlier version of the scene) the maps and
     /// the paths that the edit left unchanged. The result is the same as
     /// [`World::new`]'s; only faster after small edits on big maps.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let first = World::new(&spec);
+    /// // An edit that leaves the map alone: a second robot.
+    /// let mut edited = spec.clone();
+    /// edited.robots.push(robot(0.5, 0.2, 2.5, 0.8));
+    /// let again = World::rebuilt(&edited, &first);
+    /// assert_eq!(again.state_text(), World::new(&edited).state_text());
+    /// ```
     pub fn rebuilt(spec: &WorldSpec, previous: &World) -> World {
         World::build(spec, Some(previous))
     }
@@ -161,6 +285,31 @@ impl World {
     /// The same world with every robot's controller replaced by `kind` (one
     /// run of compare mode): equal to the world of the scene with every robot
     /// set to `kind`, since a robot's initial state does not depend on its controller.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let conventional = World::new(&spec).with_controller(ControllerKind::Conventional);
+    /// let mut direct = spec.clone();
+    /// direct.robots[0].controller = ControllerKind::Conventional;
+    /// assert_eq!(conventional.state_text(), World::new(&direct).state_text());
+    /// ```
     pub fn with_controller(mut self, kind: ControllerKind) -> World {
         self.robots.iter_mut().for_each(|r| r.controller = kind);
         self
@@ -217,40 +366,268 @@ impl World {
     /// clock, step count, the random generator's state; not the static maps)
     /// as text that writes every number so that it reads back to the same
     /// bits: two states are equal to the bit when their texts are.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let (mut a, mut b) = (World::new(&spec), World::new(&spec));
+    /// for _ in 0..50 {
+    ///     a.step(0.02);
+    ///     b.step(0.02);
+    /// }
+    /// assert_eq!(a.state_text(), b.state_text(), "the same scene and seed, the same bits");
+    /// b.step(0.02);
+    /// assert_ne!(a.state_text(), b.state_text());
+    /// ```
     pub fn state_text(&self) -> String {
         format!("{:?}\n{:?}\n{:?}\n{:?} {:?}", self.robots, self.dynamic, self.rng, self.time, self.steps)
     }
 
     /// Sim time, s.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// world.step(0.02);
+    /// world.step(0.02);
+    /// assert!((world.time() - 0.04).abs() < 1e-12);
+    /// ```
     pub fn time(&self) -> f64 {
         self.time
     }
     /// Steps taken.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// world.step(0.02);
+    /// world.step(f64::NAN); // ignored
+    /// assert_eq!(world.steps(), 1);
+    /// ```
     pub fn steps(&self) -> u64 {
         self.steps
     }
     /// The known map.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let world = World::new(&spec);
+    /// assert_eq!(world.known(), &spec.known);
+    /// ```
     pub fn known(&self) -> &Grid {
         &self.maps.known
     }
     /// The known map inflated by footprint and margin (what the planner plans on).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let world = World::new(&spec);
+    /// // The footprint (0.105 m) and the margin (0.05 m) from the walls, the map's edge counting as one.
+    /// assert!(world.inflated().blocked(1, 10) && !world.inflated().blocked(10, 10));
+    /// ```
     pub fn inflated(&self) -> &Grid {
         &self.maps.inflated
     }
     /// The true world's static cells (known map plus unknown obstacles).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut boxed = spec.clone();
+    /// boxed.unknown.push([1.4, 0.0, 1.6, 0.3]);
+    /// let world = World::new(&boxed);
+    /// assert!(world.truth().blocked(30, 2) && !world.known().blocked(30, 2), "only the LiDAR sees it");
+    /// ```
     pub fn truth(&self) -> &Grid {
         &self.maps.truth
     }
     /// Robots whose planning failed, with the reason.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut off = spec.clone();
+    /// off.robots.push(robot(0.5, 0.5, 9.0, 0.5));
+    /// let errors = World::new(&off).plan_errors();
+    /// assert_eq!(errors.len(), 1);
+    /// assert_eq!(errors[0].0, 1, "the second robot's goal is off the map");
+    /// ```
     pub fn plan_errors(&self) -> Vec<(usize, PlanError)> {
         self.robots.iter().enumerate().filter_map(|(i, r)| r.plan_error.clone().map(|e| (i, e))).collect()
     }
     /// True when every robot with a plan has reached its goal.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// assert!(!world.all_reached());
+    /// world.run(0.02, 60.0);
+    /// assert!(world.all_reached());
+    /// ```
     pub fn all_reached(&self) -> bool {
         self.robots.iter().all(|r| r.reached || r.path.is_none())
     }
 
     /// Runs until every robot is at its goal or `duration` seconds have passed.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// world.run(0.02, 60.0);
+    /// let r = &world.robots[0];
+    /// assert!(r.reached && r.pose.position.distance(r.goal) <= world.params.evaluation.goal_tolerance);
+    /// assert!(world.time() < 60.0, "it stopped once the robot arrived");
+    /// ```
     pub fn run(&mut self, dt: f64, duration: f64) {
         while !self.finished(dt, duration) {
             self.step(dt);
@@ -260,12 +637,66 @@ impl World {
     /// True when the run is over: every robot is at its goal, or the steps of
     /// `duration` at `dt` are taken (counted, so that every build stops at the
     /// same step).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// for _ in 0..5 {
+    ///     assert!(!world.finished(0.02, 0.1));
+    ///     world.step(0.02);
+    /// }
+    /// assert!(world.finished(0.02, 0.1), "five steps of 0.02 s make 0.1 s");
+    /// ```
     pub fn finished(&self, dt: f64, duration: f64) -> bool {
         let limit = if dt > 0.0 && duration.is_finite() { libm::ceil(duration / dt - 1e-9).max(0.0) as u64 } else { 0 };
         self.all_reached() || self.steps >= limit
     }
 
     /// The §7 metrics of every robot now.
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// world.run(0.02, 60.0);
+    /// let report = &world.reports()[0];
+    /// assert!(report.reached_goal && report.arrived_in_time);
+    /// assert_eq!(report.collisions, 0);
+    /// assert!(report.path_length_m > 1.9 && report.time_to_goal_s.is_some());
+    /// ```
     pub fn reports(&self) -> Vec<RobotReport> {
         self.robots
             .iter()

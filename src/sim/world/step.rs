@@ -33,6 +33,36 @@ pub(super) struct Scratch {
 
 impl World {
     /// Advances the world by `dt` seconds (ignored unless finite and positive).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
+    /// #     goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive,
+    /// # };
+    /// # // A free room of 3 m x 1 m, 5 cm cells.
+    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
+    /// # let spec = WorldSpec {
+    /// #     params: Params::default(),
+    /// #     known,
+    /// #     unknown: vec![],
+    /// #     dynamic: vec![],
+    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
+    /// #     seed: 1,
+    /// # };
+    /// let mut world = World::new(&spec);
+    /// let start = world.robots[0].pose.position;
+    /// for _ in 0..100 {
+    ///     world.step(0.02);
+    /// }
+    /// let r = &world.robots[0];
+    /// // Two seconds on, it follows its reference point (0.15 m/s) along the room.
+    /// assert!(r.pose.position.x > start.x + 0.1 && r.pose.position.distance(r.goal) < 1.9);
+    /// assert!(r.metrics.min_clearance > 0.0 && !r.reached);
+    /// ```
     pub fn step(&mut self, dt: f64) {
         if !(dt.is_finite() && dt > 0.0) {
             return;
