@@ -18,18 +18,12 @@ impl World {
     /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![RobotSpec {
-    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
-    /// #         goal: DVec2::new(2.5, 0.5),
-    /// #         controller: ControllerKind::Adaptive,
-    /// #     }],
-    /// #     seed: 1,
-    /// # };
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// assert!(World::new(&spec).goal_warnings().is_empty(), "a goal in the open");
     /// // A goal 0.2 m before the room's end wall, with the goal fade off.
     /// let mut near = spec.clone();

@@ -1,193 +1,37 @@
 //! The world: owns all state (maps, obstacles, robots, clock, RNG) and
 //! advances it with `step(dt)`; deterministic for a given scenario and seed.
+//! Here: building it from a [`WorldSpec`] and reading it. Its robots are in
+//! `robot.rs`, the step's phases in `step.rs`, running to the end and the
+//! reports in `run.rs`, and what the layer beyond the paper adds in
+//! `stall.rs`, `replan.rs`, `give_way.rs`, `guard.rs` and `goals.rs`.
 
 mod give_way;
 mod goals;
 mod guard;
 mod maps;
 mod replan;
+mod robot;
+mod run;
 mod spec;
 mod stall;
 mod step;
 
 pub use maps::{plan_path, Planner};
+pub use robot::Robot;
 pub use spec::{RobotSpec, WorldSpec};
 pub use stall::{LayerState, StallWatch, REMEMBERED_POINTS, STALL_DISTANCE};
 
 use crate::sim::astar::PlanError;
-use crate::sim::controller::{ControlState, ControllerKind, ForceInputs};
+use crate::sim::controller::ControllerKind;
 use crate::sim::grid::Grid;
-use crate::sim::kinematics::{DriveCommand, Pose};
-use crate::sim::lidar::{scan_angles, Scan};
-use crate::sim::metrics::{MetricsAcc, RobotReport, TelemetryRow};
+use crate::sim::kinematics::Pose;
+use crate::sim::lidar::scan_angles;
 use crate::sim::obstacles::DynamicObstacle;
 use crate::sim::params::Params;
-use crate::sim::path::{Path, Reference, ReferenceState};
 use crate::sim::rng::Rng;
-use glam::DVec2;
 use maps::StaticMaps;
 use std::sync::Arc;
 use step::Scratch;
-
-/// One simulated robot: its plan, controller state, sensing and metrics.
-#[derive(Clone, Debug)]
-pub struct Robot {
-    /// Which controller it runs.
-    pub controller: ControllerKind,
-    /// Start pose.
-    pub start: Pose,
-    /// Goal position.
-    pub goal: DVec2,
-    /// Current pose.
-    pub pose: Pose,
-    /// The controller's state: v_c, the V applied, the adaptation.
-    pub control: ControlState,
-    /// The attraction U and the inputs of V of the last step (for display).
-    pub forces: ForceInputs,
-    /// Last drive command after saturation.
-    pub cmd: DriveCommand,
-    /// The path planned at the start, by the scene's planner (None when planning failed).
-    pub planned: Option<Path>,
-    /// The path followed now: the planned one, or a replan around a stall.
-    pub path: Option<Path>,
-    /// Why planning failed, if it did.
-    pub plan_error: Option<PlanError>,
-    /// The reference point's progress.
-    pub reference: Reference,
-    /// The reference point this step (x_d, xdot_d, cross-track).
-    pub ref_state: ReferenceState,
-    /// Latest LiDAR scan.
-    pub scan: Scan,
-    /// True once the goal is reached.
-    pub reached: bool,
-    /// True while the security constraint (Eq. (6)) holds the robot.
-    pub held: bool,
-    /// True while the crossing yield replaces its command (beyond the paper, `crossing_yield`).
-    pub yielding: bool,
-    /// Metrics so far.
-    pub metrics: MetricsAcc,
-    /// Telemetry samples (when recording).
-    pub telemetry: Vec<TelemetryRow>,
-    /// The watch for stalls (beyond the paper, `stall_time`).
-    pub stall: StallWatch,
-}
-
-impl Robot {
-    /// A robot at rest at `start`, heading for `goal` along `path` (None,
-    /// with the reason, when planning failed), nothing sensed or measured yet.
-    fn at_start(
-        params: &Params,
-        controller: ControllerKind,
-        start: Pose,
-        goal: DVec2,
-        path: Option<Path>,
-        plan_error: Option<PlanError>,
-    ) -> Robot {
-        let remember = params.beyond_paper.stall_time > 0.0 || params.beyond_paper.progress_time > 0.0;
-        Robot {
-            controller,
-            start,
-            goal,
-            pose: start,
-            control: ControlState::new(params, start.position),
-            forces: ForceInputs::default(),
-            cmd: DriveCommand::default(),
-            planned: path.clone(),
-            path,
-            plan_error,
-            reference: Reference::new(),
-            ref_state: ReferenceState { position: start.position, velocity: DVec2::ZERO, cross_track: 0.0 },
-            scan: Scan::default(),
-            reached: false,
-            held: false,
-            yielding: false,
-            metrics: MetricsAcc::default(),
-            telemetry: Vec::new(),
-            stall: StallWatch::new(start.position, remember),
-        }
-    }
-
-    /// Nearest sensed distance of the latest scan (infinite when nothing is sensed).
-    ///
-    /// ```
-    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
-    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
-    /// # use glam::DVec2;
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![RobotSpec {
-    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
-    /// #         goal: DVec2::new(2.5, 0.5),
-    /// #         controller: ControllerKind::Adaptive,
-    /// #     }],
-    /// #     seed: 1,
-    /// # };
-    /// let mut world = World::new(&spec);
-    /// assert_eq!(world.robots[0].nearest(), f64::INFINITY, "nothing sensed before the first step");
-    /// world.step(0.02);
-    /// // The paper's seven rays over the front half-plane: the side walls, 0.5 m away.
-    /// assert!((world.robots[0].nearest() - 0.5).abs() < 1e-9);
-    /// ```
-    pub fn nearest(&self) -> f64 {
-        self.scan.ranges.iter().copied().fold(f64::INFINITY, f64::min)
-    }
-    /// Stiffness and damping in use.
-    ///
-    /// ```
-    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
-    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
-    /// # use glam::DVec2;
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![RobotSpec {
-    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
-    /// #         goal: DVec2::new(2.5, 0.5),
-    /// #         controller: ControllerKind::Adaptive,
-    /// #     }],
-    /// #     seed: 1,
-    /// # };
-    /// let world = World::new(&spec);
-    /// let p = &world.params.conventional;
-    /// assert_eq!(world.robots[0].gains(), (p.stiffness, p.damping), "the adaptation starts at K and D");
-    /// ```
-    pub fn gains(&self) -> (f64, f64) {
-        (self.control.adaptation.k, self.control.adaptation.d)
-    }
-    /// True when the robot is stuck at time `t` (now, in a running world),
-    /// whatever holds it: not at its goal, and without progress along its
-    /// path for more than `metrics::STUCK_NO_PROGRESS_S` or turning in place
-    /// for more than `metrics::STUCK_TURNING_S` (see [`MetricsAcc::stuck`]).
-    ///
-    /// ```
-    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
-    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
-    /// # use glam::DVec2;
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known: Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(),
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![RobotSpec {
-    /// #         start: Pose { position: DVec2::new(0.5, 0.5), theta: 0.0 },
-    /// #         goal: DVec2::new(2.5, 0.5),
-    /// #         controller: ControllerKind::Adaptive,
-    /// #     }],
-    /// #     seed: 1,
-    /// # };
-    /// let mut world = World::new(&spec);
-    /// world.run(0.02, 60.0);
-    /// assert!(!world.robots[0].stuck(world.time()), "a robot at its goal is not stuck");
-    /// ```
-    pub fn stuck(&self, t: f64) -> bool {
-        !self.reached && self.metrics.stuck(t)
-    }
-}
 
 /// The simulated world.
 #[derive(Clone, Debug)]
@@ -217,20 +61,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let world = World::new(&spec);
     /// assert!(world.plan_errors().is_empty());
     /// let r = &world.robots[0];
@@ -257,20 +92,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let first = World::new(&spec);
     /// // An edit that leaves the map alone: a second robot.
     /// let mut edited = spec.clone();
@@ -291,20 +117,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let conventional = World::new(&spec).with_controller(ControllerKind::Conventional);
     /// let mut direct = spec.clone();
     /// direct.robots[0].controller = ControllerKind::Conventional;
@@ -372,20 +189,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let (mut a, mut b) = (World::new(&spec), World::new(&spec));
     /// for _ in 0..50 {
     ///     a.step(0.02);
@@ -406,20 +214,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let mut world = World::new(&spec);
     /// world.step(0.02);
     /// world.step(0.02);
@@ -435,20 +234,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let mut world = World::new(&spec);
     /// world.step(0.02);
     /// world.step(f64::NAN); // ignored
@@ -464,20 +254,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let world = World::new(&spec);
     /// assert_eq!(world.known(), &spec.known);
     /// ```
@@ -491,20 +272,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let world = World::new(&spec);
     /// // The footprint (0.105 m) and the margin (0.05 m) from the walls, the map's edge counting as one.
     /// assert!(world.inflated().blocked(1, 10) && !world.inflated().blocked(10, 10));
@@ -519,20 +291,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let mut boxed = spec.clone();
     /// boxed.unknown.push([1.4, 0.0, 1.6, 0.3]);
     /// let world = World::new(&boxed);
@@ -548,20 +311,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let mut off = spec.clone();
     /// off.robots.push(robot(0.5, 0.5, 9.0, 0.5));
     /// let errors = World::new(&off).plan_errors();
@@ -570,170 +324,5 @@ impl World {
     /// ```
     pub fn plan_errors(&self) -> Vec<(usize, PlanError)> {
         self.robots.iter().enumerate().filter_map(|(i, r)| r.plan_error.clone().map(|e| (i, e))).collect()
-    }
-    /// True when every robot with a plan has reached its goal.
-    ///
-    /// ```
-    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
-    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
-    /// # use glam::DVec2;
-    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
-    /// let mut world = World::new(&spec);
-    /// assert!(!world.all_reached());
-    /// world.run(0.02, 60.0);
-    /// assert!(world.all_reached());
-    /// ```
-    pub fn all_reached(&self) -> bool {
-        self.robots.iter().all(|r| r.reached || r.path.is_none())
-    }
-
-    /// Runs until every robot is at its goal or `duration` seconds have passed.
-    ///
-    /// ```
-    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
-    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
-    /// # use glam::DVec2;
-    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
-    /// let mut world = World::new(&spec);
-    /// world.run(0.02, 60.0);
-    /// let r = &world.robots[0];
-    /// assert!(r.reached && r.pose.position.distance(r.goal) <= world.params.evaluation.goal_tolerance);
-    /// assert!(world.time() < 60.0, "it stopped once the robot arrived");
-    /// ```
-    pub fn run(&mut self, dt: f64, duration: f64) {
-        while !self.finished(dt, duration) {
-            self.step(dt);
-        }
-    }
-
-    /// True when the run is over: every robot is at its goal, or the steps of
-    /// `duration` at `dt` are taken (counted, so that every build stops at the
-    /// same step).
-    ///
-    /// ```
-    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
-    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
-    /// # use glam::DVec2;
-    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
-    /// let mut world = World::new(&spec);
-    /// for _ in 0..5 {
-    ///     assert!(!world.finished(0.02, 0.1));
-    ///     world.step(0.02);
-    /// }
-    /// assert!(world.finished(0.02, 0.1), "five steps of 0.02 s make 0.1 s");
-    /// ```
-    pub fn finished(&self, dt: f64, duration: f64) -> bool {
-        let limit = if dt > 0.0 && duration.is_finite() { libm::ceil(duration / dt - 1e-9).max(0.0) as u64 } else { 0 };
-        self.all_reached() || self.steps >= limit
-    }
-
-    /// The §7 metrics of every robot now.
-    ///
-    /// ```
-    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
-    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
-    /// # use glam::DVec2;
-    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
-    /// let mut world = World::new(&spec);
-    /// world.run(0.02, 60.0);
-    /// let report = &world.reports()[0];
-    /// assert!(report.reached_goal && report.arrived_in_time);
-    /// assert_eq!(report.collisions, 0);
-    /// assert!(report.path_length_m > 1.9 && report.time_to_goal_s.is_some());
-    /// ```
-    pub fn reports(&self) -> Vec<RobotReport> {
-        self.robots
-            .iter()
-            .enumerate()
-            .map(|(id, r)| {
-                let m = &r.metrics;
-                let first_plan = r.planned.as_ref().map(Path::length);
-                let deadline = first_plan.map(crate::sim::metrics::arrival_deadline);
-                RobotReport {
-                    id,
-                    controller: r.controller.name(),
-                    reached_goal: r.reached,
-                    time_to_goal_s: m.time_to_goal,
-                    path_length_m: m.path_length,
-                    cross_track_rms_m: m.cross_track_rms(),
-                    cross_track_max_m: m.cross_max,
-                    min_clearance_m: m.min_clearance,
-                    collisions: m.collisions,
-                    security_zone_time_s: m.security_zone_time,
-                    recovery_time_s: m.recovery_time,
-                    recovery_unfinished: m.recovery_unfinished(),
-                    excursions: m.excursions,
-                    omega_sign_reversals: m.omega_sign_reversals,
-                    omega_dot_rms: m.omega_dot_rms(),
-                    excess_turning_rad: m.excess_turning(),
-                    turn_in_place_max_s: m.turn_in_place_max,
-                    no_progress_max_s: m.no_progress_max,
-                    first_plan_length_m: first_plan,
-                    arrival_deadline_s: deadline,
-                    arrived_in_time: match (m.time_to_goal, deadline) {
-                        (Some(t), Some(d)) => r.reached && t <= d,
-                        _ => false,
-                    },
-                    stuck: r.stuck(self.time),
-                    final_pose: [r.pose.position.x, r.pose.position.y, r.pose.theta],
-                }
-            })
-            .collect()
     }
 }

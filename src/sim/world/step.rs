@@ -39,20 +39,11 @@ impl World {
     /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
     /// # use glam::DVec2;
     /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
-    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 },
-    /// #     goal: DVec2::new(gx, gy),
-    /// #     controller: ControllerKind::Adaptive,
-    /// # };
-    /// # // A free room of 3 m x 1 m, 5 cm cells.
-    /// # let known = Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap();
-    /// # let spec = WorldSpec {
-    /// #     params: Params::default(),
-    /// #     known,
-    /// #     unknown: vec![],
-    /// #     dynamic: vec![],
-    /// #     robots: vec![robot(0.5, 0.5, 2.5, 0.5)],
-    /// #     seed: 1,
-    /// # };
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
     /// let mut world = World::new(&spec);
     /// let start = world.robots[0].pose.position;
     /// for _ in 0..100 {
