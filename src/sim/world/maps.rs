@@ -127,12 +127,39 @@ pub struct Planner {
 
 impl Planner {
     /// An empty planner.
+    ///
+    /// ```
+    /// use avi_playground::sim::grid::{BitGrid, Grid};
+    /// use avi_playground::sim::params::PlannerKind;
+    /// use avi_playground::sim::world::Planner;
+    /// use glam::DVec2;
+    ///
+    /// let g = Grid::new(5, 5, 0.1, DVec2::ZERO).unwrap();
+    /// let plan = Planner::new().plan(PlannerKind::Astar, (&g, &BitGrid::new(&g)), (0, 0), (4, 4)).unwrap();
+    /// assert_eq!(plan.cells.len(), 5, "the diagonal");
+    /// ```
     pub fn new() -> Self {
         Self::default()
     }
 
     /// Plans between the cells `start` and `goal` of `grid` with the planner
     /// `kind`; Jump Point Search reads `bits`, the bit lines of `grid`.
+    ///
+    /// ```
+    /// use avi_playground::sim::grid::{BitGrid, Grid};
+    /// use avi_playground::sim::params::PlannerKind;
+    /// use avi_playground::sim::world::Planner;
+    /// use glam::DVec2;
+    ///
+    /// // A wall across the middle with a gap at the top.
+    /// let g = Grid::from_rows(&[".....", "..#..", "..#..", "..#.."], 1.0, DVec2::ZERO).unwrap();
+    /// let bits = BitGrid::new(&g);
+    /// let mut planner = Planner::new();
+    /// let a = planner.plan(PlannerKind::Astar, (&g, &bits), (0, 0), (4, 0)).unwrap();
+    /// let j = planner.plan(PlannerKind::Jps, (&g, &bits), (0, 0), (4, 0)).unwrap();
+    /// assert!((a.cost - j.cost).abs() < 1e-9, "equal costs, maybe different cells");
+    /// assert!(a.cells.iter().any(|&(_, y)| y == 3), "over the top of the wall");
+    /// ```
     pub fn plan(
         &mut self,
         kind: PlannerKind,
@@ -151,6 +178,23 @@ impl Planner {
 /// `kind` of planner between the cells of `start` and `goal`, through cell
 /// centres (every cell of the plan, Jump Point Search's jump points and
 /// the cells between them alike), with the exact start and goal at its ends.
+///
+/// ```
+/// use avi_playground::sim::astar::PlanError;
+/// use avi_playground::sim::grid::{BitGrid, Grid};
+/// use avi_playground::sim::params::PlannerKind;
+/// use avi_playground::sim::world::{plan_path, Planner};
+/// use glam::DVec2;
+///
+/// let g = Grid::new(20, 10, 0.1, DVec2::ZERO).unwrap();
+/// let (bits, mut planner) = (BitGrid::new(&g), Planner::new());
+/// let (start, goal) = (DVec2::new(0.23, 0.51), DVec2::new(1.77, 0.48));
+/// let path = plan_path(&mut planner, PlannerKind::Jps, (&g, &bits), start, goal).unwrap();
+/// assert_eq!(path.point_at(0.0), start);
+/// assert!(path.point_at(path.length()).distance(goal) < 1e-12, "it ends at the exact goal");
+/// let off = plan_path(&mut planner, PlannerKind::Jps, (&g, &bits), start, DVec2::new(5.0, 0.5));
+/// assert!(matches!(off, Err(PlanError::GoalOffMap)));
+/// ```
 pub fn plan_path(
     planner: &mut Planner,
     kind: PlannerKind,

@@ -57,6 +57,15 @@ pub struct StallWatch {
 impl StallWatch {
     /// A watch started at `anchor` at time 0; `remember` reserves the ring
     /// (so that a running world does not allocate for it).
+    ///
+    /// ```
+    /// use avi_playground::sim::world::{StallWatch, REMEMBERED_POINTS};
+    /// use glam::DVec2;
+    ///
+    /// let w = StallWatch::new(DVec2::new(1.0, 2.0), true);
+    /// assert_eq!((w.anchor, w.since, w.stalled, w.stalls), (DVec2::new(1.0, 2.0), 0.0, false, 0));
+    /// assert!(w.seen.is_empty() && w.seen.capacity() >= REMEMBERED_POINTS);
+    /// ```
     pub fn new(anchor: DVec2, remember: bool) -> Self {
         let seen = Vec::with_capacity(if remember { REMEMBERED_POINTS } else { 0 });
         StallWatch {
@@ -108,6 +117,12 @@ pub enum LayerState {
 
 impl LayerState {
     /// The name the page shows.
+    ///
+    /// ```
+    /// use avi_playground::sim::world::LayerState;
+    ///
+    /// assert_eq!(LayerState::Yielding.name(), "yielding");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             LayerState::Following => "following",
@@ -120,6 +135,15 @@ impl LayerState {
 
 impl Robot {
     /// What the layer beyond the paper is doing with this robot at time `t`.
+    ///
+    /// ```
+    /// use avi_playground::formats::presets;
+    /// use avi_playground::sim::world::{LayerState, World};
+    ///
+    /// let world = World::new(&presets::load("corridor").unwrap().world_spec());
+    /// let r = &world.robots[0];
+    /// assert_eq!(r.layer_state(&world.params, world.time()), LayerState::Following, "at the start");
+    /// ```
     pub fn layer_state(&self, p: &Params, t: f64) -> LayerState {
         let w = &self.stall;
         if self.reached || self.path.is_none() {
