@@ -153,7 +153,7 @@ fn teammates_that_share_their_poses_make_no_tracks() {
         let mut saw_robots = false;
         while !w.finished(sc.file.sim.dt, sc.file.sim.duration_s) {
             w.step(sc.file.sim.dt);
-            saw_robots |= w.robots.iter().any(|r| r.scan.hits.contains(&avi_playground::sim::lidar::Hit::Robot));
+            saw_robots |= w.robots.iter().any(|r| r.scan.hits.contains(&avi_playground::sim::lidar::RayHit::Robot));
             assert!(
                 w.robots.iter().all(|r| r.control.tracker.tracks.is_empty() && !r.yielding),
                 "{name} at {}",

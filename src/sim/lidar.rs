@@ -109,7 +109,7 @@ pub(crate) fn cast_grid_cell(grid: &Grid, o: DVec2, d: DVec2, max: f64) -> Optio
 /// and a localisation could tell a known wall from anything else, as a
 /// costmap's static layer does, and nothing more is assumed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Hit {
+pub enum RayHit {
     /// Nothing within range.
     #[default]
     Nothing,
@@ -123,14 +123,14 @@ pub enum Hit {
     Moving,
 }
 
-impl Hit {
+impl RayHit {
     /// True for what stays put: walls and unknown static obstacles.
     pub fn is_static(self) -> bool {
-        matches!(self, Hit::Known | Hit::Unknown)
+        matches!(self, RayHit::Known | RayHit::Unknown)
     }
     /// True for what the planner did not know: unknown obstacles, dynamic ones and robots.
     pub fn is_unforeseen(self) -> bool {
-        matches!(self, Hit::Unknown | Hit::Robot | Hit::Moving)
+        matches!(self, RayHit::Unknown | RayHit::Robot | RayHit::Moving)
     }
 }
 
@@ -143,15 +143,15 @@ pub struct Scan {
     pub ranges: Vec<f64>,
     /// Velocity of what each ray hit (zero for walls and when nothing was hit).
     pub hit_velocity: Vec<DVec2>,
-    /// What each ray hit (empty for hand-built scans: read as [`Hit::Nothing`]).
-    pub hits: Vec<Hit>,
+    /// What each ray hit (empty for hand-built scans: read as [`RayHit::Nothing`]).
+    pub hits: Vec<RayHit>,
     /// The pose the scan was cast from (hit points are placed from it).
     pub pose: crate::sim::kinematics::Pose,
 }
 
 impl Scan {
     /// What ray `j` hit.
-    pub fn hit(&self, j: usize) -> Hit {
+    pub fn hit(&self, j: usize) -> RayHit {
         self.hits.get(j).copied().unwrap_or_default()
     }
 
@@ -226,21 +226,21 @@ pub fn cast(
         let dir = DVec2::from_angle(theta + a);
         let grid = if walls { cast_grid_cell(world.truth, position, dir, limits.1) } else { None };
         let (mut best, mut hit) = match grid {
-            Some((t, (cx, cy))) => (t, if world.known.blocked(cx, cy) { Hit::Known } else { Hit::Unknown }),
-            None => (f64::INFINITY, Hit::Nothing),
+            Some((t, (cx, cy))) => (t, if world.known.blocked(cx, cy) { RayHit::Known } else { RayHit::Unknown }),
+            None => (f64::INFINITY, RayHit::Nothing),
         };
         let mut vel = DVec2::ZERO;
         if let Some((t, i)) = world.discs.first_hit(position, dir, best.min(limits.1), own) {
             if t < best {
                 best = t;
                 vel = world.discs.discs[i].velocity;
-                hit = if i < world.robots { Hit::Robot } else { Hit::Moving };
+                hit = if i < world.robots { RayHit::Robot } else { RayHit::Moving };
             }
         }
         if best > limits.1 || best < limits.0 {
             best = f64::INFINITY;
             vel = DVec2::ZERO;
-            hit = Hit::Nothing;
+            hit = RayHit::Nothing;
         }
         scan.angles.push(a);
         scan.ranges.push(best);

@@ -2,7 +2,7 @@
 //! repulsion V of Eq. (4)-(5), ray by ray, with the remedies beyond the paper
 //! that shape them (the goal fade, the known walls' zone, keep-right).
 
-use crate::sim::lidar::{Hit, Scan};
+use crate::sim::lidar::{RayHit, Scan};
 use crate::sim::params::Params;
 use glam::DVec2;
 
@@ -78,7 +78,7 @@ pub fn ray_shares<'a>(
         // inside its own, smaller zone; the planner already kept the path off it.
         let hit = scan.hit(j);
         let kz = p.beyond_paper.known_wall_zone;
-        let s = if kz > 0.0 && hit == Hit::Known { zone.min(kz) } else { zone };
+        let s = if kz > 0.0 && hit == RayHit::Known { zone.min(kz) } else { zone };
         if d.is_nan() || d >= s {
             return None;
         }
@@ -88,7 +88,7 @@ pub fn ray_shares<'a>(
         // still (parked at its goal, or waiting) fades like a wall.
         let still = p.beyond_paper.goal_fade_still_robots;
         let hit_v = scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO);
-        let still_robot = still > 0.0 && hit == Hit::Robot && hit_v.length() < still;
+        let still_robot = still > 0.0 && hit == RayHit::Robot && hit_v.length() < still;
         let w = if hit.is_static() || still_robot { weight * fade } else { weight };
         let spring = w * p.conventional.obstacle_stiffness * (s - d);
         let radial = n * (spring - w * p.conventional.obstacle_damping * ddot);
@@ -138,7 +138,7 @@ mod tests {
     use super::*;
 
     /// A scan of one ray straight ahead that hit `hit` at `range`.
-    fn one_ray(range: f64, hit: Hit) -> Scan {
+    fn one_ray(range: f64, hit: RayHit) -> Scan {
         Scan {
             angles: vec![0.0],
             ranges: vec![range],
@@ -152,11 +152,11 @@ mod tests {
     fn a_known_wall_pushes_only_inside_its_zone_when_that_is_on() {
         let mut p = Params::default();
         p.beyond_paper.known_wall_zone = 0.5;
-        assert_eq!(repulsion(&p, 0.0, &one_ray(0.6, Hit::Known), DVec2::ZERO, 1.0), DVec2::ZERO);
-        assert!(repulsion(&p, 0.0, &one_ray(0.6, Hit::Unknown), DVec2::ZERO, 1.0).x < 0.0, "unknown: all of S");
-        assert!(repulsion(&p, 0.0, &one_ray(0.4, Hit::Known), DVec2::ZERO, 1.0).x < 0.0);
+        assert_eq!(repulsion(&p, 0.0, &one_ray(0.6, RayHit::Known), DVec2::ZERO, 1.0), DVec2::ZERO);
+        assert!(repulsion(&p, 0.0, &one_ray(0.6, RayHit::Unknown), DVec2::ZERO, 1.0).x < 0.0, "unknown: all of S");
+        assert!(repulsion(&p, 0.0, &one_ray(0.4, RayHit::Known), DVec2::ZERO, 1.0).x < 0.0);
         p.beyond_paper.known_wall_zone = 0.0; // the paper: every wall inside S
-        assert!(repulsion(&p, 0.0, &one_ray(0.6, Hit::Known), DVec2::ZERO, 1.0).x < 0.0);
+        assert!(repulsion(&p, 0.0, &one_ray(0.6, RayHit::Known), DVec2::ZERO, 1.0).x < 0.0);
     }
 
     #[test]
@@ -165,8 +165,8 @@ mod tests {
         p.beyond_paper.goal_repulsion_radius = 1.5;
         assert_eq!((goal_fade(&p, 2.0), goal_fade(&p, 0.0)), (1.0, 0.0));
         assert!((goal_fade(&p, 0.75) - 0.25).abs() < 1e-12);
-        let static_push = repulsion(&p, 0.0, &one_ray(0.5, Hit::Known), DVec2::ZERO, 0.25);
-        let robot_push = repulsion(&p, 0.0, &one_ray(0.5, Hit::Robot), DVec2::ZERO, 0.25);
+        let static_push = repulsion(&p, 0.0, &one_ray(0.5, RayHit::Known), DVec2::ZERO, 0.25);
+        let robot_push = repulsion(&p, 0.0, &one_ray(0.5, RayHit::Robot), DVec2::ZERO, 0.25);
         assert!(static_push.x > robot_push.x, "the fade spares robots: {static_push:?} {robot_push:?}");
         p.beyond_paper.goal_repulsion_radius = 0.0;
         assert_eq!(goal_fade(&p, 0.0), 1.0);
@@ -178,7 +178,7 @@ mod tests {
             angles: vec![-1.0, -0.3, 0.0, 0.4, 1.2],
             ranges: vec![0.3, 1.5, 0.55, f64::INFINITY, 0.8],
             hit_velocity: vec![DVec2::ZERO, DVec2::ZERO, DVec2::new(-0.1, 0.05), DVec2::ZERO, DVec2::ZERO],
-            hits: vec![Hit::Known, Hit::Known, Hit::Robot, Hit::Nothing, Hit::Unknown],
+            hits: vec![RayHit::Known, RayHit::Known, RayHit::Robot, RayHit::Nothing, RayHit::Unknown],
             ..Scan::default()
         };
         for keep_right in [0.0, 1.0] {
@@ -206,7 +206,7 @@ mod tests {
     #[test]
     fn repulsion_is_zero_outside_security_zone() {
         let p = Params::default();
-        let scan = one_ray(1.5, Hit::Known);
+        let scan = one_ray(1.5, RayHit::Known);
         assert_eq!(repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0), DVec2::ZERO);
     }
 
@@ -214,7 +214,7 @@ mod tests {
     fn repulsion_pushes_away_and_damping_opposes_closing() {
         let mut p = Params::default();
         p.beyond_paper.keep_right_gain = 0.0;
-        let scan = one_ray(0.5, Hit::Unknown);
+        let scan = one_ray(0.5, RayHit::Unknown);
         let still = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(still.x < 0.0 && still.y.abs() < 1e-12);
         let closing = repulsion(&p, 0.0, &scan, DVec2::new(0.2, 0.0), 1.0);
@@ -224,7 +224,7 @@ mod tests {
     #[test]
     fn keep_right_turns_to_the_right() {
         let p = Params::default();
-        let scan = one_ray(0.5, Hit::Unknown);
+        let scan = one_ray(0.5, RayHit::Unknown);
         let f = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(f.y < 0.0, "heading +x, the right is -y: {f:?}");
     }

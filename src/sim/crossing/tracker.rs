@@ -8,7 +8,7 @@ use super::{
     SNAPSHOT_EVERY, STANDING_EVIDENCE, TRUST_AGE, WENT, WENT_AT_LEAST, YOUNG_TIME,
 };
 use crate::sim::kinematics::Pose;
-use crate::sim::lidar::{Hit, Scan};
+use crate::sim::lidar::{RayHit, Scan};
 use glam::DVec2;
 
 /// One tracked cluster of hits: where it is and how it moves, as the robot's scans tell it.
@@ -323,11 +323,11 @@ impl Tracker {
             let d = scan.ranges[j];
             d.is_finite()
                 && d < envelope
-                && scan.hit(j) != Hit::Known
+                && scan.hit(j) != RayHit::Known
                 // With sharing on, a hit on a teammate is known for one: it
                 // lies on a broadcast disc. (The ray's own record of what it
                 // hit says the same, and is cheaper than matching the point.)
-                && !(team.is_some() && scan.hit(j) == Hit::Robot)
+                && !(team.is_some() && scan.hit(j) == RayHit::Robot)
         };
         let mut previous: Option<DVec2> = None;
         for j in 0..n {

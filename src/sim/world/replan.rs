@@ -5,7 +5,7 @@
 use super::maps::{plan_path, Planner, StaticMaps};
 use super::Robot;
 use crate::sim::grid::{BitGrid, Grid};
-use crate::sim::lidar::Hit;
+use crate::sim::lidar::RayHit;
 use crate::sim::params::{Params, PlannerKind};
 use glam::DVec2;
 
@@ -106,7 +106,7 @@ fn stamp_seen(p: &Params, map: &mut Grid, r: &Robot, movers: bool) {
     for (j, (&a, &d)) in r.scan.angles.iter().zip(&r.scan.ranges).enumerate() {
         let hit = r.scan.hit(j);
         let q = r.scan.hit_point(j);
-        if hit == Hit::Unknown && d < envelope {
+        if hit == RayHit::Unknown && d < envelope {
             if let Some(q0) = previous.filter(|q0| q0.distance(q) < SAME_SURFACE) {
                 let n = libm::ceil(q0.distance(q) / res) as i64;
                 for k in 1..n {
@@ -118,17 +118,17 @@ fn stamp_seen(p: &Params, map: &mut Grid, r: &Robot, movers: bool) {
         } else {
             previous = None;
         }
-        if !(d < zone && hit.is_unforeseen()) || (!movers && hit != Hit::Unknown) {
+        if !(d < zone && hit.is_unforeseen()) || (!movers && hit != RayHit::Unknown) {
             continue;
         }
         let dir = DVec2::from_angle(origin.theta + a);
         let (centre, radius) = match hit {
-            Hit::Robot => (origin.position + dir * (d + fp), fp + inflation),
+            RayHit::Robot => (origin.position + dir * (d + fp), fp + inflation),
             _ => (q, inflation),
         };
         // Never over the robot itself: the plan starts where it stands.
         stamp_disc(map, centre, clip(centre, radius));
-        if hit == Hit::Robot {
+        if hit == RayHit::Robot {
             // Pass other robots on the right (the roundabout rule of
             // Pallottino et al., IEEE T-RO 23(6), 2007): the gap on
             // the blocker's far side from our right is closed.

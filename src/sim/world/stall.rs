@@ -7,7 +7,7 @@
 use super::maps::StaticMaps;
 use super::replan::{replan, Replanner};
 use super::{Robot, World};
-use crate::sim::lidar::Hit;
+use crate::sim::lidar::RayHit;
 use crate::sim::params::Params;
 use glam::DVec2;
 
@@ -239,7 +239,7 @@ fn watch_stall(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut Robot,
 /// (once a `cell`, within the sensing `envelope`), placed from the pose it sensed from.
 fn remember_unknown(r: &mut Robot, cell: f64, envelope: f64) {
     for j in 0..r.scan.ranges.len() {
-        if r.scan.ranges[j] < envelope && r.scan.hit(j) == Hit::Unknown {
+        if r.scan.ranges[j] < envelope && r.scan.hit(j) == RayHit::Unknown {
             r.stall.remember(r.scan.hit_point(j), cell);
         }
     }

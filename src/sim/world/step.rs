@@ -101,7 +101,7 @@ impl World {
                 // A reading that noise pushed out of range hit nothing.
                 for j in 0..r.scan.ranges.len() {
                     if r.scan.ranges[j].is_infinite() {
-                        r.scan.hits[j] = crate::sim::lidar::Hit::Nothing;
+                        r.scan.hits[j] = crate::sim::lidar::RayHit::Nothing;
                         r.scan.hit_velocity[j] = DVec2::ZERO;
                     }
                 }
