@@ -1,7 +1,8 @@
 //! The scenario file (JSON, version 1): map, unknown and dynamic obstacles,
 //! robots, parameters (over the version of the defaults the scene records)
 //! and sim settings; parsed with messages that name the field, validated
-//! ([`checks`]), and written back. Its map is read in [`map`].
+//! ([`Scenario::validate`], in `checks.rs`), and written back. Its map is
+//! read in [`map`].
 
 use crate::error::FieldError;
 use crate::sim::controller::ControllerKind;
@@ -13,7 +14,7 @@ use crate::sim::world::{RobotSpec as WorldRobot, WorldSpec};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-pub mod checks;
+mod checks;
 pub mod map;
 
 pub use map::{load_map, DirSource, FileSource, NoFiles};

@@ -1,12 +1,12 @@
 //! Occupancy grids (model.md §1): the known map the planner sees and the true
 //! world the LiDAR sees, with text-row parsing, footprint inflation and a
-//! Euclidean distance transform ([`distance`]); and their bit lines for Jump
-//! Point Search ([`BitGrid`], in [`bits`]).
+//! Euclidean distance transform (in `distance.rs`); and their bit lines for
+//! Jump Point Search ([`BitGrid`], in [`bits`]).
 
 use glam::DVec2;
 
 pub mod bits;
-pub mod distance;
+mod distance;
 
 pub use bits::BitGrid;
 

@@ -1,15 +1,16 @@
 //! Every tunable of model.md in one struct, grouped as the model is, with
 //! its defaults. The flat object of scenario files is in [`flat`], the table
-//! that names, labels and bounds each number in [`table`], the checks in
-//! [`validate`], and the switch between the paper's law and the remedies
-//! beyond it in [`beyond`].
+//! that names, labels and bounds each number in [`table`], the checks
+//! ([`Params::validate`]) in `validate.rs`, and the switch between the
+//! paper's law and the remedies beyond it ([`Params::with_beyond_paper`]) in
+//! `beyond.rs`.
 
 use serde::{Deserialize, Serialize};
 
-pub mod beyond;
+mod beyond;
 pub mod flat;
 pub mod table;
-pub mod validate;
+mod validate;
 
 pub use flat::ParamOverrides;
 pub use table::{ParamInfo, PARAM_NAMES, PARAM_TABLE};
