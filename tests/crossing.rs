@@ -7,9 +7,10 @@ mod common;
 use avi_playground::formats::scenario::Scenario;
 use avi_playground::sim::crossing::Tracker;
 use avi_playground::sim::defaults::CURRENT_DEFAULTS;
+use avi_playground::sim::discs::{Disc, DiscSet};
 use avi_playground::sim::grid::Grid;
 use avi_playground::sim::kinematics::Pose;
-use avi_playground::sim::lidar::{cast_scan, range_limits, scan_angles, Disc, DiscSet, Scan};
+use avi_playground::sim::lidar::{cast_scan, range_limits, scan_angles, Scan};
 use avi_playground::sim::params::{Params, ScanKind};
 use avi_playground::sim::world::World;
 use glam::DVec2;
@@ -152,7 +153,7 @@ fn teammates_that_share_their_poses_make_no_tracks() {
         let mut saw_robots = false;
         while !w.finished(sc.file.sim.dt, sc.file.sim.duration_s) {
             w.step(sc.file.sim.dt);
-            saw_robots |= w.robots.iter().any(|r| r.scan.hits.contains(&avi_playground::sim::lidar::Hit::Robot));
+            saw_robots |= w.robots.iter().any(|r| r.scan.hits.contains(&avi_playground::sim::lidar::RayHit::Robot));
             assert!(
                 w.robots.iter().all(|r| r.control.tracker.tracks.is_empty() && !r.yielding),
                 "{name} at {}",
@@ -167,7 +168,8 @@ fn teammates_that_share_their_poses_make_no_tracks() {
 fn sharing_is_a_switch() {
     let p = Params::default();
     let e = p.with("share_state", 0.5).unwrap_err();
-    assert!(e.contains("params.share_state"), "{e}");
+    assert_eq!(e.path.as_deref(), Some("params.share_state"), "{e}");
+    assert_eq!(e.problem, "0.5 must be 0 (LiDAR only) or 1 (shared)");
     assert_eq!(p.with("share_state", 0.0).unwrap().beyond_paper.share_state, 0.0);
     assert_eq!(p.with_beyond_paper(false).beyond_paper.share_state, 0.0, "the paper's robots share nothing");
 }

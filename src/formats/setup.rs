@@ -11,6 +11,7 @@
 //! (touching is allowed). Pairs are found through a sorted bucket index, so a
 //! scene of thousands of robots is checked in a few milliseconds.
 
+use crate::error::FieldError;
 use crate::formats::scenario::ScenarioFile;
 use crate::sim::geometry::point_box_distance;
 use crate::sim::grid::Grid;
@@ -164,76 +165,96 @@ fn goals_of(f: &ScenarioFile) -> Vec<DVec2> {
 /// The sweep's variants' extra rule (not the scenario's: a goal on an unknown
 /// box is a scene the page may show, one whose robot cannot arrive): no goal
 /// within a footprint of an unknown box, so a drawn variant stays fair.
-pub fn goals_clear_of_unknown(f: &ScenarioFile) -> Result<(), String> {
+pub fn goals_clear_of_unknown(f: &ScenarioFile) -> Result<(), FieldError> {
     let r = f.params.robot.footprint_radius;
     let boxes: Vec<[f64; 4]> = f.unknown_obstacles.iter().map(|o| o.bbox).collect();
     match first_near_box(&goals_of(f), &boxes, r) {
-        Some((i, j, d)) => Err(format!(
-            "robots[{i}].goal: within a footprint of unknown_obstacles[{j}] ({} m from the box; a robot's disc, radius {} m, cannot stand there)",
+        Some((i, j, d)) => Err(FieldError::new(format!("robots[{i}].goal"), format!("within a footprint of unknown_obstacles[{j}] ({} m from the box; a robot's disc, radius {} m, cannot stand there)",
             metres(d, r),
             metres(r, r)
-        )),
+        ))),
         None => Ok(()),
     }
 }
 
 /// Checks the setup of a scene whose values are each valid: see the module's
-/// documentation. The message names the robot's field and what it overlaps,
+/// documentation. The error names the robot's field and what it overlaps,
 /// as `robots[3].start: overlaps robots[5].start (0.05 m apart; robot discs need 0.21 m)`.
-pub fn check(f: &ScenarioFile, known: &Grid) -> Result<(), String> {
+pub fn check(f: &ScenarioFile, known: &Grid) -> Result<(), FieldError> {
     let r = f.params.robot.footprint_radius;
     let starts: Vec<DVec2> = f.robots.iter().map(|b| DVec2::new(b.start[0], b.start[1])).collect();
     let goals = goals_of(f);
     for (i, &s) in starts.iter().enumerate() {
         if let Some(why) = wall_overlap(known, s, r) {
-            return Err(format!("robots[{i}].start: {why}"));
+            return Err(FieldError::new(format!("robots[{i}].start"), why));
         }
     }
     let boxes: Vec<[f64; 4]> = f.unknown_obstacles.iter().map(|o| o.bbox).collect();
     if let Some((i, j, d)) = first_near_box(&starts, &boxes, r) {
-        return Err(format!(
-            "robots[{i}].start: overlaps unknown_obstacles[{j}] (its centre is {} m from the box; the footprint radius is {} m)",
-            metres(d, r),
-            metres(r, r)
+        return Err(FieldError::new(
+            format!("robots[{i}].start"),
+            format!(
+                "overlaps unknown_obstacles[{j}] (its centre is {} m from the box; the footprint radius is {} m)",
+                metres(d, r),
+                metres(r, r)
+            ),
         ));
     }
-    if !f.dynamic_obstacles.is_empty() {
-        let index = Buckets::new(&starts, 2.0 * r);
-        let mut best: Option<(usize, usize, f64, f64)> = None;
-        for (j, o) in f.dynamic_obstacles.iter().enumerate() {
-            let Some(w) = o.waypoints.first() else { continue };
-            let (c, need) = (DVec2::new(w[0], w[1]), r + o.radius);
-            index.near(c - DVec2::splat(need), c + DVec2::splat(need), |i| {
-                let d = starts[i].distance(c);
-                if d < need && best.is_none_or(|(bi, bj, ..)| (i, j) < (bi, bj)) {
-                    best = Some((i, j, d, need));
-                }
-            });
-        }
-        if let Some((i, j, d, need)) = best {
-            return Err(format!(
-                "robots[{i}].start: overlaps dynamic_obstacles[{j}]'s start ({} m apart; the robot and the disc need {} m)",
-                metres(d, need),
-                metres(need, need)
-            ));
-        }
+    if let Some(e) = start_on_a_disc(f, &starts) {
+        return Err(e);
     }
     let need = 2.0 * r;
     if let Some((i, j, d)) = first_close_pair(&starts, need) {
-        return Err(format!(
-            "robots[{i}].start: overlaps robots[{j}].start ({} m apart; robot discs need {} m)",
-            metres(d, need),
-            metres(need, need)
+        return Err(FieldError::new(
+            format!("robots[{i}].start"),
+            format!(
+                "overlaps robots[{j}].start ({} m apart; robot discs need {} m)",
+                metres(d, need),
+                metres(need, need)
+            ),
         ));
     }
     if let Some((i, j, d)) = first_close_pair(&goals, need) {
-        return Err(format!(
-            "robots[{i}].goal: overlaps robots[{j}].goal ({} m apart; goals need two footprints, {} m)",
-            metres(d, need),
-            metres(need, need)
+        return Err(FieldError::new(
+            format!("robots[{i}].goal"),
+            format!(
+                "overlaps robots[{j}].goal ({} m apart; goals need two footprints, {} m)",
+                metres(d, need),
+                metres(need, need)
+            ),
         ));
     }
     Ok(())
+}
+
+/// The first robot start (lowest robot, then lowest disc) that overlaps the
+/// start of a dynamic obstacle, as the error of [`check`].
+fn start_on_a_disc(f: &ScenarioFile, starts: &[DVec2]) -> Option<FieldError> {
+    if f.dynamic_obstacles.is_empty() {
+        return None;
+    }
+    let r = f.params.robot.footprint_radius;
+    let index = Buckets::new(starts, 2.0 * r);
+    let mut best: Option<(usize, usize, f64, f64)> = None;
+    for (j, o) in f.dynamic_obstacles.iter().enumerate() {
+        let Some(w) = o.waypoints.first() else { continue };
+        let (c, need) = (DVec2::new(w[0], w[1]), r + o.radius);
+        index.near(c - DVec2::splat(need), c + DVec2::splat(need), |i| {
+            let d = starts[i].distance(c);
+            if d < need && best.is_none_or(|(bi, bj, ..)| (i, j) < (bi, bj)) {
+                best = Some((i, j, d, need));
+            }
+        });
+    }
+    let (i, j, d, need) = best?;
+    Some(FieldError::new(
+        format!("robots[{i}].start"),
+        format!(
+            "overlaps dynamic_obstacles[{j}]'s start ({} m apart; the robot and the disc need {} m)",
+            metres(d, need),
+            metres(need, need)
+        ),
+    ))
 }
 
 #[cfg(test)]

@@ -8,8 +8,9 @@
 
 use super::World;
 use crate::sim::controller::{command, Sensed};
+use crate::sim::discs::{Disc, DiscSet};
 use crate::sim::kinematics::{integrate, DriveCommand, Pose};
-use crate::sim::lidar::{cast, range_limits, Disc, DiscSet, SensedWorld};
+use crate::sim::lidar::{cast, range_limits, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
 
@@ -25,13 +26,34 @@ pub(super) struct Scratch {
     /// The robots' bodies after the move, then the dynamic obstacles, for the clearance.
     pub(super) bodies: DiscSet,
     /// The map copy and planner of stall replans.
-    pub(super) replanner: super::stall::Replanner,
+    pub(super) replanner: super::replan::Replanner,
     /// The robots that give way this step (`yield_time`), by index.
     pub(super) yielders: Vec<usize>,
 }
 
 impl World {
     /// Advances the world by `dt` seconds (ignored unless finite and positive).
+    ///
+    /// ```
+    /// # use avi_playground::sim::{controller::ControllerKind, grid::Grid, kinematics::Pose, params::Params};
+    /// # use avi_playground::sim::world::{RobotSpec, World, WorldSpec};
+    /// # use glam::DVec2;
+    /// # let robot = |x: f64, y: f64, gx: f64, gy: f64| RobotSpec {
+    /// #     start: Pose { position: DVec2::new(x, y), theta: 0.0 }, goal: DVec2::new(gx, gy),
+    /// #     controller: ControllerKind::Adaptive };
+    /// # // A free room of 3 m x 1 m, 5 cm cells; one robot crossing it.
+    /// # let (known, robots) = (Grid::new(60, 20, 0.05, DVec2::ZERO).unwrap(), vec![robot(0.5, 0.5, 2.5, 0.5)]);
+    /// # let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 1 };
+    /// let mut world = World::new(&spec);
+    /// let start = world.robots[0].pose.position;
+    /// for _ in 0..100 {
+    ///     world.step(0.02);
+    /// }
+    /// let r = &world.robots[0];
+    /// // Two seconds on, it follows its reference point (0.15 m/s) along the room.
+    /// assert!(r.pose.position.x > start.x + 0.1 && r.pose.position.distance(r.goal) < 1.9);
+    /// assert!(r.metrics.min_clearance > 0.0 && !r.reached);
+    /// ```
     pub fn step(&mut self, dt: f64) {
         if !(dt.is_finite() && dt > 0.0) {
             return;
@@ -79,7 +101,7 @@ impl World {
                 // A reading that noise pushed out of range hit nothing.
                 for j in 0..r.scan.ranges.len() {
                     if r.scan.ranges[j].is_infinite() {
-                        r.scan.hits[j] = crate::sim::lidar::Hit::Nothing;
+                        r.scan.hits[j] = crate::sim::lidar::RayHit::Nothing;
                         r.scan.hit_velocity[j] = DVec2::ZERO;
                     }
                 }
