@@ -1,14 +1,16 @@
 //! Our A* and Jump Point Search against `pathfinding::directed::astar` (with
 //! integer costs, its fast use) on the same queries with the same moves: the
-//! Moving AI maps arena, den312d and den520d (every query of their `.scen`
-//! files), a seeded 1024x1024 random map, a 1024x1024 map of rooms, and a
-//! 511x511 maze of one-cell corridors. Jump Point Search's bit grid is built
+//! Moving AI maps arena, den312d and den520d (games), Paris_1_256 (a city),
+//! random512-20-0 (20 % random) and maze512-2-5 (2-cell corridors), every
+//! query of their `.scen` files in `tests/data/movingai`; a seeded 1024x1024
+//! random map, a 1024x1024 map of rooms, and a 511x511 maze of one-cell
+//! corridors. Jump Point Search's bit grid is built
 //! once per map, outside the timing, as the world builds it once per map.
 
 use avi_playground::formats::movingai::parse_scen;
 use avi_playground::sim::astar::{octile, AStar};
 use avi_playground::sim::grid::{BitGrid, Grid};
-use avi_playground::sim::jps::Jps;
+use avi_playground::sim::jps::{Jps, JpsCounts};
 use avi_playground::sim::rng::Rng;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use glam::DVec2;
@@ -52,8 +54,11 @@ fn their_astar(g: &Grid, s: (i64, i64), t: (i64, i64)) -> Option<f64> {
     .map(|(_, c)| c as f64 / STRAIGHT as f64)
 }
 
-/// A map and its (start, goal) cell queries.
-type Bench = (Grid, Vec<((i64, i64), (i64, i64))>);
+/// A (start, goal) cell query.
+type Query = ((i64, i64), (i64, i64));
+
+/// A map and its queries.
+type Bench = (Grid, Vec<Query>);
 
 /// A Moving AI map of `tests/data/movingai` and every query of its `.scen` file.
 fn moving_ai(name: &str) -> Bench {
@@ -95,7 +100,7 @@ fn random_map() -> Bench {
 }
 
 /// Random queries between free cells at least `min_len` apart.
-fn queries(g: &Grid, rng: &mut Rng, count: usize, min_len: f64) -> Vec<((i64, i64), (i64, i64))> {
+fn queries(g: &Grid, rng: &mut Rng, count: usize, min_len: f64) -> Vec<Query> {
     let (w, h) = (g.width() as f64, g.height() as f64);
     let mut q = vec![];
     while q.len() < count {
@@ -171,6 +176,31 @@ fn maze() -> Bench {
     (g, q)
 }
 
+/// Where JPS's time goes on a map: what its search does per query (printed
+/// before the map's timings, so one run gives both).
+fn profile(name: &str, bits: &BitGrid, queries: &[Query]) {
+    let mut jps = Jps::new();
+    let mut sum = JpsCounts::default();
+    for &(s, t) in queries {
+        let (_, c) = jps.profile(bits, s, t);
+        sum.expanded += c.expanded;
+        sum.offered += c.offered;
+        sum.scans += c.scans;
+        sum.words += c.words;
+        sum.diagonal_steps += c.diagonal_steps;
+    }
+    let n = queries.len().max(1) as f64;
+    eprintln!(
+        "jps profile {name}: {} queries; per query {:.0} expanded, {:.0} offered, {:.0} straight scans reading {:.0} words, {:.0} diagonal steps",
+        queries.len(),
+        sum.expanded as f64 / n,
+        sum.offered as f64 / n,
+        sum.scans as f64 / n,
+        sum.words as f64 / n,
+        sum.diagonal_steps as f64 / n
+    );
+}
+
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("planners");
     group.sample_size(10);
@@ -178,6 +208,9 @@ fn bench(c: &mut Criterion) {
         ("arena", moving_ai("arena")),
         ("den312d", moving_ai("den312d")),
         ("den520d", moving_ai("den520d")),
+        ("Paris_1_256", moving_ai("Paris_1_256")),
+        ("random512-20-0", moving_ai("random512-20-0")),
+        ("maze512-2-5", moving_ai("maze512-2-5")),
         ("random1024", random_map()),
         ("rooms1024", rooms()),
         ("maze511", maze()),
@@ -194,6 +227,7 @@ fn bench(c: &mut Criterion) {
                 assert!((a - j).abs() < 1e-9 && (a - b).abs() < 1e-3, "{name}: {a} / {j} vs {b}");
             }
         }
+        profile(name, &bits, &queries);
         group.bench_with_input(BenchmarkId::new("jps", name), &queries, |bch, qs| {
             bch.iter(|| {
                 for &(s, t) in qs {

@@ -32,7 +32,7 @@ use crate::sim::grid::BitGrid;
 /// one beside the previous cell blocked), or the position `target`, gives
 /// its position.
 #[inline(always)]
-fn scan(lines: &[u64], n: usize, p: i64, forward: bool, target: Option<i64>) -> Option<i64> {
+fn scan<T: Tally>(lines: &[u64], n: usize, p: i64, forward: bool, target: Option<i64>, tally: &T) -> Option<i64> {
     let (b, c, a) = (&lines[..n], &lines[n..2 * n], &lines[2 * n..3 * n]);
     // The target's word and bit (none: a word index never reached).
     let (tk, tm) = target.map_or((usize::MAX, 0), |t| ((t + 1) as usize / 64, 1u64 << ((t + 1) % 64)));
@@ -45,6 +45,7 @@ fn scan(lines: &[u64], n: usize, p: i64, forward: bool, target: Option<i64>) -> 
             let (ca, cb) = if k > 0 { (a[k - 1] >> 63, b[k - 1] >> 63) } else { (0, 0) };
             let forced = (a[k] & !(a[k] << 1 | ca)) | (b[k] & !(b[k] << 1 | cb));
             let stop = (!c[k] | forced | if k == tk { tm } else { 0 }) & mask;
+            tally.add(|c| c.words += 1);
             if stop != 0 {
                 return stop_at(k, stop.trailing_zeros() as usize);
             }
@@ -57,6 +58,7 @@ fn scan(lines: &[u64], n: usize, p: i64, forward: bool, target: Option<i64>) -> 
             let (ca, cb) = if k + 1 < n { (a[k + 1] << 63, b[k + 1] << 63) } else { (0, 0) };
             let forced = (a[k] & !(a[k] >> 1 | ca)) | (b[k] & !(b[k] >> 1 | cb));
             let stop = (!c[k] | forced | if k == tk { tm } else { 0 }) & mask;
+            tally.add(|c| c.words += 1);
             if stop != 0 {
                 return stop_at(k, 63 - stop.leading_zeros() as usize);
             }
@@ -66,13 +68,53 @@ fn scan(lines: &[u64], n: usize, p: i64, forward: bool, target: Option<i64>) -> 
     }
 }
 
-/// The grid as the search reads it, and the goal.
-struct Cells<'a> {
-    bits: &'a BitGrid,
-    goal: (i64, i64),
+/// What a search did, counted by [`Jps::profile`] to show where its time
+/// goes: the open list's work (pops, pushes) against the scans'.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct JpsCounts {
+    /// Jump points taken from the open list and expanded.
+    pub expanded: u64,
+    /// Jump points offered to the open list (new or cheaper).
+    pub offered: u64,
+    /// Straight scans along a bit line (each reads one or more 64-cell words).
+    pub scans: u64,
+    /// 64-cell words those scans read.
+    pub words: u64,
+    /// Cell-by-cell steps of the diagonal jumps (each spawns two straight scans).
+    pub diagonal_steps: u64,
 }
 
-impl Cells<'_> {
+/// Where the search's events go: nowhere in [`Jps::plan`] (compiled away),
+/// into a [`JpsCounts`] in [`Jps::profile`].
+trait Tally {
+    fn add(&self, f: impl Fn(&mut JpsCounts));
+}
+
+/// Counts nothing.
+struct NoTally;
+
+impl Tally for NoTally {
+    #[inline(always)]
+    fn add(&self, _: impl Fn(&mut JpsCounts)) {}
+}
+
+impl Tally for std::cell::Cell<JpsCounts> {
+    #[inline(always)]
+    fn add(&self, f: impl Fn(&mut JpsCounts)) {
+        let mut c = self.get();
+        f(&mut c);
+        self.set(c);
+    }
+}
+
+/// The grid as the search reads it, the goal, and the tally of events.
+struct Cells<'a, T: Tally> {
+    bits: &'a BitGrid,
+    goal: (i64, i64),
+    tally: &'a T,
+}
+
+impl<T: Tally> Cells<'_, T> {
     /// Whether a cell on the map or next to it is free.
     #[inline]
     fn free(&self, x: i64, y: i64) -> bool {
@@ -84,12 +126,13 @@ impl Cells<'_> {
     #[inline(always)]
     fn straight(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)> {
         let (b, g) = (self.bits, self.goal);
+        self.tally.add(|c| c.scans += 1);
         if dy == 0 {
             let (lines, n) = b.rows_around(y);
-            scan(lines, n, x, dx > 0, (g.1 == y).then_some(g.0)).map(|jx| (jx, y))
+            scan(lines, n, x, dx > 0, (g.1 == y).then_some(g.0), self.tally).map(|jx| (jx, y))
         } else {
             let (lines, n) = b.cols_around(x);
-            scan(lines, n, y, dy > 0, (g.0 == x).then_some(g.1)).map(|jy| (x, jy))
+            scan(lines, n, y, dy > 0, (g.0 == x).then_some(g.1), self.tally).map(|jy| (x, jy))
         }
     }
 
@@ -105,6 +148,7 @@ impl Cells<'_> {
                 return None;
             }
             (x, y) = (x + dx, y + dy);
+            self.tally.add(|c| c.diagonal_steps += 1);
             if (x, y) == self.goal || self.straight(x, y, dx, 0).is_some() || self.straight(x, y, 0, dy).is_some() {
                 return Some((x, y));
             }
@@ -147,9 +191,42 @@ impl Jps {
     /// assert_eq!(plan.cells.len(), 5);
     /// ```
     pub fn plan(&mut self, bits: &BitGrid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
+        self.search(bits, start, goal, &NoTally)
+    }
+
+    /// [`Jps::plan`], counting what the search does: the same plan, and
+    /// where its time goes (a little slower than `plan`, which counts nothing).
+    ///
+    /// ```
+    /// use avi_playground::sim::{grid::{BitGrid, Grid}, jps::Jps};
+    /// use glam::DVec2;
+    /// let g = Grid::from_rows(&["....", ".#..", "...."], 1.0, DVec2::ZERO).unwrap();
+    /// let bits = BitGrid::new(&g);
+    /// let (plan, counts) = Jps::new().profile(&bits, (0, 0), (3, 2));
+    /// assert_eq!(plan, Jps::new().plan(&bits, (0, 0), (3, 2)));
+    /// assert!(counts.expanded >= 1 && counts.scans >= counts.expanded);
+    /// ```
+    pub fn profile(
+        &mut self,
+        bits: &BitGrid,
+        start: (i64, i64),
+        goal: (i64, i64),
+    ) -> (Result<Plan, PlanError>, JpsCounts) {
+        let tally = std::cell::Cell::new(JpsCounts::default());
+        let plan = self.search(bits, start, goal, &tally);
+        (plan, tally.get())
+    }
+
+    fn search<T: Tally>(
+        &mut self,
+        bits: &BitGrid,
+        start: (i64, i64),
+        goal: (i64, i64),
+        tally: &T,
+    ) -> Result<Plan, PlanError> {
         let w = bits.width();
         let gen = self.b.begin((w, bits.height()), |x, y| bits.free(x, y), start, goal)?;
-        let c = Cells { bits, goal };
+        let c = Cells { bits, goal, tally };
         let at = |x: i64, y: i64| (y * w as i64 + x) as usize;
         let (s, t) = (at(start.0, start.1), at(goal.0, goal.1));
         const ALL: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
@@ -159,6 +236,7 @@ impl Jps {
             if i == t {
                 return Ok(Plan { cells: self.walk_back(s, t, w), cost: g });
             }
+            tally.add(|c| c.expanded += 1);
             let (x, y) = ((i % w) as i64, (i / w) as i64);
             let count = if i == s {
                 dirs = ALL;
@@ -189,6 +267,7 @@ impl Jps {
                 if self.b.closed(j, gen) {
                     continue;
                 }
+                tally.add(|c| c.offered += 1);
                 self.b.relax(gen, j, g + octile(jx - x, jy - y), octile(goal.0 - jx, goal.1 - jy), idx);
             }
         }
@@ -239,6 +318,24 @@ mod tests {
         assert!((p.cost - (3.0 + 2.0 * std::f64::consts::SQRT_2)).abs() < 1e-12);
         assert_eq!(p.cells.len(), 6, "one cell per step: {:?}", p.cells);
         assert_eq!((p.cells[0], p.cells[5]), ((0, 0), (5, 2)));
+    }
+
+    #[test]
+    fn counting_changes_no_plan() {
+        // A 130 x 40 room with pillars (rows longer than a word), queries across it.
+        let rows: Vec<String> = (0..40)
+            .map(|y| (0..130).map(|x| if x % 7 == 3 && y % 5 != 0 && (x + y) % 3 != 0 { '#' } else { '.' }).collect())
+            .collect();
+        let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+        let bits = BitGrid::new(&Grid::from_rows(&rows, 1.0, DVec2::ZERO).unwrap());
+        let (mut a, mut b) = (Jps::new(), Jps::new());
+        for (s, t) in [((0, 0), (129, 39)), ((1, 38), (128, 2)), ((64, 20), (0, 39)), ((0, 0), (2, 1))] {
+            let (plan, counts) = b.profile(&bits, s, t);
+            assert_eq!(plan, a.plan(&bits, s, t), "{s:?} to {t:?}");
+            assert!(plan.is_ok(), "{s:?} to {t:?}: {plan:?}");
+            assert!(counts.expanded >= 1 && counts.offered >= counts.expanded - 1, "{counts:?}");
+            assert!(counts.words >= counts.scans, "every scan reads a word: {counts:?}");
+        }
     }
 
     #[test]
