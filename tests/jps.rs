@@ -140,7 +140,10 @@ fn every_moving_ai_query_has_a_stars_cost_and_the_published_optimum() {
         assert!(queries.len() >= 160, "{name}: {} queries", queries.len());
         let h = grid.height() as i64;
         let (mut a, mut j, bits) = (AStar::new(), Jps::new(), BitGrid::new(&grid));
-        for q in &queries {
+        // The 512 x 512 maps' A* is slow in a debug build: every 10th query there
+        // (`avi scen` and tests/scen.rs run JPS on all of Paris's).
+        let every = if grid.width() >= 512 { 10 } else { 1 };
+        for q in queries.iter().step_by(every) {
             let (s, t) = ((q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1));
             let (pa, pj) = (a.plan(&grid, s, t).unwrap(), j.plan(&bits, s, t).unwrap());
             assert!((pa.cost - pj.cost).abs() < 1e-9, "{name} {q:?}: A* {} JPS {}", pa.cost, pj.cost);

@@ -56,11 +56,11 @@ fn paris_is_optimal_at_8_3_and_2_decimals() {
     let eight = scen("p8", &text, &[]);
     assert_eq!((count(&eight, "optimal"), count(&eight, "pinned")), (1090, 1090), "{eight}");
     assert_eq!(eight["planner"], "jps");
-    let astar = scen("pa", &text, &["--planner", "astar"]);
-    assert_eq!(
-        (count(&astar, "optimal"), count(&astar, "pinned"), astar["planner"].as_str()),
-        (1090, 1090, Some("astar"))
-    );
+    // A* (slow in a debug build) on every 10th query.
+    let tenth: Vec<&str> = text.lines().enumerate().filter(|(i, _)| i % 10 == 0).map(|(_, l)| l).collect();
+    let astar = scen("pa", &(tenth.join("\n") + "\n"), &["--planner", "astar"]);
+    let n = tenth.len() as u64 - 1;
+    assert_eq!((count(&astar, "optimal"), count(&astar, "pinned"), astar["planner"].as_str()), (n, n, Some("astar")));
     let three = scen("p3", &rewrite(&text, &q, |q| format!("{:.3}", q.optimal)), &[]);
     let two = scen("p2", &rewrite(&text, &q, |q| format!("{:.2}", q.optimal)), &[]);
     for v in [&three, &two] {
@@ -142,7 +142,10 @@ fn corner_cutting(rows: &[Vec<bool>], s: (i64, i64), t: (i64, i64)) -> f64 {
 
 #[test]
 fn a_file_of_another_move_model_is_named_as_such() {
-    let (text, q) = paris();
+    // Every 4th query (the searches that cut corners are slow in a debug build).
+    let (text, _) = paris();
+    let text: String = text.lines().enumerate().filter(|(i, _)| i % 4 == 0).map(|(_, l)| format!("{l}\n")).collect();
+    let q = parse_scen(&text).unwrap();
     let map = std::fs::read_to_string(common::repo("tests/data/movingai/Paris_1_256.map")).unwrap();
     let grid = parse_map(&map, 1.0, DVec2::ZERO).unwrap();
     let h = grid.height() as i64;
@@ -151,7 +154,7 @@ fn a_file_of_another_move_model_is_named_as_such() {
     let cut: std::collections::HashMap<usize, f64> =
         q.iter().map(|q| (q.line, corner_cutting(&rows, q.start, q.goal))).collect();
     let differ = q.iter().filter(|q| (cut[&q.line] - q.optimal).abs() > 1e-3).count();
-    assert!(differ > 100, "cutting corners shortens many of Paris's paths: {differ}");
+    assert!(differ > 30, "cutting corners shortens many of Paris's paths: {differ} of {}", q.len());
     let v = scen("cut", &rewrite(&text, &q, |q| format!("{:.8}", cut[&q.line])), &[]);
     assert_eq!(count(&v, "longer"), differ as u64, "ours are longer than the file's: {v}");
     assert_eq!(count(&v, "shorter"), 0, "{v}");

@@ -214,8 +214,9 @@ fn diagnosis(t: &Tally, grid: &Grid, map_path: &Path) -> Vec<String> {
     if !t.shorter.is_empty() {
         out.push(format!("{} paths are shorter than the file's length, though the file's is meant to be optimal: the file was made for another map or a stricter move model", t.shorter.len()));
     }
-    // The file's lengths shorter than ours: a looser move model would explain it.
-    let sample: Vec<&Mismatch> = t.longer.iter().take(200).collect();
+    // The file's lengths shorter than ours: a looser move model would explain
+    // it. The worst 50 are checked (a search each, over the whole map).
+    let sample: Vec<&Mismatch> = t.longer.iter().take(50).collect();
     let models =
         [(1, "cut corners (a diagonal step past one blocked side cell)"), (0, "squeeze between two blocked cells")];
     let looser = models.iter().find_map(|&(sides, what)| {
