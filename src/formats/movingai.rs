@@ -35,7 +35,17 @@
 use crate::sim::grid::Grid;
 use glam::DVec2;
 
-/// Parses a Moving AI `.map` file (`type octile`, `height`, `width`, `map`).
+/// Parses a Moving AI `.map` file (`type octile`, `height`, `width`, `map`);
+/// `.`, `G` and `S` are free, `@`, `O`, `T` and `W` blocked. The first row is
+/// the top: Moving AI's (x, y) is the grid's (x, height - 1 - y).
+///
+/// ```
+/// use avi_playground::formats::movingai::parse_map;
+/// use glam::DVec2;
+/// let g = parse_map("type octile\nheight 2\nwidth 3\nmap\n..@\nT..\n", 1.0, DVec2::ZERO).unwrap();
+/// assert!(g.blocked(2, 1) && g.blocked(0, 0) && !g.blocked(1, 0));
+/// assert!(parse_map("type octile\nheight 3\nwidth 3\nmap\n...\n", 1.0, DVec2::ZERO).is_err());
+/// ```
 pub fn parse_map(text: &str, resolution: f64, origin: DVec2) -> Result<Grid, String> {
     let mut lines = text.lines();
     let (mut h, mut w) = (None, None);
@@ -84,6 +94,15 @@ pub fn parse_map(text: &str, resolution: f64, origin: DVec2) -> Result<Grid, Str
 /// A grid as a Moving AI `.map` file (`type octile`, `height`, `width`,
 /// `map`, then the rows top first, `.` free and `@` blocked); [`parse_map`]
 /// reads it back to the same cells at any resolution and origin it is given.
+///
+/// ```
+/// use avi_playground::formats::movingai::{parse_map, write_map};
+/// use avi_playground::sim::grid::Grid;
+/// use glam::DVec2;
+/// let g = Grid::from_rows(&[".#", ".."], 1.0, DVec2::ZERO).unwrap();
+/// assert_eq!(write_map(&g), "type octile\nheight 2\nwidth 2\nmap\n.@\n..\n");
+/// assert_eq!(parse_map(&write_map(&g), 1.0, DVec2::ZERO).unwrap(), g);
+/// ```
 pub fn write_map(grid: &Grid) -> String {
     let mut s = format!("type octile\nheight {}\nwidth {}\nmap\n", grid.height(), grid.width());
     for row in grid.to_rows() {
@@ -155,6 +174,11 @@ impl Steps {
     }
 
     /// The octile length.
+    ///
+    /// ```
+    /// use avi_playground::formats::movingai::Steps;
+    /// assert!((Steps { straight: 1, diagonal: 2 }.length() - 3.828427).abs() < 1e-6);
+    /// ```
     pub fn length(self) -> f64 {
         self.straight as f64 + self.diagonal as f64 * std::f64::consts::SQRT_2
     }
@@ -173,6 +197,12 @@ pub enum Verdict {
 
 impl ScenQuery {
     /// Half a unit in the last decimal the file prints (the rounding of the print).
+    ///
+    /// ```
+    /// use avi_playground::formats::movingai::parse_scen;
+    /// let q = &parse_scen("0\tm.map\t4\t4\t0\t0\t1\t1\t1.41\n").unwrap()[0];
+    /// assert!((q.print_rounding() - 0.005).abs() < 1e-15);
+    /// ```
     pub fn print_rounding(&self) -> f64 {
         0.5 * libm::pow(10.0, -(self.decimals as f64))
     }
@@ -181,6 +211,13 @@ impl ScenQuery {
     /// length and still match it: the print's half unit, the generator's
     /// shortened sqrt 2 on each diagonal step ([`SQRT2_SHORTFALL`]), and a
     /// hair for the binary representation of the printed number.
+    ///
+    /// ```
+    /// use avi_playground::formats::movingai::parse_scen;
+    /// let q = &parse_scen("0\tm.map\t4\t4\t0\t0\t1\t1\t1.41421356\n").unwrap()[0];
+    /// let t = q.tolerance(100);
+    /// assert!(t > 0.5e-8 + 100.0 * 2.5e-8 && t < 0.5e-8 + 100.0 * 2.5e-8 + 1e-12);
+    /// ```
     pub fn tolerance(&self, diagonal: u64) -> f64 {
         self.print_rounding() + diagonal as f64 * SQRT2_SHORTFALL + 4.0 * f64::EPSILON * self.optimal.abs().max(1.0)
     }
@@ -209,6 +246,15 @@ impl ScenQuery {
     /// offset's parity) whose length matches the printed one. When the file
     /// prints enough decimals this is one length, and a match pins the path's
     /// length down; more mean the printed value cannot tell them apart.
+    ///
+    /// ```
+    /// use avi_playground::formats::movingai::{parse_scen, Steps};
+    /// // A winding path to a goal 10 cells away, 300 + 200 sqrt 2 long:
+    /// let file = |len: &str| parse_scen(&format!("0\tm.map\t900\t900\t0\t0\t10\t0\t{len}\n")).unwrap();
+    /// let ours = Steps { straight: 300, diagonal: 200 };
+    /// assert_eq!(file("582.84271247")[0].lengths_within(), [ours]);
+    /// assert!(file("582.84")[0].lengths_within().len() > 1); // 2 decimals cannot tell
+    /// ```
     pub fn lengths_within(&self) -> Vec<Steps> {
         let (dx, dy) = ((self.goal.0 - self.start.0).unsigned_abs(), (self.goal.1 - self.start.1).unsigned_abs());
         let mut out = vec![];
@@ -230,6 +276,13 @@ impl ScenQuery {
 }
 
 /// Parses a `.scen` file; the message names the line on error.
+///
+/// ```
+/// use avi_playground::formats::movingai::parse_scen;
+/// let q = parse_scen("version 1\n3\tmaps/m.map\t9\t9\t0\t1\t4\t1\t4.00000000\n").unwrap();
+/// assert_eq!((q[0].line, q[0].bucket, q[0].start, q[0].goal, q[0].decimals), (2, 3, (0, 1), (4, 1), 8));
+/// assert!(parse_scen("version 2\n").unwrap_err().contains("line 1"));
+/// ```
 pub fn parse_scen(text: &str) -> Result<Vec<ScenQuery>, String> {
     let mut out = vec![];
     // Each length's digits before the point and significant digits.

@@ -75,7 +75,14 @@ impl PartialOrd for Node {
     }
 }
 
-/// Octile distance between two cells.
+/// Octile distance between two cells: the length of a shortest 8-connected
+/// path on an open grid (straight steps 1, diagonal steps sqrt 2).
+///
+/// ```
+/// use avi_playground::sim::astar::octile;
+/// assert_eq!(octile(3, 0), 3.0);
+/// assert!((octile(-2, 3) - (1.0 + 2.0 * std::f64::consts::SQRT_2)).abs() < 1e-12);
+/// ```
 pub fn octile(dx: i64, dy: i64) -> f64 {
     let (a, b) = (dx.unsigned_abs(), dy.unsigned_abs());
     let (hi, lo) = if a > b { (a, b) } else { (b, a) };
@@ -191,7 +198,17 @@ pub struct AStar {
 }
 
 impl AStar {
-    /// An empty search.
+    /// An empty search; its buffers grow to the first grid's size and are
+    /// reused by every later query on a grid of that size.
+    ///
+    /// ```
+    /// use avi_playground::sim::{astar::AStar, grid::Grid};
+    /// use glam::DVec2;
+    /// let g = Grid::from_rows(&["....", "...."], 1.0, DVec2::ZERO).unwrap();
+    /// let mut a = AStar::new();
+    /// assert_eq!(a.plan(&g, (0, 0), (3, 1)).unwrap().cells.len(), 4);
+    /// assert_eq!(a.plan(&g, (3, 1), (0, 1)).unwrap().cost, 3.0);
+    /// ```
     pub fn new() -> Self {
         Self::default()
     }
@@ -262,6 +279,14 @@ impl AStar {
 }
 
 /// One-shot convenience around [`AStar::plan`].
+///
+/// ```
+/// use avi_playground::sim::{astar::{astar, PlanError}, grid::Grid};
+/// use glam::DVec2;
+/// let g = Grid::from_rows(&["..#..", "..#.."], 1.0, DVec2::ZERO).unwrap();
+/// assert_eq!(astar(&g, (0, 0), (4, 1)), Err(PlanError::NoPath));
+/// assert_eq!(astar(&g, (0, 0), (1, 1)).unwrap().cells, [(0, 0), (1, 1)]);
+/// ```
 pub fn astar(grid: &Grid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
     AStar::new().plan(grid, start, goal)
 }

@@ -173,7 +173,17 @@ pub struct Jps {
 }
 
 impl Jps {
-    /// An empty search.
+    /// An empty search; its buffers are reused by every later query on a
+    /// grid of the same size.
+    ///
+    /// ```
+    /// use avi_playground::sim::{grid::{BitGrid, Grid}, jps::Jps};
+    /// use glam::DVec2;
+    /// let bits = BitGrid::new(&Grid::from_rows(&["....", "...."], 1.0, DVec2::ZERO).unwrap());
+    /// let mut j = Jps::new();
+    /// assert_eq!(j.plan(&bits, (0, 0), (3, 1)).unwrap().cells.len(), 4);
+    /// assert_eq!(j.plan(&bits, (3, 1), (0, 1)).unwrap().cost, 3.0);
+    /// ```
     pub fn new() -> Self {
         Self::default()
     }
