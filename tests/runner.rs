@@ -132,7 +132,7 @@ fn every_command_has_help_listing_the_accepted_values() {
     }
     let long = help(&["sweep", "--help"]);
     assert!(VARY_TABLE.iter().all(|v| long.contains(v.what)), "{long}");
-    assert!(help(&["scen", "-h"]).contains("jps or astar"));
+    assert!(help(&["scen", "-h"]).contains("jps (the default, as in the world) or astar"));
 }
 
 #[test]

@@ -55,7 +55,8 @@ pub fn controller_help() -> String {
 
 /// The help line of `--planner`.
 pub fn planner_help() -> String {
-    format!("The path planner: {} (the default, as in the world)", planner_names().join(" or "))
+    let names = planner_names();
+    format!("The path planner: {} (the default, as in the world) or {}", names[0], names[1..].join(" or "))
 }
 
 /// The short help of `--set`: the names it takes.
@@ -96,7 +97,10 @@ pub fn vary_long_help() -> String {
         "Randomises each variant, NAME=A[,NAME=A...]; A is the half-width, from 0 to the largest given here. Needs --variants N.",
     );
     for v in VARY_TABLE {
-        s.push_str(&format!("\n  {:<15} at most {:<8} {}", v.name, v.max, v.what));
+        // Cut (not rounded) to 4 decimals, so that the figure shown is accepted (3.1415 for pi).
+        let most = format!("{:.4}", (v.max * 1e4).floor() / 1e4);
+        let most = most.trim_end_matches('0').trim_end_matches('.');
+        s.push_str(&format!("\n  {:<15} at most {most:<7} {}", v.name, v.what));
     }
     s
 }
