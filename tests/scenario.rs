@@ -84,6 +84,34 @@ fn bad_values_name_their_field() {
 }
 
 #[test]
+fn the_error_carries_the_field_as_its_path() {
+    // Value checks and serde's own errors alike name the field in `path`; the
+    // message is the path, ": " and the problem.
+    let cases = [
+        ("\"stiffness\": 3.0", "\"stiffness\": -3.0", "params.stiffness"),
+        ("\"dt\": 0.02", "\"dt\": 0", "sim.dt"),
+        ("\"radius\": 0.05", "\"radius\": -1", "dynamic_obstacles[0].radius"),
+        ("\"mode\": \"ping_pong\"", "\"mode\": \"zigzag\"", "dynamic_obstacles[0].mode"),
+        ("\"start\": [0.025, 0.025, 0.0]", "\"start\": [9.0, 0.025, 0.0]", "robots[0].start"),
+        ("\"goal\": [0.475, 0.125]", "\"goal\": [0.475, -1]", "robots[0].goal"),
+        ("\"box\": [0.3, 0.0, 0.4, 0.05]", "\"box\": [0.4, 0.0, 0.3, 0.05]", "unknown_obstacles[0].box"),
+        ("\"version\": 1", "\"version\": 7", "version"),
+        ("\"rows\": [\"..........\", \".####.....\"", "\"rows\": [\"..........\", \".####x....\"", "map.rows"),
+        ("\"waypoints\": [[0.1,0.1],[0.4,0.1]]", "\"waypoints\": []", "dynamic_obstacles[0].waypoints"),
+    ];
+    for (from, to, field) in cases {
+        let e = Scenario::from_json(&GOOD.replace(from, to), &NoFiles).unwrap_err();
+        assert_eq!(e.path.as_deref(), Some(field), "{to}: {e}");
+        assert_eq!(e.to_string(), format!("{field}: {}", e.problem));
+    }
+    // Text that is no JSON is about no one field; JSON cut short names the field it was in.
+    let e = Scenario::from_json("not json", &NoFiles).unwrap_err();
+    assert_eq!(e.path, None, "{e}");
+    let e = Scenario::from_json("{ \"version\": ", &NoFiles).unwrap_err();
+    assert_eq!(e.path.as_deref(), Some("version"), "{e}");
+}
+
+#[test]
 fn syntax_errors_give_line_and_column() {
     let e = err("{ \"version\": 1,\n  \"name\": \"x\",,\n}");
     assert!(e.contains("line 2"), "{e}");
