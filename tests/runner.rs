@@ -13,6 +13,7 @@ fn run_json_has_every_metric() {
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["scenario"], "paper-multi");
+    assert_eq!(v["schema"], 1, "the layout's version");
     let robots = v["robots"].as_array().unwrap();
     assert_eq!(robots.len(), 4);
     for key in [

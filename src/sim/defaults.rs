@@ -32,7 +32,7 @@ pub struct DefaultsVersion {
 /// Add a version at the end (see the module's documentation).
 pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
     DefaultsVersion {
-        what: "docs/model.md's defaults, with the remedies beyond the paper as README chose them",
+        what: "docs/model.md's defaults, with the remedies beyond the paper as docs/remedies.md chose them",
         apply: |_| {},
     },
     DefaultsVersion {

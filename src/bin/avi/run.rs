@@ -3,6 +3,7 @@
 
 use crate::cli::{bad, load_scenario, Fail};
 use crate::help;
+use avi_playground::formats::scenario::MAX_DURATION_S;
 use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sim::metrics::{RobotReport, CSV_HEADER};
 use avi_playground::sim::world::World;
@@ -32,11 +33,14 @@ pub struct RunArgs {
     csv: Option<String>,
 }
 
+/// The version of `avi run --json`'s layout (its `schema` field).
+pub const RUN_JSON_SCHEMA: u32 = 1;
+
 fn parse_duration(d: &str) -> Result<f64, String> {
     d.parse::<f64>()
         .ok()
-        .filter(|d| d.is_finite() && *d > 0.0 && *d <= 86_400.0)
-        .ok_or_else(|| format!("{d:?} must be a number of seconds above 0 and at most 86400"))
+        .filter(|d| d.is_finite() && *d > 0.0 && *d <= MAX_DURATION_S)
+        .ok_or_else(|| format!("{d:?} must be a number of seconds above 0 and at most {MAX_DURATION_S}"))
 }
 
 /// Runs `avi run`.
@@ -74,7 +78,12 @@ pub fn run(a: &RunArgs) -> Result<(), Fail> {
     }
     let reports = world.reports();
     if a.json {
-        let v = serde_json::json!({ "scenario": sc.file.name, "sim_time_s": world.time(), "robots": reports });
+        let v = serde_json::json!({
+            "schema": RUN_JSON_SCHEMA,
+            "scenario": sc.file.name,
+            "sim_time_s": world.time(),
+            "robots": reports
+        });
         println!("{v}");
     } else {
         print_table(&sc.file.name, world.time(), &reports);

@@ -176,7 +176,7 @@ impl Default for AdaptiveParams {
             // eta and lambda (Eq. (42), (27)), from a sweep on paper-sim1: eta = 0.5
             // reached the goal first (50.9 s) with the fewest omega reversals
             // of the adaptive runs; 2 and 8 drove K, D to their bounds, passed
-            // closer to the box and arrived later (README, "Model"). lambda = 0.05
+            // closer to the box and arrived later (docs/model.md, §5.4). lambda = 0.05
             // keeps the obstacle term (up to 7 rays inside R) below the
             // tracking term, so it cannot flip the gradient's sign.
             adaptation_rate: 0.5,
@@ -272,15 +272,14 @@ impl Default for BeyondPaperParams {
             // stalls in front of simulation 1's box. With the paper's radial
             // wall repulsion, 1 and 2 broke the U-trap's adaptive run, so 0.5
             // was the default; with known_wall_zone on, 1 serves every preset
-            // and is what gets the circle swaps through (README, "Beyond the
-            // paper"). The paper presets keep 0.5.
+            // and is what gets the circle swaps through (docs/remedies.md). The paper presets keep 0.5.
             keep_right_gain: 1.0,
             // Ge and Cui (IEEE T-RA 16(5), 2000): repulsion that vanishes at
             // the goal. Head-on towards a wall 0.25-0.7 m beyond the goal, or a
             // pillar's face, 1.5 m was the smallest radius tried (0.5, 1, 1.5)
-            // with which every controller arrived (README, "Beyond the paper").
+            // with which every controller arrived (docs/remedies.md).
             goal_repulsion_radius: 1.5,
-            // The rest from the sweep in README, "Beyond the paper": the
+            // The rest from the sweep in docs/remedies.md: the
             // smallest settings with which the corridor, both circle swaps and
             // the arena all arrive, for both path-following controllers.
             known_wall_zone: 0.5,
