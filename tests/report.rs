@@ -7,7 +7,7 @@ mod common;
 
 use avi_playground::formats::presets;
 use avi_playground::sweep::report::{build, regroup, ReportMeta, REPORT_METRICS};
-use avi_playground::sweep::rows::{Row, Status, METRICS};
+use avi_playground::sweep::rows::{Row, METRICS};
 use avi_playground::sweep::summary::summarize;
 use avi_playground::sweep::variants::Vary;
 use avi_playground::sweep::{Sweep, SweepSpec};
@@ -24,19 +24,7 @@ fn row(index: usize, scene: &str, variant: u32, controller: &str, time: f64, bas
             _ => Some(base + variant as f64 * 0.01),
         })
         .collect();
-    Row {
-        index,
-        of: 12,
-        scene: scene.into(),
-        variant,
-        draws: 1,
-        controller: controller.into(),
-        seed: 1,
-        set: vec![],
-        status: Status::Ok,
-        error: String::new(),
-        metrics,
-    }
+    common::ok_row(index, 12, scene, variant, controller, metrics)
 }
 
 /// Three variants of two scenes: adaptive arrives 5 s sooner on "a", and

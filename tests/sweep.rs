@@ -234,19 +234,7 @@ fn synthetic(index: usize, of: usize, controller: &str, variant: u32, time: f64,
     let mut metrics = vec![Some(0.0); METRICS.len()];
     metrics[metric_index("time_s").unwrap()] = Some(time);
     metrics[metric_index("omega_sign_reversals").unwrap()] = Some(rev);
-    Row {
-        index,
-        of,
-        scene: "s".into(),
-        variant,
-        draws: 1,
-        controller: controller.into(),
-        seed: 1,
-        set: vec![],
-        status: Status::Ok,
-        error: String::new(),
-        metrics,
-    }
+    common::ok_row(index, of, "s", variant, controller, metrics)
 }
 
 #[test]

@@ -138,3 +138,28 @@ pub fn assert_option_errors(cases: &[(Vec<&str>, &str)]) {
         assert!(err.contains(want), "{args:?}: expected {want:?} in {err:?}");
     }
 }
+
+/// A sweep row that ran: run `index` of `of`, of `scene`, `variant` and
+/// `controller`, seed 1, no grid, with `metrics` in `METRICS` order.
+pub fn ok_row(
+    index: usize,
+    of: usize,
+    scene: &str,
+    variant: u32,
+    controller: &str,
+    metrics: Vec<Option<f64>>,
+) -> avi_playground::sweep::rows::Row {
+    avi_playground::sweep::rows::Row {
+        index,
+        of,
+        scene: scene.into(),
+        variant,
+        draws: 1,
+        controller: controller.into(),
+        seed: 1,
+        set: vec![],
+        status: avi_playground::sweep::rows::Status::Ok,
+        error: String::new(),
+        metrics,
+    }
+}
