@@ -60,7 +60,13 @@ fn run_controller_override_and_csv() {
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some(avi_playground::sim::metrics::CSV_HEADER));
-    assert_eq!(lines.count(), 100, "2 s at dt = 0.02");
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 100, "2 s at dt = 0.02");
+    let columns = avi_playground::sim::metrics::CSV_HEADER.split(',').count();
+    assert!(
+        rows.iter().all(|r| r.split(',').count() == columns && r.ends_with(",1")),
+        "every row ends with its schema"
+    );
 }
 
 #[test]

@@ -133,7 +133,7 @@ test('exports: scene JSON, telemetry CSV and canvas PNG download', async () => {
   assert.equal(JSON.parse(j.data.toString()).name, 'paper-sim1');
   const c = await get('#export-csv');
   const lines = c.data.toString().trim().split('\n');
-  assert.equal(lines[0], 'robot,t,x,y,theta,v,w,wheel_right,wheel_left,k,d,j,cross_track,nearest');
+  assert.equal(lines[0], 'robot,t,x,y,theta,v,w,wheel_right,wheel_left,k,d,j,cross_track,nearest,schema');
   assert.equal(lines.length, 51);
   const p = await get('#export-png');
   assert.equal(p.data.subarray(1, 4).toString(), 'PNG');

@@ -33,15 +33,19 @@ pub struct TelemetryRow {
     pub nearest: f64,
 }
 
-/// CSV header matching [`TelemetryRow::csv`], with the robot id first.
-pub const CSV_HEADER: &str = "robot,t,x,y,theta,v,w,wheel_right,wheel_left,k,d,j,cross_track,nearest";
+/// The version of the telemetry's CSV layout, its last column (`schema`).
+pub const TELEMETRY_SCHEMA: u32 = 1;
+
+/// CSV header matching [`TelemetryRow::csv`], with the robot id first and the
+/// layout's version ([`TELEMETRY_SCHEMA`]) last.
+pub const CSV_HEADER: &str = "robot,t,x,y,theta,v,w,wheel_right,wheel_left,k,d,j,cross_track,nearest,schema";
 
 impl TelemetryRow {
     /// The row as CSV (empty field for an infinite nearest distance).
     pub fn csv(&self, robot: usize) -> String {
         let nearest = if self.nearest.is_finite() { format!("{:.6}", self.nearest) } else { String::new() };
         format!(
-            "{robot},{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{nearest}",
+            "{robot},{:.4},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{nearest},{TELEMETRY_SCHEMA}",
             self.t,
             self.x,
             self.y,
