@@ -5,6 +5,7 @@
 //! reports in `run.rs`, and what the layer beyond the paper adds in
 //! `stall.rs`, `replan.rs`, `give_way.rs`, `guard.rs` and `goals.rs`.
 
+mod describe;
 mod give_way;
 mod goals;
 mod guard;

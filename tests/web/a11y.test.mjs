@@ -1,0 +1,66 @@
+// Accessibility: axe-core's WCAG 2.1 A and AA rules on every view of the
+// page (main, the first-use guide, compare's overlay and split, the presenter
+// view, a phone and a tablet), with nothing excluded; and the canvas, which
+// axe cannot see into, has an accessible name and a text description.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { useBrowser, open, ROOT } from './harness.mjs';
+
+const env = useBrowser(before, after);
+const AXE = path.join(ROOT, 'node_modules', 'axe-core', 'axe.min.js');
+const TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
+
+/** axe's violations of the WCAG 2.1 A/AA rules on `page`, as readable lines. */
+async function violations(page) {
+  await page.addScriptTag({ path: AXE });
+  const found = await page.evaluate(async (tags) => {
+    const r = await window.axe.run(document, { runOnly: { type: 'tag', values: tags }, resultTypes: ['violations'] });
+    return r.violations.map((v) => ({ id: v.id, nodes: v.nodes.map((n) => `${n.target.join(' ')}: ${n.failureSummary.split('\n').slice(1).join(' ')}`) }));
+  }, TAGS);
+  return found.map((v) => `${v.id} (${v.nodes.length}): ${v.nodes.slice(0, 4).join(' | ')}`);
+}
+
+/** Opens the page in a context of `options` (the CSP lets axe's script in). */
+async function view(options, { firstVisit = false, query = '' } = {}) {
+  const ctx = await env.browser.newContext({ bypassCSP: true, ...options });
+  const { page, errors } = await open(ctx, env.server.url + query, { firstVisit });
+  return { ctx, page, errors };
+}
+
+const DESKTOP = { viewport: { width: 1400, height: 860 } };
+const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 3 };
+const TABLET = { viewport: { width: 820, height: 1180 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 };
+
+const VIEWS = [
+  ['main', DESKTOP, {}, async () => {}],
+  ['guide', DESKTOP, { firstVisit: true }, async () => {}],
+  ['compare overlay', DESKTOP, {}, async (page) => { await page.click('#compare-toggle'); }],
+  ['compare split', DESKTOP, {}, async (page) => { await page.click('#compare-toggle'); await page.click('#compare-split'); }],
+  ['presenter', DESKTOP, { query: '?present' }, async () => {}],
+  ['phone', PHONE, {}, async () => {}],
+  ['tablet', TABLET, {}, async () => {}],
+];
+
+for (const [name, options, how, act] of VIEWS) {
+  test(`axe finds no WCAG 2.1 A/AA violation: ${name}`, async () => {
+    const { ctx, page, errors } = await view(options, how);
+    await act(page);
+    const v = await violations(page);
+    assert.deepEqual(v, [], `${name}:\n${v.join('\n')}`);
+    assert.deepEqual(errors, []);
+    await ctx.close();
+  });
+}
+
+test('the canvas has an accessible name and a text description that follows the scene', async () => {
+  const { ctx, page } = await view(DESKTOP);
+  const canvas = page.locator('#view');
+  assert.equal(await canvas.getAttribute('role'), 'img');
+  assert.ok((await canvas.getAttribute('aria-label')).length > 10);
+  const described = await canvas.getAttribute('aria-describedby');
+  assert.ok(described, 'aria-describedby');
+  const text = await page.locator(`#${described}`).textContent();
+  assert.match(text, /robot 0/);
+  await ctx.close();
+});
