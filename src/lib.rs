@@ -13,5 +13,6 @@ pub mod edit;
 pub mod formats;
 pub mod sim;
 pub mod sweep;
+pub mod view;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -348,38 +348,6 @@ fn a_stall_shows_in_the_selection_and_the_stalled_robots() {
     assert_eq!(pg.stall_rings_drawn(), 0.0, "no canvas, nothing drawn");
 }
 
-/// The drawn path keeps only the points where it turns, and every point of
-/// the planned path lies on the line through them.
-#[wasm_bindgen_test]
-fn path_corners_draw_the_same_line() {
-    use avi_playground::web::view::corners;
-    use glam::DVec2;
-    // A cell-centre path: five steps east, then four diagonal steps north-east, then three north.
-    let mut pts = vec![DVec2::new(0.025, 0.025)];
-    for (dx, dy, k) in [(0.05, 0.0, 5), (0.05, 0.05, 4), (0.0, 0.05, 3)] {
-        for _ in 0..k {
-            let p = *pts.last().unwrap();
-            pts.push(p + DVec2::new(dx, dy));
-        }
-    }
-    let c: Vec<DVec2> = corners(&pts).collect();
-    assert_eq!(c.len(), 4, "ends and two turns: {c:?}");
-    assert_eq!((c[0], c[3]), (pts[0], *pts.last().unwrap()));
-    let on_line = |p: DVec2| {
-        c.windows(2).any(|s| {
-            let (a, b) = (s[0], s[1]);
-            let t = ((p - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
-            (a + (b - a) * t).distance(p) < 1e-9
-        })
-    };
-    assert!(pts.iter().all(|&p| on_line(p)));
-    // A path that doubles back keeps its turning point.
-    let back = [DVec2::ZERO, DVec2::X, DVec2::ZERO];
-    assert_eq!(corners(&back).count(), 3);
-    assert_eq!(corners(&[]).count(), 0);
-    assert_eq!(corners(&[DVec2::ONE]).count(), 1);
-}
-
 #[wasm_bindgen_test]
 fn the_defaults_versions_cross_and_an_up_to_date_scene_has_nothing_to_upgrade() {
     use avi_playground::sim::defaults::CURRENT_DEFAULTS;

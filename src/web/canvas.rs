@@ -1,10 +1,12 @@
 //! The handle's view: the canvas it draws on, the camera, the interaction
 //! state the drawing shows, and hit-testing of the handles.
 
-use super::convert::{self, err, from_js, index, to_js, Hit, Selection, SelectionKind};
+use super::convert::{self, err, from_js, index, to_js};
 use super::handle::Playground;
-use super::render::{robot_color as color_of, Renderer};
-use super::view::{self, Placing};
+use super::painter::Painter;
+use crate::view::palette::{robot_color as color_of, LAYER_BADGES};
+use crate::view::pick::{self, Pick};
+use crate::view::ui::{Placing, Selection, SelectionKind};
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -14,7 +16,7 @@ use web_sys::HtmlCanvasElement;
 impl Playground {
     /// Draws on `canvas` from now on (sized to its CSS box, the map fitted).
     pub fn attach_canvas(&mut self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
-        self.renderer = Some(Renderer::new(canvas)?);
+        self.renderer = Some(Painter::new(canvas)?);
         self.resize_view();
         self.fit_view();
         Ok(())
@@ -74,29 +76,29 @@ impl Playground {
     /// `force`); true if it drew. Fails without a canvas.
     pub fn render(&mut self, force: bool) -> Result<bool, JsValue> {
         let raster = (self.world_map_version, self.world.params.inflation_radius().to_bits());
-        let compare = super::compare::compare_view(&self.twin, self.editor.scenario());
+        let compare = super::compare_mode::compare_view(&self.twin, self.editor.scenario());
         let r = self.renderer.as_mut().ok_or_else(|| err("render: no canvas (call attach_canvas first)"))?;
         r.render(&self.world, compare, &self.cam, &self.ui, self.epoch, raster, force)
     }
 
     /// How many stall rings the last frame drew (one per stalled robot; for the page tests).
     pub fn stall_rings_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.stall_rings()))
+        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().stall_rings))
     }
 
     /// How many stuck squares the last frame drew (one per stuck robot; for the page tests).
     pub fn stuck_marks_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.stuck_marks()))
+        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().stuck_marks))
     }
 
     /// How many layer badges the last frame drew (one per robot the layer is acting on; for the page tests).
     pub fn layer_badges_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.layer_badges()))
+        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().layer_badges))
     }
 
     /// The layer badges' legend: [[state name, CSS colour], ...], in drawing order.
     pub fn layer_legend(&self) -> Vec<js_sys::Array> {
-        super::render::LAYER_BADGES
+        LAYER_BADGES
             .iter()
             .map(|(s, c)| js_sys::Array::of2(&JsValue::from_str(s.name()), &JsValue::from_str(c)))
             .collect()
@@ -215,21 +217,21 @@ impl Playground {
     /// {kind: "heading" | "goal" | "start", robot}, {kind: "waypoint", obstacle, waypoint}, {kind: "dynamic", obstacle}
     /// or {kind: "blob", gx, gy} (a red cell, select tool only).
     pub fn hit_test(&self, sx: f64, sy: f64) -> Result<JsValue, JsValue> {
-        to_js(&view::hit_test(&self.world, &self.cam, &self.ui, DVec2::new(sx, sy)))
+        to_js(&pick::pick(&self.world, &self.cam, &self.ui, DVec2::new(sx, sy)))
     }
 
     /// Drags handle `hit` (as `hit_test` gave it) to canvas point (sx, sy), CSS px: moves
     /// a start, a goal, a route point or a blob of unknown cells, or turns a start heading towards the point.
     pub fn drag_handle(&mut self, hit: JsValue, sx: f64, sy: f64) -> Result<(), JsValue> {
-        let hit: Hit = from_js(hit, "handle")?;
+        let hit: Pick = from_js(hit, "handle")?;
         let w = self.cam.to_world(DVec2::new(sx, sy));
         if !w.is_finite() {
             return Err(err(format!("drag: ({sx}, {sy}) is not a canvas point")));
         }
         let r = match hit {
-            Hit::Start { robot } => self.editor.set_robot_start(robot, w.x, w.y),
-            Hit::Goal { robot } => self.editor.set_robot_goal(robot, w.x, w.y),
-            Hit::Heading { robot } => match self.editor.scenario().file.robots.get(robot) {
+            Pick::Start { robot } => self.editor.set_robot_start(robot, w.x, w.y),
+            Pick::Goal { robot } => self.editor.set_robot_goal(robot, w.x, w.y),
+            Pick::Heading { robot } => match self.editor.scenario().file.robots.get(robot) {
                 Some(r) => {
                     let theta = libm::atan2(w.y - r.start[1], w.x - r.start[0]);
                     self.editor.set_robot_heading(robot, theta)
@@ -239,11 +241,11 @@ impl Playground {
                     self.editor.scenario().file.robots.len()
                 )),
             },
-            Hit::Waypoint { obstacle, waypoint } => self.editor.move_waypoint(obstacle, waypoint, w.x, w.y),
-            Hit::Dynamic { obstacle } => {
+            Pick::Waypoint { obstacle, waypoint } => self.editor.move_waypoint(obstacle, waypoint, w.x, w.y),
+            Pick::Dynamic { obstacle } => {
                 Err(format!("dynamic obstacle {obstacle}: it moves along its route; drag its route points"))
             }
-            Hit::Blob { gx, gy } => return self.drag_blob((gx, gy), w),
+            Pick::Blob { gx, gy } => return self.drag_blob((gx, gy), w),
         };
         self.done(r)
     }
@@ -286,6 +288,6 @@ impl Playground {
 
     /// True when canvas point (sx, sy), CSS px, is on the last route point of dynamic obstacle `i`.
     pub fn near_route_end(&self, i: f64, sx: f64, sy: f64) -> bool {
-        index(i, "obstacle").is_ok_and(|i| view::near_route_end(&self.world, &self.cam, i, DVec2::new(sx, sy)))
+        index(i, "obstacle").is_ok_and(|i| pick::near_route_end(&self.world, &self.cam, i, DVec2::new(sx, sy)))
     }
 }

@@ -10,6 +10,7 @@ use crate::sim::controller::ControllerKind;
 use crate::sim::metrics::RobotReport;
 use crate::sim::obstacles::MotionMode;
 use crate::sim::params::{ParamInfo, Params, PlannerKind, ScanKind};
+use crate::view::ui::Tool;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::JsValue;
@@ -78,87 +79,9 @@ pub fn layer(v: JsValue) -> Result<Layer, JsValue> {
     })
 }
 
-/// The page's editing tools (what the canvas shows as feedback depends on it).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Tool {
-    /// Select and drag handles, pan.
-    Select,
-    /// Paint known walls.
-    Wall,
-    /// Paint unknown obstacles.
-    Unknown,
-    /// Erase both layers.
-    Erase,
-    /// Place a robot (press at the start, drag to the goal).
-    Robot,
-    /// Place a dynamic obstacle and its route.
-    Dynamic,
-}
-
 /// A tool name: select, wall, unknown, erase, robot or dynamic.
 pub fn tool(v: JsValue) -> Result<Tool, JsValue> {
     named(v, "tool", "select, wall, unknown, erase, robot or dynamic")
-}
-
-/// What is selected, as the page sends it: `{kind: "robot" | "dynamic", index}` (or `null`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Selection {
-    /// Robot or dynamic obstacle.
-    pub kind: SelectionKind,
-    /// Its index.
-    pub index: usize,
-}
-
-/// The kinds of selectable things.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SelectionKind {
-    /// A robot.
-    Robot,
-    /// A dynamic obstacle.
-    Dynamic,
-}
-
-/// A handle under the pointer, as [`crate::web::view::hit_test`] finds it and
-/// the page hands it back to drag it: `{kind: "heading", robot: 0}` etc.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Hit {
-    /// Robot `robot`'s start heading handle.
-    Heading {
-        /// Robot index.
-        robot: usize,
-    },
-    /// Robot `robot`'s goal.
-    Goal {
-        /// Robot index.
-        robot: usize,
-    },
-    /// Robot `robot`'s start (its start ghost or its body).
-    Start {
-        /// Robot index.
-        robot: usize,
-    },
-    /// Waypoint `waypoint` of dynamic obstacle `obstacle`.
-    Waypoint {
-        /// Obstacle index.
-        obstacle: usize,
-        /// Waypoint index.
-        waypoint: usize,
-    },
-    /// Dynamic obstacle `obstacle`'s disc (selectable, not draggable).
-    Dynamic {
-        /// Obstacle index.
-        obstacle: usize,
-    },
-    /// The blob of unknown (red) cells holding cell (gx, gy), dragged whole.
-    Blob {
-        /// Column of the cell pressed.
-        gx: i64,
-        /// Row of the cell pressed.
-        gy: i64,
-    },
 }
 
 /// One row of `param_table()`: the core's [`ParamInfo`] (name, label, range,

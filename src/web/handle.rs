@@ -5,8 +5,7 @@
 //! telemetry, poses) as typed-array copies. No simulation here.
 
 use super::convert::{self, err, to_js, MapInfo, SceneInfo};
-use super::render::{robot_color as color_of, Renderer};
-use super::view::{Camera, Ui};
+use super::painter::Painter;
 use crate::edit::blob::BlobDrag;
 use crate::edit::editor::Editor;
 use crate::formats::{presets, share};
@@ -14,6 +13,8 @@ use crate::sim::metrics;
 use crate::sim::params::PARAM_TABLE;
 use crate::sim::timeline::{all_finished, Timeline};
 use crate::sim::world::World;
+use crate::view::palette::robot_color as color_of;
+use crate::view::{Camera, Ui};
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
 
@@ -104,7 +105,7 @@ pub struct Playground {
     pub(super) epoch: u64,
     pub(super) cam: Camera,
     pub(super) ui: Ui,
-    pub(super) renderer: Option<Renderer>,
+    pub(super) renderer: Option<Painter>,
     /// Compare mode's second run (None when compare is off).
     pub(super) twin: Option<World>,
     /// The run's history (both runs in compare mode): lockstep steps and snapshots.

@@ -3,9 +3,10 @@
 //! text, and each preset's line "what to look for".
 
 use super::convert::{err, named, to_js};
-use super::forces::{self, ForceView};
 use super::handle::Playground;
 use crate::formats::presets;
+use crate::view::forces;
+use crate::view::ui::ForceView;
 use wasm_bindgen::prelude::*;
 
 /// The line "what to look for" of preset `name` (None for a name that is not a preset).
@@ -45,7 +46,7 @@ impl Playground {
 
     /// How many robots' force arrows the last frame drew.
     pub fn forces_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.forces_drawn()))
+        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().forces_drawn))
     }
 
     /// Draws lines, marks and text `zoom` times larger (the presenter view; 1

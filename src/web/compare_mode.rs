@@ -6,7 +6,7 @@
 
 use super::convert::{err, to_js};
 use super::handle::{poses_of, reports_of, telemetry_of, Playground};
-use super::render::CompareView;
+use super::painter::CompareView;
 use crate::formats::scenario::{CompareLayout, CompareSpec, Scenario};
 use crate::sim::controller::ControllerKind;
 use crate::sim::world::World;

@@ -1,0 +1,145 @@
+//! The force legend: the colours and the arrows' scale (a fixed part the
+//! painter keeps as an image, drawn again only when the drawing resolution
+//! moves), a sample arrow at the view's scale now and the focused robot's
+//! values, in the corner of the canvas that hides the fewest robots.
+
+use super::camera::Camera;
+use super::forces::{arrow, end_arrows, readout, ARROW_M_PER_MPS, ARROW_M_PER_N};
+use super::frame::{fill, line, Align, Baseline, Frame, ImageId, Layer, Measure, Shape};
+use super::palette::{E_COLOR, LEGEND_BG, LEGEND_EDGE, RAY_ACTIVE, TEXT, U_COLOR, VC_COLOR, V_COLOR};
+use super::scene::RunView;
+use super::ui::ForceView;
+use crate::sim::world::World;
+use glam::DVec2;
+
+/// Room kept under the canvas's bottom edge for the page's legend, CSS px.
+const PAGE_LEGEND_PX: f64 = 64.0;
+const LINE: f64 = 16.0;
+const FONT: &str = "11px system-ui";
+const ROWS: [(&str, &str); 5] = [
+    (U_COLOR, "U attraction (Eq. (2))"),
+    (V_COLOR, "V repulsion (Eq. (4)-(5)), thin: per ray"),
+    (VC_COLOR, "v_c command velocity"),
+    (E_COLOR, "e heading error (§5.3)"),
+    (RAY_ACTIVE, "ray pushing (inside S)"),
+];
+
+/// Where the legend box of size `w` x `h` goes: the corner of the canvas
+/// (top left, top right under the scale bar, bottom right, bottom left above
+/// the page's legend) that hides the fewest robots, the first on a tie; not
+/// the top left when `labelled` (compare mode's run names are there).
+pub fn legend_corner(world: &World, cam: &Camera, w: f64, h: f64, labelled: bool) -> DVec2 {
+    let (right, bottom) = ((cam.css_w - w - 10.0).max(10.0), (cam.css_h - h - PAGE_LEGEND_PX).max(10.0));
+    let corners =
+        [DVec2::new(10.0, 10.0), DVec2::new(right, 44.0), DVec2::new(right, bottom), DVec2::new(10.0, bottom)];
+    let hidden = |c: &DVec2| {
+        let (lo, hi) = (*c - DVec2::splat(20.0), *c + DVec2::new(w, h) + DVec2::splat(20.0));
+        world
+            .robots
+            .iter()
+            .map(|r| cam.to_screen(r.pose.position))
+            .filter(|s| s.cmpge(lo).all() && s.cmple(hi).all())
+            .count()
+    };
+    corners.into_iter().skip(usize::from(labelled)).min_by_key(hidden).unwrap_or(corners[1])
+}
+
+fn scale_text() -> String {
+    format!("arrows: 1 N = {:.1} m, 0.1 m/s = {:.1} m", ARROW_M_PER_N, 0.1 * ARROW_M_PER_MPS)
+}
+
+/// The size of the legend's fixed part, CSS px.
+pub fn fixed_size(measure: &dyn Measure) -> DVec2 {
+    let mut width: f64 = measure.text_width(FONT, &scale_text()) + 12.0;
+    for (_, t) in ROWS {
+        width = width.max(measure.text_width(FONT, t) + 36.0);
+    }
+    DVec2::new(width, (ROWS.len() as f64 + 1.0) * LINE + 5.0)
+}
+
+/// The legend's fixed part (the colours and the scale) at `dpr` device pixels
+/// per CSS px, for the painter's image [`ImageId::ForceLegend`]; returns its size, CSS px.
+pub fn fixed(f: &mut Frame, measure: &dyn Measure, dpr: f64) -> DVec2 {
+    f.push(Shape::Transform([dpr, 0.0, 0.0, dpr, 0.0, 0.0]));
+    let text = |f: &mut Frame, text: &str, at: DVec2| {
+        let (font, align, baseline) = (FONT, Align::Left, Baseline::Middle);
+        f.push(Shape::Text { layer: Layer::Legend, at, text: text.to_string(), font, align, baseline, color: TEXT });
+    };
+    let mut y = 5.0 + LINE / 2.0;
+    let mut tips = Vec::new();
+    for (color, t) in ROWS {
+        f.begin();
+        tips.clear();
+        arrow(f, &mut tips, DVec2::new(6.0, y), DVec2::new(18.0, 0.0), 7.0);
+        end_arrows(f, Layer::Legend, &tips, color, 2.5);
+        text(f, t, DVec2::new(30.0, y));
+        y += LINE;
+    }
+    text(f, &scale_text(), DVec2::new(6.0, y));
+    fixed_size(measure)
+}
+
+/// The legend of the forces `v` shows, drawn through `cam`.
+pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) {
+    let (world, ui) = (v.world, v.ui);
+    let n = world.robots.len();
+    let focused = match ui.forces {
+        ForceView::All => ui.selected_robot().filter(|&i| i < n),
+        _ => ui.force_focus(n),
+    };
+    // The presenter view's zoom would make the legend cover much of the
+    // scene: it grows at most 1.25 times, drawn at k times the view's size.
+    let k = (1.25 / cam.zoom).min(1.0);
+    let fixed = fixed_size(v.measure);
+    // The sample arrow: the largest round force that is at most 80 px long now.
+    let one_n = ARROW_M_PER_N * cam.scale;
+    let sample_n = [20.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.2, 0.1].into_iter().find(|f| f * one_n <= 80.0).unwrap_or(0.1);
+    let sample = sample_n * one_n;
+    let values = focused.and_then(|i| readout(world, i)).filter(|r| r.acting).map(|r| {
+        let len = |v: [f64; 2]| DVec2::new(v[0], v[1]).length();
+        format!(
+            "    robot {}: U {:.2} N, V {:.2} N, v_c {:.2} m/s, e {:.0}°{}",
+            r.robot,
+            len(r.attraction),
+            len(r.repulsion),
+            len(r.v_c),
+            r.heading_error.to_degrees(),
+            if r.held { ", held (Eq. (6))" } else { "" }
+        )
+    });
+    // One text draw a frame: the sample's label and the values.
+    let text = format!("= {sample_n} N{}", values.unwrap_or_default());
+    // Sizes in the legend's own units (k view px each); the sample keeps the view's scale.
+    let sample = sample / k;
+    let w = fixed.x.max(sample + 18.0 + v.measure.text_width(FONT, &text)) + 6.0;
+    let h = fixed.y + LINE + 5.0;
+    let corner = legend_corner(world, cam, w * k, h * k, v.labelled);
+    f.push(Shape::Save);
+    f.push(Shape::Translate(corner));
+    f.push(Shape::Scale(k));
+    f.begin();
+    f.rect(DVec2::ZERO, DVec2::new(w, h));
+    f.end(Layer::Legend, fill(LEGEND_BG), line(LEGEND_EDGE, 1.0));
+    f.push(Shape::Image {
+        layer: Layer::Legend,
+        id: ImageId::ForceLegend { dpr: cam.dpr * k },
+        min: DVec2::ZERO,
+        size: fixed,
+    });
+    let y = fixed.y + LINE / 2.0;
+    f.begin();
+    let mut tips = Vec::new();
+    arrow(f, &mut tips, DVec2::new(6.0, y), DVec2::new(sample, 0.0), 7.0);
+    end_arrows(f, Layer::Legend, &tips, TEXT, 2.0);
+    let at = DVec2::new(12.0 + sample, y);
+    f.push(Shape::Text {
+        layer: Layer::Legend,
+        at,
+        text,
+        font: FONT,
+        align: Align::Left,
+        baseline: Baseline::Middle,
+        color: TEXT,
+    });
+    f.push(Shape::Restore);
+}
