@@ -4,6 +4,10 @@
 // native one for the same scene (native: the `avi` runner, timed from here).
 //
 // Usage: node scripts/bench-web.mjs [--avi PATH]   (after scripts/build-web.sh)
+//        node scripts/bench-web.mjs --old DIR      (DIR: an older build's www/pkg)
+// With --old, the drawing of the old build and of www/pkg are compared: three
+// runs of each, alternating, in one go; medians of the frame rates and the
+// ratio new / old.
 // The native figure needs a release `avi` binary: PATH, $AVI_BIN, or
 // target/release/avi; without one only the wasm figures are printed.
 import fs from 'node:fs';
@@ -28,6 +32,69 @@ function nativeStepMs(file, steps) {
   t(0.02); // warm the file cache
   const best = (d) => Math.min(...Array.from({ length: 5 }, () => t(d)));
   return (best(steps * 0.02) - best(0.02)) / (steps - 1);
+}
+
+const argOld = process.argv.indexOf('--old');
+if (argOld > 0) {
+  await compareBuilds(process.argv[argOld + 1]);
+  process.exit(0);
+}
+
+/** Frames/s of the page playing `n` robots at 1x for 4 s, and of forced redraws alone, paused, for 2 s. */
+async function frameRates(page, n) {
+  const json = JSON.stringify(scene(n));
+  await page.evaluate((t) => { window.__avi.loadJson(t); window.__avi.setSpeed(1); window.__avi.play(); }, json);
+  await page.waitForTimeout(500);
+  await page.evaluate(() => window.__avi.resetFrameStats());
+  await page.waitForTimeout(4000);
+  const f = await page.evaluate(() => ({ ...window.__avi.frameStats }));
+  const drawOnly = await page.evaluate(() => new Promise((res) => {
+    const pg = window.__avi.pg;
+    window.__avi.pause();
+    let k = 0;
+    const t0 = performance.now();
+    const g = () => {
+      pg.render(true);
+      k++;
+      if (performance.now() - t0 < 2000) requestAnimationFrame(g);
+      else res(k / ((performance.now() - t0) / 1000));
+    };
+    requestAnimationFrame(g);
+  }));
+  return { fps: f.n / 4, drawOnly, renderMs: f.renderMs / f.n };
+}
+
+/** The old build in `oldPkg` against www/pkg: three alternating runs each, medians. */
+async function compareBuilds(oldPkg) {
+  const sizes = (process.env.AVI_BENCH_SIZES || '10,100,500,1000,2000').split(',').map(Number);
+  const servers = { old: await startServer({ pkg: oldPkg }), new: await startServer() };
+  const browser = await launch();
+  const runs = { old: [], new: [] };
+  for (let rep = 0; rep < 3; rep++) {
+    for (const build of ['old', 'new']) {
+      const ctx = await browser.newContext({ viewport: { width: 1400, height: 860 } });
+      const { page, errors } = await open(ctx, servers[build].url);
+      const row = {};
+      for (const n of sizes) row[n] = await frameRates(page, n);
+      if (errors.length) console.log(`${build} build, console errors:`, errors);
+      runs[build].push(row);
+      await ctx.close();
+    }
+  }
+  await browser.close();
+  await servers.old.close();
+  await servers.new.close();
+  const median = (xs) => [...xs].sort((a, b) => a - b)[1];
+  const pad = (v, w) => String(v).padStart(w);
+  console.log(`Old build ${oldPkg} against www/pkg, headless Chromium (software rendering: a floor), medians of 3 alternating runs`);
+  console.log(`${pad('robots', 7)} ${pad('old f/s', 8)} ${pad('new f/s', 8)} ${pad('new/old', 8)} ${pad('old draw-only', 14)} ${pad('new draw-only', 14)} ${pad('new/old', 8)} ${pad('old draw ms', 12)} ${pad('new draw ms', 12)}`);
+  for (const n of sizes) {
+    const m = (b, k) => median(runs[b].map((r) => r[n][k]));
+    console.log(`${pad(n, 7)} ${pad(m('old', 'fps').toFixed(1), 8)} ${pad(m('new', 'fps').toFixed(1), 8)} ${pad((m('new', 'fps') / m('old', 'fps')).toFixed(3), 8)} `
+      + `${pad(m('old', 'drawOnly').toFixed(1), 14)} ${pad(m('new', 'drawOnly').toFixed(1), 14)} ${pad((m('new', 'drawOnly') / m('old', 'drawOnly')).toFixed(3), 8)} `
+      + `${pad(m('old', 'renderMs').toFixed(2), 12)} ${pad(m('new', 'renderMs').toFixed(2), 12)}`);
+  }
+  console.log('f/s = animation frames per second playing at 1x; draw-only = forced redraws per second, paused; draw ms = the render() call per frame while playing.');
 }
 
 const server = await startServer();

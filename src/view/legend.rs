@@ -79,6 +79,21 @@ pub fn fixed(f: &mut Frame, measure: &dyn Measure, dpr: f64) -> DVec2 {
     fixed_size(measure)
 }
 
+/// The line of robot `i`'s values (None while it is not acting).
+fn values(world: &World, i: usize) -> Option<String> {
+    let r = readout(world, i).filter(|r| r.acting)?;
+    let len = |v: [f64; 2]| DVec2::new(v[0], v[1]).length();
+    Some(format!(
+        "    robot {}: U {:.2} N, V {:.2} N, v_c {:.2} m/s, e {:.0}°{}",
+        r.robot,
+        len(r.attraction),
+        len(r.repulsion),
+        len(r.v_c),
+        r.heading_error.to_degrees(),
+        if r.held { ", held (Eq. (6))" } else { "" }
+    ))
+}
+
 /// The legend of the forces `v` shows, drawn through `cam`.
 pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) {
     let (world, ui) = (v.world, v.ui);
@@ -95,18 +110,7 @@ pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) {
     let one_n = ARROW_M_PER_N * cam.scale;
     let sample_n = [20.0, 10.0, 5.0, 2.0, 1.0, 0.5, 0.2, 0.1].into_iter().find(|f| f * one_n <= 80.0).unwrap_or(0.1);
     let sample = sample_n * one_n;
-    let values = focused.and_then(|i| readout(world, i)).filter(|r| r.acting).map(|r| {
-        let len = |v: [f64; 2]| DVec2::new(v[0], v[1]).length();
-        format!(
-            "    robot {}: U {:.2} N, V {:.2} N, v_c {:.2} m/s, e {:.0}°{}",
-            r.robot,
-            len(r.attraction),
-            len(r.repulsion),
-            len(r.v_c),
-            r.heading_error.to_degrees(),
-            if r.held { ", held (Eq. (6))" } else { "" }
-        )
-    });
+    let values = focused.and_then(|i| values(world, i));
     // One text draw a frame: the sample's label and the values.
     let text = format!("= {sample_n} N{}", values.unwrap_or_default());
     // Sizes in the legend's own units (k view px each); the sample keeps the view's scale.

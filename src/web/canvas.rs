@@ -16,7 +16,7 @@ use web_sys::HtmlCanvasElement;
 impl Playground {
     /// Draws on `canvas` from now on (sized to its CSS box, the map fitted).
     pub fn attach_canvas(&mut self, canvas: HtmlCanvasElement) -> Result<(), JsValue> {
-        self.renderer = Some(Painter::new(canvas)?);
+        self.painter = Some(Painter::new(canvas)?);
         self.resize_view();
         self.fit_view();
         Ok(())
@@ -25,7 +25,7 @@ impl Playground {
     /// Sizes the canvas to its CSS box times the device pixel ratio (after a
     /// layout or zoom change); refits the map unless the user moved the view.
     pub fn resize_view(&mut self) {
-        if let Some(r) = self.renderer.as_mut() {
+        if let Some(r) = self.painter.as_mut() {
             r.resize(&mut self.cam);
             if !self.cam.user_moved {
                 self.fit_view();
@@ -77,23 +77,23 @@ impl Playground {
     pub fn render(&mut self, force: bool) -> Result<bool, JsValue> {
         let raster = (self.world_map_version, self.world.params.inflation_radius().to_bits());
         let compare = super::compare_mode::compare_view(&self.twin, self.editor.scenario());
-        let r = self.renderer.as_mut().ok_or_else(|| err("render: no canvas (call attach_canvas first)"))?;
+        let r = self.painter.as_mut().ok_or_else(|| err("render: no canvas (call attach_canvas first)"))?;
         r.render(&self.world, compare, &self.cam, &self.ui, self.epoch, raster, force)
     }
 
     /// How many stall rings the last frame drew (one per stalled robot; for the page tests).
     pub fn stall_rings_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().stall_rings))
+        self.painter.as_ref().map_or(0.0, |r| f64::from(r.frame().stall_rings))
     }
 
     /// How many stuck squares the last frame drew (one per stuck robot; for the page tests).
     pub fn stuck_marks_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().stuck_marks))
+        self.painter.as_ref().map_or(0.0, |r| f64::from(r.frame().stuck_marks))
     }
 
     /// How many layer badges the last frame drew (one per robot the layer is acting on; for the page tests).
     pub fn layer_badges_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().layer_badges))
+        self.painter.as_ref().map_or(0.0, |r| f64::from(r.frame().layer_badges))
     }
 
     /// The layer badges' legend: [[state name, CSS colour], ...], in drawing order.
@@ -115,14 +115,14 @@ impl Playground {
     /// builds only: the page test counts the rings' strokes against the same frame without them).
     #[cfg(feature = "test-hooks")]
     pub fn hide_stall_rings(&mut self, hide: bool) {
-        if let Some(r) = self.renderer.as_mut() {
+        if let Some(r) = self.painter.as_mut() {
             r.hide_stall_rings = hide;
         }
     }
 
     /// How many times the map raster was built (it moves with map edits only).
     pub fn raster_builds(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| r.raster_builds() as f64)
+        self.painter.as_ref().map_or(0.0, |r| r.raster_builds() as f64)
     }
 
     /// Sets the editing tool: "select", "wall", "unknown", "erase", "robot" or "dynamic".

@@ -12,7 +12,7 @@ use crate::sim::controller::ControllerKind;
 use crate::sim::world::World;
 use wasm_bindgen::prelude::*;
 
-/// What the renderer needs of compare mode (None when it is off).
+/// What the painter needs of compare mode (None when it is off).
 pub(super) fn compare_view<'a>(twin: &'a Option<World>, sc: &Scenario) -> Option<CompareView<'a>> {
     let (twin, c) = (twin.as_ref()?, sc.file.compare?);
     Some(CompareView { twin, layout: c.layout, names: c.controllers.map(ControllerKind::name) })

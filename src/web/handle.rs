@@ -1,5 +1,5 @@
 //! The wasm-bindgen layer: one handle, [`Playground`], owning the editor,
-//! the world, the view (camera, interaction state, trails) and the renderer
+//! the world, the view (camera, interaction state, trails) and the painter
 //! that draws on the page's canvas. Structured values cross as typed
 //! JavaScript values (see [`super::convert`]); numeric series (paths,
 //! telemetry, poses) as typed-array copies. No simulation here.
@@ -8,14 +8,13 @@ use super::convert::{self, err, to_js, MapInfo, SceneInfo};
 use super::painter::Painter;
 use crate::edit::blob::BlobDrag;
 use crate::edit::editor::Editor;
-use crate::formats::{presets, share};
+use crate::formats::presets;
 use crate::sim::metrics;
 use crate::sim::params::PARAM_TABLE;
 use crate::sim::timeline::{all_finished, Timeline};
 use crate::sim::world::World;
 use crate::view::palette::robot_color as color_of;
 use crate::view::{Camera, Ui};
-use glam::DVec2;
 use wasm_bindgen::prelude::*;
 
 /// Installs the panic hook: the message goes to the console and to the
@@ -90,7 +89,7 @@ fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
     base.max((steps * n * runs / TELEMETRY_ROW_BUDGET).ceil()).min(f64::from(u32::MAX)) as u32
 }
 
-/// The playground: editor, world, view and renderer.
+/// The playground: editor, world, view and painter.
 #[wasm_bindgen]
 pub struct Playground {
     pub(super) editor: Editor,
@@ -105,7 +104,7 @@ pub struct Playground {
     pub(super) epoch: u64,
     pub(super) cam: Camera,
     pub(super) ui: Ui,
-    pub(super) renderer: Option<Painter>,
+    pub(super) painter: Option<Painter>,
     /// Compare mode's second run (None when compare is off).
     pub(super) twin: Option<World>,
     /// The run's history (both runs in compare mode): lockstep steps and snapshots.
@@ -137,7 +136,7 @@ impl Playground {
             epoch: 0,
             cam: Camera::default(),
             ui: Ui::default(),
-            renderer: None,
+            painter: None,
             twin: None,
             timeline,
         };
@@ -171,81 +170,6 @@ impl Playground {
         r.map_err(err)?;
         self.rebuild();
         Ok(())
-    }
-
-    // ----- loading and saving -----
-
-    /// Opens a preset by name (undoable).
-    pub fn load_preset(&mut self, name: &str) -> Result<(), JsValue> {
-        let sc = presets::load(name).map_err(err)?;
-        self.blob = None;
-        let r = self.editor.load(sc);
-        self.done(r)
-    }
-
-    /// Opens scenario JSON (as exported); on error the scene is kept.
-    pub fn load_json(&mut self, text: &str) -> Result<(), JsValue> {
-        let sc = share::from_json(text).map_err(|e| err(format!("this file is not a valid scene: {e}")))?;
-        self.blob = None;
-        let r = self.editor.load(sc);
-        self.done(r)
-    }
-
-    /// Opens a link fragment (`v1.…`, with or without `#`); on error the scene is kept.
-    pub fn load_link(&mut self, link: &str) -> Result<(), JsValue> {
-        let sc = share::decode(link).map_err(err)?;
-        self.blob = None;
-        let r = self.editor.load(sc);
-        self.done(r)
-    }
-
-    /// Replaces the map by a ROS map_server map (YAML text and its PGM image);
-    /// returns {free, occupied, unknown, unknown_as_free, yaw} about the map.
-    pub fn load_ros_map(
-        &mut self,
-        yaml_text: &str,
-        yaml_name: &str,
-        image: &[u8],
-        unknown_as_free: bool,
-    ) -> Result<JsValue, JsValue> {
-        let opts = crate::formats::ros::RosMapOptions { unknown_as_free };
-        let m = crate::formats::ros::load_ros_map(yaml_text, yaml_name, image, opts).map_err(err)?;
-        let summary = to_js(&convert::RosMapSummary {
-            free: m.free_cells,
-            occupied: m.occupied_cells,
-            unknown: m.unknown_cells,
-            unknown_as_free,
-            yaw: m.yaw,
-        })?;
-        let name = yaml_name.trim_end_matches(".yaml").trim_end_matches(".yml").to_string();
-        self.blob = None;
-        let r = self.editor.replace_map(m.grid, &name);
-        self.done(r)?;
-        Ok(summary)
-    }
-
-    /// Replaces the map by a Moving AI `.map` at `resolution` m per cell.
-    pub fn load_movingai(&mut self, text: &str, name: &str, resolution: f64) -> Result<(), JsValue> {
-        let g = crate::formats::movingai::parse_map(text, resolution, DVec2::ZERO)
-            .map_err(|e| err(format!("{name}: {e}")))?;
-        self.blob = None;
-        let r = self.editor.replace_map(g, name.trim_end_matches(".map"));
-        self.done(r)
-    }
-
-    /// The scene as a link fragment (no `#`).
-    pub fn link(&self) -> String {
-        share::encode(self.editor.scenario())
-    }
-
-    /// Links up to this length are comfortable to share.
-    pub fn comfortable_link_chars() -> usize {
-        share::COMFORTABLE_LINK_CHARS
-    }
-
-    /// The scene as self-contained scenario JSON (for export).
-    pub fn to_json(&self) -> String {
-        self.editor.scenario().to_json()
     }
 
     /// The scene without its map cells and unknown boxes: {name, description,

@@ -8,5 +8,6 @@ pub mod convert;
 pub mod editing;
 pub mod handle;
 pub mod painter;
+pub mod scene_files;
 pub mod seek;
 pub mod teach;

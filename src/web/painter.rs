@@ -330,6 +330,26 @@ fn trace(ctx: &Ctx, f: &Frame, s: &Sub) -> Result<(), JsValue> {
     Ok(())
 }
 
+/// Fills (`do_fill`) then strokes (`do_stroke`) in the styles given, setting those that change.
+fn fill_and_stroke(
+    ctx: &Ctx,
+    st: &mut Styles,
+    fill: &Option<view::frame::Fill>,
+    stroke: &Option<view::frame::Stroke>,
+    do_fill: impl Fn(&Ctx),
+    do_stroke: impl Fn(&Ctx),
+) {
+    if let Some(fl) = fill {
+        st.alpha(ctx, fl.alpha);
+        st.fill(ctx, fl.color);
+        do_fill(ctx);
+    }
+    if let Some(s) = stroke {
+        st.stroke(ctx, s);
+        do_stroke(ctx);
+    }
+}
+
 /// Replays frame `f` on `ctx`; `image` gives the canvas of an image id.
 fn replay<'a>(ctx: &Ctx, f: &Frame, image: impl Fn(ImageId) -> Option<&'a HtmlCanvasElement>) -> Result<(), JsValue> {
     let mut st = Styles::default();
@@ -341,26 +361,11 @@ fn replay<'a>(ctx: &Ctx, f: &Frame, image: impl Fn(ImageId) -> Option<&'a HtmlCa
                 for sub in &f.subs[subs.start as usize..subs.end as usize] {
                     trace(ctx, f, sub)?;
                 }
-                if let Some(fl) = fill {
-                    st.alpha(ctx, fl.alpha);
-                    st.fill(ctx, fl.color);
-                    ctx.fill();
-                }
-                if let Some(s) = stroke {
-                    st.stroke(ctx, s);
-                    ctx.stroke();
-                }
+                fill_and_stroke(ctx, &mut st, fill, stroke, |c| c.fill(), |c| c.stroke());
             }
             Shape::Rect { min, size, fill, stroke, .. } => {
-                if let Some(fl) = fill {
-                    st.alpha(ctx, fl.alpha);
-                    st.fill(ctx, fl.color);
-                    ctx.fill_rect(min.x, min.y, size.x, size.y);
-                }
-                if let Some(s) = stroke {
-                    st.stroke(ctx, s);
-                    ctx.stroke_rect(min.x, min.y, size.x, size.y);
-                }
+                let (x, y, w, h) = (min.x, min.y, size.x, size.y);
+                fill_and_stroke(ctx, &mut st, fill, stroke, |c| c.fill_rect(x, y, w, h), |c| c.stroke_rect(x, y, w, h));
             }
             Shape::Text { at, text, font, align, baseline, color, .. } => {
                 st.text(ctx, font, *align, *baseline, color);

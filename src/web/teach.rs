@@ -46,7 +46,7 @@ impl Playground {
 
     /// How many robots' force arrows the last frame drew.
     pub fn forces_drawn(&self) -> f64 {
-        self.renderer.as_ref().map_or(0.0, |r| f64::from(r.frame().forces_drawn))
+        self.painter.as_ref().map_or(0.0, |r| f64::from(r.frame().forces_drawn))
     }
 
     /// Draws lines, marks and text `zoom` times larger (the presenter view; 1

@@ -17,15 +17,22 @@ const TYPES = {
   '.wasm': 'application/wasm', '.json': 'application/json', '.png': 'image/png', '.svg': 'image/svg+xml',
 };
 
-/** Serves www/ on 127.0.0.1 at a free port; resolves to {url, close}. */
-export function startServer() {
-  if (!fs.existsSync(path.join(WWW, 'pkg', 'avi_playground_bg.wasm'))) {
-    throw new Error('www/pkg is missing: run scripts/build-web.sh first');
+/**
+ * Serves www/ on 127.0.0.1 at a free port; resolves to {url, close}. With
+ * `pkg`, the wasm build (www/pkg/) is served from that folder instead (the
+ * benchmark's old build against the new).
+ */
+export function startServer({ pkg = null } = {}) {
+  const pkgDir = pkg ? path.resolve(pkg) : path.join(WWW, 'pkg');
+  if (!fs.existsSync(path.join(pkgDir, 'avi_playground_bg.wasm'))) {
+    throw new Error(`${pkgDir} holds no wasm build: run scripts/build-web.sh first`);
   }
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://x');
-    let p = path.normalize(path.join(WWW, decodeURIComponent(url.pathname)));
-    if (!p.startsWith(WWW)) { res.writeHead(403).end(); return; }
+    const name = decodeURIComponent(url.pathname);
+    const [root, rel] = name.startsWith('/pkg/') ? [pkgDir, name.slice(5)] : [WWW, name];
+    let p = path.normalize(path.join(root, rel));
+    if (!p.startsWith(root)) { res.writeHead(403).end(); return; }
     if (fs.existsSync(p) && fs.statSync(p).isDirectory()) p = path.join(p, 'index.html');
     fs.readFile(p, (err, data) => {
       if (err) { res.writeHead(404).end('not found'); return; }
