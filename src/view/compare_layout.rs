@@ -4,31 +4,18 @@
 
 use super::camera::{split_camera, Camera};
 use super::frame::{line, Align, Baseline, Fill, Frame, Layer, Measure, Shape, Stroke};
+use super::input::{RunView, Twin};
 use super::lod;
 use super::palette::{DIVIDER, INK, PALETTE, TEXT, WHITE};
 use super::robots::{headings, of_color};
-use super::scene::{self, RunView};
-use super::trails::Trails;
+use super::scene;
 use super::ui::Ui;
 use crate::formats::scenario::CompareLayout;
-use crate::sim::world::World;
 use glam::DVec2;
 
 /// The ghost's body fill opacity.
 pub const GHOST_ALPHA: f64 = 0.35;
 const LABEL_FONT: &str = "600 13px system-ui";
-
-/// Compare mode's second run as the view needs it.
-pub struct Twin<'a> {
-    /// The second run.
-    pub world: &'a World,
-    /// Its trails.
-    pub trails: &'a Trails,
-    /// Overlay or split.
-    pub layout: CompareLayout,
-    /// The controllers of the first and second runs.
-    pub names: [&'a str; 2],
-}
 
 /// Draws run `first` and the twin in the twin's layout (`first.labelled` is set).
 pub fn draw(f: &mut Frame, first: &RunView, twin: &Twin, cam: &Camera) {

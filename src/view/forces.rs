@@ -10,11 +10,11 @@
 
 use super::camera::Camera;
 use super::frame::{fill, line, Frame, Layer};
+use super::input::RunView;
 use super::palette::{
     E_COLOR, E_FILL, HOLD_EDGE, HOLD_FILL, RAY_ACTIVE, SHARE_COLOR, U_COLOR, VC_COLOR, V_COLOR, ZONE_ACTIVE,
     ZONE_ACTIVE_FILL,
 };
-use super::scene::RunView;
 use crate::sim::controller::{ray_shares, RayShare};
 use crate::sim::kinematics::heading_error;
 use crate::sim::world::{Robot, World};
@@ -136,8 +136,8 @@ fn screen_vec(cam: &Camera, v: DVec2, m_per_unit: f64) -> DVec2 {
 /// Picks one of a robot's vectors.
 type Pick = fn(&Robot) -> DVec2;
 
-/// The forces of every robot `v.ui` shows (batched: a few paths per layer)
-/// and the legend; returns how many robots got arrows.
+/// The forces of every robot `v.ui` shows (batched: a few paths per layer);
+/// returns how many robots got arrows (the legend goes with them: [`super::legend`]).
 pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) -> u32 {
     let world = v.world;
     let n = world.robots.len();
@@ -170,7 +170,6 @@ pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) -> u32 {
         }
         end_arrows(f, Layer::Forces, &tips, color, 3.0);
     }
-    super::legend::draw(f, v, cam);
     picked.len() as u32
 }
 

@@ -6,8 +6,8 @@
 use super::camera::Camera;
 use super::forces::{arrow, end_arrows, readout, ARROW_M_PER_MPS, ARROW_M_PER_N};
 use super::frame::{fill, line, Align, Baseline, Frame, ImageId, Layer, Measure, Shape};
+use super::input::RunView;
 use super::palette::{E_COLOR, LEGEND_BG, LEGEND_EDGE, RAY_ACTIVE, TEXT, U_COLOR, VC_COLOR, V_COLOR};
-use super::scene::RunView;
 use super::ui::ForceView;
 use crate::sim::world::World;
 use glam::DVec2;

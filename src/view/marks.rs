@@ -3,9 +3,9 @@
 
 use super::camera::Camera;
 use super::frame::{fill, line, Frame, Layer};
+use super::input::RunView;
 use super::lod;
 use super::palette::{LAYER_BADGES, STALL, STALL_EDGE, STUCK, STUCK_EDGE};
-use super::scene::RunView;
 use crate::sim::world::World;
 use glam::DVec2;
 use std::f64::consts::TAU;

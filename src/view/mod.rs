@@ -12,6 +12,7 @@ pub mod camera;
 pub mod compare_layout;
 pub mod forces;
 pub mod frame;
+pub mod input;
 pub mod legend;
 pub mod lod;
 pub mod marks;
@@ -24,31 +25,12 @@ pub mod trails;
 pub mod ui;
 
 pub use camera::Camera;
-pub use compare_layout::Twin;
 pub use frame::{Frame, Measure};
-pub use scene::RunView;
+pub use input::{Input, RunView, Twin};
 pub use trails::Trails;
 pub use ui::Ui;
 
 use crate::sim::world::World;
-
-/// Everything a frame is drawn from.
-pub struct Input<'a> {
-    /// The run (the first run in compare mode).
-    pub world: &'a World,
-    /// Its trails.
-    pub trails: &'a Trails,
-    /// Compare mode's second run (None when it is off).
-    pub twin: Option<Twin<'a>>,
-    /// The camera.
-    pub cam: &'a Camera,
-    /// The interaction state.
-    pub ui: &'a Ui,
-    /// Measures text for the labels and the legend.
-    pub measure: &'a dyn Measure,
-    /// Leaves the stall rings out.
-    pub hide_stall_rings: bool,
-}
 
 /// Builds the frame `input` shows into `f` (cleared first).
 pub fn build(f: &mut Frame, input: &Input) {

@@ -4,10 +4,10 @@
 
 use super::camera::Camera;
 use super::frame::{dashed, faint, fill, line, Align, Baseline, Frame, Layer, Shape, Stroke};
+use super::input::RunView;
 use super::lod::{self, corners, detailed as shown_in_full, start_handles_shown};
 use super::palette::{ENVELOPE, HELD, HIT, INK, MISS, PALETTE, TEXT, WHITE, ZONE, ZONE_FILL};
 use super::pick::heading_handle;
-use super::scene::RunView;
 use crate::sim::lidar::scan_angles;
 use crate::sim::world::{Robot, World};
 use glam::DVec2;

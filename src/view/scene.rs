@@ -3,30 +3,14 @@
 //! feedback, the forces and the scale bar, in drawing order.
 
 use super::camera::Camera;
-use super::frame::{dashed, fill, line, Align, Baseline, Fill, Frame, ImageId, Layer, Measure, Shape};
+use super::frame::{dashed, fill, line, Align, Baseline, Fill, Frame, ImageId, Layer, Shape};
+use super::input::RunView;
 use super::palette::{self, BG, DYN, DYN_FILL, MAP_EDGE, PALETTE, ROUTE, ROUTE_SELECTED, TEXT, WHITE};
-use super::trails::Trails;
 use super::ui::{Tool, Ui};
-use super::{forces, lod, marks, robots};
+use super::{forces, legend, lod, marks, robots};
 use crate::sim::obstacles::MotionMode;
 use crate::sim::world::World;
 use glam::DVec2;
-
-/// What a view of one run is drawn from.
-pub struct RunView<'a> {
-    /// The run.
-    pub world: &'a World,
-    /// Its trails.
-    pub trails: &'a Trails,
-    /// The interaction state.
-    pub ui: &'a Ui,
-    /// Measures text for the legend's layout.
-    pub measure: &'a dyn Measure,
-    /// True while compare mode's run names take the view's top-left corner.
-    pub labelled: bool,
-    /// Leaves the stall rings out (the page tests compare frames with and without them).
-    pub hide_stall_rings: bool,
-}
 
 /// Draws run `v` through `cam`, `ox` CSS px from the canvas's left edge.
 pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera, ox: f64) {
@@ -54,6 +38,9 @@ pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera, ox: f64) {
     f.layer_badges = marks::layer_badges(f, v.world, cam);
     tool(f, v.world, cam, v.ui);
     f.forces_drawn = forces::draw(f, v, cam);
+    if f.forces_drawn > 0 {
+        legend::draw(f, v, cam);
+    }
     scale_bar(f, cam);
 }
 
