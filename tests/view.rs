@@ -6,7 +6,6 @@
 
 use avi_playground::edit::editor::Editor;
 use avi_playground::formats::{presets, share};
-use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sim::world::World;
 use avi_playground::view::frame::{FixedWidth, Frame, Layer, Shape};
 use avi_playground::view::lod::{self, corners};
@@ -144,16 +143,19 @@ fn level_of_detail_thresholds() {
     assert!(!lod::thin_lines(lod::THIN_LINES_ABOVE) && lod::thin_lines(lod::THIN_LINES_ABOVE + 1));
 }
 
-/// `n` robots in paper-sim1's map, side by side.
+/// `n` robots in the arena (in place of its own), in rows of 17 at the
+/// bottom (up to 68), each bound for the mirror point at the top.
 fn crowd(n: usize) -> World {
-    let mut ed = editor("arena");
-    let ext = ed.build_world().known().extent();
-    while ed.scenario().file.robots.len() < n {
-        let k = ed.scenario().file.robots.len();
-        let (x, y) = (0.4 + 0.3 * (k % 20) as f64, 0.4 + 0.3 * (k / 20) as f64);
-        ed.add_robot([x.min(ext.x - 0.4), y.min(ext.y - 0.4), 0.0], [ext.x - x, y], ControllerKind::Adaptive).unwrap();
-    }
-    ed.build_world()
+    let mut scene: serde_json::Value = serde_json::from_str(&presets::load("arena").unwrap().to_json()).unwrap();
+    let robots: Vec<serde_json::Value> = (0..n)
+        .map(|k| {
+            let (x, row) = (0.55 + 0.25 * (k % 17) as f64, k / 17);
+            let (y, goal_y) = ([0.45, 0.68, 0.91, 1.12][row], [4.55, 4.32, 4.09, 3.86][row]);
+            serde_json::json!({ "start": [x, y, 0.0], "goal": [x, goal_y], "controller": "adaptive" })
+        })
+        .collect();
+    scene["robots"] = serde_json::Value::Array(robots);
+    Editor::new(share::from_json(&scene.to_string()).unwrap()).build_world()
 }
 
 #[test]
@@ -175,6 +177,27 @@ fn a_crowd_is_drawn_light_above_twelve_robots() {
     let sel = Ui { selected: Some(Selection { kind: SelectionKind::Robot, index: 2 }), ..Ui::default() };
     let f = frame_of(&w, &camera(&w), &sel);
     assert_eq!(count(&f, Layer::Sensing), 2, "the selected robot's envelope and zone");
+}
+
+#[test]
+fn the_crowd_s_rays_stop_above_sixty_robots() {
+    // Robot 0 selected: its rays are drawn in full, the crowd's in the crowd's widths (0.7 and 1.1 px).
+    let sel = Ui { selected: Some(Selection { kind: SelectionKind::Robot, index: 0 }), ..Ui::default() };
+    let crowd_rays = |n: usize| {
+        let w = stepped(crowd(n), 0.02, 5);
+        let f = frame_of(&w, &camera(&w), &sel);
+        let widths: Vec<f64> = f
+            .shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Path { layer: Layer::Rays, stroke: Some(st), .. } => Some(st.width),
+                _ => None,
+            })
+            .collect();
+        (widths.contains(&0.7) || widths.contains(&1.1), widths.contains(&0.8) || widths.contains(&1.3))
+    };
+    assert_eq!(crowd_rays(lod::RAYS_UP_TO), (true, true));
+    assert_eq!(crowd_rays(lod::RAYS_UP_TO + 1), (false, true), "the selected robot keeps its rays");
 }
 
 #[test]

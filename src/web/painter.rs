@@ -10,6 +10,7 @@ use crate::formats::scenario::CompareLayout;
 use crate::sim::world::World;
 use crate::view::frame::{Align, Baseline, Dash, Frame, ImageId, Measure, Shape, Sub};
 use crate::view::{self, Camera, Input, Trails, Twin, Ui};
+use std::cell::RefCell;
 use std::f64::consts::TAU;
 use wasm_bindgen::{Clamped, JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d as Ctx, HtmlCanvasElement, ImageData};
@@ -69,6 +70,7 @@ pub struct Painter {
     last: Option<FrameKey>,
     frame: Frame,
     scratch: Frame,
+    widths: RefCell<Vec<(String, String, f64)>>,
     /// Leaves the stall rings out (test builds set it, to count the rings' strokes
     /// against the same frame without them).
     pub hide_stall_rings: bool,
@@ -85,13 +87,29 @@ pub(super) fn context(c: &HtmlCanvasElement) -> Result<Ctx, JsValue> {
         .map_err(|_| err("the canvas's 2-D context is not a CanvasRenderingContext2D"))
 }
 
-/// Text measured by the canvas.
-struct CanvasMeasure<'a>(&'a Ctx);
+/// Text measured by the canvas, the last widths kept (the legend's rows are
+/// measured every frame it is drawn, and their widths do not move).
+struct CanvasMeasure<'a> {
+    ctx: &'a Ctx,
+    known: &'a RefCell<Vec<(String, String, f64)>>,
+}
+
+/// How many widths [`CanvasMeasure`] keeps.
+const WIDTHS_KEPT: usize = 32;
 
 impl Measure for CanvasMeasure<'_> {
     fn text_width(&self, font: &str, text: &str) -> f64 {
-        self.0.set_font(font);
-        self.0.measure_text(text).map_or(0.0, |m| m.width())
+        let mut known = self.known.borrow_mut();
+        if let Some((_, _, w)) = known.iter().find(|(f, t, _)| f == font && t == text) {
+            return *w;
+        }
+        self.ctx.set_font(font);
+        let w = self.ctx.measure_text(text).map_or(0.0, |m| m.width());
+        if known.len() >= WIDTHS_KEPT {
+            known.clear();
+        }
+        known.push((font.to_string(), text.to_string(), w));
+        w
     }
 }
 
@@ -113,6 +131,7 @@ impl Painter {
             last: None,
             frame: Frame::default(),
             scratch: Frame::default(),
+            widths: RefCell::new(Vec::new()),
             hide_stall_rings: false,
             trails: Trails::default(),
             twin_trails: Trails::default(),
@@ -157,7 +176,8 @@ impl Painter {
         });
         let Some(dpr) = dpr.filter(|d| Some(d.to_bits()) != self.legend_dpr) else { return Ok(()) };
         self.scratch.clear();
-        let size = view::legend::fixed(&mut self.scratch, &CanvasMeasure(&self.legend.ctx), dpr);
+        let size =
+            view::legend::fixed(&mut self.scratch, &CanvasMeasure { ctx: &self.legend.ctx, known: &self.widths }, dpr);
         self.legend.canvas.set_width((size.x * dpr).ceil() as u32);
         self.legend.canvas.set_height((size.y * dpr).ceil() as u32);
         // Resizing reset the context's state: the replay sets what it needs.
@@ -210,7 +230,7 @@ impl Painter {
         }
         let twin_trails = &self.twin_trails;
         let twin = compare.map(|c| Twin { world: c.twin, trails: twin_trails, layout: c.layout, names: c.names });
-        let measure = CanvasMeasure(&self.ctx);
+        let measure = CanvasMeasure { ctx: &self.ctx, known: &self.widths };
         let input = Input {
             world,
             trails: &self.trails,
