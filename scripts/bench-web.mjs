@@ -61,7 +61,20 @@ async function frameRates(page, n) {
     };
     requestAnimationFrame(g);
   }));
-  return { fps: f.n / 4, drawOnly, renderMs: f.renderMs / f.n };
+  // The render() call alone, paused: the median of 41 forced redraws, each after an animation frame.
+  const syncMs = await page.evaluate(() => new Promise((res) => {
+    const pg = window.__avi.pg;
+    const xs = [];
+    const g = () => {
+      const t0 = performance.now();
+      pg.render(true);
+      xs.push(performance.now() - t0);
+      if (xs.length < 41) requestAnimationFrame(g);
+      else res(xs.sort((a, b) => a - b)[20]);
+    };
+    requestAnimationFrame(g);
+  }));
+  return { fps: f.n / 4, drawOnly, renderMs: f.renderMs / f.n, syncMs };
 }
 
 /** The old build in `oldPkg` against www/pkg: three alternating runs each, medians. */
@@ -87,14 +100,15 @@ async function compareBuilds(oldPkg) {
   const median = (xs) => [...xs].sort((a, b) => a - b)[1];
   const pad = (v, w) => String(v).padStart(w);
   console.log(`Old build ${oldPkg} against www/pkg, headless Chromium (software rendering: a floor), medians of 3 alternating runs`);
-  console.log(`${pad('robots', 7)} ${pad('old f/s', 8)} ${pad('new f/s', 8)} ${pad('new/old', 8)} ${pad('old draw-only', 14)} ${pad('new draw-only', 14)} ${pad('new/old', 8)} ${pad('old draw ms', 12)} ${pad('new draw ms', 12)}`);
+  console.log(`${pad('robots', 7)} ${pad('old f/s', 8)} ${pad('new f/s', 8)} ${pad('new/old', 8)} ${pad('old draw-only', 14)} ${pad('new draw-only', 14)} ${pad('new/old', 8)} ${pad('old draw ms', 12)} ${pad('new draw ms', 12)} ${pad('old render ms', 14)} ${pad('new render ms', 14)} ${pad('new/old', 8)}`);
   for (const n of sizes) {
     const m = (b, k) => median(runs[b].map((r) => r[n][k]));
     console.log(`${pad(n, 7)} ${pad(m('old', 'fps').toFixed(1), 8)} ${pad(m('new', 'fps').toFixed(1), 8)} ${pad((m('new', 'fps') / m('old', 'fps')).toFixed(3), 8)} `
       + `${pad(m('old', 'drawOnly').toFixed(1), 14)} ${pad(m('new', 'drawOnly').toFixed(1), 14)} ${pad((m('new', 'drawOnly') / m('old', 'drawOnly')).toFixed(3), 8)} `
-      + `${pad(m('old', 'renderMs').toFixed(2), 12)} ${pad(m('new', 'renderMs').toFixed(2), 12)}`);
+      + `${pad(m('old', 'renderMs').toFixed(2), 12)} ${pad(m('new', 'renderMs').toFixed(2), 12)} `
+      + `${pad(m('old', 'syncMs').toFixed(2), 14)} ${pad(m('new', 'syncMs').toFixed(2), 14)} ${pad((m('new', 'syncMs') / m('old', 'syncMs')).toFixed(3), 8)}`);
   }
-  console.log('f/s = animation frames per second playing at 1x; draw-only = forced redraws per second, paused; draw ms = the render() call per frame while playing.');
+  console.log('f/s = animation frames per second playing at 1x; draw-only = forced redraws per second, paused; draw ms = the render() call per frame while playing; render ms = the median render() call of 41 forced redraws, paused, one an animation frame.');
 }
 
 const server = await startServer();
