@@ -15,5 +15,6 @@ pub mod formats;
 pub mod lesson;
 pub mod sim;
 pub mod sweep;
+pub mod view;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -6,13 +6,13 @@
 
 use super::convert::{err, to_js};
 use super::handle::{poses_of, reports_of, telemetry_of, Playground};
-use super::render::CompareView;
+use super::painter::CompareView;
 use crate::formats::scenario::{CompareLayout, CompareSpec, Scenario};
 use crate::sim::controller::ControllerKind;
 use crate::sim::world::World;
 use wasm_bindgen::prelude::*;
 
-/// What the renderer needs of compare mode (None when it is off).
+/// What the painter needs of compare mode (None when it is off).
 pub(super) fn compare_view<'a>(twin: &'a Option<World>, sc: &Scenario) -> Option<CompareView<'a>> {
     let (twin, c) = (twin.as_ref()?, sc.file.compare?);
     Some(CompareView { twin, layout: c.layout, names: c.controllers.map(ControllerKind::name) })
