@@ -10,20 +10,20 @@ fn every_bundled_lesson_loads_and_every_task_fails_as_opened_and_passes_when_don
     let mut tasks = 0;
     for name in bundled::names() {
         let lesson = bundled::load(name).unwrap();
-        for (k, step) in lesson.file.steps.iter().enumerate() {
+        for (k, step) in lesson.file().steps.iter().enumerate() {
             let Some(task) = &step.task else { continue };
             tasks += 1;
             let at = format!("lesson {name}, step {k} ({})", step.title);
             assert_eq!(lesson.statement(k).unwrap(), Some(false), "{at}: the check holds with no action");
-            let opened = lesson.opened_outcomes(k).unwrap();
-            assert!(task.check.evaluate(&opened).is_err(), "{at}");
+            let (opened, sc) = (lesson.opened_outcomes(k).unwrap(), lesson.scene(k).unwrap());
+            assert!(task.evaluate(&opened, sc).is_err(), "{at}");
             let solved = lesson.solved_outcomes(k).unwrap();
-            assert_eq!(task.check.evaluate(&solved), Ok(()), "{at}: the solution does not pass");
+            assert_eq!(task.evaluate(&solved, sc), Ok(()), "{at}: the solution does not pass");
             assert!(!task.solution.is_empty(), "{at}: a task shows how it is done");
         }
     }
     assert_eq!(tasks, 8, "tasks of the bundled lessons");
-    assert_eq!(bundled::load("paper").unwrap().file.steps.len(), 8);
+    assert_eq!(bundled::load("paper").unwrap().steps(), 8);
 }
 
 #[test]
@@ -92,7 +92,7 @@ fn bad_files_get_a_message_that_names_the_field() {
 fn an_exported_lesson_reloads_to_the_same_file() {
     for name in bundled::names() {
         let lesson = bundled::load(name).unwrap();
-        assert_eq!(Lesson::from_json(&lesson.to_json()).unwrap().file, lesson.file, "{name}");
+        assert_eq!(Lesson::from_json(&lesson.to_json()).unwrap().file(), lesson.file(), "{name}");
     }
 }
 
@@ -133,5 +133,49 @@ fn checks_explain_what_is_missing() {
     assert_eq!(c.evaluate(&runs).unwrap_err(), "robot 0 came within 0.231 m (at least 0.5 m wanted)");
     let c = Check::Arrives { robot: 0, min_clearance_m: None, within_s: Some(40.0), controller: None };
     assert_eq!(c.evaluate(&runs).unwrap_err(), "robot 0 arrived at 50.9 s, after 40 s");
-    let _ = Run::default();
+}
+
+#[test]
+fn the_reveals_claims_hold_on_their_scenes() {
+    let lesson = bundled::load("paper").unwrap();
+    let person = lesson.scene(4).unwrap();
+    let late = &lesson.file().steps[4].task.as_ref().unwrap().solution[0];
+    let run = |set: &[(&str, &str)]| {
+        let mut r = late.clone();
+        r.set = set.iter().map(|(a, b)| (a.to_string(), b.to_string())).collect();
+        avi_playground::lesson::outcome(&avi_playground::lesson::apply(person, &r).unwrap()).unwrap().reports[0]
+            .collisions
+    };
+    assert!(run(&[]) > 0, "the late person walks into the robot");
+    assert!(run(&[("crossing_yield", "4")]) > 0, "with the paper's seven rays the yield sees it too late");
+    assert_eq!(run(&[("crossing_yield", "4"), ("scan", "full360")]), 0, "with 360 rays the robot stops in time");
+    // Many robots: robots 0 and 2 stop with conventional.
+    let many = lesson.solved_outcomes(5).unwrap();
+    let stopped: Vec<usize> = many.last().unwrap().reports.iter().filter(|r| !r.reached_goal).map(|r| r.id).collect();
+    assert_eq!(stopped, [0, 2]);
+}
+
+#[test]
+fn a_task_passes_only_for_the_action_it_asks_for() {
+    let grid = bundled::load("grid").unwrap();
+    let sc = grid.scene(2).unwrap();
+    let task = grid.file().steps[2].task.as_ref().unwrap();
+    let mut runs = grid.opened_outcomes(2).unwrap();
+    // Painting the gap shut makes the path longer too, but this step asks for the margin.
+    let paint = &grid.file().steps[0].task.as_ref().unwrap().solution[0];
+    runs.push(avi_playground::lesson::outcome(&avi_playground::lesson::apply(sc, paint).unwrap()).unwrap());
+    let e = task.evaluate(&runs, sc).unwrap_err();
+    assert!(e.starts_with("inflation_margin was 0.05 (at least 0.25 wanted)"), "{e}");
+    let paper = bundled::load("paper").unwrap();
+    let (sc, task) = (paper.scene(2).unwrap(), paper.file().steps[2].task.as_ref().unwrap());
+    let moved = Run {
+        patch: Some(
+            serde_json::json!({"unknown_obstacles": [{"box": [3.8, 3.0, 4.2, 3.45]}, {"box": [1.5, 1.0, 1.6, 1.1]}]}),
+        ),
+        set: [("security_zone".to_string(), "0.5".to_string())].into(),
+        ..Default::default()
+    };
+    let runs = vec![avi_playground::lesson::outcome(&avi_playground::lesson::apply(sc, &moved).unwrap()).unwrap()];
+    let e = task.evaluate(&runs, sc).unwrap_err();
+    assert!(e.starts_with("the obstacles changed"), "{e}");
 }

@@ -7,7 +7,7 @@
 use avi_playground::edit::editor::Editor;
 use avi_playground::formats::{presets, share};
 use avi_playground::sim::world::World;
-use avi_playground::view::frame::{FixedWidth, Frame, Layer, Shape};
+use avi_playground::view::frame::{FixedWidth, Frame, Layer, Shape, Sub};
 use avi_playground::view::lod::{self, corners};
 use avi_playground::view::pick::{self, heading_handle, Pick};
 use avi_playground::view::summary::summary;
@@ -285,6 +285,43 @@ fn stall_rings_are_batched_two_strokes_whatever_their_number() {
     view::build(&mut hidden, &input);
     assert_eq!((hidden.strokes(Layer::StallRings), hidden.stall_rings), (0, 0));
     assert_eq!(hidden.shapes.len() + 2, f.shapes.len(), "only the rings differ");
+}
+
+/// The radii of the stall rings of a frame.
+fn ring_radii(f: &Frame) -> Vec<f64> {
+    let mut out = vec![];
+    for s in &f.shapes {
+        if let Shape::Path { layer: Layer::StallRings, subs, .. } = s {
+            for sub in &f.subs[subs.start as usize..subs.end as usize] {
+                if let Sub::Circle { r, .. } = sub {
+                    out.push(*r);
+                }
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn with_reduced_motion_the_stall_rings_do_not_pulse() {
+    let mut w = stalling_rows(14);
+    let cam = camera(&w);
+    let still = Ui { reduced_motion: true, ..Ui::default() };
+    let (a, a_still) = (ring_radii(&frame_of(&w, &cam, &Ui::default())), ring_radii(&frame_of(&w, &cam, &still)));
+    // A third of a pulse later (the stalled robots stay stalled).
+    let dt = 0.02;
+    for _ in 0..20 {
+        w.step(dt);
+    }
+    let (b, b_still) = (ring_radii(&frame_of(&w, &cam, &Ui::default())), ring_radii(&frame_of(&w, &cam, &still)));
+    assert!(!a.is_empty() && a.len() == b.len() && a.len() == a_still.len());
+    assert_ne!(a[0], b[0], "the rings pulse");
+    assert_eq!(a_still, b_still, "reduced motion: the rings stay");
+    let mid = avi_playground::view::marks::stall_ring_radius(
+        w.params.robot.footprint_radius * cam.scale,
+        avi_playground::view::marks::STALL_PULSE_S / 4.0,
+    );
+    assert!(a_still.iter().all(|r| *r == mid));
 }
 
 fn golden(name: &str) -> PathBuf {

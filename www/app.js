@@ -22,6 +22,7 @@ const SPEEDS = [0.25, 0.5, 1, 2, 4, 8];
 const S = {
   pg: null,
   playing: false,
+  reducedMotion: false, // prefers-reduced-motion: open paused, nothing pulses
   speed: 1,
   tool: 'select',
   brush: 2,
@@ -201,10 +202,18 @@ function resetRun() {
 function setPlaying(on) {
   if (S.dead) return;
   if (on && S.pg.finished()) resetRun();
+  const was = S.playing;
   S.playing = on;
   $('play').textContent = on ? '❚❚ Pause' : '▶ Play';
   $('play').classList.toggle('active', on);
   teach?.tick();
+  if (was && !on) describeScene();
+}
+
+/** Puts the scene in words (Rust's description) into the canvas's live region. */
+function describeScene() {
+  if (S.dead) return;
+  $('view-desc').textContent = S.pg.describe();
 }
 
 function setSpeed(v) {
@@ -367,6 +376,7 @@ function wire() {
   $('play').addEventListener('click', () => setPlaying(!S.playing));
   $('step').addEventListener('click', () => { setPlaying(false); S.pg.step(1); });
   $('reset').addEventListener('click', () => resetRun());
+  $('describe').addEventListener('click', () => describeScene());
   $('speed').addEventListener('change', (e) => setSpeed(Number(e.target.value)));
   $('undo').addEventListener('click', () => { if (S.pg.undo()) changed(); });
   $('redo').addEventListener('click', () => { if (S.pg.redo()) changed(); });
@@ -406,7 +416,7 @@ function wire() {
     try {
       S.pg.load_preset(presetSel.value);
       afterLoad(true);
-      setPlaying(true);
+      if (!S.reducedMotion) setPlaying(true);
     } catch (e) { guard(e); }
   });
 
@@ -428,7 +438,7 @@ function wire() {
     const ok = loadLink(h);
     // Consumed either way, as at load: the same link opened again is a change again (and gets its message again).
     history.replaceState(null, '', location.pathname + location.search);
-    if (ok) setPlaying(true);
+    if (ok && !S.reducedMotion) setPlaying(true);
   });
 
   window.addEventListener('keydown', (e) => {
@@ -457,6 +467,7 @@ function wire() {
     else if (k === 'Delete' || k === 'Backspace') removeSelected();
     else if (k === 'f' || k === 'F') S.pg.fit_view();
     else if (k === 'l' || k === 'L') files.copyLink();
+    else if (k === 'd' || k === 'D') describeScene();
     else if (k === 'Enter' || k === 'Escape') { if (inputApi.finishRoute) inputApi.finishRoute(); if (k === 'Escape') select(null); }
   });
 
@@ -537,7 +548,13 @@ async function boot() {
     });
     message('Opened the shared link. Your own last scene is kept.', 'info', back);
   }
-  setPlaying(true);
+  // With prefers-reduced-motion the page opens paused (the Play button says how to start) and nothing pulses.
+  const still = window.matchMedia('(prefers-reduced-motion: reduce)');
+  S.reducedMotion = still.matches;
+  S.pg.set_reduced_motion(still.matches);
+  still.addEventListener?.('change', (e) => { S.reducedMotion = e.matches; S.pg.set_reduced_motion(e.matches); S.pg.render(true); });
+  if (still.matches) message('Paused, as your system asks for reduced motion: press ▶ Play (or Space) to run.', 'info');
+  else setPlaying(true);
   window.__avi = {
     S,
     avi,
@@ -564,6 +581,7 @@ async function boot() {
     timeline,
     ready: true,
   };
+  describeScene();
   requestAnimationFrame((t) => { last = t; frame(t); });
 }
 

@@ -586,6 +586,11 @@ pub fn lesson(data: &[u8]) {
         assert!(state.open(k).is_ok());
         let s = state.status();
         assert_eq!((s.step, s.of), (k, n));
+        if let Some(task) = &state.lesson().file().steps[k].task {
+            // No runs yet: the check says what is missing, whatever it names.
+            let _ = task.check.describe();
+            assert!(task.evaluate(&[], state.lesson().scene(k).expect("a step's scene")).is_err());
+        }
     }
     assert!(state.open(n).is_err());
 }

@@ -7,14 +7,15 @@
 //! with no action from the student (see [`super::Lesson::statement`]);
 //! otherwise it is a statement and the page shows it as one.
 
+use crate::formats::scenario::ScenarioFile;
 use crate::sim::metrics::RobotReport;
 use serde::{Deserialize, Serialize};
 
 /// What one finished run of a step showed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outcome {
-    /// The planner's name (`jps` or `astar`).
-    pub planner: &'static str,
+    /// The scene it ran (with the student's edits, controllers and parameters).
+    pub file: ScenarioFile,
     /// Every remedy beyond the paper at its off setting (the paper's law).
     pub remedies_off: bool,
     /// Every robot's report; its controller is in the report.
@@ -103,16 +104,19 @@ pub enum Check {
         /// The clearance to get under, m.
         max_m: f64,
     },
+    /// Every one of `checks` holds (each on the runs so far).
+    All {
+        /// The checks.
+        checks: Vec<Check>,
+    },
 }
-
-/// The most robots a check may name.
-pub const MAX_ROBOT: usize = 1024;
 
 impl Check {
     /// Every robot the check names.
     pub fn robots(&self) -> Vec<usize> {
         match self {
             Check::AllArrive { .. } => vec![],
+            Check::All { checks } => checks.iter().flat_map(Check::robots).collect(),
             Check::Arrives { robot, .. }
             | Check::DoesNotArrive { robot, .. }
             | Check::Collides { robot }
@@ -132,6 +136,7 @@ impl Check {
             | Check::AllArrive { controller }
             | Check::DoesNotArrive { controller, .. } => controller.iter().map(String::as_str).collect(),
             Check::Sooner { faster, slower, .. } => vec![faster, slower],
+            Check::All { checks } => checks.iter().flat_map(Check::controllers).collect(),
             _ => vec![],
         }
     }
@@ -148,6 +153,7 @@ impl Check {
             Check::CrossTrackUnder { max_m, .. } => vec![("max_m", *max_m)],
             Check::PathLonger { min_m, .. } => vec![("min_m", *min_m)],
             Check::ClearanceUnder { max_m, .. } => vec![("max_m", *max_m)],
+            Check::All { checks } => checks.iter().flat_map(Check::numbers).collect(),
             _ => vec![],
         }
     }
@@ -185,6 +191,7 @@ impl Check {
             Check::ClearanceUnder { robot, max_m } => {
                 format!("robot {robot} arrives, passing within {max_m} m of something")
             }
+            Check::All { checks } => checks.iter().map(Check::describe).collect::<Vec<_>>().join("; and "),
         }
     }
 
@@ -197,28 +204,9 @@ impl Check {
     pub fn evaluate(&self, runs: &[Outcome]) -> Result<(), String> {
         match self {
             Check::Arrives { robot, min_clearance_m, within_s, controller } => {
-                let r = robot_of(last(runs, controller.as_deref())?, *robot)?;
-                arrived(r)?;
-                if let Some(c) = min_clearance_m.filter(|c| r.min_clearance_m < *c) {
-                    return Err(format!(
-                        "robot {robot} came within {:.3} m (at least {c} m wanted)",
-                        r.min_clearance_m
-                    ));
-                }
-                match (within_s, r.time_to_goal_s) {
-                    (Some(t), Some(at)) if at > *t => Err(format!("robot {robot} arrived at {at:.1} s, after {t} s")),
-                    _ => Ok(()),
-                }
+                arrives(robot_of(last(runs, controller.as_deref())?, *robot)?, *min_clearance_m, *within_s)
             }
-            Check::AllArrive { controller } => {
-                let run = last(runs, controller.as_deref())?;
-                let missing = run.reports.iter().filter(|r| !r.reached_goal).count();
-                if missing == 0 {
-                    Ok(())
-                } else {
-                    Err(format!("{missing} of {} robots did not arrive", run.reports.len()))
-                }
-            }
+            Check::AllArrive { controller } => all_arrive(last(runs, controller.as_deref())?),
             Check::DoesNotArrive { robot, controller } => {
                 match robot_of(last(runs, controller.as_deref())?, *robot)?.reached_goal {
                     true => Err(format!("robot {robot} arrived")),
@@ -229,41 +217,68 @@ impl Check {
                 0 => Err(format!("nothing touched robot {robot}")),
                 _ => Ok(()),
             },
-            Check::CrossTrackUnder { robot, max_m } => {
-                let r = robot_of(last(runs, None)?, *robot)?;
+            Check::Sooner { robot, faster, slower } => sooner(runs, *robot, faster, slower),
+            Check::RemediesMatter { robot } => remedies_matter(runs, *robot),
+            Check::All { checks } => checks.iter().try_for_each(|c| c.evaluate(runs)),
+            _ => self.evaluate_last(runs),
+        }
+    }
+
+    /// The checks of the last run's report of one robot.
+    fn evaluate_last(&self, runs: &[Outcome]) -> Result<(), String> {
+        let (robot, r) = match self.robots().first() {
+            Some(&i) => (i, robot_of(last(runs, None)?, i)?),
+            None => return Ok(()),
+        };
+        match self {
+            Check::CrossTrackUnder { max_m, .. } => {
                 arrived(r)?;
                 match r.cross_track_max_m < *max_m {
                     true => Ok(()),
                     false => Err(format!("robot {robot}'s cross-track error reached {:.3} m", r.cross_track_max_m)),
                 }
             }
-            Check::Sooner { robot, faster, slower } => sooner(runs, *robot, faster, slower),
-            Check::RemediesMatter { robot } => remedies_matter(runs, *robot),
-            Check::PathLonger { robot, min_m } => {
-                let r = robot_of(last(runs, None)?, *robot)?;
+            Check::PathLonger { min_m, .. } => {
                 let len = r.first_plan_length_m.ok_or_else(|| format!("robot {robot} could not plan"))?;
                 match len >= *min_m {
                     true => Ok(()),
                     false => Err(format!("robot {robot}'s path is {len:.2} m long")),
                 }
             }
-            Check::NoExcursion { robot } => {
-                let r = robot_of(last(runs, None)?, *robot)?;
+            Check::NoExcursion { .. } => {
                 arrived(r)?;
                 match (r.excursions, r.recovery_unfinished) {
                     (0, false) => Ok(()),
                     (n, _) => Err(format!("robot {robot} left its path {} times", n.max(1))),
                 }
             }
-            Check::ClearanceUnder { robot, max_m } => {
-                let r = robot_of(last(runs, None)?, *robot)?;
+            Check::ClearanceUnder { max_m, .. } => {
                 arrived(r)?;
                 match r.min_clearance_m < *max_m {
                     true => Ok(()),
                     false => Err(format!("robot {robot} kept {:.3} m from everything", r.min_clearance_m)),
                 }
             }
+            _ => Ok(()),
         }
+    }
+}
+
+fn arrives(r: &RobotReport, min_clearance_m: Option<f64>, within_s: Option<f64>) -> Result<(), String> {
+    arrived(r)?;
+    if let Some(c) = min_clearance_m.filter(|c| r.min_clearance_m < *c) {
+        return Err(format!("robot {} came within {:.3} m (at least {c} m wanted)", r.id, r.min_clearance_m));
+    }
+    match (within_s, r.time_to_goal_s) {
+        (Some(t), Some(at)) if at > t => Err(format!("robot {} arrived at {at:.1} s, after {t} s", r.id)),
+        _ => Ok(()),
+    }
+}
+
+fn all_arrive(run: &Outcome) -> Result<(), String> {
+    match run.reports.iter().filter(|r| !r.reached_goal).count() {
+        0 => Ok(()),
+        missing => Err(format!("{missing} of {} robots did not arrive", run.reports.len())),
     }
 }
 

@@ -79,7 +79,8 @@ fn closed<'a>(text: &'a str, mark: &str) -> Option<(&'a str, usize)> {
     let body = &text[mark.len()..];
     let end = body.find(mark)?;
     let inner = &body[..end];
-    (!inner.trim().is_empty() && !inner.starts_with(' ')).then_some((inner, mark.len() * 2 + end))
+    let padded = inner.starts_with(char::is_whitespace) || inner.ends_with(char::is_whitespace);
+    (!inner.trim().is_empty() && !padded).then_some((inner, mark.len() * 2 + end))
 }
 
 /// The text without its markup (for a screen reader's summary, or a title).
@@ -131,6 +132,7 @@ mod tests {
         assert_eq!(got, vec![vec![p("<b>bold</b> & 2 * 3 = 6, a `tick")]]);
         assert_eq!(parse("**"), vec![vec![p("**")]]);
         assert_eq!(parse("* not emphasis *"), vec![vec![p("* not emphasis *")]]);
+        assert_eq!(parse("*a *"), vec![vec![p("*a *")]], "as `* a*`: padded markers are text");
     }
 
     #[test]

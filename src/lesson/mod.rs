@@ -14,16 +14,17 @@
 
 pub mod bundled;
 pub mod check;
+pub mod given;
 pub mod markup;
 mod state;
 
 pub use check::{Check, Outcome};
+pub use given::{Given, Part};
 pub use state::{LessonState, StepStatus, TaskStatus};
 
 use crate::formats::scenario::{parse_json, Scenario};
 use crate::formats::{presets, share};
 use crate::sim::controller::ControllerKind;
-use crate::sim::params::PlannerKind;
 use crate::sweep::apply_setting;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -87,6 +88,10 @@ pub struct Task {
     pub text: String,
     /// What passes.
     pub check: Check,
+    /// What the runs that count keep: parameters within bounds, parts of the
+    /// scene unchanged (so that only the asked-for action passes).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub given: Vec<Given>,
     /// Shown once the check passes (markup).
     pub reveal: String,
     /// Runs that make the check pass, each on the step's scene as it opens.
@@ -112,10 +117,16 @@ pub struct Run {
 /// A validated lesson: every scene loaded and every check checked against it.
 #[derive(Clone, Debug)]
 pub struct Lesson {
-    /// The file it was read from.
-    pub file: LessonFile,
-    /// Each step's scene, loaded.
-    pub scenes: Vec<Scenario>,
+    file: LessonFile,
+    scenes: Vec<Scenario>,
+}
+
+impl Task {
+    /// `Ok` when the check holds on the runs that meet the task's
+    /// conditions, in a step that opened with `opened`; else what is missing.
+    pub fn evaluate(&self, runs: &[Outcome], opened: &Scenario) -> Result<(), String> {
+        given::evaluate(&self.check, &self.given, runs, &opened.file)
+    }
 }
 
 fn too_long(field: &str, text: &str, max: usize) -> Result<(), String> {
@@ -155,6 +166,21 @@ impl Lesson {
         Ok(Lesson { file, scenes })
     }
 
+    /// The file it was read from.
+    pub fn file(&self) -> &LessonFile {
+        &self.file
+    }
+
+    /// Step `k`'s scene, loaded (None past the last step).
+    pub fn scene(&self, k: usize) -> Option<&Scenario> {
+        self.scenes.get(k)
+    }
+
+    /// Steps in the lesson (at least 1).
+    pub fn steps(&self) -> usize {
+        self.file.steps.len()
+    }
+
     /// The lesson as JSON (what a teacher exports and shares).
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(&self.file).unwrap_or_default()
@@ -177,7 +203,7 @@ impl Lesson {
     /// no task.
     pub fn statement(&self, k: usize) -> Result<Option<bool>, String> {
         let Some(task) = self.file.steps.get(k).and_then(|s| s.task.as_ref()) else { return Ok(None) };
-        Ok(Some(task.check.passes(&self.opened_outcomes(k)?)))
+        Ok(Some(task.evaluate(&self.opened_outcomes(k)?, &self.scenes[k]).is_ok()))
     }
 
     /// The outcomes of step `k` opened and then its task's solution played.
@@ -229,6 +255,9 @@ fn validate_task(task: &Task, sc: &Scenario) -> Result<(), String> {
     }
     for (j, run) in task.solution.iter().enumerate() {
         apply(sc, run).map_err(|e| format!("solution[{j}].{e}"))?;
+    }
+    for (j, g) in task.given.iter().enumerate() {
+        g.validate().map_err(|e| format!("given[{j}].{e}"))?;
     }
     Ok(())
 }
@@ -287,9 +316,5 @@ pub fn outcome(sc: &Scenario) -> Result<Outcome, String> {
 pub fn outcome_of(sc: &Scenario, reports: Vec<crate::sim::metrics::RobotReport>) -> Outcome {
     let p = &sc.file.params;
     let off = p.with_beyond_paper_for(false, sc.file.defaults);
-    let planner = match p.planner {
-        PlannerKind::Jps => "jps",
-        PlannerKind::Astar => "astar",
-    };
-    Outcome { planner, remedies_off: off.beyond_paper == p.beyond_paper, reports }
+    Outcome { file: sc.file.clone(), remedies_off: off.beyond_paper == p.beyond_paper, reports }
 }

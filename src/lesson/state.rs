@@ -54,8 +54,8 @@ pub struct TaskStatus {
 impl LessonState {
     /// Starts `lesson` at step `step` (clamped to its steps).
     pub fn new(lesson: Lesson, step: usize) -> LessonState {
-        let n = lesson.file.steps.len();
-        LessonState { lesson, step: step.min(n - 1), runs: vec![], passed: vec![false; n] }
+        let n = lesson.steps();
+        LessonState { lesson, step: step.min(n.saturating_sub(1)), runs: vec![], passed: vec![false; n] }
     }
 
     /// The lesson.
@@ -71,13 +71,11 @@ impl LessonState {
     /// Opens step `k` (an error past the last), forgetting the runs of the
     /// step left; its scene is what the page loads.
     pub fn open(&mut self, k: usize) -> Result<&Scenario, String> {
-        let n = self.lesson.file.steps.len();
-        if k >= n {
-            return Err(format!("step {}: the lesson has {n} steps", k + 1));
-        }
+        let n = self.lesson.steps();
+        let sc = self.lesson.scene(k).ok_or_else(|| format!("step {}: the lesson has {n} steps", k + 1))?;
         self.step = k;
         self.runs.clear();
-        Ok(&self.lesson.scenes[k])
+        Ok(sc)
     }
 
     /// Opens the next step, if there is one.
@@ -94,8 +92,8 @@ impl LessonState {
     /// Records a finished run of the step open, and evaluates its check.
     pub fn record(&mut self, outcome: Outcome) -> StepStatus {
         self.runs.push(outcome);
-        if let Some(task) = &self.lesson.file.steps[self.step].task {
-            if task.check.passes(&self.runs) {
+        if let (Some(task), Some(sc)) = (&self.lesson.file().steps[self.step].task, self.lesson.scene(self.step)) {
+            if task.evaluate(&self.runs, sc).is_ok() {
                 self.passed[self.step] = true;
             }
         }
@@ -104,20 +102,21 @@ impl LessonState {
 
     /// What the lesson bar shows.
     pub fn status(&self) -> StepStatus {
-        let step = &self.lesson.file.steps[self.step];
+        let step = &self.lesson.file().steps[self.step];
         let passed = self.passed[self.step];
+        let opened = self.lesson.scene(self.step);
         let task = step.task.as_ref().map(|t| TaskStatus {
             text: parse(&t.text),
             check: t.check.describe(),
             passed,
-            missing: if passed { None } else { t.check.evaluate(&self.runs).err() },
+            missing: if passed { None } else { opened.and_then(|sc| t.evaluate(&self.runs, sc).err()) },
             reveal: if passed { parse(&t.reveal) } else { vec![] },
             runs: self.runs.len(),
         });
         StepStatus {
-            lesson: self.lesson.file.title.clone(),
+            lesson: self.lesson.file().title.clone(),
             step: self.step,
-            of: self.lesson.file.steps.len(),
+            of: self.lesson.steps(),
             title: step.title.clone(),
             text: parse(&step.text),
             task,

@@ -48,7 +48,7 @@ fn outline_marks(
 }
 
 /// A pulsing amber ring round every stalled robot (not yet at its goal),
-/// its radius from the sim time; two paths whatever the number of robots
+/// its radius from the sim time (steady with [`super::ui::Ui::reduced_motion`]); two paths whatever the number of robots
 /// (one hairline each in a big crowd: thick strokes cost most of a
 /// software-rendered frame). Returns how many rings it drew.
 pub fn stall_rings(f: &mut Frame, v: &RunView, cam: &Camera) -> u32 {
@@ -58,7 +58,9 @@ pub fn stall_rings(f: &mut Frame, v: &RunView, cam: &Camera) -> u32 {
     if v.hide_stall_rings || at.is_empty() {
         return 0;
     }
-    let radius = stall_ring_radius(world.params.robot.footprint_radius * cam.scale, world.time());
+    // With reduced motion the ring stays at the middle of its pulse.
+    let t = if v.ui.reduced_motion { STALL_PULSE_S / 4.0 } else { world.time() };
+    let radius = stall_ring_radius(world.params.robot.footprint_radius * cam.scale, t);
     let passes: &[(&str, f64)] =
         if lod::thin_lines(world.robots.len()) { &[(STALL, 1.0)] } else { &[(STALL_EDGE, 4.5), (STALL, 2.5)] };
     outline_marks(f, Layer::StallRings, passes, &at, |f, p| f.circle(p, radius))

@@ -78,11 +78,21 @@ pub struct Ui {
     pub selected: Option<Selection>,
     /// Whose forces are drawn.
     pub forces: ForceView,
+    /// The reader asked for reduced motion (`prefers-reduced-motion`): nothing pulses.
+    pub reduced_motion: bool,
 }
 
 impl Default for Ui {
     fn default() -> Self {
-        Ui { tool: Tool::Select, brush: 2.0, hover: None, placing: None, selected: None, forces: Default::default() }
+        Ui {
+            tool: Tool::Select,
+            brush: 2.0,
+            hover: None,
+            placing: None,
+            selected: None,
+            forces: Default::default(),
+            reduced_motion: false,
+        }
     }
 }
 

@@ -15,11 +15,34 @@ pub fn preset_look_for(name: &str) -> Option<String> {
     presets::look_for(name).map(str::to_string)
 }
 
+/// Robots described one by one in [`Playground::describe`]; the rest are counted.
+pub const DESCRIBED_ROBOTS: usize = 8;
+
 /// Largest zoom of lines and text the presenter view may ask for.
 pub const MAX_PRESENTATION_ZOOM: f64 = 4.0;
 
 #[wasm_bindgen]
 impl Playground {
+    /// Follows the reader's `prefers-reduced-motion`: with it on, nothing on the canvas pulses.
+    pub fn set_reduced_motion(&mut self, on: bool) {
+        self.ui.reduced_motion = on;
+    }
+
+    /// The scene in words, for the canvas's text description (a live region):
+    /// the time and what each robot is doing; both runs in compare mode.
+    pub fn describe(&self) -> String {
+        let first = self.world.describe(DESCRIBED_ROBOTS);
+        match (&self.twin, self.editor.scenario().file.compare) {
+            (Some(twin), Some(c)) => format!(
+                "Run 1, {}: {first} Run 2, {}: {}",
+                c.controllers[0].name(),
+                c.controllers[1].name(),
+                twin.describe(DESCRIBED_ROBOTS)
+            ),
+            _ => first,
+        }
+    }
+
     /// Shows the forces of nobody ("off"), of the selected robot ("selected";
     /// robot 0 while none is selected) or of every robot ("all").
     pub fn set_forces(&mut self, view: JsValue) -> Result<(), JsValue> {

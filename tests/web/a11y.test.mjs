@@ -60,7 +60,27 @@ test('the canvas has an accessible name and a text description that follows the 
   assert.ok((await canvas.getAttribute('aria-label')).length > 10);
   const described = await canvas.getAttribute('aria-describedby');
   assert.ok(described, 'aria-describedby');
-  const text = await page.locator(`#${described}`).textContent();
-  assert.match(text, /robot 0/);
+  const desc = page.locator(`#${described}`);
+  assert.equal(await desc.getAttribute('aria-live'), 'polite');
+  assert.match(await desc.textContent(), /^At 0\.0 s, 0 of 1 robot at its goal\. Robot 0 \(adaptive\) is \d+\.\d m from its goal/);
+  // On demand (D, or the Describe button), from the run as it is now.
+  const t = await page.evaluate(() => { window.__avi.pause(); return window.__avi.stepN(1500); });
+  await page.keyboard.press('d');
+  const later = await desc.textContent();
+  assert.ok(later.startsWith(`At ${t.toFixed(1)} s`) && t >= 30, later);
+  assert.ok(later.includes('Robot 0 (adaptive)'), later);
+  await ctx.close();
+});
+
+test('with prefers-reduced-motion the page opens paused, says how to play, and plays on Space', async () => {
+  const { ctx, page, errors } = await view({ ...DESKTOP, reducedMotion: 'reduce' });
+  await page.waitForTimeout(400);
+  assert.equal(await page.evaluate(() => window.__avi.S.playing), false);
+  assert.equal(await page.evaluate(() => window.__avi.pg.time()), 0, 'nothing ran');
+  assert.match(await page.locator('#messages').textContent(), /reduced motion: press ▶ Play \(or Space\)/);
+  assert.equal((await page.locator('#play').textContent()).trim(), '▶ Play');
+  await page.keyboard.press('Space');
+  assert.equal(await page.evaluate(() => window.__avi.S.playing), true);
+  assert.deepEqual(errors, []);
   await ctx.close();
 });
