@@ -579,8 +579,8 @@ pub fn lesson(data: &[u8]) {
     let Ok(text) = std::str::from_utf8(data) else { return };
     let Ok(lesson) = Lesson::from_json(text) else { return };
     let again = Lesson::from_json(&lesson.to_json());
-    assert_eq!(again.as_ref().map(|l| &l.file).ok(), Some(&lesson.file), "an exported lesson does not reload");
-    let n = lesson.file.steps.len();
+    assert_eq!(again.as_ref().map(|l| l.file()).ok(), Some(lesson.file()), "an exported lesson does not reload");
+    let n = lesson.steps();
     let mut state = LessonState::new(lesson, 0);
     for k in 0..n {
         assert!(state.open(k).is_ok());
