@@ -69,7 +69,8 @@ fn the_forest_plot_marks_each_verdict_by_shape() {
     let r = build(&rows, &summarize(&rows).unwrap(), &meta()).unwrap();
     let svg = &r.figures[0].svg;
     // Scene labels are file names without .json, one row each.
-    assert!(svg.contains(">\na\n<") && svg.contains(">\nb\n<"), "row labels a and b");
+    assert!(svg.contains(">\na, 3 pairs\n<") && svg.contains(">\nb, 3 pairs\n<"), "row labels a and b");
+    assert!(svg.contains("last arrival, s: adaptive − conventional"), "the panels say what minus what");
     // time_s: "a" is lower (one filled circle); reached: adaptive 1 higher on
     // both scenes, with no spread (two filled squares); every other metric
     // and scene: no clear difference (hollow circles).
@@ -78,6 +79,22 @@ fn the_forest_plot_marks_each_verdict_by_shape() {
     assert_eq!(svg.matches("fill=\"#C8501E\" stroke=\"none\"").count(), 2, "two higher verdicts, squares");
     let hollow = svg.matches("<circle").count() - filled;
     assert_eq!(hollow, REPORT_METRICS.len() * 2 - 3, "the rest: hollow circles");
+    // The filled circle sits on row "a" of its panel (the third: last arrival).
+    let filled_at = svg.find("fill=\"#1E6EC8\" stroke=\"none\"").unwrap();
+    let start = svg[..filled_at].rfind("<circle").unwrap();
+    let cy: i64 = {
+        let v = &svg[start..][svg[start..].find("cy=\"").unwrap() + 4..];
+        v[..v.find('"').unwrap()].parse().unwrap()
+    };
+    let panel = svg.find("last arrival, s: adaptive").unwrap();
+    let label = panel + svg[panel..].find(">\na, 3 pairs\n<").unwrap();
+    let text_start = svg[..label].rfind("<text").unwrap();
+    let ly: i64 = {
+        let v = &svg[text_start..][svg[text_start..].find(" y=\"").unwrap() + 4..];
+        v[..v.find('"').unwrap()].parse().unwrap()
+    };
+    // Within a pixel of rounding (the rows are 18 px apart).
+    assert!((cy - ly).abs() <= 1, "the lower verdict of scene a is drawn on a's row: {cy} against {ly}");
 }
 
 #[test]

@@ -193,8 +193,9 @@ pub fn summarize(rows: &[Row]) -> Result<Summary, String> {
     })
 }
 
-/// True when the run went through and every robot reached its goal.
-fn arrived(r: &Row) -> bool {
+/// True when the run went through and every robot reached its goal (the
+/// runs [`summarize_arrived`] keeps).
+pub fn all_arrived(r: &Row) -> bool {
     r.status == Status::Ok && r.metric("reached").is_some() && r.metric("reached") == r.metric("robots")
 }
 
@@ -203,7 +204,7 @@ fn arrived(r: &Row) -> bool {
 /// so a run held for the whole time limit does not weigh in with its stall.
 pub fn summarize_arrived(rows: &[Row]) -> Result<Summary, String> {
     let all = summarize(rows)?;
-    let kept: Vec<Row> = rows.iter().filter(|r| arrived(r)).cloned().collect();
+    let kept: Vec<Row> = rows.iter().filter(|r| all_arrived(r)).cloned().collect();
     let mut s = summarize(&kept)?;
     s.of = all.of;
     (s.invalid, s.failed, s.panicked, s.invalid_variants) =

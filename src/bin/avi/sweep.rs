@@ -6,7 +6,7 @@ use crate::cli::{bad, load_scenario, read_text, Fail};
 use crate::help;
 use avi_playground::formats::scenario::Scenario;
 use avi_playground::sweep::rows::{read_rows, Format, Row, RowWriter};
-use avi_playground::sweep::summary::{summarize, summarize_arrived, Summary};
+use avi_playground::sweep::summary::{all_arrived, summarize, summarize_arrived, Summary};
 use avi_playground::sweep::variants::Drawn;
 use avi_playground::sweep::{Job, Shard, Sweep, SweepSpec, MAX_RUNS_PER_PROCESS};
 use clap::Args;
@@ -255,6 +255,14 @@ fn summarize_files(a: &SweepArgs) -> Result<(), Fail> {
 /// `--report DIR`, when given; `defaults` are the scenes' versions of the defaults (when known).
 fn report(a: &SweepArgs, rows: &[Row], s: &Summary, defaults: Vec<(String, String)>) -> Result<(), Fail> {
     let Some(dir) = &a.report else { return Ok(()) };
+    // With --only-arrived every figure shows the runs the summary kept.
+    let kept: Vec<Row>;
+    let rows = if a.only_arrived {
+        kept = rows.iter().filter(|r| all_arrived(r)).cloned().collect();
+        &kept
+    } else {
+        rows
+    };
     crate::report::write(dir, rows, s, "avi sweep report", defaults, a.quiet)
 }
 
