@@ -45,3 +45,13 @@ fn a_crowd_is_described_up_to_a_number_of_robots() {
     assert!(d.contains("Robot 2 ") && !d.contains("Robot 3 "), "{d}");
     assert!(d.ends_with("13 more robots are not described."), "{d}");
 }
+
+#[test]
+fn compare_mode_names_both_runs() {
+    let (a, _) = world("paper-sim1");
+    let (b, _) = world("paper-sim1");
+    let d = avi_playground::sim::world::describe_runs(&a, Some((&b, ["adaptive", "conventional"])));
+    assert!(d.starts_with("Run 1, adaptive: At 0.0 s, 0 of 1 robot at its goal."), "{d}");
+    assert!(d.contains(" Run 2, conventional: At 0.0 s"), "{d}");
+    assert_eq!(avi_playground::sim::world::describe_runs(&a, None), a.describe(8));
+}

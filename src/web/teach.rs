@@ -5,6 +5,7 @@
 use super::convert::{err, named, to_js};
 use super::handle::Playground;
 use crate::formats::presets;
+use crate::sim::world::describe_runs;
 use crate::view::forces;
 use crate::view::ui::ForceView;
 use wasm_bindgen::prelude::*;
@@ -14,9 +15,6 @@ use wasm_bindgen::prelude::*;
 pub fn preset_look_for(name: &str) -> Option<String> {
     presets::look_for(name).map(str::to_string)
 }
-
-/// Robots described one by one in [`Playground::describe`]; the rest are counted.
-pub const DESCRIBED_ROBOTS: usize = 8;
 
 /// Largest zoom of lines and text the presenter view may ask for.
 pub const MAX_PRESENTATION_ZOOM: f64 = 4.0;
@@ -28,19 +26,11 @@ impl Playground {
         self.ui.reduced_motion = on;
     }
 
-    /// The scene in words, for the canvas's text description (a live region):
-    /// the time and what each robot is doing; both runs in compare mode.
+    /// The scene in words, for the canvas's text description (a live region);
+    /// both runs in compare mode.
     pub fn describe(&self) -> String {
-        let first = self.world.describe(DESCRIBED_ROBOTS);
-        match (&self.twin, self.editor.scenario().file.compare) {
-            (Some(twin), Some(c)) => format!(
-                "Run 1, {}: {first} Run 2, {}: {}",
-                c.controllers[0].name(),
-                c.controllers[1].name(),
-                twin.describe(DESCRIBED_ROBOTS)
-            ),
-            _ => first,
-        }
+        let pair = self.editor.scenario().file.compare.map(|c| c.controllers.map(|k| k.name()));
+        describe_runs(&self.world, self.twin.as_ref().zip(pair))
     }
 
     /// Shows the forces of nobody ("off"), of the selected robot ("selected";

@@ -6,6 +6,19 @@ use super::{LayerState, World};
 use crate::sim::geometry::wrap_angle;
 use crate::sim::lidar::RayHit;
 
+/// Robots described one by one in [`describe_runs`]; the rest are counted.
+pub const DESCRIBED_ROBOTS: usize = 8;
+
+/// The run in words; with compare mode's second run and the two controllers'
+/// names, both, each named.
+pub fn describe_runs(first: &World, second: Option<(&World, [&str; 2])>) -> String {
+    let one = first.describe(DESCRIBED_ROBOTS);
+    match second {
+        Some((w, [a, b])) => format!("Run 1, {a}: {one} Run 2, {b}: {}", w.describe(DESCRIBED_ROBOTS)),
+        None => one,
+    }
+}
+
 /// Rays within this of straight ahead (or behind) are "ahead" ("behind"), rad.
 const AHEAD: f64 = 0.35;
 

@@ -17,6 +17,7 @@ mod spec;
 mod stall;
 mod step;
 
+pub use describe::{describe_runs, DESCRIBED_ROBOTS};
 pub use maps::{plan_path, Planner};
 pub use robot::Robot;
 pub use spec::{RobotSpec, WorldSpec};
