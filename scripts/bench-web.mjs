@@ -40,15 +40,19 @@ if (argOld > 0) {
   process.exit(0);
 }
 
-/** Frames/s of the page playing `n` robots at 1x for 4 s, and of forced redraws alone, paused, for 2 s. */
-async function frameRates(page, n) {
+/** Plays `n` robots at 1x for `secs` s (after half a second to settle); the page's frame statistics. */
+async function playFor(page, n, secs) {
   const json = JSON.stringify(scene(n));
   await page.evaluate((t) => { window.__avi.loadJson(t); window.__avi.setSpeed(1); window.__avi.play(); }, json);
   await page.waitForTimeout(500);
   await page.evaluate(() => window.__avi.resetFrameStats());
-  await page.waitForTimeout(4000);
-  const f = await page.evaluate(() => ({ ...window.__avi.frameStats }));
-  const drawOnly = await page.evaluate(() => new Promise((res) => {
+  await page.waitForTimeout(secs * 1000);
+  return page.evaluate(() => ({ ...window.__avi.frameStats }));
+}
+
+/** Drawing alone: paused where the run got to, a forced redraw every animation frame for 2 s; redraws per second. */
+function drawOnlyRate(page) {
+  return page.evaluate(() => new Promise((res) => {
     const pg = window.__avi.pg;
     window.__avi.pause();
     let k = 0;
@@ -61,6 +65,12 @@ async function frameRates(page, n) {
     };
     requestAnimationFrame(g);
   }));
+}
+
+/** Frames/s of the page playing `n` robots at 1x for 4 s, and of forced redraws alone, paused, for 2 s. */
+async function frameRates(page, n) {
+  const f = await playFor(page, n, 4);
+  const drawOnly = await drawOnlyRate(page);
   // The render() call alone, paused: the median of 41 forced redraws, each after an animation frame.
   const syncMs = await page.evaluate(() => new Promise((res) => {
     const pg = window.__avi.pg;
@@ -119,26 +129,9 @@ const results = [];
 const sizes = (process.env.AVI_BENCH_SIZES || '10,100,500,1000,2000').split(',').map(Number);
 for (const n of sizes) {
   const json = JSON.stringify(scene(n));
-  await page.evaluate((t) => { window.__avi.loadJson(t); window.__avi.setSpeed(1); window.__avi.play(); }, json);
-  await page.waitForTimeout(500);
-  await page.evaluate(() => window.__avi.resetFrameStats());
   const secs = 4;
-  await page.waitForTimeout(secs * 1000);
-  const f = await page.evaluate(() => ({ ...window.__avi.frameStats }));
-  // Drawing alone: paused where the run got to, a forced redraw every animation frame for 2 s.
-  const drawOnly = await page.evaluate(() => new Promise((res) => {
-    const pg = window.__avi.pg;
-    window.__avi.pause();
-    let k = 0;
-    const t0 = performance.now();
-    const f = () => {
-      pg.render(true);
-      k++;
-      if (performance.now() - t0 < 2000) requestAnimationFrame(f);
-      else res(k / ((performance.now() - t0) / 1000));
-    };
-    requestAnimationFrame(f);
-  }));
+  const f = await playFor(page, n, secs);
+  const drawOnly = await drawOnlyRate(page);
   // The same k steps from the start, best of 5, in the page and natively.
   const steps = n >= 1000 ? 50 : n >= 500 ? 200 : n >= 100 ? 1000 : 4000;
   const wasm = await page.evaluate((k) => {
