@@ -125,7 +125,7 @@ function act(fn, quiet) {
 let plots, panels, files, teach, compareUi, timeline;
 let autosaveTimer = null;
 
-function changed(fromPreset = false) {
+function changed() {
   const pg = S.pg;
   S.info = pg.scene_info();
   S.planErrors = pg.plan_errors();
@@ -137,8 +137,8 @@ function changed(fromPreset = false) {
     + `${(S.info.map.width * S.info.map.resolution).toFixed(2)} × ${(S.info.map.height * S.info.map.resolution).toFixed(2)} m`;
   $('scene-name').textContent = `${S.info.name}${S.info.description ? ': ' + S.info.description : ''}`;
   teach?.sceneChanged();
-  // The menu names the preset only while the scene is that preset, unedited.
-  $('preset').value = fromPreset && [...$('preset').options].some((o) => o.value === S.info.name) ? S.info.name : '';
+  // The menu names the preset only while the scene is that preset, unedited apart from compare mode (Rust says).
+  $('preset').value = S.info.preset || '';
   offerDefaults();
   $('undo').disabled = pg.undo_len() === 0;
   $('redo').disabled = pg.redo_len() === 0;
@@ -285,10 +285,10 @@ const inputApi = {
 
 // ----- loading -----
 
-function afterLoad(fromPreset = false) {
+function afterLoad() {
   S.pg.select(null);
   S.routeDraft = null;
-  changed(fromPreset);
+  changed();
   S.pg.fit_view();
 }
 
@@ -415,7 +415,7 @@ function wire() {
     if (!presetSel.value) return;
     try {
       S.pg.load_preset(presetSel.value);
-      afterLoad(true);
+      afterLoad();
       if (!S.reducedMotion) setPlaying(true);
     } catch (e) { guard(e); }
   });
@@ -535,7 +535,7 @@ async function boot() {
     }
   }
   S.pg.end_stroke();
-  afterLoad(source === 'default');
+  afterLoad();
   select(null);
   setTool('select');
   if (source === 'autosave') message('Restored your last scene (autosaved in this browser).', 'info');

@@ -1,6 +1,6 @@
 //! The built-in scenes: every `maps/*.json`, compiled in with its name.
 
-use crate::formats::scenario::Scenario;
+use crate::formats::scenario::{Scenario, ScenarioFile};
 
 /// (name, scenario JSON) of every preset, in menu order.
 pub const PRESETS: &[(&str, &str)] = &[
@@ -51,9 +51,31 @@ pub fn load(name: &str) -> Result<Scenario, String> {
     crate::formats::share::from_json(text).map_err(|e| format!("preset {name}: {e}"))
 }
 
+/// The preset that `file` is, unedited apart from compare mode (None once
+/// anything else was edited, or for a scene of another name).
+pub fn unedited(file: &ScenarioFile) -> Option<&'static str> {
+    let name = names().into_iter().find(|n| *n == file.name)?;
+    let preset = load(name).ok()?.file;
+    let without_compare = |f: &ScenarioFile| ScenarioFile { compare: None, ..f.clone() };
+    (without_compare(file) == without_compare(&preset)).then_some(name)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_preset_stays_itself_in_compare_mode_and_not_once_edited() {
+        let mut sc = load("paper-sim1").unwrap();
+        assert_eq!(unedited(&sc.file), Some("paper-sim1"));
+        sc.file.compare = Some(Default::default());
+        assert_eq!(unedited(&sc.file), Some("paper-sim1"), "compare mode is not an edit of the scene");
+        sc.file.robots[0].goal[0] += 0.1;
+        assert_eq!(unedited(&sc.file), None);
+        let mut other = load("corridor").unwrap();
+        other.file.name = "mine".into();
+        assert_eq!(unedited(&other.file), None);
+    }
 
     #[test]
     fn every_map_file_is_a_preset_and_loads() {

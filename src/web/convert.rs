@@ -145,6 +145,8 @@ pub struct SceneInfo<'a> {
     pub sim: &'a SimSpec,
     /// The map's size and placement.
     pub map: MapInfo,
+    /// The preset this scene is, unedited apart from compare mode.
+    pub preset: Option<&'static str>,
 }
 
 impl<'a> SceneInfo<'a> {
@@ -159,6 +161,7 @@ impl<'a> SceneInfo<'a> {
             params: &file.params,
             sim: &file.sim,
             map,
+            preset: crate::formats::presets::unedited(file),
         }
     }
 }

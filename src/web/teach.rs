@@ -26,8 +26,7 @@ impl Playground {
         self.ui.reduced_motion = on;
     }
 
-    /// The scene in words, for the canvas's text description (a live region);
-    /// both runs in compare mode.
+    /// The scene in words for the canvas's description (both runs in compare mode).
     pub fn describe(&self) -> String {
         let pair = self.editor.scenario().file.compare.map(|c| c.controllers.map(|k| k.name()));
         describe_runs(&self.world, self.twin.as_ref().zip(pair))

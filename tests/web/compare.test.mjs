@@ -97,6 +97,25 @@ test('edits apply to both runs: they rebuild from the one scene', async () => {
   await ctx.close();
 });
 
+test('compare mode keeps the preset\'s name; an edit of the scene does not', async () => {
+  const ctx = await env.fresh();
+  const { page, errors } = await open(ctx, env.server.url);
+  await pause(page);
+  assert.equal(await page.locator('#preset').inputValue(), 'paper-sim1');
+  await page.click('#compare-toggle');
+  await page.click('#compare-split');
+  assert.equal(await page.locator('#preset').inputValue(), 'paper-sim1', 'compare mode is not an edit of the scene');
+  await page.click('#compare-toggle');
+  assert.equal(await page.locator('#preset').inputValue(), 'paper-sim1');
+  await page.evaluate(() => { window.__avi.pg.set_param('stiffness', 4); });
+  await page.evaluate(() => window.__avi.reset());
+  await page.locator('#compare-toggle').click();
+  await page.locator('#compare-toggle').click();
+  assert.equal(await page.locator('#preset').inputValue(), '', 'a changed parameter makes it a custom scene');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
 test('the link and the exported JSON carry compare mode and reopen it', async () => {
   const ctx = await env.fresh();
   const { page, errors } = await open(ctx, env.server.url);
