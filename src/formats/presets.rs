@@ -51,13 +51,39 @@ pub fn load(name: &str) -> Result<Scenario, String> {
     crate::formats::share::from_json(text).map_err(|e| format!("preset {name}: {e}"))
 }
 
+/// Every preset's file as loaded, parsed once: the page asks
+/// [`unedited`] on each edit, a drag's every frame among them.
+fn loaded() -> &'static [(&'static str, Option<ScenarioFile>)] {
+    static LOADED: std::sync::OnceLock<Vec<(&'static str, Option<ScenarioFile>)>> = std::sync::OnceLock::new();
+    LOADED.get_or_init(|| names().into_iter().map(|n| (n, load(n).ok().map(|sc| sc.file))).collect())
+}
+
+/// True when `a` and `b` are the same scene apart from compare mode (every
+/// field named, so a new field has to say whether it counts).
+fn same_but_compare(a: &ScenarioFile, b: &ScenarioFile) -> bool {
+    let ScenarioFile {
+        version,
+        defaults,
+        name,
+        description,
+        map,
+        unknown_obstacles,
+        dynamic_obstacles,
+        robots,
+        params,
+        sim,
+        compare: _,
+    } = a;
+    (version, defaults, name, description) == (&b.version, &b.defaults, &b.name, &b.description)
+        && (map, unknown_obstacles, dynamic_obstacles) == (&b.map, &b.unknown_obstacles, &b.dynamic_obstacles)
+        && (robots, params, sim) == (&b.robots, &b.params, &b.sim)
+}
+
 /// The preset that `file` is, unedited apart from compare mode (None once
 /// anything else was edited, or for a scene of another name).
 pub fn unedited(file: &ScenarioFile) -> Option<&'static str> {
-    let name = names().into_iter().find(|n| *n == file.name)?;
-    let preset = load(name).ok()?.file;
-    let without_compare = |f: &ScenarioFile| ScenarioFile { compare: None, ..f.clone() };
-    (without_compare(file) == without_compare(&preset)).then_some(name)
+    let (name, preset) = loaded().iter().find(|(n, _)| *n == file.name)?;
+    same_but_compare(file, preset.as_ref()?).then_some(*name)
 }
 
 #[cfg(test)]

@@ -195,11 +195,6 @@ impl Check {
         }
     }
 
-    /// Whether the check holds on `runs` (oldest first).
-    pub fn passes(&self, runs: &[Outcome]) -> bool {
-        self.evaluate(runs).is_ok()
-    }
-
     /// `Ok` when the check holds on `runs`, else what is still missing, in words.
     pub fn evaluate(&self, runs: &[Outcome]) -> Result<(), String> {
         match self {

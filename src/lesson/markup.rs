@@ -83,21 +83,6 @@ fn closed<'a>(text: &'a str, mark: &str) -> Option<(&'a str, usize)> {
     (!inner.trim().is_empty() && !padded).then_some((inner, mark.len() * 2 + end))
 }
 
-/// The text without its markup (for a screen reader's summary, or a title).
-pub fn plain_text(text: &str) -> String {
-    let paragraphs: Vec<String> = parse(text)
-        .iter()
-        .map(|p| {
-            p.iter()
-                .map(|s| match s {
-                    Span::Plain(t) | Span::Em(t) | Span::Strong(t) | Span::Code(t) => t.as_str(),
-                })
-                .collect()
-        })
-        .collect();
-    paragraphs.join("\n\n")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -133,10 +118,5 @@ mod tests {
         assert_eq!(parse("**"), vec![vec![p("**")]]);
         assert_eq!(parse("* not emphasis *"), vec![vec![p("* not emphasis *")]]);
         assert_eq!(parse("*a *"), vec![vec![p("*a *")]], "as `* a*`: padded markers are text");
-    }
-
-    #[test]
-    fn plain_text_drops_the_markers() {
-        assert_eq!(plain_text("A *b* `c`\n\nd"), "A b c\n\nd");
     }
 }
