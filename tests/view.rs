@@ -356,3 +356,60 @@ fn every_preset_frame_matches_its_golden_summary() {
     }
     assert!(differ.is_empty(), "frames unlike their golden summaries (AVI_GOLDEN=write rewrites them): {differ:?}");
 }
+
+#[test]
+fn the_keyboard_steps_through_every_handle_and_leaves_at_either_end() {
+    use avi_playground::view::keys;
+    let w = editor("paper-sim2").build_world();
+    let all = keys::handles(&w);
+    let expected = 3 * w.robots.len() + w.dynamic.iter().map(|d| d.waypoints.len()).sum::<usize>();
+    assert_eq!(all.len(), expected);
+    assert!(!w.dynamic.is_empty(), "paper-sim2 has its person: route points are in the order");
+    // Forward from none visits every handle once, then leaves the canvas; backward the reverse.
+    let (mut at, mut seen) = (None, Vec::new());
+    while let Some(h) = keys::step(&w, at, true) {
+        seen.push(h);
+        at = Some(h);
+    }
+    assert_eq!(seen, all);
+    let (mut at, mut back) = (None, Vec::new());
+    while let Some(h) = keys::step(&w, at, false) {
+        back.push(h);
+        at = Some(h);
+    }
+    back.reverse();
+    assert_eq!(back, all);
+    assert_eq!(keys::owner(Pick::Goal { robot: 0 }), Some(Selection { kind: SelectionKind::Robot, index: 0 }));
+}
+
+#[test]
+fn an_arrow_moves_a_handle_one_cell_and_turns_a_heading() {
+    use avi_playground::view::keys::{self, BIG_STEP_CELLS, TURN_STEP_RAD};
+    let w = editor("paper-sim1").build_world();
+    let res = w.known().resolution();
+    let goal = w.robots[0].goal;
+    let to = keys::arrow_target(&w, Pick::Goal { robot: 0 }, 1.0, 0.0, false).unwrap();
+    assert!((to - goal - DVec2::new(res, 0.0)).length() < 1e-12);
+    let big = keys::arrow_target(&w, Pick::Start { robot: 0 }, 0.0, -1.0, true).unwrap();
+    assert!((big - w.robots[0].start.position - DVec2::new(0.0, -res * BIG_STEP_CELLS)).length() < 1e-12);
+    let s = w.robots[0].start;
+    let turned = keys::arrow_target(&w, Pick::Heading { robot: 0 }, -1.0, 0.0, false).unwrap() - s.position;
+    let angle = libm::atan2(turned.y, turned.x);
+    let want = avi_playground::sim::geometry::wrap_angle(s.theta + TURN_STEP_RAD);
+    assert!((angle - want).abs() < 1e-9, "left turns anticlockwise by one step: {angle} against {want}");
+    assert!(keys::arrow_target(&w, Pick::Goal { robot: 9 }, 1.0, 0.0, false).is_none());
+    assert!(keys::describe(&w, Pick::Goal { robot: 0 }).starts_with("robot 0's goal at ("));
+}
+
+#[test]
+fn the_focused_handle_is_ringed_and_only_then() {
+    let w = editor("paper-sim1").build_world();
+    let cam = camera(&w);
+    let tool_paths = |ui: &Ui| frame_of(&w, &cam, ui).strokes(Layer::Tool);
+    let mut ui = Ui::default();
+    assert_eq!(tool_paths(&ui), 0);
+    ui.keyboard = Some(Pick::Goal { robot: 0 });
+    assert_eq!(tool_paths(&ui), 2, "a white ring under a dashed ink one");
+    ui.keyboard = Some(Pick::Goal { robot: 5 });
+    assert_eq!(tool_paths(&ui), 0, "a handle that names nothing draws nothing");
+}

@@ -49,10 +49,10 @@ fn opens_the_default_preset_and_steps() {
     let now = pg.poses();
     assert_ne!(now[..2], start[..2], "the robot moved");
     assert_eq!(pg.ray_angles().len(), 7);
-    assert!(pg.path(0).len() >= 4);
+    assert!(pg.path(0.0).unwrap().len() >= 4);
     assert_eq!(pg.map_layers().len(), pg.map_width() * pg.map_height());
-    assert_eq!(pg.telemetry_len(0), 100);
-    assert_eq!(pg.track(0, 90).len(), 20);
+    assert_eq!(pg.telemetry_len(0.0).unwrap(), 100);
+    assert_eq!(pg.track(0.0, 90).unwrap().len(), 20);
     assert!(pg.telemetry_csv().starts_with("robot,t,x"));
     // The reports are typed objects: the §7 report plus the gains now.
     let reports = js_sys::Array::from(&pg.reports().unwrap());
@@ -90,20 +90,20 @@ fn every_preset_loads() {
 fn editing_resets_the_run_and_changes_the_plan() {
     let mut pg = Playground::new().unwrap();
     pg.step(50);
-    let before = pg.path(0);
+    let before = pg.path(0.0).unwrap();
     let k = (before.len() / 2) & !1;
     let (x, y) = (before[k], before[k + 1]);
     assert!(pg.paint(s("known"), x, y, 3.0, true).unwrap() > 0);
     assert_eq!(pg.time(), 0.0);
-    assert_ne!(pg.path(0), before);
+    assert_ne!(pg.path(0.0).unwrap(), before);
     assert!(pg.undo());
-    assert_eq!(pg.path(0), before);
+    assert_eq!(pg.path(0.0).unwrap(), before);
     assert!(pg.redo());
     // In a stroke the world catches up once, at sync or end_stroke.
-    let planned = pg.path(0);
+    let planned = pg.path(0.0).unwrap();
     pg.begin_stroke();
     assert!(pg.paint(s("known"), x + 0.5, y, 2.0, true).unwrap() > 0);
-    assert_eq!(pg.path(0), planned, "not rebuilt mid-stroke");
+    assert_eq!(pg.path(0.0).unwrap(), planned, "not rebuilt mid-stroke");
     assert!(pg.sync());
     assert!(!pg.sync());
     pg.end_stroke();
@@ -145,7 +145,12 @@ fn errors_are_readable_and_change_nothing() {
     for bad in [f64::NAN, -1.0, 0.5, 1e12] {
         assert!(message(pg.remove_robot(bad).unwrap_err()).contains("whole number"));
         assert!(message(pg.set_robot_goal(bad, 1.0, 1.0).unwrap_err()).contains("whole number"));
+        assert!(message(pg.path(bad).unwrap_err()).contains("whole number"));
+        assert!(message(pg.track(bad, 0).unwrap_err()).contains("whole number"));
     }
+    // An index past the last robot names the count (it used to read as "no path").
+    assert!(message(pg.path(7.0).unwrap_err()).contains("robot 7: no such robot (there are 1)"));
+    assert!(message(pg.telemetry_len(1.0).unwrap_err()).contains("no such robot"));
     assert!(message(pg.paint(s("known"), 1.0, 1.0, f64::INFINITY, true).unwrap_err()).contains("brush radius"));
     // A heading beyond scenario files' 1000 rad is refused (wrapped, it would be rounding noise).
     for bad in [f64::NAN, f64::INFINITY, 1e308, -1e20, 1000.5] {
@@ -187,7 +192,7 @@ fn a_ros_map_loads_and_plans() {
     assert_eq!(get(&summary, "unknown_as_free").as_bool(), Some(false));
     assert_eq!((pg.map_width(), pg.map_height()), (w, h));
     assert_eq!(pg.origin_x(), -1.0);
-    assert!(pg.path(0).len() >= 4, "the robot has a path on the new map");
+    assert!(pg.path(0.0).unwrap().len() >= 4, "the robot has a path on the new map");
     let e = message(pg.load_ros_map(yaml, "room.yaml", &pgm[..40], false).unwrap_err());
     assert!(e.contains("room.pgm"), "{e}");
 }
@@ -363,4 +368,19 @@ fn the_defaults_versions_cross_and_an_up_to_date_scene_has_nothing_to_upgrade() 
     assert_eq!(upgraded, CURRENT_DEFAULTS > 1);
     assert_eq!(get(&pg.defaults_versions().unwrap(), "scene").as_f64(), Some(f64::from(CURRENT_DEFAULTS)));
     assert_eq!(pg.undo_len(), undo + usize::from(upgraded));
+}
+
+#[wasm_bindgen_test]
+fn the_ui_state_is_the_handle_s_own() {
+    let mut pg = Playground::new().unwrap();
+    assert_eq!(pg.tool(), "select");
+    pg.set_tool(s("erase")).unwrap();
+    assert_eq!(pg.tool(), "erase");
+    assert!(pg.set_tool(s("spray")).is_err());
+    assert_eq!(pg.tool(), "erase", "a bad tool changes nothing");
+    pg.set_brush(5.0);
+    assert_eq!(pg.brush(), 5.0);
+    assert_eq!(pg.focus_robot(), Some(0), "robot 0 while nothing is selected");
+    let legend = pg.legend().unwrap();
+    assert!(js_sys::Array::from(&legend).length() >= 10);
 }

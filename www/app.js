@@ -12,6 +12,8 @@ import { createFiles } from './files.js';
 import { createTeach } from './teach.js';
 import { createCompare } from './compare.js';
 import { createTimeline } from './timeline.js';
+import { loadVocabulary, updateLegend } from './names.js';
+import { attachKeys } from './keys.js';
 
 const $ = (id) => document.getElementById(id);
 const AUTOSAVE_KEY = 'avi-playground.scene.v1';
@@ -24,16 +26,15 @@ const S = {
   playing: false,
   reducedMotion: false, // prefers-reduced-motion: open paused, nothing pulses
   speed: 1,
-  tool: 'select',
-  brush: 2,
-  selected: null, // the handle's selection(): {kind, index, ...} or null
+  // The tool, the brush and the selection live in the handle (tool(), brush(), selection()).
+  names: null, // the core's vocabulary (names.js)
   info: null,
   planErrors: [],
   worldEpoch: 0,
   placing: null,
   routeDraft: null,
   dead: false,
-  plotRobot: () => (S.selected && S.selected.kind === 'robot' ? S.selected.index : S.pg && S.pg.robot_count() > 0 ? 0 : -1),
+  plotRobot: () => (S.pg ? S.pg.focus_robot() ?? -1 : -1), // the selected robot, else robot 0
 };
 
 // ----- messages and failures -----
@@ -130,7 +131,7 @@ function changed() {
   S.info = pg.scene_info();
   S.planErrors = pg.plan_errors();
   S.worldEpoch++;
-  S.selected = pg.selection(); // the handle drops a selection the edit removed
+  updateLegend(pg);
   $('map-w').value = S.info.map.width;
   $('map-h').value = S.info.map.height;
   $('map-info').textContent = `${S.info.map.width} × ${S.info.map.height} cells at ${S.info.map.resolution} m · `
@@ -225,21 +226,18 @@ function setSpeed(v) {
 // `sel` is {kind: 'robot' | 'dynamic', index} or null; the handle keeps it (the canvas shows it).
 function select(sel) {
   try { S.pg.select(sel); } catch (e) { guard(e); }
-  S.selected = S.pg.selection();
   panels.updateSelection();
   $('plot-robot').textContent = `(robot ${S.plotRobot()})`;
 }
 
 function setBrush(n) {
-  S.brush = n;
   S.pg.set_brush(n);
   $('brush').value = n;
   $('brush-out').textContent = n;
 }
 
 function setTool(t) {
-  if (S.tool === 'dynamic' && t !== 'dynamic' && inputApi.finishRoute) inputApi.finishRoute();
-  S.tool = t;
+  if (S.pg.tool() === 'dynamic' && t !== 'dynamic' && inputApi.finishRoute) inputApi.finishRoute();
   S.pg.set_tool(t);
   for (const b of document.querySelectorAll('#tools button')) b.classList.toggle('active', b.dataset.tool === t);
   hint();
@@ -254,11 +252,11 @@ const HINTS = {
   dynamic: 'Click to place a moving obstacle, then click its route points; Enter or double-click finishes.',
 };
 function hint(t) {
-  $('tool-hint').textContent = t || HINTS[S.tool] || '';
+  $('tool-hint').textContent = t || HINTS[S.pg.tool()] || '';
 }
 
 function removeSelected() {
-  const sel = S.selected;
+  const sel = S.pg.selection();
   if (!sel) return;
   if (sel.kind === 'robot') act(() => S.pg.remove_robot(sel.index));
   else act(() => S.pg.remove_dynamic(sel.index));
@@ -274,6 +272,7 @@ const inputApi = {
   hint,
   message,
   removeSelected,
+  refreshSelection: () => { panels.updateSelection(); $('plot-robot').textContent = `(robot ${S.plotRobot()})`; },
   controllerKind: () => $('controller').value,
   compareMetrics: () => compareUi.metrics(),
   toggleRoute(i) {
@@ -403,8 +402,9 @@ function wire() {
   $('export-png').addEventListener('click', () => $('view').toBlob((b) => files.download(`${files.safeName()}.png`, b), 'image/png'));
   $('ctrl-all').addEventListener('click', () => act(() => S.pg.set_controller(-1, $('controller').value)));
   $('ctrl-one').addEventListener('click', () => {
-    if (!S.selected || S.selected.kind !== 'robot') { message('Select a robot first (Select tool, click a robot).', 'info'); return; }
-    act(() => S.pg.set_controller(S.selected.index, $('controller').value));
+    const sel = S.pg.selection();
+    if (!sel || sel.kind !== 'robot') { message('Select a robot first (Select tool, click a robot).', 'info'); return; }
+    act(() => S.pg.set_controller(sel.index, $('controller').value));
   });
   $('panic-reload').addEventListener('click', () => location.reload());
 
@@ -462,8 +462,8 @@ function wire() {
     else if (k === '+' || k === '=') setSpeed(SPEEDS[Math.min(SPEEDS.length - 1, SPEEDS.indexOf(S.speed) + 1)] || 1);
     else if (k === '-' || k === '_') setSpeed(SPEEDS[Math.max(0, SPEEDS.indexOf(S.speed) - 1)] || 1);
     else if (tools[k.toLowerCase()]) setTool(tools[k.toLowerCase()]);
-    else if (k === '[') setBrush(Math.max(0, S.brush - 1));
-    else if (k === ']') setBrush(Math.min(12, S.brush + 1));
+    else if (k === '[') setBrush(Math.max(Number($('brush').min), S.pg.brush() - 1));
+    else if (k === ']') setBrush(Math.min(Number($('brush').max), S.pg.brush() + 1));
     else if (k === 'Delete' || k === 'Backspace') removeSelected();
     else if (k === 'f' || k === 'F') S.pg.fit_view();
     else if (k === 'l' || k === 'L') files.copyLink();
@@ -491,10 +491,9 @@ async function boot() {
     showPanic(`The canvas could not be set up: ${text(e)}`);
     return;
   }
+  S.names = loadVocabulary(avi);
   S.info = S.pg.scene_info();
-  // The stuck square's legend line, with the thresholds the core applies.
-  const [noProgress, turning] = S.pg.stuck_thresholds();
-  $('legend-stuck').lastChild.textContent = `stuck: no progress ${noProgress} s or spinning ${turning} s`;
+  updateLegend(S.pg);
   // The layer badges' legend: names and colours from the core.
   for (const [name, color] of S.pg.layer_legend()) {
     const dot = document.createElement('i');
@@ -507,6 +506,7 @@ async function boot() {
   timeline = createTimeline(S, { pause: () => setPlaying(false), shown: readoutsDue, guard });
   plots = createPlots(S, { vw: $('plot-vw'), kd: $('plot-kd'), ct: $('plot-ct') });
   attachInput($('view'), S, inputApi);
+  attachKeys($('view'), S, inputApi);
   files = createFiles({ S, avi, message, guard, afterLoad });
   wire();
   S.pg.resize_view();

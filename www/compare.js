@@ -4,8 +4,6 @@
 // worlds in lockstep and draws them (ghost overlay or split views).
 
 const $ = (id) => document.getElementById(id);
-const NAMES = { adaptive: 'adaptive', conventional: 'conventional', goal_attracted: 'goal-attracted' };
-const SHORT = { adaptive: 'adaptive', conventional: 'conv.', goal_attracted: 'goal-attr.' }; // the table's narrow columns
 
 // The compared metrics: how each is summed up over the robots, and which way is better
 // (-1: lower, +1: higher, 0: neither). `why` is the table's tooltip.
@@ -37,6 +35,8 @@ const fmt = (v, d) => (v === null || v === undefined || !Number.isFinite(v) ? 'â
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 
 export function createCompare(S, api) {
+  // The controllers' names and the table's narrow labels: the core's (names.js).
+  const NAMES = S.names.label, SHORT = S.names.short;
   const box = $('compare-box'), toggle = $('compare-toggle'), a = $('compare-a'), b = $('compare-b');
   const layouts = [$('compare-overlay'), $('compare-split')];
 
@@ -45,7 +45,7 @@ export function createCompare(S, api) {
 
   function apply(pair) {
     if (pair.first === pair.second) {
-      api.message(`Compare needs two different controllers (both runs are ${NAMES[pair.first]}).`, 'error', undefined, 'compare');
+      api.message(`Compare needs two different controllers (both runs are ${NAMES(pair.first)}).`, 'error', undefined, 'compare');
       update();
       return false;
     }
@@ -53,7 +53,7 @@ export function createCompare(S, api) {
     const ok = api.act(() => { S.pg.set_compare(pair.first, pair.second, pair.layout); return true; });
     // A new layout shows the whole map again (a split view is half as wide).
     if (ok && before !== S.pg.compare_layout()) S.pg.fit_view();
-    if (ok) api.message(`Compare: ${NAMES[pair.first]} against ${NAMES[pair.second]} (${pair.layout}); the runs restart (undo: Ctrl+Z).`, 'info', undefined, 'compare');
+    if (ok) api.message(`Compare: ${NAMES(pair.first)} against ${NAMES(pair.second)} (${pair.layout}); the runs restart (undo: Ctrl+Z).`, 'info', undefined, 'compare');
     return !!ok;
   }
 
@@ -117,7 +117,7 @@ export function createCompare(S, api) {
     });
     const t = $('metrics');
     t.className = 'compare';
-    const head = (i) => `<th title="run ${i + 1}: ${esc(NAMES[pair[i]])}">${i + 1}: ${esc(SHORT[pair[i]])}</th>`;
+    const head = (i) => `<th title="run ${i + 1}: ${esc(NAMES(pair[i]))}">${i + 1}: ${esc(SHORT(pair[i]))}</th>`;
     t.innerHTML = `<thead><tr><th>metric</th>${head(0)}${head(1)}<th title="run 2 minus run 1">2 âˆ’ 1</th></tr></thead><tbody>${rows.join('')}</tbody>`;
     const note = $('metrics-note');
     note.hidden = false;
@@ -127,5 +127,5 @@ export function createCompare(S, api) {
     return true;
   }
 
-  return { update, setOn, toggle: () => setOn(!S.pg.compare_pair()), metrics, names: (k) => NAMES[k] || k };
+  return { update, setOn, toggle: () => setOn(!S.pg.compare_pair()), metrics, names: NAMES };
 }

@@ -22,8 +22,9 @@ export function attachInput(canvas, S, api) {
   function paintAt(x, y) {
     const pg = S.pg;
     try {
-      const n = S.tool === 'erase' ? pg.erase(x, y, S.brush)
-        : pg.paint(S.tool === 'wall' ? 'known' : 'unknown', x, y, S.brush, true);
+      const tool = pg.tool(), brush = pg.brush();
+      const n = tool === 'erase' ? pg.erase(x, y, brush)
+        : pg.paint(tool === 'wall' ? 'known' : 'unknown', x, y, brush, true);
       if (n > 0) S.strokeDirty = true; // the frame loop syncs the world once per frame
     } catch (err) {
       api.guard(err, true); // off the map mid-stroke: ignore quietly
@@ -31,7 +32,7 @@ export function attachInput(canvas, S, api) {
   }
 
   function paintSegment(a, b) {
-    const step = Math.max(S.pg.resolution() * 0.5, S.pg.resolution() * S.brush * 0.5);
+    const step = Math.max(S.pg.resolution() * 0.5, S.pg.resolution() * S.pg.brush() * 0.5);
     const d = Math.hypot(b[0] - a[0], b[1] - a[1]);
     const k = Math.max(1, Math.ceil(d / step));
     for (let s = 1; s <= k; s++) paintAt(a[0] + ((b[0] - a[0]) * s) / k, a[1] + ((b[1] - a[1]) * s) / k);
@@ -68,7 +69,7 @@ export function attachInput(canvas, S, api) {
       return;
     }
     const pg = S.pg;
-    switch (S.tool) {
+    switch (S.pg.tool()) {
       case 'select': {
         const hit = pg.hit_test(sx, sy);
         if (hit && hit.kind === 'blob') {
@@ -120,7 +121,7 @@ export function attachInput(canvas, S, api) {
     if (pointers.has(e.pointerId)) pointers.set(e.pointerId, [sx, sy]);
     S.pg.set_hover(sx, sy);
     if (!drag) {
-      const hit = S.tool === 'select' && pointers.size === 0 ? S.pg.hit_test(sx, sy) : null;
+      const hit = S.pg.tool() === 'select' && pointers.size === 0 ? S.pg.hit_test(sx, sy) : null;
       canvas.style.cursor = hit && hit.kind === 'blob' ? 'move' : '';
     }
     if (pinch && pointers.size === 2) {
@@ -201,7 +202,7 @@ export function attachInput(canvas, S, api) {
   canvas.addEventListener('pointercancel', up);
   canvas.addEventListener('pointerleave', () => S.pg.clear_hover());
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
-  canvas.addEventListener('dblclick', () => { if (S.tool === 'dynamic') finishRoute(); });
+  canvas.addEventListener('dblclick', () => { if (S.pg.tool() === 'dynamic') finishRoute(); });
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
     const [sx, sy] = local(e);

@@ -5,8 +5,6 @@
 // as a typed object.
 
 const $ = (id) => document.getElementById(id);
-const CTRL = ['adaptive', 'conventional', 'goal_attracted'];
-const BEYOND = 'beyond_paper';
 // A parameter value as short as it is exact to 3 decimals (1.884955… as 1.885, 0.5 as 0.5).
 const shortNum = (v) => (v === null || v === undefined ? '–' : String(Number(Number(v).toFixed(3))));
 // A colour swatch; its colour set through the CSSOM (the page's CSP allows no style attributes in markup).
@@ -55,18 +53,11 @@ function numberField(container, { id, label, title, value, check, apply }) {
   return { input, set(v) { if (document.activeElement !== input && !input.classList.contains('bad')) input.value = v; } };
 }
 
-// Panel titles of the parameter groups (the fields of the core's Params), in panel order.
-const GROUP_TITLES = {
-  robot: 'Robot (Table 1)',
-  conventional: 'Impedance (Eq. (1)-(6))',
-  sensing: 'Sensing (§3)',
-  tracking: 'Path following (§5)',
-  adaptive: 'Adaptation (Eq. (10)-(42))',
-  beyond_paper: 'Beyond the paper',
-  evaluation: 'Metrics (§7)',
-};
-
 export function createPanels(S, avi, api) {
+  // The parameter groups' titles in panel order, the controllers and the route modes: the core's names.
+  const V = S.names;
+  const BEYOND = V.beyond_group;
+  const GROUP_TITLES = Object.fromEntries(V.param_groups.map((g) => [g.name, g.label]));
   // A validated number field for one PARAM_TABLE row.
   const paramField = (container, p) => numberField(container, {
     id: `param-${p.name}`,
@@ -228,7 +219,7 @@ export function createPanels(S, avi, api) {
   // ----- selection -----
   function updateSelection() {
     const body = $('sel-body');
-    const sel = S.selected;
+    const sel = S.pg.selection();
     body.innerHTML = '';
     body.className = 'small';
     if (!sel) {
@@ -272,7 +263,8 @@ export function createPanels(S, avi, api) {
       body.append(h);
       const c = document.createElement('select');
       c.id = 'sel-controller';
-      for (const k of CTRL) c.add(new Option(k.replace('_', '-'), k, false, k === r.controller));
+      c.setAttribute('aria-label', `Controller of robot ${i}`);
+      for (const k of V.controllers) c.add(new Option(k.label, k.name, false, k.name === r.controller));
       c.addEventListener('change', () => api.act(() => S.pg.set_controller(i, c.value)));
       add('controller', c);
       add('start x, y (m)', pair(num(r.start[0], (v) => api.act(() => S.pg.set_robot_start(i, v, r.start[1])), 'start x'),
@@ -306,7 +298,7 @@ export function createPanels(S, avi, api) {
       const h = document.createElement('div');
       const b = document.createElement('b');
       b.textContent = `Dynamic obstacle ${i}`;
-      h.append(swatch('#8e44ad'), b, ` · ${d.waypoints.length} route point${d.waypoints.length === 1 ? '' : 's'}`);
+      h.append(swatch('var(--c-dyn)'), b, ` · ${d.waypoints.length} route point${d.waypoints.length === 1 ? '' : 's'}`);
       body.append(h);
       const setD = (patch) => {
         const n = { ...d, ...patch };
@@ -315,7 +307,7 @@ export function createPanels(S, avi, api) {
       add('radius (m)', num(d.radius, (v) => setD({ radius: v }), 'radius'));
       add('speed (m/s)', num(d.speed, (v) => setD({ speed: v }), 'speed'));
       const m = document.createElement('select');
-      for (const k of ['ping_pong', 'loop', 'once']) m.add(new Option(k.replace('_', '-'), k, false, k === d.mode));
+      for (const k of V.motion_modes) m.add(new Option(k.label, k.name, false, k.name === d.mode));
       m.addEventListener('change', () => setD({ mode: m.value }));
       add('mode', m);
       add('start delay (s)', num(d.start_delay_s, (v) => setD({ start_delay_s: v }), 'start delay'));
@@ -353,9 +345,9 @@ export function createPanels(S, avi, api) {
   }
   function updateSelectionLive() {
     const el = $('sel-stalls');
-    if (!el || !S.selected || S.selected.kind !== 'robot') return;
+    if (!el) return;
     const r = S.pg.selection();
-    if (r && r.kind === 'robot' && r.index === S.selected.index) showStalls(el, r);
+    if (r && r.kind === 'robot') showStalls(el, r);
   }
 
   // ----- metrics -----
@@ -373,7 +365,7 @@ export function createPanels(S, avi, api) {
       const goal = r.reached_goal ? ['yes', '✓', ''] : r.stuck ? ['no', 'stuck', stuckWhy] : ['', '…', ''];
       const due = r.arrival_deadline_s === null ? '' : `deadline ${fmt(r.arrival_deadline_s, 1)} s (3 × first plan ${fmt(r.first_plan_length_m, 2)} m at 0.15 m/s + 60 s)`;
       const inTime = r.arrived_in_time ? ['yes', '✓'] : r.reached_goal ? ['no', 'late'] : ['', '…'];
-      return `<tr><td><span class="swatch" data-robot="${r.id}"></span>${r.id}</td><td>${r.controller.replace('_attracted', '')}</td>`
+      return `<tr><td><span class="swatch" data-robot="${r.id}"></span>${r.id}</td><td>${V.short(r.controller)}</td>`
         + `<td class="${goal[0]}" title="${goal[2]}">${goal[1]}</td>`
         + `<td>${fmt(r.time_to_goal_s, 1)}</td><td>${fmt(r.path_length_m, 2)}</td><td>${fmt(r.cross_track_rms_m)}</td>`
         + `<td>${fmt(r.cross_track_max_m)}</td><td>${fmt(r.min_clearance_m)}</td><td class="${r.collisions ? 'no' : ''}">${r.collisions}</td>`

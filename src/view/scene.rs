@@ -98,6 +98,7 @@ fn tool(f: &mut Frame, world: &World, cam: &Camera, ui: &Ui) {
         f.circle(b, 6.0);
         f.end(Layer::Tool, None, line(PALETTE[0], 1.5));
     }
+    super::keys::focus_ring(f, world, cam, ui);
 }
 
 /// The length of the scale bar at `scale` px per metre: 1, 2 or 5 times a power of ten metres, about 100 px long.

@@ -22,6 +22,20 @@ pub enum Tool {
     Dynamic,
 }
 
+impl Tool {
+    /// The page's name of the tool (its `data-tool`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Tool::Select => "select",
+            Tool::Wall => "wall",
+            Tool::Unknown => "unknown",
+            Tool::Erase => "erase",
+            Tool::Robot => "robot",
+            Tool::Dynamic => "dynamic",
+        }
+    }
+}
+
 /// What is selected, as the page sends it: `{kind: "robot" | "dynamic", index}` (or `null`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Selection {
@@ -80,6 +94,8 @@ pub struct Ui {
     pub forces: ForceView,
     /// The reader asked for reduced motion (`prefers-reduced-motion`): nothing pulses.
     pub reduced_motion: bool,
+    /// The handle the keyboard has focused on the canvas ([`super::keys`]), ringed.
+    pub keyboard: Option<super::pick::Pick>,
 }
 
 impl Default for Ui {
@@ -92,6 +108,7 @@ impl Default for Ui {
             selected: None,
             forces: Default::default(),
             reduced_motion: false,
+            keyboard: None,
         }
     }
 }

@@ -4,7 +4,9 @@
 use super::convert::{self, err, from_js, index, to_js};
 use super::handle::Playground;
 use super::painter::Painter;
-use crate::view::palette::{robot_color as color_of, LAYER_BADGES};
+use crate::view::info::SelectionInfo;
+use crate::view::keys;
+use crate::view::palette::LAYER_BADGES;
 use crate::view::pick::{self, Pick};
 use crate::view::ui::{Placing, Selection, SelectionKind};
 use glam::DVec2;
@@ -131,6 +133,21 @@ impl Playground {
         Ok(())
     }
 
+    /// The editing tool's name (the UI state lives here only).
+    pub fn tool(&self) -> String {
+        self.ui.tool.name().to_string()
+    }
+
+    /// The brush radius, cells.
+    pub fn brush(&self) -> f64 {
+        self.ui.brush
+    }
+
+    /// The robot the plots and the "selected" forces follow: the selected robot, else robot 0.
+    pub fn focus_robot(&self) -> Option<u32> {
+        self.ui.force_focus(self.world.robots.len()).map(|i| i as u32)
+    }
+
     /// Sets the brush radius the outline shows, cells (non-finite or negative values are ignored).
     pub fn set_brush(&mut self, cells: f64) {
         if cells.is_finite() && cells >= 0.0 {
@@ -182,35 +199,7 @@ impl Playground {
     /// {kind: "robot", index, color, controller, start, goal, plan_error, stalled, stuck, stalls, replans} or
     /// {kind: "dynamic", index, radius, speed, mode, start_delay_s, waypoints}.
     pub fn selection(&self) -> Result<JsValue, JsValue> {
-        let file = &self.editor.scenario().file;
-        let info = self.ui.selected.and_then(|s| match s.kind {
-            SelectionKind::Robot => file.robots.get(s.index).map(|r| {
-                let live = self.world.robots.get(s.index);
-                let stall = live.map(|w| &w.stall);
-                convert::SelectionInfo::Robot {
-                    index: s.index,
-                    color: color_of(s.index),
-                    controller: r.controller,
-                    start: r.start,
-                    goal: r.goal,
-                    plan_error: live.and_then(|w| w.plan_error.as_ref()).map(|e| e.to_string()),
-                    stalled: live.is_some_and(|w| w.stall.stalled && !w.reached),
-                    stuck: live.is_some_and(|w| w.stuck(self.world.time())),
-                    layer: live.map_or("following", |w| w.layer_state(&self.world.params, self.world.time()).name()),
-                    stalls: stall.map_or(0, |w| w.stalls),
-                    replans: stall.map_or(0, |w| w.replans),
-                }
-            }),
-            SelectionKind::Dynamic => file.dynamic_obstacles.get(s.index).map(|d| convert::SelectionInfo::Dynamic {
-                index: s.index,
-                radius: d.radius,
-                speed: d.speed,
-                mode: d.mode,
-                start_delay_s: d.start_delay_s,
-                waypoints: d.waypoints.clone(),
-            }),
-        });
-        to_js(&info)
+        to_js(&self.ui.selected.and_then(|s| SelectionInfo::of(s, &self.editor.scenario().file, &self.world)))
     }
 
     /// The handle under canvas point (sx, sy), CSS px, or `null`:
@@ -228,6 +217,52 @@ impl Playground {
         if !w.is_finite() {
             return Err(err(format!("drag: ({sx}, {sy}) is not a canvas point")));
         }
+        self.move_handle(hit, w)
+    }
+
+    /// Moves the handle the keyboard has focused one cell along arrow (dx, dy)
+    /// (y up; five cells with `big`; a heading turns); returns it in words.
+    pub fn key_move(&mut self, dx: f64, dy: f64, big: bool) -> Result<String, JsValue> {
+        let h = self.ui.keyboard.ok_or_else(|| err("keys: no handle has the keyboard's focus (Tab to one)"))?;
+        let sign = |v: f64| {
+            if v > 0.0 {
+                1.0
+            } else if v < 0.0 {
+                -1.0
+            } else {
+                0.0
+            }
+        }; // NaN: 0
+        let (dx, dy) = (sign(dx), sign(dy));
+        let file = &self.editor.scenario().file;
+        let to = keys::arrow_target_written(file, &self.world, h, dx, dy, big);
+        let to = to.ok_or_else(|| err("keys: the handle is gone"))?;
+        self.move_handle(h, to)?;
+        Ok(keys::describe(&self.world, h))
+    }
+
+    /// Gives the keyboard's focus to the next handle of the canvas (the one
+    /// before with `forward` false) and selects its robot or obstacle;
+    /// returns it in words, or null past the last (the focus leaves the canvas).
+    pub fn key_focus(&mut self, forward: bool) -> Option<String> {
+        self.ui.keyboard = keys::step(&self.world, self.ui.keyboard, forward);
+        let h = self.ui.keyboard?;
+        self.ui.selected = keys::owner(h);
+        Some(keys::describe(&self.world, h))
+    }
+
+    /// True while a handle has the keyboard's focus.
+    pub fn has_key_handle(&self) -> bool {
+        self.ui.keyboard.is_some()
+    }
+
+    /// Lets go of the keyboard's handle (Escape, or the focus left the canvas).
+    pub fn key_release(&mut self) {
+        self.ui.keyboard = None;
+    }
+
+    /// Moves handle `hit` to world point `w`, m (see [`Playground::drag_handle`]).
+    fn move_handle(&mut self, hit: Pick, w: DVec2) -> Result<(), JsValue> {
         let r = match hit {
             Pick::Start { robot } => self.editor.set_robot_start(robot, w.x, w.y),
             Pick::Goal { robot } => self.editor.set_robot_goal(robot, w.x, w.y),

@@ -5,9 +5,6 @@ use super::convert::{self, err, index, to_js, whole_seed};
 use super::handle::Playground;
 use wasm_bindgen::prelude::*;
 
-/// The largest start heading the page takes, rad (scenario files' limit).
-const MAX_HEADING_RAD: f64 = 1000.0;
-
 /// Editing (each restarts the run).
 #[wasm_bindgen]
 impl Playground {
@@ -76,16 +73,11 @@ impl Playground {
         self.done(r)
     }
 
-    /// Sets robot `i`'s start heading, rad: finite and at most 1000 rad in size,
-    /// as in scenario files (the editor wraps it to (-pi, pi], which loses the
-    /// angle of a huge value: 1e308 would wrap to whatever its rounding left).
+    /// Sets robot `i`'s start heading, rad: finite and at most
+    /// [`crate::formats::scenario::MAX_HEADING_RAD`] in size, as in scenario
+    /// files (the editor checks it before it wraps the angle).
     pub fn set_robot_heading(&mut self, i: f64, theta: f64) -> Result<(), JsValue> {
         let i = index(i, "index")?;
-        if !(theta.is_finite() && theta.abs() <= MAX_HEADING_RAD) {
-            return Err(err(format!(
-                "heading {theta}: must be a finite number of radians, at most {MAX_HEADING_RAD} in size"
-            )));
-        }
         let r = self.editor.set_robot_heading(i, theta);
         self.done(r)
     }

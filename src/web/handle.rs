@@ -57,6 +57,12 @@ pub fn default_preset() -> String {
     presets::DEFAULT_PRESET.to_string()
 }
 
+/// The page's names, colours and legend swatches ([`crate::view::names::Vocabulary`]).
+#[wasm_bindgen]
+pub fn vocabulary() -> Result<JsValue, JsValue> {
+    to_js(&crate::view::names::vocabulary())
+}
+
 /// The colour robot `i` is drawn in (CSS).
 #[wasm_bindgen]
 pub fn robot_color(i: usize) -> String {
@@ -282,6 +288,11 @@ impl Playground {
             .collect()
     }
 
+    /// The legend's lines for this scene: [{swatch, label}] ([`crate::view::names::legend`]).
+    pub fn legend(&self) -> Result<JsValue, JsValue> {
+        to_js(&crate::view::names::legend(&self.world.params))
+    }
+
     /// Number of robots.
     pub fn robot_count(&self) -> usize {
         self.world.robots.len()
@@ -313,13 +324,9 @@ impl Playground {
     }
 
     /// Robot `i`'s planned path as x0, y0, x1, y1, … (a copy; empty without a plan).
-    pub fn path(&self, i: usize) -> Vec<f64> {
-        self.world
-            .robots
-            .get(i)
-            .and_then(|r| r.path.as_ref())
-            .map(|p| p.points().iter().flat_map(|q| [q.x, q.y]).collect())
-            .unwrap_or_default()
+    pub fn path(&self, i: f64) -> Result<Vec<f64>, JsValue> {
+        let r = robot_of(&self.world, i)?;
+        Ok(r.path.as_ref().map(|p| p.points().iter().flat_map(|q| [q.x, q.y]).collect()).unwrap_or_default())
     }
 
     /// Telemetry rows of robot `i` from row `from`: t, v, w, k, d, j, cross_track each (a copy).
@@ -328,14 +335,13 @@ impl Playground {
     }
 
     /// Robot `i`'s recorded positions from telemetry row `from`: x0, y0, x1, y1, … (a copy).
-    pub fn track(&self, i: usize, from: usize) -> Vec<f64> {
-        let Some(r) = self.world.robots.get(i) else { return Vec::new() };
-        r.telemetry.iter().skip(from).flat_map(|t| [t.x, t.y]).collect()
+    pub fn track(&self, i: f64, from: usize) -> Result<Vec<f64>, JsValue> {
+        Ok(robot_of(&self.world, i)?.telemetry.iter().skip(from).flat_map(|t| [t.x, t.y]).collect())
     }
 
     /// Number of telemetry rows of robot `i`.
-    pub fn telemetry_len(&self, i: usize) -> usize {
-        self.world.robots.get(i).map_or(0, |r| r.telemetry.len())
+    pub fn telemetry_len(&self, i: f64) -> Result<usize, JsValue> {
+        Ok(robot_of(&self.world, i)?.telemetry.len())
     }
 
     /// All telemetry as CSV (header + one row per robot per sample).
@@ -380,6 +386,13 @@ impl Playground {
     }
 }
 
+/// Robot `i` of `w`, `i` as JavaScript sends it: a whole number below the number of robots
+/// (wasm-bindgen would wrap -1 to 4294967295 in a `u32` and say nothing).
+pub(super) fn robot_of(w: &World, i: f64) -> Result<&crate::sim::world::Robot, JsValue> {
+    let k = convert::index(i, "robot")?;
+    w.robots.get(k).ok_or_else(|| err(format!("robot {k}: no such robot (there are {})", w.robots.len())))
+}
+
 /// Every robot's pose in `w`: x, y, theta per robot.
 pub(super) fn poses_of(w: &World) -> Vec<f64> {
     w.robots.iter().flat_map(|r| [r.pose.position.x, r.pose.position.y, r.pose.theta]).collect()
@@ -393,11 +406,5 @@ pub(super) fn telemetry_of(w: &World, i: usize, from: usize) -> Vec<f64> {
 
 /// The §7 metrics of every robot of `w`, with the gains in use now.
 pub(super) fn reports_of(w: &World) -> Result<JsValue, JsValue> {
-    let rows: Vec<convert::MetricsRow> = w
-        .reports()
-        .into_iter()
-        .zip(&w.robots)
-        .map(|(report, r)| convert::MetricsRow { report, k: r.control.adaptation.k, d: r.control.adaptation.d })
-        .collect();
-    to_js(&rows)
+    to_js(&convert::MetricsRow::rows(w))
 }

@@ -56,7 +56,9 @@ for (const [name, options, how, act] of VIEWS) {
 test('the canvas has an accessible name and a text description that follows the scene', async () => {
   const { ctx, page } = await view(DESKTOP);
   const canvas = page.locator('#view');
-  assert.equal(await canvas.getAttribute('role'), 'img');
+  // An application: a screen reader leaves its keys to it (Tab through handles, arrows move them).
+  assert.equal(await canvas.getAttribute('role'), 'application');
+  assert.equal(await canvas.getAttribute('tabindex'), '0');
   assert.ok((await canvas.getAttribute('aria-label')).length > 10);
   const described = await canvas.getAttribute('aria-describedby');
   assert.ok(described, 'aria-describedby');

@@ -309,16 +309,21 @@ test('stall rings are batched: two strokes whatever the number of stalled robots
     const stalled = a.pg.stalled_robots().length;
     // The same frame twice, in one synchronous block (same state, canvas and camera): with
     // the rings, then without them. Only the rings differ, so the difference is theirs.
+    // Only the view canvas's strokes count (an offscreen cache the painter may rebuild, such as
+    // the force legend's, is another canvas), each recorded with its style and width.
+    const view = document.getElementById('view');
     const proto = CanvasRenderingContext2D.prototype;
     const orig = proto.stroke;
     const strokesOf = () => {
-      let strokes = 0;
-      proto.stroke = function (...args) { strokes++; return orig.apply(this, args); };
+      const strokes = [];
+      proto.stroke = function (...args) {
+        if (this.canvas === view) strokes.push(`${this.strokeStyle} ${this.lineWidth}`);
+        return orig.apply(this, args);
+      };
       try { a.redraw(); } finally { proto.stroke = orig; }
       return strokes;
     };
-    // One frame first: what the first frame builds once (the force legend's offscreen
-    // cache, drawn with strokes too) is then out of the counts.
+    // One frame first: what the first frame builds once is then out of the counts.
     a.redraw();
     const with_ = strokesOf();
     const rings = a.pg.stall_rings_drawn();
@@ -327,13 +332,21 @@ test('stall rings are batched: two strokes whatever the number of stalled robots
     const hiddenRings = a.pg.stall_rings_drawn();
     a.pg.hide_stall_rings(false);
     const again = strokesOf();
-    return { stalled, rings, hiddenRings, strokes: with_, without, again, robots: a.pg.robot_count() };
+    // What the frame with the rings strokes that the frame without them does not (a multiset difference).
+    const extra = [...with_];
+    for (const s of without) {
+      const k = extra.indexOf(s);
+      if (k >= 0) extra.splice(k, 1);
+    }
+    return { stalled, rings, hiddenRings, strokes: with_.length, without: without.length, again: again.length, extra, robots: a.pg.robot_count() };
   }, JSON.stringify(scene));
   assert.equal(counts.robots, 14);
   assert.ok(counts.stalled >= 2, `stalled: ${counts.stalled}`);
   assert.equal(counts.rings, counts.stalled);
   assert.equal(counts.hiddenRings, 0);
   assert.equal(counts.again, counts.strokes, 'the same frame drawn again costs the same strokes');
+  // The rings are two strokes, the dark edge under the amber, whatever the number of stalled robots.
+  assert.deepEqual(counts.extra, ['rgba(122, 74, 0, 0.85) 4.5', '#ffb000 2.5'], `the rings' strokes (${counts.strokes} against ${counts.without})`);
   assert.equal(counts.strokes - counts.without, 2, `the rings cost two strokes (${counts.strokes} against ${counts.without})`);
   await page.evaluate(() => window.__avi.stepN(0)); // the clock and metrics catch up
   await shot(page, 'stall-crowd');

@@ -228,7 +228,7 @@ test('overlay and split switch; the split views share the camera; the metrics ta
       // The full-canvas camera puts the point at sx; the left view at sx - w/4, the right at sx + w/4.
       const x = sx - box.width / 4 + half * (box.width / 2);
       await page.mouse.click(box.x + x, box.y + sy);
-      assert.deepEqual(await page.evaluate(() => window.__avi.S.selected && [window.__avi.S.selected.kind, window.__avi.S.selected.index]), ['robot', 1], `picked in the ${half ? 'right' : 'left'} view`);
+      assert.deepEqual(await page.evaluate(() => ((s) => s && [s.kind, s.index])(window.__avi.pg.selection())), ['robot', 1], `picked in the ${half ? 'right' : 'left'} view`);
     }
     // Back to overlay; compare off restores the single table.
     await page.click('#compare-overlay');

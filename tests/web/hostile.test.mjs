@@ -138,14 +138,14 @@ test('hostile and random strings typed into every field: a message each, the sce
   // The selection panel: the robot (clicked on the canvas), then the moving obstacle.
   const at = await worldToPage(page);
   await page.mouse.click(...(await at(0.5, 0.5)));
-  assert.equal(await page.evaluate(() => window.__avi.S.selected && window.__avi.S.selected.kind), 'robot');
+  assert.equal(await page.evaluate(() => window.__avi.pg.selection()?.kind), 'robot');
   const labels = async () => page.evaluate(() => [...document.querySelectorAll('#sel-body input[type=number]')].map((e) => e.getAttribute('aria-label')));
   assert.deepEqual(await labels(), ['start x', 'start y', 'heading', 'goal x', 'goal y']);
   for (const what of await labels()) {
     await run(`#sel-body input[aria-label="${what}"]`, what === 'heading' ? everything() : sample(), { what: `robot ${what}` });
   }
   await page.mouse.click(...(await at(2.0, 1.0)));
-  assert.equal(await page.evaluate(() => window.__avi.S.selected && window.__avi.S.selected.kind), 'dynamic');
+  assert.equal(await page.evaluate(() => window.__avi.pg.selection()?.kind), 'dynamic');
   assert.deepEqual(await labels(), ['radius', 'speed', 'start delay']);
   for (const what of await labels()) {
     await run(`#sel-body input[aria-label="${what}"]`, what === 'radius' ? everything() : sample(), { what: `obstacle ${what}` });
@@ -170,7 +170,7 @@ test('hostile and random strings typed into every field: a message each, the sce
       b.value = v;
       b.dispatchEvent(new Event('input'));
     }, v);
-    const s = await page.evaluate(() => ({ speed: window.__avi.S.speed, brush: window.__avi.S.brush, menu: document.getElementById('speed').value }));
+    const s = await page.evaluate(() => ({ speed: window.__avi.S.speed, brush: window.__avi.pg.brush(), menu: document.getElementById('speed').value }));
     assert.ok([0.25, 0.5, 1, 2, 4, 8].includes(s.speed) && s.menu === String(s.speed), `speed stays a menu speed: ${JSON.stringify(s)}`);
     assert.ok(Number.isInteger(s.brush) && s.brush >= 0 && s.brush <= 12, `brush ${s.brush}`);
     assert.equal(await scene(page), before, `menus given ${JSON.stringify(v)}: the scene is unchanged`);

@@ -52,7 +52,7 @@ test('the forces of the selected robot are drawn from the core, and every robot\
   // Select robot 2 with the mouse: its forces, not robot 0's.
   const at = await worldToPage(page);
   await page.mouse.click(...(await at(...(await pose(page, 2)))));
-  assert.equal(await page.evaluate(() => window.__avi.S.selected && window.__avi.S.selected.index), 2);
+  assert.equal(await page.evaluate(() => window.__avi.pg.selection()?.index), 2);
   assert.ok(await pixelsNear(page, await pose(page, 2), 45, VC_RGB) > 20, 'the selected robot\'s v_c arrow');
   assert.equal(await pixelsNear(page, await pose(page, 0), 45, VC_RGB), 0);
   // The toggle: all four, then none.

@@ -1,15 +1,15 @@
 //! The parameters beyond the paper as one switch: their off settings (which
 //! give the paper's law exactly), and turning them all on or off together.
 
-use super::{ParamInfo, Params, PARAM_TABLE};
+use super::{ParamInfo, Params, BEYOND_GROUP, PARAM_TABLE};
 
 impl Params {
     /// The off setting of a parameter beyond the paper (the value that gives
     /// the paper's law), None for the paper's own parameters.
     pub fn off_value(info: &ParamInfo) -> Option<f64> {
         match (info.group, info.name) {
-            ("beyond_paper", "turn_commit_angle") => Some(info.max), // >= pi: the plain §5.3 law
-            ("beyond_paper", _) => Some(0.0),
+            (BEYOND_GROUP, "turn_commit_angle") => Some(info.max), // >= pi: the plain §5.3 law
+            (BEYOND_GROUP, _) => Some(0.0),
             _ => None,
         }
     }

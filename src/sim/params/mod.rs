@@ -13,7 +13,7 @@ pub mod table;
 mod validate;
 
 pub use flat::ParamOverrides;
-pub use table::{ParamInfo, PARAM_NAMES, PARAM_TABLE};
+pub use table::{ParamInfo, BEYOND_GROUP, PARAM_NAMES, PARAM_TABLE};
 
 /// The LiDAR layout (model.md §3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -50,6 +50,9 @@ macro_rules! info {
     };
 }
 
+/// The group of the parameters beyond the paper (the field [`Params::beyond_paper`]).
+pub const BEYOND_GROUP: &str = "beyond_paper";
+
 /// The numeric parameters with their accepted ranges (all but `scan` and `planner`).
 pub const PARAM_TABLE: &[ParamInfo] = &[
     info!(robot.wheel_radius, "wheel radius r (m)", 0.001, 1.0, false),
