@@ -144,6 +144,12 @@ pub enum Layer {
     Ghost,
     /// Compare mode's divider and run names.
     Compare,
+    /// A plot's background, grid, values and time axis ([`crate::view::plots`]).
+    PlotAxes,
+    /// A plot's title, series labels and runs' legend.
+    PlotLabels,
+    /// A plot's series lines, one path per series and run.
+    PlotSeries,
 }
 
 /// How text is anchored horizontally.

@@ -18,9 +18,11 @@ pub mod lod;
 pub mod marks;
 pub mod palette;
 pub mod pick;
+pub mod plots;
 pub mod robots;
 pub mod scene;
 pub mod summary;
+pub mod svg;
 pub mod trails;
 pub mod ui;
 

@@ -1,5 +1,5 @@
 //! The page's colours, in one place: the robots' palette, the map's cells,
-//! every layer's marks, the forces and the layer badges.
+//! every layer's marks, the forces, the layer badges and the plots.
 
 use crate::sim::world::LayerState;
 
@@ -96,3 +96,20 @@ pub const HOLD_EDGE: &str = "#e0452b";
 pub const LEGEND_BG: &str = "rgba(255, 255, 255, 0.9)";
 /// See [`LEGEND_BG`].
 pub const LEGEND_EDGE: &str = "#d8dee6";
+
+/// The plots' grid lines.
+pub const PLOT_GRID: &str = "#e3e7ec";
+/// The plots' zero line.
+pub const PLOT_ZERO: &str = "#b8c1cc";
+/// The plots' values and time axis.
+pub const PLOT_TICK: &str = "#677485";
+/// The plotted linear speed V.
+pub const PLOT_V: &str = "#2f6fdf";
+/// The plotted angular speed ω.
+pub const PLOT_W: &str = "#e07b16";
+/// The plotted stiffness K.
+pub const PLOT_K: &str = "#1e9e6a";
+/// The plotted damping D.
+pub const PLOT_D: &str = "#9b59b6";
+/// The plotted cross-track error e.
+pub const PLOT_E: &str = "#d6336c";
