@@ -505,7 +505,7 @@ async function boot() {
   panels = createPanels(S, avi, inputApi);
   compareUi = createCompare(S, inputApi);
   timeline = createTimeline(S, { pause: () => setPlaying(false), shown: readoutsDue, guard });
-  plots = createPlots(S, { vw: $('plot-vw'), kd: $('plot-kd'), ct: $('plot-ct') });
+  plots = createPlots(S, avi, $('plots-section'), { download: (n, b) => files.download(n, b), safeName: () => files.safeName(), guard });
   attachInput($('view'), S, inputApi);
   files = createFiles({ S, avi, message, guard, afterLoad });
   wire();
@@ -579,6 +579,7 @@ async function boot() {
     teach,
     compare: compareUi,
     timeline,
+    plots,
     ready: true,
   };
   describeScene();

@@ -364,6 +364,30 @@ pub trait Measure {
     fn text_width(&self, font: &str, text: &str) -> f64;
 }
 
+/// The last text widths a [`Measure`] took, kept (a frame measures the same
+/// labels again and again, and their widths do not move).
+#[derive(Debug, Default)]
+pub struct Widths(std::cell::RefCell<Vec<(String, String, f64)>>);
+
+impl Widths {
+    /// How many widths are kept.
+    const KEPT: usize = 32;
+
+    /// The width of `text` in `font`: the one kept, or `measure`'s (then kept).
+    pub fn get(&self, font: &str, text: &str, measure: impl FnOnce() -> f64) -> f64 {
+        let mut known = self.0.borrow_mut();
+        if let Some((_, _, w)) = known.iter().find(|(f, t, _)| f == font && t == text) {
+            return *w;
+        }
+        let w = measure();
+        if known.len() >= Self::KEPT {
+            known.clear();
+        }
+        known.push((font.to_string(), text.to_string(), w));
+        w
+    }
+}
+
 /// A measure for native use and tests: every character `em` times the font's px size wide.
 #[derive(Clone, Copy, Debug)]
 pub struct FixedWidth(pub f64);

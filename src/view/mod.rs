@@ -78,3 +78,10 @@ pub fn map_pixels(world: &World) -> Vec<u8> {
     }
     px
 }
+
+/// One byte per cell of `world`'s map, row 0 = bottom: bit 0 known wall, bit 1
+/// unknown obstacle, bit 2 inflation band.
+pub fn map_layers(world: &World) -> Vec<u8> {
+    let (k, t, f) = (world.known().cells(), world.truth().cells(), world.inflated().cells());
+    k.iter().zip(t).zip(f).map(|((&k, &t), &f)| u8::from(k) | (u8::from(t && !k) << 1) | (u8::from(f) << 2)).collect()
+}

@@ -9,6 +9,7 @@
 use super::frame::{fill, Align, Baseline, Color, Dash, Frame, Layer, Measure, Shape, Stroke, SOLID};
 use super::palette::{PLOT_D, PLOT_E, PLOT_GRID, PLOT_K, PLOT_TICK, PLOT_V, PLOT_W, PLOT_ZERO, TEXT, WHITE};
 use crate::sim::metrics::TelemetryRow;
+use crate::sim::world::World;
 use glam::DVec2;
 
 /// The margins round the data: left, right, top (without and with the runs' legend), bottom, CSS px.
@@ -140,6 +141,54 @@ impl Axes {
         let pad = (hi - lo) * 0.08;
         Axes { t_max, lo: lo - pad, hi: hi + pad }
     }
+}
+
+/// The most device pixels a plot is drawn at, across.
+pub const MAX_DEVICE_PX: f64 = 16384.0;
+
+/// A plot the page asks for, as it names it.
+#[derive(Clone, Copy, Debug)]
+pub struct PlotRequest<'a> {
+    /// The plot's name ([`Plot::name`]).
+    pub name: &'a str,
+    /// The plotted robot (none: the axes only).
+    pub robot: Option<u32>,
+    /// The plot's size, CSS px.
+    pub size: DVec2,
+    /// Device pixels per CSS px.
+    pub dpr: f64,
+}
+
+/// Builds the plot `req` names of robot `req.robot` in each of `runs` into
+/// `f` (compare mode's `names` name two runs), or says what is wrong: the
+/// name, the robot or the size.
+pub fn build_for(
+    f: &mut Frame,
+    req: &PlotRequest,
+    runs: &[&World],
+    names: Option<[&str; 2]>,
+    measure: &dyn Measure,
+) -> Result<Axes, String> {
+    let plot = Plot::parse(req.name)?;
+    let (size, dpr) = (req.size, req.dpr);
+    let device = size * dpr;
+    if !(size.x > 0.0 && size.y > 0.0 && dpr > 0.0 && device.max_element() <= MAX_DEVICE_PX) {
+        return Err(format!(
+            "plot {}: {} x {} CSS px at {dpr} device px each is no size to draw at (at most {MAX_DEVICE_PX} device px)",
+            req.name, size.x, size.y
+        ));
+    }
+    let rows = match req.robot {
+        None => Vec::new(),
+        Some(i) => runs
+            .iter()
+            .map(|w| w.robots.get(i as usize).map(|r| &r.telemetry[..]))
+            .collect::<Option<Vec<_>>>()
+            .ok_or_else(|| {
+                format!("plot {}: no robot {i} (there are {})", req.name, runs.first().map_or(0, |w| w.robots.len()))
+            })?,
+    };
+    Ok(build(f, plot, &PlotInput { runs: &rows, names, size, dpr, measure }))
 }
 
 /// The data rectangle and the mapping of (t, value) into it.

@@ -1,11 +1,13 @@
 //! The handle's view: the canvas it draws on, the camera, the interaction
-//! state the drawing shows, and hit-testing of the handles.
+//! state the drawing shows, hit-testing of the handles, and the plots.
 
 use super::convert::{self, err, from_js, index, to_js};
 use super::handle::Playground;
-use super::painter::Painter;
+use super::painter::{context, replay, CanvasMeasure, Painter};
+use crate::view::frame::{Frame, Widths};
 use crate::view::palette::{robot_color as color_of, LAYER_BADGES};
 use crate::view::pick::{self, Pick};
+use crate::view::plots::{self, PlotRequest};
 use crate::view::ui::{Placing, Selection, SelectionKind};
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
@@ -109,6 +111,45 @@ impl Playground {
     pub fn layer_states(&self) -> Vec<String> {
         let (p, t) = (&self.world.params, self.world.time());
         self.world.robots.iter().map(|r| r.layer_state(p, t).name().to_string()).collect()
+    }
+
+    /// Draws plot `name` (one of `plot_list`) of robot `robot` (none: the axes only) on `canvas`, laid
+    /// out `w` x `h` CSS px at `dpr` device px each, the backing store sized to it (the page's plots and PNGs).
+    pub fn draw_plot(
+        &self,
+        name: &str,
+        canvas: HtmlCanvasElement,
+        robot: Option<u32>,
+        w: f64,
+        h: f64,
+        dpr: f64,
+    ) -> Result<(), JsValue> {
+        let ctx = context(&canvas)?;
+        let f = self.plot(&PlotRequest { name, robot, size: DVec2::new(w, h), dpr }, &ctx)?;
+        canvas.set_width((w * dpr).round().max(1.0) as u32);
+        canvas.set_height((h * dpr).round().max(1.0) as u32);
+        replay(&ctx, &f, |_| None)
+    }
+
+    /// Plot `name` of robot `robot` as an SVG document of `w` x `h` CSS px, its text measured on `canvas`.
+    pub fn plot_svg(
+        &self,
+        name: &str,
+        canvas: HtmlCanvasElement,
+        robot: Option<u32>,
+        w: f64,
+        h: f64,
+    ) -> Result<String, JsValue> {
+        let f = self.plot(&PlotRequest { name, robot, size: DVec2::new(w, h), dpr: 1.0 }, &context(&canvas)?)?;
+        Ok(crate::view::svg::write(&f, DVec2::new(w, h), 1.0))
+    }
+
+    /// The frame of plot `req`, its text measured on `ctx`.
+    fn plot(&self, req: &PlotRequest, ctx: &web_sys::CanvasRenderingContext2d) -> Result<Frame, JsValue> {
+        let names = super::compare_mode::compare_view(&self.twin, self.editor.scenario()).map(|c| c.names);
+        let (mut f, runs) = (Frame::default(), [&self.world].into_iter().chain(&self.twin).collect::<Vec<_>>());
+        plots::build_for(&mut f, req, &runs, names, &CanvasMeasure { ctx, known: &Widths::default() }).map_err(err)?;
+        Ok(f)
     }
 
     /// Leaves the stall rings out of the frames drawn from now on, or puts them back (test

@@ -2,10 +2,10 @@
 //! two worlds stepped in lockstep (see [`crate::sim::timeline`]); turning it
 //! on or off, changing the pair or the layout is an undoable edit of the
 //! scene (links and exports carry it). The second run's poses, telemetry
-//! and metrics cross as the first run's do.
+//! length and metrics cross as the first run's do.
 
 use super::convert::{err, to_js};
-use super::handle::{poses_of, reports_of, telemetry_of, Playground};
+use super::handle::{poses_of, reports_of, Playground};
 use super::painter::CompareView;
 use crate::formats::scenario::{CompareLayout, CompareSpec, Scenario};
 use crate::sim::controller::ControllerKind;
@@ -79,11 +79,6 @@ impl Playground {
     /// Run `which`'s sim time, s.
     pub fn run_time(&self, which: usize) -> Result<f64, JsValue> {
         Ok(self.run(which)?.time())
-    }
-
-    /// Run `which`'s telemetry rows of robot `i` from row `from` (as [`Playground::telemetry`]).
-    pub fn run_telemetry(&self, which: usize, i: usize, from: usize) -> Result<Vec<f64>, JsValue> {
-        Ok(telemetry_of(self.run(which)?, i, from))
     }
 
     /// Number of run `which`'s telemetry rows of robot `i`.

@@ -9,11 +9,12 @@ use super::painter::Painter;
 use crate::edit::blob::BlobDrag;
 use crate::edit::editor::Editor;
 use crate::formats::presets;
-use crate::sim::metrics;
+use crate::sim::metrics::{self, telemetry};
 use crate::sim::params::PARAM_TABLE;
 use crate::sim::timeline::{all_finished, Timeline};
 use crate::sim::world::World;
 use crate::view::palette::robot_color as color_of;
+use crate::view::plots::PLOTS;
 use crate::view::{Camera, Ui};
 use wasm_bindgen::prelude::*;
 
@@ -57,6 +58,12 @@ pub fn default_preset() -> String {
     presets::DEFAULT_PRESET.to_string()
 }
 
+/// The page's plots, in order: [[name, title], ...] (see `Playground::draw_plot`).
+#[wasm_bindgen]
+pub fn plot_list() -> Vec<js_sys::Array> {
+    PLOTS.iter().map(|p| js_sys::Array::of2(&p.name().into(), &p.title().into())).collect()
+}
+
 /// The colour robot `i` is drawn in (CSS).
 #[wasm_bindgen]
 pub fn robot_color(i: usize) -> String {
@@ -68,25 +75,6 @@ pub fn robot_color(i: usize) -> String {
 #[wasm_bindgen]
 pub fn panic_for_test() {
     panic!("test panic requested by the page");
-}
-
-/// Most telemetry rows kept over a whole run, all robots together (about 100 MB).
-pub const TELEMETRY_ROW_BUDGET: f64 = 1.0e6;
-
-/// Telemetry at every step for a few robots, thinner for crowds and long runs
-/// (memory), never more than [`TELEMETRY_ROW_BUDGET`] rows in a run (both runs together in compare mode).
-fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
-    let n = sc.file.robots.len().max(1) as f64;
-    let runs = if sc.file.compare.is_some() { 2.0 } else { 1.0 };
-    let base: f64 = if n <= 10.0 {
-        1.0
-    } else if n <= 100.0 {
-        5.0
-    } else {
-        25.0
-    };
-    let steps = (sc.file.sim.duration_s / sc.file.sim.dt).ceil();
-    base.max((steps * n * runs / TELEMETRY_ROW_BUDGET).ceil()).min(f64::from(u32::MAX)) as u32
 }
 
 /// The playground: editor, world, view and painter.
@@ -154,7 +142,8 @@ impl Playground {
             Some(c) => (world.clone().with_controller(c.controllers[0]), Some(world.with_controller(c.controllers[1]))),
             None => (world, None),
         };
-        let every = telemetry_every(sc);
+        let runs_n = 1 + usize::from(sc.file.compare.is_some());
+        let every = telemetry::every(sc.file.robots.len(), runs_n, (sc.file.sim.duration_s / sc.file.sim.dt).ceil());
         self.world.telemetry_every = every;
         if let Some(t) = self.twin.as_mut() {
             t.telemetry_every = every;
@@ -274,12 +263,7 @@ impl Playground {
     /// One byte per cell, row 0 = bottom: bit 0 known wall, bit 1 unknown
     /// obstacle, bit 2 inflation band (a copy).
     pub fn map_layers(&self) -> Vec<u8> {
-        let (k, t, f) = (self.world.known().cells(), self.world.truth().cells(), self.world.inflated().cells());
-        k.iter()
-            .zip(t)
-            .zip(f)
-            .map(|((&k, &t), &f)| u8::from(k) | (u8::from(t && !k) << 1) | (u8::from(f) << 2))
-            .collect()
+        crate::view::map_layers(&self.world)
     }
 
     /// Number of robots.
@@ -322,11 +306,6 @@ impl Playground {
             .unwrap_or_default()
     }
 
-    /// Telemetry rows of robot `i` from row `from`: t, v, w, k, d, j, cross_track each (a copy).
-    pub fn telemetry(&self, i: usize, from: usize) -> Vec<f64> {
-        telemetry_of(&self.world, i, from)
-    }
-
     /// Robot `i`'s recorded positions from telemetry row `from`: x0, y0, x1, y1, … (a copy).
     pub fn track(&self, i: usize, from: usize) -> Vec<f64> {
         let Some(r) = self.world.robots.get(i) else { return Vec::new() };
@@ -340,15 +319,7 @@ impl Playground {
 
     /// All telemetry as CSV (header + one row per robot per sample).
     pub fn telemetry_csv(&self) -> String {
-        let mut out = String::from(metrics::CSV_HEADER);
-        out.push('\n');
-        for (i, r) in self.world.robots.iter().enumerate() {
-            for row in &r.telemetry {
-                out.push_str(&row.csv(i));
-                out.push('\n');
-            }
-        }
-        out
+        telemetry::csv(self.world.robots.iter().map(|r| &r.telemetry[..]))
     }
 
     /// The §7 metrics of every robot so far, with the gains in use now:
@@ -383,12 +354,6 @@ impl Playground {
 /// Every robot's pose in `w`: x, y, theta per robot.
 pub(super) fn poses_of(w: &World) -> Vec<f64> {
     w.robots.iter().flat_map(|r| [r.pose.position.x, r.pose.position.y, r.pose.theta]).collect()
-}
-
-/// Telemetry rows of robot `i` of `w` from row `from`: t, v, w, k, d, j, cross_track each.
-pub(super) fn telemetry_of(w: &World, i: usize, from: usize) -> Vec<f64> {
-    let Some(r) = w.robots.get(i) else { return Vec::new() };
-    r.telemetry.iter().skip(from).flat_map(|t| [t.t, t.v, t.w, t.k, t.d, t.j, t.cross_track]).collect()
 }
 
 /// The §7 metrics of every robot of `w`, with the gains in use now.

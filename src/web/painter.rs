@@ -8,9 +8,8 @@
 use super::convert::err;
 use crate::formats::scenario::CompareLayout;
 use crate::sim::world::World;
-use crate::view::frame::{Align, Baseline, Dash, Frame, ImageId, Measure, Shape, Sub};
+use crate::view::frame::{Align, Baseline, Dash, Frame, ImageId, Measure, Shape, Sub, Widths};
 use crate::view::{self, Camera, Input, Trails, Twin, Ui};
-use std::cell::RefCell;
 use std::f64::consts::TAU;
 use wasm_bindgen::{Clamped, JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d as Ctx, HtmlCanvasElement, ImageData};
@@ -70,7 +69,7 @@ pub struct Painter {
     last: Option<FrameKey>,
     frame: Frame,
     scratch: Frame,
-    widths: RefCell<Vec<(String, String, f64)>>,
+    widths: Widths,
     /// Leaves the stall rings out (test builds set it, to count the rings' strokes
     /// against the same frame without them).
     pub hide_stall_rings: bool,
@@ -87,29 +86,18 @@ pub(super) fn context(c: &HtmlCanvasElement) -> Result<Ctx, JsValue> {
         .map_err(|_| err("the canvas's 2-D context is not a CanvasRenderingContext2D"))
 }
 
-/// Text measured by the canvas, the last widths kept (the legend's rows are
-/// measured every frame it is drawn, and their widths do not move).
-struct CanvasMeasure<'a> {
-    ctx: &'a Ctx,
-    known: &'a RefCell<Vec<(String, String, f64)>>,
+/// Text measured by the canvas, the last widths kept.
+pub(super) struct CanvasMeasure<'a> {
+    pub(super) ctx: &'a Ctx,
+    pub(super) known: &'a Widths,
 }
-
-/// How many widths [`CanvasMeasure`] keeps.
-const WIDTHS_KEPT: usize = 32;
 
 impl Measure for CanvasMeasure<'_> {
     fn text_width(&self, font: &str, text: &str) -> f64 {
-        let mut known = self.known.borrow_mut();
-        if let Some((_, _, w)) = known.iter().find(|(f, t, _)| f == font && t == text) {
-            return *w;
-        }
-        self.ctx.set_font(font);
-        let w = self.ctx.measure_text(text).map_or(0.0, |m| m.width());
-        if known.len() >= WIDTHS_KEPT {
-            known.clear();
-        }
-        known.push((font.to_string(), text.to_string(), w));
-        w
+        self.known.get(font, text, || {
+            self.ctx.set_font(font);
+            self.ctx.measure_text(text).map_or(0.0, |m| m.width())
+        })
     }
 }
 
@@ -131,7 +119,7 @@ impl Painter {
             last: None,
             frame: Frame::default(),
             scratch: Frame::default(),
-            widths: RefCell::new(Vec::new()),
+            widths: Widths::default(),
             hide_stall_rings: false,
             trails: Trails::default(),
             twin_trails: Trails::default(),
@@ -370,8 +358,13 @@ fn fill_and_stroke(
     }
 }
 
-/// Replays frame `f` on `ctx`; `image` gives the canvas of an image id.
-fn replay<'a>(ctx: &Ctx, f: &Frame, image: impl Fn(ImageId) -> Option<&'a HtmlCanvasElement>) -> Result<(), JsValue> {
+/// Replays frame `f` on any 2-D context `ctx` (the canvas's, a plot's, an offscreen one); `image` gives
+/// the canvas of an image id.
+pub(super) fn replay<'a>(
+    ctx: &Ctx,
+    f: &Frame,
+    image: impl Fn(ImageId) -> Option<&'a HtmlCanvasElement>,
+) -> Result<(), JsValue> {
     let mut st = Styles::default();
     let mut saved = Vec::new();
     for s in &f.shapes {

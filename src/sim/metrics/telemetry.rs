@@ -61,3 +61,34 @@ impl TelemetryRow {
         )
     }
 }
+
+/// The telemetry of every robot as CSV: [`CSV_HEADER`], then each robot's rows in robot order.
+pub fn csv<'a>(robots: impl IntoIterator<Item = &'a [TelemetryRow]>) -> String {
+    let mut out = format!("{CSV_HEADER}\n");
+    for (i, rows) in robots.into_iter().enumerate() {
+        for row in rows {
+            out.push_str(&row.csv(i));
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// Most telemetry rows the page keeps over a whole run, all robots together (about 100 MB).
+pub const TELEMETRY_ROW_BUDGET: f64 = 1.0e6;
+
+/// How many steps apart the page records telemetry for `robots` robots in
+/// `runs` runs of `steps` steps: every step for a few robots, thinner for
+/// crowds and long runs (memory), never more than [`TELEMETRY_ROW_BUDGET`]
+/// rows in all.
+pub fn every(robots: usize, runs: usize, steps: f64) -> u32 {
+    let n = robots.max(1) as f64;
+    let base: f64 = if n <= 10.0 {
+        1.0
+    } else if n <= 100.0 {
+        5.0
+    } else {
+        25.0
+    };
+    base.max((steps * n * runs as f64 / TELEMETRY_ROW_BUDGET).ceil()).min(f64::from(u32::MAX)) as u32
+}
