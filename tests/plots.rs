@@ -11,7 +11,7 @@ use avi_playground::sim::controller::ControllerKind;
 use avi_playground::sim::metrics::TelemetryRow;
 use avi_playground::sim::world::World;
 use avi_playground::view::frame::{line, Align, Baseline, FixedWidth, Frame, Layer, Shape, Sub};
-use avi_playground::view::plots::{self, Axes, Plot, PlotInput, PLOTS};
+use avi_playground::view::plots::{self, Axes, Plot, PlotInput, PlotRequest, PLOTS};
 use avi_playground::view::{svg, Camera, Input, Trails, Ui};
 use glam::DVec2;
 use std::path::PathBuf;
@@ -153,6 +153,26 @@ fn plots_are_named_and_a_bad_name_lists_them() {
     }
     let e = Plot::parse("speed").unwrap_err();
     assert!(e.contains("\"speed\"") && e.contains("speeds, gains, cross-track"), "{e}");
+}
+
+#[test]
+fn a_request_names_its_plot_robot_and_size_or_says_what_is_wrong() {
+    let (a, b) = (world(20, None), world(20, Some(ControllerKind::Conventional)));
+    let req = |plot: &str, robot, width, dpr| PlotRequest { plot: plot.into(), robot, width, height: 110.0, dpr };
+    let build = |r: &PlotRequest| plots::build_for(&mut Frame::default(), r, &[&a, &b], None, &FixedWidth(0.55));
+    let ok = build(&req("gains", Some(0), 300.0, 2.0)).unwrap();
+    assert_eq!(ok.t_max, 1.0);
+    assert_eq!(req("gains", Some(0), 300.4, 2.5).device_size(), (751, 275));
+    assert_eq!(build(&req("gains", None, 300.0, 1.0)).unwrap(), Axes { t_max: 1.0, lo: -0.08, hi: 1.08 });
+    assert_eq!(
+        build(&req("gain", Some(0), 300.0, 1.0)).unwrap_err(),
+        "plot \"gain\": no such plot (the plots are speeds, gains, cross-track)"
+    );
+    assert_eq!(build(&req("gains", Some(1), 300.0, 1.0)).unwrap_err(), "plot gains: no robot 1 (there are 1)");
+    for (w, dpr) in [(0.0, 1.0), (300.0, f64::NAN), (-3.0, 1.0), (300.0, 0.0), (9000.0, 2.0), (f64::INFINITY, 1.0)] {
+        let e = build(&req("speeds", Some(0), w, dpr)).unwrap_err();
+        assert!(e.starts_with("plot speeds: ") && e.contains("no size to draw at"), "{w} at {dpr}: {e}");
+    }
 }
 
 /// Checks that `doc` is well-formed XML (one root, tags nested and closed, attributes quoted and

@@ -35,17 +35,16 @@ export function createPlots(S, avi, section, api) {
     const r = S.plotRobot();
     return r >= 0 && r < S.pg.robot_count() ? r : undefined;
   };
-  // S.plotScale (the presenter view's) draws text and lines larger: the plot is laid out that much smaller, scaled up.
-  const layout = (canvas) => {
+  // What to ask Rust for: plot `name` of the plotted robot, laid out at the canvas's CSS size, `dpr`
+  // device px each. S.plotScale (the presenter view's) draws text and lines larger: the plot is laid
+  // out that much smaller, scaled up.
+  const request = (name, canvas, dpr) => {
     const z = S.plotScale || 1;
-    return [(canvas.clientWidth || 300) / z, (canvas.clientHeight || 110) / z, z];
+    return { plot: name, robot: robot(), width: (canvas.clientWidth || 300) / z, height: (canvas.clientHeight || 110) / z, dpr: dpr * z };
   };
 
   function draw() {
-    for (const { name, canvas } of plots) {
-      const [w, h, z] = layout(canvas);
-      S.pg.draw_plot(name, canvas, robot(), w, h, (window.devicePixelRatio || 1) * z);
-    }
+    for (const { name, canvas } of plots) S.pg.draw_plot(canvas, request(name, canvas, window.devicePixelRatio || 1));
   }
 
   // The file name: the scene, the plot, the robot and the scene time.
@@ -56,14 +55,14 @@ export function createPlots(S, avi, section, api) {
 
   function exportPlot({ name, canvas }, kind) {
     try {
-      const [w, h] = layout(canvas);
       if (kind === 'SVG') {
-        const svg = S.pg.plot_svg(name, canvas, robot(), w, h);
+        const svg = S.pg.plot_svg(canvas, request(name, canvas, 1));
         api.download(fileName(name, 'svg'), new Blob([svg], { type: 'image/svg+xml' }));
         return;
       }
+      // The canvas at 2x: twice its CSS size, as it shows (the presenter view's larger text included).
       const off = document.createElement('canvas');
-      S.pg.draw_plot(name, off, robot(), w, h, 2);
+      S.pg.draw_plot(off, request(name, canvas, 2));
       const file = fileName(name, 'png');
       off.toBlob((blob) => (blob ? api.download(file, blob) : api.guard(new Error(`${file}: the browser could not make the PNG`))), 'image/png');
     } catch (e) {

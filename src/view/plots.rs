@@ -11,6 +11,7 @@ use super::palette::{PLOT_D, PLOT_E, PLOT_GRID, PLOT_K, PLOT_TICK, PLOT_V, PLOT_
 use crate::sim::metrics::TelemetryRow;
 use crate::sim::world::World;
 use glam::DVec2;
+use serde::Deserialize;
 
 /// The margins round the data: left, right, top (without and with the runs' legend), bottom, CSS px.
 const LEFT: f64 = 38.0;
@@ -146,17 +147,39 @@ impl Axes {
 /// The most device pixels a plot is drawn at, across.
 pub const MAX_DEVICE_PX: f64 = 16384.0;
 
-/// A plot the page asks for, as it names it.
-#[derive(Clone, Copy, Debug)]
-pub struct PlotRequest<'a> {
+/// A plot the page asks for: `{plot, robot, width, height, dpr}`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotRequest {
     /// The plot's name ([`Plot::name`]).
-    pub name: &'a str,
-    /// The plotted robot (none: the axes only).
+    pub plot: String,
+    /// The plotted robot (left out: the axes only).
+    #[serde(default)]
     pub robot: Option<u32>,
-    /// The plot's size, CSS px.
-    pub size: DVec2,
-    /// Device pixels per CSS px.
+    /// The plot's width, CSS px.
+    pub width: f64,
+    /// The plot's height, CSS px.
+    pub height: f64,
+    /// Device pixels per CSS px (1 if left out).
+    #[serde(default = "one")]
     pub dpr: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl PlotRequest {
+    /// Its size, CSS px.
+    pub fn size(&self) -> DVec2 {
+        DVec2::new(self.width, self.height)
+    }
+
+    /// The device pixels it is drawn on: its size times the dpr, rounded, at least 1 x 1.
+    pub fn device_size(&self) -> (u32, u32) {
+        let px = |v: f64| (v * self.dpr).round().clamp(1.0, MAX_DEVICE_PX) as u32;
+        (px(self.width), px(self.height))
+    }
 }
 
 /// Builds the plot `req` names of robot `req.robot` in each of `runs` into
@@ -169,13 +192,13 @@ pub fn build_for(
     names: Option<[&str; 2]>,
     measure: &dyn Measure,
 ) -> Result<Axes, String> {
-    let plot = Plot::parse(req.name)?;
-    let (size, dpr) = (req.size, req.dpr);
+    let plot = Plot::parse(&req.plot)?;
+    let (size, dpr, name) = (req.size(), req.dpr, &req.plot);
     let device = size * dpr;
     if !(size.x > 0.0 && size.y > 0.0 && dpr > 0.0 && device.max_element() <= MAX_DEVICE_PX) {
         return Err(format!(
-            "plot {}: {} x {} CSS px at {dpr} device px each is no size to draw at (at most {MAX_DEVICE_PX} device px)",
-            req.name, size.x, size.y
+            "plot {name}: {} x {} CSS px at {dpr} device px each is no size to draw at (at most {MAX_DEVICE_PX} device px)",
+            size.x, size.y
         ));
     }
     let rows = match req.robot {
@@ -185,7 +208,7 @@ pub fn build_for(
             .map(|w| w.robots.get(i as usize).map(|r| &r.telemetry[..]))
             .collect::<Option<Vec<_>>>()
             .ok_or_else(|| {
-                format!("plot {}: no robot {i} (there are {})", req.name, runs.first().map_or(0, |w| w.robots.len()))
+                format!("plot {name}: no robot {i} (there are {})", runs.first().map_or(0, |w| w.robots.len()))
             })?,
     };
     Ok(build(f, plot, &PlotInput { runs: &rows, names, size, dpr, measure }))

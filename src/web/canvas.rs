@@ -113,35 +113,24 @@ impl Playground {
         self.world.robots.iter().map(|r| r.layer_state(p, t).name().to_string()).collect()
     }
 
-    /// Draws plot `name` (one of `plot_list`) of robot `robot` (none: the axes only) on `canvas`, laid
-    /// out `w` x `h` CSS px at `dpr` device px each, the backing store sized to it (the page's plots and PNGs).
-    pub fn draw_plot(
-        &self,
-        name: &str,
-        canvas: HtmlCanvasElement,
-        robot: Option<u32>,
-        w: f64,
-        h: f64,
-        dpr: f64,
-    ) -> Result<(), JsValue> {
-        let ctx = context(&canvas)?;
-        let f = self.plot(&PlotRequest { name, robot, size: DVec2::new(w, h), dpr }, &ctx)?;
-        canvas.set_width((w * dpr).round().max(1.0) as u32);
-        canvas.set_height((h * dpr).round().max(1.0) as u32);
+    /// Draws the plot `request` asks for on `canvas`, sized to it: `{plot, robot, width, height, dpr}`, a
+    /// name of `plot_list`, the robot (left out: the axes only), CSS px and device px each (the plots, PNGs).
+    pub fn draw_plot(&self, canvas: HtmlCanvasElement, request: JsValue) -> Result<(), JsValue> {
+        let (ctx, req) = (context(&canvas)?, from_js::<PlotRequest>(request, "plot request")?);
+        let f = self.plot(&req, &ctx)?;
+        // Resized only when the size moves (the frame paints every pixel of it).
+        let (dw, dh) = req.device_size();
+        if (canvas.width(), canvas.height()) != (dw, dh) {
+            canvas.set_width(dw);
+            canvas.set_height(dh);
+        }
         replay(&ctx, &f, |_| None)
     }
 
-    /// Plot `name` of robot `robot` as an SVG document of `w` x `h` CSS px, its text measured on `canvas`.
-    pub fn plot_svg(
-        &self,
-        name: &str,
-        canvas: HtmlCanvasElement,
-        robot: Option<u32>,
-        w: f64,
-        h: f64,
-    ) -> Result<String, JsValue> {
-        let f = self.plot(&PlotRequest { name, robot, size: DVec2::new(w, h), dpr: 1.0 }, &context(&canvas)?)?;
-        Ok(crate::view::svg::write(&f, DVec2::new(w, h), 1.0))
+    /// The plot `request` asks for (as `draw_plot`, at dpr 1) as an SVG document, its text measured on `canvas`.
+    pub fn plot_svg(&self, canvas: HtmlCanvasElement, request: JsValue) -> Result<String, JsValue> {
+        let req = PlotRequest { dpr: 1.0, ..from_js(request, "plot request")? };
+        Ok(crate::view::svg::write(&self.plot(&req, &context(&canvas)?)?, req.size(), 1.0))
     }
 
     /// The frame of plot `req`, its text measured on `ctx`.

@@ -134,6 +134,28 @@ test('in compare mode the plots draw both runs, the second dashed, with a legend
   await ctx.close();
 });
 
+test('by touch at 820x1180 the export buttons are finger-sized and still download', async () => {
+  const ctx = await env.browser.newContext({ viewport: { width: 820, height: 1180 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+  const { page, errors } = await open(ctx, env.server.url);
+  await page.evaluate(() => { const a = window.__avi; a.pause(); a.stepN(50); a.plots.draw(); });
+  const sizes = await page.evaluate(() => [...document.querySelectorAll('.plot-export button')].map((b) => {
+    const r = b.getBoundingClientRect();
+    return [r.width, r.height];
+  }));
+  assert.equal(sizes.length, 6);
+  assert.ok(sizes.every(([w, h]) => w >= 44 && h >= 40), JSON.stringify(sizes));
+  const sel = '#plots-section .plot:has(canvas[data-plot="cross-track"]) button[data-export="png"]';
+  await page.locator(sel).scrollIntoViewIfNeeded();
+  const [d] = await Promise.all([page.waitForEvent('download'), page.tap(sel)]);
+  const chunks = [];
+  for await (const c of await d.createReadStream()) chunks.push(c);
+  const size = await page.evaluate(() => { const c = document.querySelector('canvas[data-plot="cross-track"]'); return [c.clientWidth, c.clientHeight]; });
+  const png = decodePng(Buffer.concat(chunks));
+  assert.deepEqual([png.width, png.height], [2 * size[0], 2 * size[1]], 'at 2x whatever the device pixel ratio');
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
 test('a bad plot request gets a clear error', async () => {
   const ctx = await env.fresh();
   const { page, errors } = await open(ctx, env.server.url);
@@ -142,18 +164,22 @@ test('a bad plot request gets a clear error', async () => {
     const c = document.createElement('canvas');
     const tryIt = (f) => { try { f(); return 'no error'; } catch (e) { return String(e.message || e); } };
     return [
-      tryIt(() => pg.draw_plot('speed', c, 0, 300, 110, 1)),
-      tryIt(() => pg.plot_svg('speeds', c, 99, 300, 110)),
-      tryIt(() => pg.draw_plot('gains', c, 0, 300, 110, NaN)),
-      tryIt(() => pg.draw_plot('gains', c, 0, 1e6, 110, 2)),
-      tryIt(() => pg.draw_plot('gains', c, undefined, 300, 110, 1)),
+      tryIt(() => pg.draw_plot(c, { plot: 'speed', robot: 0, width: 300, height: 110, dpr: 1 })),
+      tryIt(() => pg.plot_svg(c, { plot: 'speeds', robot: 99, width: 300, height: 110 })),
+      tryIt(() => pg.draw_plot(c, { plot: 'gains', robot: 0, width: 300, height: 110, dpr: NaN })),
+      tryIt(() => pg.draw_plot(c, { plot: 'gains', robot: 0, width: 1e6, height: 110, dpr: 2 })),
+      tryIt(() => pg.draw_plot(c, { plot: 'gains', robot: -1, width: 300, height: 110 })),
+      tryIt(() => pg.draw_plot(c, { plot: 'gains', width: 300 })),
+      tryIt(() => pg.draw_plot(c, { plot: 'gains', robot: undefined, width: 300, height: 110 })),
     ];
   });
   assert.match(msgs[0], /plot "speed": no such plot \(the plots are speeds, gains, cross-track\)/);
   assert.match(msgs[1], /plot speeds: no robot 99 \(there are \d+\)/);
   assert.match(msgs[2], /plot gains: .* no size to draw at/);
   assert.match(msgs[3], /plot gains: .* no size to draw at/);
-  assert.equal(msgs[4], 'no error', 'no robot: the axes alone');
+  assert.match(msgs[4], /plot request: .*-1/);
+  assert.match(msgs[5], /plot request: .*missing field `height`/);
+  assert.equal(msgs[6], 'no error', 'no robot: the axes alone');
   assert.deepEqual(errors, []);
   await ctx.close();
 });
