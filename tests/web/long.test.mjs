@@ -172,7 +172,7 @@ for (const compare of [false, true]) test(`sixteen robots at ${SPEED}x for ${MIN
   for (const [k, m] of [[2, mem2], [3, mem3]]) {
     assert.ok(m.wasm <= mem1.wasm + 8 * MB, `run ${k} reuses the memory: ${mb(m.wasm)} after it, ${mb(mem1.wasm)} after the first`);
   }
-  // The JS side keeps the plotted robot's rows (7 numbers each, ~1 MB here) and nothing per step.
+  // The JS side keeps nothing per step (Rust draws the plots from the world's telemetry).
   const heapBound = mem0.heap + 16 * MB;
   for (const m of [mem1, mem2, mem3]) assert.ok(m.heap <= heapBound, `JS heap ${mb(m.heap)} within ${mb(heapBound)}`);
 
