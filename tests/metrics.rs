@@ -1,7 +1,8 @@
 //! The metrics that see a robot that does not get on (issue 15, step 7):
 //! turning in place, no progress along the path, the arrival deadline, and
 //! clearance and collisions counted for every robot, parked and unplanned ones
-//! included. Each on a scene the test builds.
+//! included. Each on a scene the test builds. And the telemetry's CSV and
+//! how thin the page keeps it.
 mod common;
 
 use avi_playground::formats::scenario::Scenario;
@@ -145,4 +146,31 @@ fn a_disc_that_drives_through_a_parked_robot_and_an_unplanned_one_collides_with_
         assert!(!rs[0].stuck && rs[0].arrived_in_time, "{c}: {:?}", rs[0]);
         assert_eq!((rs[1].first_plan_length_m, rs[1].arrival_deadline_s, rs[1].arrived_in_time), (None, None, false));
     }
+}
+
+#[test]
+fn the_page_thins_telemetry_for_crowds_and_long_runs_within_its_budget() {
+    use avi_playground::sim::metrics::telemetry::{every, TELEMETRY_ROW_BUDGET};
+    assert_eq!(every(1, 1, 6000.0), 1, "a few robots: every step");
+    assert_eq!(every(0, 1, 6000.0), 1, "no robots counts as one");
+    assert_eq!(every(50, 2, 6000.0), 5, "up to 100 robots: every 5th");
+    assert_eq!(every(1000, 1, 6000.0), 25, "a crowd: every 25th");
+    // 4 robots in two runs of 1,000,000 steps: 8,000,000 samples, within the budget at every 8th.
+    assert_eq!(every(4, 2, 1.0e6), 8);
+    for (n, runs, steps) in [(4, 2, 1.0e6), (16, 1, 90_000.0), (300, 2, 2.0e5)] {
+        let rows = steps * n as f64 * runs as f64 / f64::from(every(n, runs, steps));
+        assert!(rows <= TELEMETRY_ROW_BUDGET, "{n} robots, {runs} runs, {steps} steps: {rows} rows");
+    }
+}
+
+#[test]
+fn telemetry_csv_has_its_header_and_a_row_per_robot_and_sample() {
+    use avi_playground::sim::metrics::telemetry::csv;
+    use avi_playground::sim::metrics::{TelemetryRow, CSV_HEADER};
+    let rows = [TelemetryRow { t: 0.5, ..TelemetryRow::default() }; 3];
+    let text = csv([&rows[..2], &rows[..1]]);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 4);
+    assert_eq!(lines[0], CSV_HEADER);
+    assert!(lines[1].starts_with("0,0.5000,") && lines[3].starts_with("1,0.5000,"), "{text}");
 }
