@@ -52,7 +52,7 @@ fn opens_the_default_preset_and_steps() {
     assert!(pg.path(0.0).unwrap().len() >= 4);
     assert_eq!(pg.map_layers().len(), pg.map_width() * pg.map_height());
     assert_eq!(pg.telemetry_len(0.0).unwrap(), 100);
-    assert_eq!(pg.track(0.0, 90).unwrap().len(), 20);
+    assert_eq!(pg.track(0.0, 90.0).unwrap().len(), 20);
     assert!(pg.telemetry_csv().starts_with("robot,t,x"));
     // The reports are typed objects: the §7 report plus the gains now.
     let reports = js_sys::Array::from(&pg.reports().unwrap());
@@ -146,11 +146,14 @@ fn errors_are_readable_and_change_nothing() {
         assert!(message(pg.remove_robot(bad).unwrap_err()).contains("whole number"));
         assert!(message(pg.set_robot_goal(bad, 1.0, 1.0).unwrap_err()).contains("whole number"));
         assert!(message(pg.path(bad).unwrap_err()).contains("whole number"));
-        assert!(message(pg.track(bad, 0).unwrap_err()).contains("whole number"));
+        assert!(message(pg.track(bad, 0.0).unwrap_err()).contains("whole number"));
     }
     // An index past the last robot names the count (it used to read as "no path").
     assert!(message(pg.path(7.0).unwrap_err()).contains("robot 7: no such robot (there are 1)"));
     assert!(message(pg.telemetry_len(1.0).unwrap_err()).contains("no such robot"));
+    assert!(message(pg.track(0.0, -1.0).unwrap_err()).contains("from -1: must be a whole number"));
+    assert!(message(pg.run_telemetry_len(-1.0, 0.0).unwrap_err()).contains("run -1: must be a whole number"));
+    assert!(message(pg.run_time(2.0).unwrap_err()).contains("runs are 0 and 1"));
     assert!(message(pg.paint(s("known"), 1.0, 1.0, f64::INFINITY, true).unwrap_err()).contains("brush radius"));
     // A heading beyond scenario files' 1000 rad is refused (wrapped, it would be rounding noise).
     for bad in [f64::NAN, f64::INFINITY, 1e308, -1e20, 1000.5] {

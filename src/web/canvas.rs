@@ -1,13 +1,15 @@
 //! The handle's view: the canvas it draws on, the camera, the interaction
-//! state the drawing shows, and hit-testing of the handles.
+//! state the drawing shows, hit-testing of the handles, and the plots.
 
 use super::convert::{self, err, from_js, index, to_js};
 use super::handle::Playground;
-use super::painter::Painter;
+use super::painter::{context, replay, CanvasMeasure, Painter};
+use crate::view::frame::{Frame, Widths};
 use crate::view::info::SelectionInfo;
 use crate::view::keys;
 use crate::view::palette::LAYER_BADGES;
 use crate::view::pick::{self, Pick};
+use crate::view::plots::{self, PlotRequest};
 use crate::view::ui::{Placing, Selection, SelectionKind};
 use glam::DVec2;
 use wasm_bindgen::prelude::*;
@@ -111,6 +113,34 @@ impl Playground {
     pub fn layer_states(&self) -> Vec<String> {
         let (p, t) = (&self.world.params, self.world.time());
         self.world.robots.iter().map(|r| r.layer_state(p, t).name().to_string()).collect()
+    }
+
+    /// Draws the plot `request` asks for on `canvas`, sized to it: `{plot, robot, width, height, dpr}`, a
+    /// name of `plot_list`, the robot (left out: the axes only), CSS px and device px each (the plots, PNGs).
+    pub fn draw_plot(&self, canvas: HtmlCanvasElement, request: JsValue) -> Result<(), JsValue> {
+        let (ctx, req) = (context(&canvas)?, from_js::<PlotRequest>(request, "plot request")?);
+        let f = self.plot(&req, &ctx)?;
+        // Resized only when the size moves (the frame paints every pixel of it).
+        let (dw, dh) = req.device_size();
+        if (canvas.width(), canvas.height()) != (dw, dh) {
+            canvas.set_width(dw);
+            canvas.set_height(dh);
+        }
+        replay(&ctx, &f, |_| None)
+    }
+
+    /// The plot `request` asks for (as `draw_plot`, at dpr 1) as an SVG document, its text measured on `canvas`.
+    pub fn plot_svg(&self, canvas: HtmlCanvasElement, request: JsValue) -> Result<String, JsValue> {
+        let req = PlotRequest { dpr: 1.0, ..from_js(request, "plot request")? };
+        Ok(crate::view::svg::write(&self.plot(&req, &context(&canvas)?)?, req.size(), 1.0))
+    }
+
+    /// The frame of plot `req`, its text measured on `ctx`.
+    fn plot(&self, req: &PlotRequest, ctx: &web_sys::CanvasRenderingContext2d) -> Result<Frame, JsValue> {
+        let names = super::compare_mode::compare_view(&self.twin, self.editor.scenario()).map(|c| c.names);
+        let (mut f, runs) = (Frame::default(), [&self.world].into_iter().chain(&self.twin).collect::<Vec<_>>());
+        plots::build_for(&mut f, req, &runs, names, &CanvasMeasure { ctx, known: &Widths::default() }).map_err(err)?;
+        Ok(f)
     }
 
     /// Leaves the stall rings out of the frames drawn from now on, or puts them back (test

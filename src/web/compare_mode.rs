@@ -2,10 +2,10 @@
 //! two worlds stepped in lockstep (see [`crate::sim::timeline`]); turning it
 //! on or off, changing the pair or the layout is an undoable edit of the
 //! scene (links and exports carry it). The second run's poses, telemetry
-//! and metrics cross as the first run's do.
+//! length and metrics cross as the first run's do.
 
 use super::convert::{err, to_js};
-use super::handle::{poses_of, reports_of, telemetry_of, Playground};
+use super::handle::{poses_of, reports_of, Playground};
 use super::painter::CompareView;
 use crate::formats::scenario::{CompareLayout, CompareSpec, Scenario};
 use crate::sim::controller::ControllerKind;
@@ -25,8 +25,8 @@ impl Playground {
     }
 
     /// Run `which`: 0 the first (the only one outside compare mode), 1 compare mode's second.
-    fn run(&self, which: usize) -> Result<&World, JsValue> {
-        match which {
+    fn run(&self, which: f64) -> Result<&World, JsValue> {
+        match super::convert::index(which, "run")? {
             0 => Ok(&self.world),
             1 => self.twin.as_ref().ok_or_else(|| err("run 1: compare mode is off (there is one run)")),
             _ => Err(err(format!("run {which}: runs are 0 and 1"))),
@@ -72,34 +72,29 @@ impl Playground {
     }
 
     /// Run `which`'s robot poses: x, y, theta per robot (a copy).
-    pub fn run_poses(&self, which: usize) -> Result<Vec<f64>, JsValue> {
+    pub fn run_poses(&self, which: f64) -> Result<Vec<f64>, JsValue> {
         Ok(poses_of(self.run(which)?))
     }
 
     /// Run `which`'s sim time, s.
-    pub fn run_time(&self, which: usize) -> Result<f64, JsValue> {
+    pub fn run_time(&self, which: f64) -> Result<f64, JsValue> {
         Ok(self.run(which)?.time())
     }
 
-    /// Run `which`'s telemetry rows of robot `i` from row `from` (as [`Playground::telemetry`]).
-    pub fn run_telemetry(&self, which: usize, i: usize, from: usize) -> Result<Vec<f64>, JsValue> {
-        Ok(telemetry_of(self.run(which)?, i, from))
-    }
-
     /// Number of run `which`'s telemetry rows of robot `i`.
-    pub fn run_telemetry_len(&self, which: usize, i: usize) -> Result<usize, JsValue> {
-        Ok(self.run(which)?.robots.get(i).map_or(0, |r| r.telemetry.len()))
+    pub fn run_telemetry_len(&self, which: f64, i: f64) -> Result<usize, JsValue> {
+        Ok(super::handle::robot_of(self.run(which)?, i)?.telemetry.len())
     }
 
     /// Run `which`'s §7 metrics (as [`Playground::reports`]).
-    pub fn run_reports(&self, which: usize) -> Result<JsValue, JsValue> {
+    pub fn run_reports(&self, which: f64) -> Result<JsValue, JsValue> {
         reports_of(self.run(which)?)
     }
 
     /// Run `which`'s whole state as text, every number exact (test builds
     /// only: the page tests compare states reached by scrubbing).
     #[cfg(feature = "test-hooks")]
-    pub fn run_state(&self, which: usize) -> Result<String, JsValue> {
+    pub fn run_state(&self, which: f64) -> Result<String, JsValue> {
         Ok(self.run(which)?.state_text())
     }
 }
