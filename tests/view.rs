@@ -413,3 +413,30 @@ fn the_focused_handle_is_ringed_and_only_then() {
     ui.keyboard = Some(Pick::Goal { robot: 5 });
     assert_eq!(tool_paths(&ui), 0, "a handle that names nothing draws nothing");
 }
+
+#[test]
+fn on_a_phone_and_in_the_presenter_view_the_force_legend_is_one_line_under_the_map() {
+    use avi_playground::view::camera::LEGEND_PX;
+    use avi_playground::view::legend;
+    let w = editor("paper-sim1").build_world();
+    for (css_w, css_h, zoom) in [(390.0, 450.0, 1.0), (880.0, 620.0, 2.0), (880.0, 620.0, 1.2)] {
+        let mut cam = Camera { css_w, css_h, zoom, ..Camera::default() };
+        cam.fit(w.known().origin(), w.known().extent());
+        assert!(legend::folded(&cam), "{css_w} px at zoom {zoom}");
+        let (at, size) = legend::folded_box(&cam.drawing(), &FixedWidth(0.55));
+        // In CSS px: below the fitted map, above the page's legend (none in the presenter view), one line.
+        let (top, bottom, right) = (at.y * zoom, (at.y + size.y) * zoom, (at.x + size.x) * zoom);
+        let map_bottom = cam.to_screen(w.known().origin()).y;
+        assert!(top >= map_bottom - 1e-9, "{css_w} px at zoom {zoom}: the legend's top {top} is over the map (bottom {map_bottom})");
+        let floor = css_h - if zoom > 1.0 { 0.0 } else { LEGEND_PX };
+        assert!(bottom <= floor + 1e-9 && right <= css_w, "inside the canvas, clear of the page's legend");
+        assert!(size.y * zoom <= 24.0, "one line: {} px", size.y * zoom);
+        // The frame draws it: the five arrows' labels and the scale, no values.
+        let moved = stepped(editor("paper-sim1").build_world(), 0.02, 200);
+        let f = frame_of(&moved, &cam, &Ui::default());
+        assert!(f.forces_drawn > 0);
+        let texts = f.shapes.iter().filter(|s| matches!(s, Shape::Text { layer: Layer::Legend, .. })).count();
+        assert_eq!(texts, 6);
+    }
+    assert!(!legend::folded(&Camera { css_w: 900.0, css_h: 600.0, ..Camera::default() }), "a desktop canvas keeps the whole legend");
+}

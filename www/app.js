@@ -12,7 +12,7 @@ import { createFiles } from './files.js';
 import { createTeach } from './teach.js';
 import { createCompare } from './compare.js';
 import { createTimeline } from './timeline.js';
-import { loadVocabulary, updateLegend } from './names.js';
+import { loadVocabulary, updateLegend, attachLegendToggle } from './names.js';
 import { attachKeys } from './keys.js';
 
 const $ = (id) => document.getElementById(id);
@@ -492,6 +492,7 @@ async function boot() {
     return;
   }
   S.names = loadVocabulary(avi);
+  attachLegendToggle();
   S.info = S.pg.scene_info();
   updateLegend(S.pg);
   // The layer badges' legend: names and colours from the core.

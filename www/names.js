@@ -24,6 +24,16 @@ export function loadVocabulary(avi) {
   return V;
 }
 
+// On a phone the legend folds to its button; a tap opens or folds it.
+export function attachLegendToggle() {
+  const b = $('legend-toggle');
+  b.addEventListener('click', () => {
+    const open = $('legend').classList.toggle('open');
+    b.setAttribute('aria-expanded', String(open));
+    b.textContent = open ? 'Legend ▾' : 'Legend';
+  });
+}
+
 // The legend's lines before the layer badges, with the scene's numbers
 // (`pg.legend()`): rebuilt when they change.
 export function updateLegend(pg) {

@@ -3,7 +3,7 @@
 //! moves), a sample arrow at the view's scale now and the focused robot's
 //! values, in the corner of the canvas that hides the fewest robots.
 
-use super::camera::Camera;
+use super::camera::{Camera, FIT_PAD_PX, LEGEND_PX};
 use super::forces::{arrow, end_arrows, readout, ARROW_M_PER_MPS, ARROW_M_PER_N};
 use super::frame::{fill, line, Align, Baseline, Frame, ImageId, Layer, Measure, Shape};
 use super::input::RunView;
@@ -23,6 +23,18 @@ const ROWS: [(&str, &str); 5] = [
     (E_COLOR, "e heading error (§5.3)"),
     (RAY_ACTIVE, "ray pushing (inside S)"),
 ];
+
+/// Below this canvas width, CSS px, the legend folds to one line (a phone, a
+/// split view's half), as it does in the presenter view.
+pub const FOLD_BELOW_PX: f64 = 480.0;
+/// The folded legend's short names, in [`ROWS`]'s order.
+const SHORT: [&str; 5] = ["U", "V", "v_c", "e", "ray"];
+
+/// True when the legend folds to one line: a canvas (or split half) narrower
+/// than [`FOLD_BELOW_PX`], or the presenter view.
+pub fn folded(cam: &Camera) -> bool {
+    cam.css_w * cam.zoom < FOLD_BELOW_PX || cam.zoom > 1.0
+}
 
 /// Where the legend box of size `w` x `h` goes: the corner of the canvas
 /// (top left, top right under the scale bar, bottom right, bottom left above
@@ -94,8 +106,58 @@ fn values(world: &World, i: usize) -> Option<String> {
     ))
 }
 
-/// The legend of the forces `v` shows, drawn through `cam`.
+/// Where the folded legend goes and its size, in the drawing units of `cam`
+/// (its drawing camera): in the strip under the fitted map, above the page's legend.
+pub fn folded_box(cam: &Camera, measure: &dyn Measure) -> (DVec2, DVec2) {
+    let k = (1.25 / cam.zoom).min(1.0);
+    let h = LINE + 2.0;
+    let scale = format!("1 N = {:.1} m", ARROW_M_PER_N);
+    let label_w: f64 = SHORT.iter().map(|t| measure.text_width(FONT, t)).sum();
+    let w = 6.0 + SHORT.len() as f64 * 25.0 + label_w + measure.text_width(FONT, &scale) + 6.0;
+    // Drawing units are `zoom` CSS px: the strip is FIT_PAD_PX CSS px high.
+    let below = if cam.zoom > 1.0 { 0.0 } else { LEGEND_PX };
+    let strip = FIT_PAD_PX / cam.zoom;
+    let at = DVec2::new(10.0 / cam.zoom, cam.css_h - below / cam.zoom - strip + (strip - h * k) / 2.0);
+    (at, DVec2::new(w, h) * k)
+}
+
+/// The legend folded to one line (colours and the arrows' scale, no values),
+/// in the strip that fitting the map keeps free under it, above the page's
+/// legend (the presenter view has none): it covers no part of the fitted map.
+fn draw_folded(f: &mut Frame, v: &RunView, cam: &Camera) {
+    let (at, size) = folded_box(cam, v.measure);
+    let k = (1.25 / cam.zoom).min(1.0);
+    let (w, h, arrow_px) = (size.x / k, size.y / k, 14.0);
+    let scale = format!("1 N = {:.1} m", ARROW_M_PER_N);
+    f.push(Shape::Save);
+    f.push(Shape::Translate(at));
+    f.push(Shape::Scale(k));
+    f.begin();
+    f.rect(DVec2::ZERO, DVec2::new(w, h));
+    f.end(Layer::Legend, fill(LEGEND_BG), line(LEGEND_EDGE, 1.0));
+    let (mut x, y, mut tips) = (6.0, h / 2.0, Vec::new());
+    let text = |f: &mut Frame, text: &str, x: f64| {
+        let (font, align, baseline) = (FONT, Align::Left, Baseline::Middle);
+        let at = DVec2::new(x, y);
+        f.push(Shape::Text { layer: Layer::Legend, at, text: text.to_string(), font, align, baseline, color: TEXT });
+    };
+    for ((color, _), label) in ROWS.iter().zip(SHORT) {
+        f.begin();
+        tips.clear();
+        arrow(f, &mut tips, DVec2::new(x, y), DVec2::new(arrow_px, 0.0), 6.0);
+        end_arrows(f, Layer::Legend, &tips, color, 2.5);
+        text(f, label, x + arrow_px + 3.0);
+        x += arrow_px + 11.0 + v.measure.text_width(FONT, label);
+    }
+    text(f, &scale, x);
+    f.push(Shape::Restore);
+}
+
+/// The legend of the forces `v` shows, drawn through `cam` (one line when [`folded`]).
 pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) {
+    if folded(cam) {
+        return draw_folded(f, v, cam);
+    }
     let (world, ui) = (v.world, v.ui);
     let n = world.robots.len();
     let focused = match ui.forces {
