@@ -12,6 +12,7 @@ import { createFiles } from './files.js';
 import { createTeach } from './teach.js';
 import { createCompare } from './compare.js';
 import { createTimeline } from './timeline.js';
+import { createLessons } from './lesson.js';
 
 const $ = (id) => document.getElementById(id);
 const AUTOSAVE_KEY = 'avi-playground.scene.v1';
@@ -122,7 +123,7 @@ function act(fn, quiet) {
 
 // ----- scene state -----
 
-let plots, panels, files, teach, compareUi, timeline;
+let plots, panels, files, teach, compareUi, timeline, lessons;
 let autosaveTimer = null;
 
 function changed() {
@@ -292,6 +293,9 @@ function afterLoad() {
   S.pg.fit_view();
 }
 
+// A lesson link (Rust tells) opens the lesson at its step; any other link a scene.
+const openLink = (link, quiet) => (avi.is_lesson_link(link) ? lessons.openLink(link) : loadLink(link, quiet));
+
 function loadLink(link, quiet) {
   try {
     S.pg.load_link(link);
@@ -356,6 +360,7 @@ function frame(now) {
     const drew = pg.render(false);
     frameStats.renderMs += performance.now() - r0;
     if (drew) readoutsDue();
+    lessons.frame();
     timeline.update();
     if (plotsDue && now - lastPlots > 100) { plots.draw(); lastPlots = now; plotsDue = false; }
     if (metricsDue && now - lastMetrics > 500) { panels.updateMetrics(); lastMetrics = now; metricsDue = false; }
@@ -435,7 +440,7 @@ function wire() {
   window.addEventListener('hashchange', () => {
     const h = location.hash.slice(1);
     if (!h) return;
-    const ok = loadLink(h);
+    const ok = openLink(h);
     // Consumed either way, as at load: the same link opened again is a change again (and gets its message again).
     history.replaceState(null, '', location.pathname + location.search);
     if (ok && !S.reducedMotion) setPlaying(true);
@@ -513,13 +518,14 @@ async function boot() {
   teach = createTeach({ S, avi, message, guard, files, stored, store, setPlaying, resetRun });
   // The presenter view names compare mode's two controllers (or the scene's own when it is off).
   teach.setNames(() => S.pg.compare_pair());
+  lessons = createLessons({ S, avi, message, guard, afterLoad, files, setPlaying });
 
   // Link first, then the autosave, then the default preset (already open).
   const hash = location.hash.slice(1);
   let source = 'default';
   const saved = stored(AUTOSAVE_KEY);
   if (hash) {
-    if (loadLink(hash)) {
+    if (openLink(hash)) {
       source = 'link';
       // The link's scene will be autosaved over the user's own: keep that one aside.
       if (saved) store(PREVIOUS_KEY, saved);
@@ -577,6 +583,7 @@ async function boot() {
     reset: () => resetRun(),
     fit: () => S.pg.fit_view(),
     teach,
+    lessons,
     compare: compareUi,
     timeline,
     ready: true,

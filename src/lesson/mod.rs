@@ -12,10 +12,13 @@
 //! that the check can pass, while [`Lesson::statement`] shows that it fails
 //! on the step as it opens.
 
+pub mod builder;
 pub mod bundled;
 pub mod check;
 pub mod given;
+pub mod link;
 pub mod markup;
+pub mod session;
 mod state;
 
 pub use check::{Check, Outcome};

@@ -38,7 +38,19 @@ impl Default for Camera {
     }
 }
 
+/// Largest zoom of lines and text the presenter view may ask for.
+pub const MAX_PRESENTATION_ZOOM: f64 = 4.0;
+
 impl Camera {
+    /// Sets the zoom of lines and text (the presenter view's), between 1 and [`MAX_PRESENTATION_ZOOM`].
+    pub fn set_zoom(&mut self, zoom: f64) -> Result<(), String> {
+        if !(zoom.is_finite() && (1.0..=MAX_PRESENTATION_ZOOM).contains(&zoom)) {
+            return Err(format!("presentation zoom: {zoom} is not between 1 and {MAX_PRESENTATION_ZOOM}"));
+        }
+        self.zoom = zoom;
+        Ok(())
+    }
+
     /// World to screen.
     pub fn to_screen(&self, p: DVec2) -> DVec2 {
         DVec2::new((p.x - self.cx) * self.scale + self.css_w / 2.0, self.css_h / 2.0 - (p.y - self.cy) * self.scale)

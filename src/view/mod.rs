@@ -19,6 +19,7 @@ pub mod marks;
 pub mod palette;
 pub mod pick;
 pub mod robots;
+pub mod run_data;
 pub mod scene;
 pub mod summary;
 pub mod trails;

@@ -224,15 +224,6 @@ pub struct DefaultsInfo {
     pub changes: Vec<&'static str>,
 }
 
-/// A message about one robot (a planning failure, a goal warning).
-#[derive(Clone, Debug, Serialize)]
-pub struct RobotMessage {
-    /// Robot index.
-    pub robot: usize,
-    /// What is wrong.
-    pub message: String,
-}
-
 /// One row of the metrics table: the §7 report and the gains in use now.
 #[derive(Clone, Debug, Serialize)]
 pub struct MetricsRow {

@@ -14,7 +14,7 @@ use crate::sim::params::PARAM_TABLE;
 use crate::sim::timeline::{all_finished, Timeline};
 use crate::sim::world::World;
 use crate::view::palette::robot_color as color_of;
-use crate::view::{Camera, Ui};
+use crate::view::{run_data, Camera, Ui};
 use wasm_bindgen::prelude::*;
 
 /// Installs the panic hook: the message goes to the console and to the
@@ -70,25 +70,6 @@ pub fn panic_for_test() {
     panic!("test panic requested by the page");
 }
 
-/// Most telemetry rows kept over a whole run, all robots together (about 100 MB).
-pub const TELEMETRY_ROW_BUDGET: f64 = 1.0e6;
-
-/// Telemetry at every step for a few robots, thinner for crowds and long runs
-/// (memory), never more than [`TELEMETRY_ROW_BUDGET`] rows in a run (both runs together in compare mode).
-fn telemetry_every(sc: &crate::formats::scenario::Scenario) -> u32 {
-    let n = sc.file.robots.len().max(1) as f64;
-    let runs = if sc.file.compare.is_some() { 2.0 } else { 1.0 };
-    let base: f64 = if n <= 10.0 {
-        1.0
-    } else if n <= 100.0 {
-        5.0
-    } else {
-        25.0
-    };
-    let steps = (sc.file.sim.duration_s / sc.file.sim.dt).ceil();
-    base.max((steps * n * runs / TELEMETRY_ROW_BUDGET).ceil()).min(f64::from(u32::MAX)) as u32
-}
-
 /// The playground: editor, world, view and painter.
 #[wasm_bindgen]
 pub struct Playground {
@@ -109,6 +90,7 @@ pub struct Playground {
     pub(super) twin: Option<World>,
     /// The run's history (both runs in compare mode): lockstep steps and snapshots.
     pub(super) timeline: Timeline,
+    pub(super) lessons: crate::lesson::session::Session,
 }
 
 /// The runs stepped together: the world, then the twin if there is one.
@@ -139,6 +121,7 @@ impl Playground {
             painter: None,
             twin: None,
             timeline,
+            lessons: Default::default(),
         };
         pg.rebuild();
         Ok(pg)
@@ -154,7 +137,7 @@ impl Playground {
             Some(c) => (world.clone().with_controller(c.controllers[0]), Some(world.with_controller(c.controllers[1]))),
             None => (world, None),
         };
-        let every = telemetry_every(sc);
+        let every = run_data::telemetry_every(sc);
         self.world.telemetry_every = every;
         if let Some(t) = self.twin.as_mut() {
             t.telemetry_every = every;
@@ -274,12 +257,7 @@ impl Playground {
     /// One byte per cell, row 0 = bottom: bit 0 known wall, bit 1 unknown
     /// obstacle, bit 2 inflation band (a copy).
     pub fn map_layers(&self) -> Vec<u8> {
-        let (k, t, f) = (self.world.known().cells(), self.world.truth().cells(), self.world.inflated().cells());
-        k.iter()
-            .zip(t)
-            .zip(f)
-            .map(|((&k, &t), &f)| u8::from(k) | (u8::from(t && !k) << 1) | (u8::from(f) << 2))
-            .collect()
+        run_data::map_layers(&self.world)
     }
 
     /// Number of robots.
@@ -340,15 +318,7 @@ impl Playground {
 
     /// All telemetry as CSV (header + one row per robot per sample).
     pub fn telemetry_csv(&self) -> String {
-        let mut out = String::from(metrics::CSV_HEADER);
-        out.push('\n');
-        for (i, r) in self.world.robots.iter().enumerate() {
-            for row in &r.telemetry {
-                out.push_str(&row.csv(i));
-                out.push('\n');
-            }
-        }
-        out
+        run_data::telemetry_csv(&self.world)
     }
 
     /// The §7 metrics of every robot so far, with the gains in use now:
@@ -359,24 +329,12 @@ impl Playground {
 
     /// Robots whose goal a wall will likely hold them short of: [{robot, message}].
     pub fn goal_warnings(&self) -> Result<JsValue, JsValue> {
-        let v: Vec<convert::RobotMessage> = self
-            .world
-            .goal_warnings()
-            .into_iter()
-            .map(|(robot, message)| convert::RobotMessage { robot, message })
-            .collect();
-        to_js(&v)
+        to_js(&run_data::goal_warnings(&self.world))
     }
 
     /// Robots whose planning failed: [{robot, message}].
     pub fn plan_errors(&self) -> Result<JsValue, JsValue> {
-        let v: Vec<convert::RobotMessage> = self
-            .world
-            .plan_errors()
-            .into_iter()
-            .map(|(robot, e)| convert::RobotMessage { robot, message: e.to_string() })
-            .collect();
-        to_js(&v)
+        to_js(&run_data::plan_errors(&self.world))
     }
 }
 

@@ -7,6 +7,7 @@ pub mod compare_mode;
 pub mod convert;
 pub mod editing;
 pub mod handle;
+pub mod lessons;
 pub mod painter;
 pub mod scene_files;
 pub mod seek;

@@ -16,9 +16,6 @@ pub fn preset_look_for(name: &str) -> Option<String> {
     presets::look_for(name).map(str::to_string)
 }
 
-/// Largest zoom of lines and text the presenter view may ask for.
-pub const MAX_PRESENTATION_ZOOM: f64 = 4.0;
-
 #[wasm_bindgen]
 impl Playground {
     /// Follows the reader's `prefers-reduced-motion`: with it on, nothing on the canvas pulses.
@@ -64,10 +61,7 @@ impl Playground {
     /// Draws lines, marks and text `zoom` times larger (the presenter view; 1
     /// is the normal view) and refits the map unless the user moved the view.
     pub fn set_presentation_zoom(&mut self, zoom: f64) -> Result<(), JsValue> {
-        if !(zoom.is_finite() && (1.0..=MAX_PRESENTATION_ZOOM).contains(&zoom)) {
-            return Err(err(format!("presentation zoom: {zoom} is not between 1 and {MAX_PRESENTATION_ZOOM}")));
-        }
-        self.cam.zoom = zoom;
+        self.cam.set_zoom(zoom).map_err(err)?;
         if !self.cam.user_moved {
             self.fit_view();
         }

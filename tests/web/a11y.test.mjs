@@ -1,6 +1,7 @@
 // Accessibility: axe-core's WCAG 2.1 A and AA rules on every view of the
 // page (main, the first-use guide, compare's overlay and split, the presenter
-// view, a phone and a tablet), with nothing excluded; and the canvas, which
+// view, a lesson (its bar, and in the presenter view), a phone and a tablet),
+// with nothing excluded; and the canvas, which
 // axe cannot see into, has an accessible name and a text description.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -38,6 +39,14 @@ const VIEWS = [
   ['compare overlay', DESKTOP, {}, async (page) => { await page.click('#compare-toggle'); }],
   ['compare split', DESKTOP, {}, async (page) => { await page.click('#compare-toggle'); await page.click('#compare-split'); }],
   ['presenter', DESKTOP, { query: '?present' }, async () => {}],
+  ['lesson', DESKTOP, {}, async (page) => {
+    await page.selectOption('#lesson-menu', 'paper');
+    await page.click('#lesson-next');
+    await page.click('#lesson-next');
+    await page.click('#build-box summary');
+    await page.selectOption('#build-check', 'arrives');
+  }],
+  ['lesson presenter', DESKTOP, { query: '?present#lesson=paper&step=3' }, async () => {}],
   ['phone', PHONE, {}, async () => {}],
   ['tablet', TABLET, {}, async () => {}],
 ];
