@@ -270,6 +270,11 @@ export function createLessons(app) {
   });
 
   show(S.pg.lesson({ op: 'show' }));
+  // The bar's height, for the presenter view's plots to fit beside it (style.css --lesson-h).
+  new ResizeObserver(() => {
+    const h = $('lesson-bar').hidden ? 0 : $('lesson-bar').offsetHeight;
+    document.body.style.setProperty('--lesson-h', `${h}px`);
+  }).observe($('lesson-bar'));
 
   return {
     openLink,
