@@ -1,6 +1,6 @@
 // Accessibility: axe-core's WCAG 2.1 A and AA rules on every view of the
 // page (main, the first-use guide, compare's overlay and split, the presenter
-// view, a lesson (its bar, and in the presenter view), a phone and a tablet),
+// view, a lesson (its bar and builder, in the presenter view, on a phone), a phone and a tablet),
 // with nothing excluded; and the canvas, which
 // axe cannot see into, has an accessible name and a text description.
 import { test, before, after } from 'node:test';
@@ -48,6 +48,7 @@ const VIEWS = [
   }],
   ['lesson presenter', DESKTOP, { query: '?present#lesson=paper&step=3' }, async () => {}],
   ['phone', PHONE, {}, async () => {}],
+  ['lesson phone', PHONE, { query: '#lesson=paper&step=3' }, async () => {}],
   ['tablet', TABLET, {}, async () => {}],
 ];
 
