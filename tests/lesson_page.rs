@@ -198,3 +198,17 @@ fn the_check_list_is_every_kind_but_all_and_each_form_makes_its_check() {
     assert_eq!(cat.lessons.iter().map(|l| l.name).collect::<Vec<_>>(), bundled::names());
     assert_eq!(cat.controllers, ["adaptive", "conventional", "goal_attracted"]);
 }
+
+#[test]
+fn the_map_condition_sees_cells_painted_on_the_page() {
+    use avi_playground::edit::editor::{Editor, Layer};
+    use avi_playground::lesson::{outcome_of, Given, Part};
+    let lesson = bundled::load("grid").unwrap();
+    let opened = lesson.scene(2).unwrap().clone();
+    let keep = Given::Unchanged { part: Part::Map };
+    let mut ed = Editor::new(opened.clone());
+    assert_eq!(keep.holds(&outcome_of(ed.scenario(), vec![]), &opened), Ok(()));
+    assert!(ed.paint(Layer::Known, 3.0, 2.0, 2.0, true).unwrap() > 0, "cells painted");
+    let e = keep.holds(&outcome_of(ed.scenario(), vec![]), &opened).unwrap_err();
+    assert!(e.starts_with("the map changed"), "{e}");
+}

@@ -572,11 +572,17 @@ pub fn editor(data: &[u8]) {
     }
 }
 
-/// A lesson file (`Lesson::from_json`): what loads exports to JSON that loads
-/// to the same file, and every step's status (its parsed text and task) can
-/// be shown. Nothing is run: checks need finished runs.
+/// A lesson file (`Lesson::from_json`) or lesson link (`lesson::link::decode`):
+/// what loads exports to JSON that loads to the same file, a link's lesson
+/// and step encode to a link that decodes to them, and every step's status
+/// (its parsed text and task) can be shown. Nothing is run: checks need
+/// finished runs.
 pub fn lesson(data: &[u8]) {
     let Ok(text) = std::str::from_utf8(data) else { return };
+    if let Ok((lesson, from, step)) = avi_playground::lesson::link::decode(text) {
+        let back = avi_playground::lesson::link::decode(&avi_playground::lesson::link::encode(&from, step));
+        assert_eq!(back.map(|(l, f, k)| (l.file().clone(), f, k)).ok(), Some((lesson.file().clone(), from, step)));
+    }
     let Ok(lesson) = Lesson::from_json(text) else { return };
     let again = Lesson::from_json(&lesson.to_json());
     assert_eq!(again.as_ref().map(|l| l.file()).ok(), Some(lesson.file()), "an exported lesson does not reload");

@@ -8,6 +8,7 @@
 //! otherwise it is a statement and the page shows it as one.
 
 use crate::formats::scenario::ScenarioFile;
+use crate::sim::grid::Grid;
 use crate::sim::metrics::RobotReport;
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +17,8 @@ use serde::{Deserialize, Serialize};
 pub struct Outcome {
     /// The scene it ran (with the student's edits, controllers and parameters).
     pub file: ScenarioFile,
+    /// The known map it ran on (the file holds only its resolution and origin).
+    pub known: Grid,
     /// Every remedy beyond the paper at its off setting (the paper's law).
     pub remedies_off: bool,
     /// Every robot's report; its controller is in the report.

@@ -3,7 +3,7 @@
 //! the step opened it. A run that breaks a condition does not count.
 
 use super::check::{Check, Outcome};
-use crate::formats::scenario::ScenarioFile;
+use crate::formats::scenario::{Scenario, ScenarioFile};
 use crate::sim::params::PARAM_TABLE;
 use serde::{Deserialize, Serialize};
 
@@ -46,9 +46,12 @@ fn starts_and_goals(f: &ScenarioFile) -> Vec<([f64; 3], [f64; 2])> {
 }
 
 impl Given {
-    /// `Ok` when the condition holds for a run of `run` in a step that opened
+    /// `Ok` when the condition holds for run `outcome` in a step that opened
     /// with `opened`, else why not.
-    pub fn holds(&self, run: &ScenarioFile, opened: &ScenarioFile) -> Result<(), String> {
+    pub fn holds(&self, outcome: &Outcome, opened: &Scenario) -> Result<(), String> {
+        let (run, known) = (&outcome.file, &outcome.known);
+        let opened_known = &opened.known;
+        let opened = &opened.file;
         match self {
             Given::Param { name, at_least, at_most } => {
                 let info = PARAM_TABLE.iter().find(|p| p.name == name).ok_or_else(|| format!("no parameter {name}"))?;
@@ -61,7 +64,7 @@ impl Given {
             }
             Given::Unchanged { part } => {
                 let same = match part {
-                    Part::Map => run.map == opened.map,
+                    Part::Map => known == opened_known && run.map == opened.map,
                     Part::Robots => starts_and_goals(run) == starts_and_goals(opened),
                     Part::Obstacles => {
                         run.unknown_obstacles == opened.unknown_obstacles
@@ -100,8 +103,8 @@ impl Given {
 
 /// `check` on the runs that meet every condition of `given`; when none
 /// does and the last run breaks one, says which.
-pub fn evaluate(check: &Check, given: &[Given], runs: &[Outcome], opened: &ScenarioFile) -> Result<(), String> {
-    let broken = |o: &Outcome| given.iter().find_map(|g| g.holds(&o.file, opened).err());
+pub fn evaluate(check: &Check, given: &[Given], runs: &[Outcome], opened: &Scenario) -> Result<(), String> {
+    let broken = |o: &Outcome| given.iter().find_map(|g| g.holds(o, opened).err());
     let counted: Vec<Outcome> = runs.iter().filter(|o| broken(o).is_none()).cloned().collect();
     match check.evaluate(&counted) {
         Ok(()) => Ok(()),

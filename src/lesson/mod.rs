@@ -128,7 +128,7 @@ impl Task {
     /// `Ok` when the check holds on the runs that meet the task's
     /// conditions, in a step that opened with `opened`; else what is missing.
     pub fn evaluate(&self, runs: &[Outcome], opened: &Scenario) -> Result<(), String> {
-        given::evaluate(&self.check, &self.given, runs, &opened.file)
+        given::evaluate(&self.check, &self.given, runs, opened)
     }
 }
 
@@ -319,5 +319,10 @@ pub fn outcome(sc: &Scenario) -> Result<Outcome, String> {
 pub fn outcome_of(sc: &Scenario, reports: Vec<crate::sim::metrics::RobotReport>) -> Outcome {
     let p = &sc.file.params;
     let off = p.with_beyond_paper_for(false, sc.file.defaults);
-    Outcome { file: sc.file.clone(), remedies_off: off.beyond_paper == p.beyond_paper, reports }
+    Outcome {
+        file: sc.file.clone(),
+        known: sc.known.clone(),
+        remedies_off: off.beyond_paper == p.beyond_paper,
+        reports,
+    }
 }
