@@ -57,9 +57,11 @@ export function createLessons(app) {
   // A command that opens a step: the scene is loaded; the run waits for Play.
   function openStep(command, quiet) {
     const r = run(command, quiet);
-    if (r && command.op !== 'close') {
+    if (r && r.bar) {
       app.afterLoad();
       app.setPlaying(false);
+      const b = r.bar;
+      $('lesson-live').textContent = `${b.lesson}, step ${b.step + 1} of ${b.of}: ${b.title}.`;
     }
     return r;
   }
@@ -162,8 +164,13 @@ export function createLessons(app) {
       else message(`${f.name}: ${text(e)}. The current scene and lesson are kept.`, 'error', undefined, 'lesson');
     }
   }
-  $('lesson-back').addEventListener('click', () => openStep({ op: 'go', step: last.bar.step - 1 }));
-  $('lesson-next').addEventListener('click', () => openStep({ op: 'go', step: last.bar.step + 1 }));
+  // Back and Next; at either end the focus moves to the other (a disabled button cannot keep it).
+  function nav(by, other) {
+    openStep({ op: 'go', step: last.bar.step + by });
+    if (document.activeElement && document.activeElement.disabled) $(other).focus();
+  }
+  $('lesson-back').addEventListener('click', () => nav(-1, 'lesson-next'));
+  $('lesson-next').addEventListener('click', () => nav(1, 'lesson-back'));
   $('lesson-close').addEventListener('click', () => { run({ op: 'close' }); menu.focus(); });
   $('lesson-link').addEventListener('click', () => shareLink(last.bar.link, last.bar.link_ok, 'this lesson at this step'));
 

@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { useBrowser, open, shot, ROOT } from './harness.mjs';
+import { useBrowser, open, shot, worldToPage, ROOT } from './harness.mjs';
 
 const env = useBrowser(before, after);
 const HD = { viewport: { width: 1280, height: 720 } };
@@ -105,6 +105,53 @@ test('every bundled task fails as its step opens and passes once done, checked i
     }
   }
   assert.equal(tasks, 8);
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
+test('a student does tasks with the page\'s own controls; a run that breaks a condition does not count', async () => {
+  const ctx = await env.browser.newContext(HD);
+  const { page, errors } = await open(ctx, env.server.url);
+  // The size of the zone (paper, step 3): the parameter panel, then play.
+  await page.selectOption('#lesson-menu', 'paper');
+  await page.click('#lesson-next');
+  await page.click('#lesson-next');
+  assert.equal(await page.textContent('#lesson-progress'), 'step 3 of 8');
+  await page.fill('#param-security_zone', '0.5');
+  await page.press('#param-security_zone', 'Enter');
+  await playOut(page, 1);
+  assert.equal((await bar(page)).check_state, 'passed', (await bar(page)).task.missing);
+  // Adaptive against conventional (step 4): compare mode runs both at once.
+  await page.click('#lesson-next');
+  await page.click('#compare-toggle');
+  assert.deepEqual(await page.evaluate(() => window.__avi.pg.compare_pair()), ['conventional', 'adaptive']);
+  await playOut(page, 2);
+  assert.equal((await bar(page)).check_state, 'passed', (await bar(page)).task.missing);
+  // The inflated margin (grid, step 3) keeps the map as it opened: a wall painted anywhere voids the run.
+  await page.selectOption('#lesson-menu', 'grid');
+  await page.click('#lesson-next');
+  await page.click('#lesson-next');
+  await page.fill('#param-inflation_margin', '0.3');
+  await page.press('#param-inflation_margin', 'Enter');
+  const info = await page.evaluate(() => window.__avi.S.info);
+  const { width, height, resolution, origin } = info.map;
+  const r = info.robots[0];
+  const corners = [[1.5, 1.5], [width - 2.5, 1.5], [1.5, height - 2.5], [width - 2.5, height - 2.5]]
+    .map(([i, j]) => [origin[0] + i * resolution, origin[1] + j * resolution]);
+  const far = (p) => Math.min(Math.hypot(p[0] - r.start[0], p[1] - r.start[1]), Math.hypot(p[0] - r.goal[0], p[1] - r.goal[1]));
+  const corner = corners.sort((a, b) => far(b) - far(a))[0];
+  await page.click('[data-tool=wall]');
+  const at = await worldToPage(page);
+  await page.mouse.click(...(await at(...corner)));
+  await playOut(page, 1);
+  let b = await bar(page);
+  assert.equal(b.check_state, 'pending', 'the painted map does not count');
+  assert.match(b.task.missing, /^the map changed: this task keeps the map as the step opened/);
+  assert.match(await page.textContent('#lesson-missing'), /Still missing: the map changed/);
+  await page.click('#undo');
+  await playOut(page, 2);
+  b = await bar(page);
+  assert.equal(b.check_state, 'passed', b.task.missing);
   assert.deepEqual(errors, []);
   await ctx.close();
 });
