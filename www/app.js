@@ -512,7 +512,7 @@ async function boot() {
   timeline = createTimeline(S, { pause: () => setPlaying(false), shown: readoutsDue, guard });
   plots = createPlots(S, { vw: $('plot-vw'), kd: $('plot-kd'), ct: $('plot-ct') });
   attachInput($('view'), S, inputApi);
-  files = createFiles({ S, avi, message, guard, afterLoad });
+  files = createFiles({ S, avi, message, guard, afterLoad, openLesson: (f) => lessons.openFile(f) });
   wire();
   S.pg.resize_view();
   teach = createTeach({ S, avi, message, guard, files, stored, store, setPlaying, resetRun });

@@ -5,7 +5,7 @@
 const $ = (id) => document.getElementById(id);
 const text = (e) => (e && e.message ? e.message : String(e));
 
-export function createFiles({ S, avi, message, guard, afterLoad }) {
+export function createFiles({ S, avi, message, guard, afterLoad, openLesson }) {
   async function busy(fn, heavy) {
     if (!heavy) return fn();
     $('busy').hidden = false;
@@ -20,6 +20,8 @@ export function createFiles({ S, avi, message, guard, afterLoad }) {
     const yaml = files.find((f) => /\.ya?ml$/.test(lower(f)));
     const map = files.find((f) => lower(f).endsWith('.map'));
     const json = files.find((f) => lower(f).endsWith('.json'));
+    // A lesson exported from the page (TITLE.lesson.json) opens as a lesson.
+    if (json && lower(json).endsWith('.lesson.json') && openLesson) return openLesson(json);
     const heavy = files.some((f) => f.size > 200_000);
     try {
       if (yaml) {

@@ -281,6 +281,11 @@ test('a teacher builds a lesson on the page, exports it and shares it; both reop
   await p2.click('#lesson-next');
   assert.equal(await p2.getAttribute('#lesson-check', 'data-state'), 'statement');
   assert.equal(await p2.textContent('#lesson-check-state'), 'Statement');
+  // Dropped on the canvas, the exported file opens as a lesson too (not as a scene).
+  await p2.evaluate(() => window.__avi.lessons.command({ op: 'close' }));
+  await p2.evaluate((t) => window.__avi.openFiles([new File([t], 'Zones_my_way.lesson.json', { type: 'application/json' })]), file.text);
+  await p2.waitForFunction(() => window.__avi.lessons.reply().bar);
+  assert.equal((await bar(p2)).lesson, 'Zones, my way');
   // Reopened from the shared link in a third page: the same lesson.
   const third = await env.browser.newContext(HD);
   const { page: p3, errors: e3 } = await open(third, shared);
