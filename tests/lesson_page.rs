@@ -134,6 +134,16 @@ fn a_lesson_built_from_scenes_exports_and_reopens_the_same() {
     assert!(!bar.status.task.unwrap().reveal.is_empty(), "a statement shows its reveal");
     let bad = other.run(Command::OpenFile { text: "{\"lesson\": 1}".into() }, &sim1).unwrap_err();
     assert!(bad.starts_with("this file is not a valid lesson: "), "{bad}");
+    // The page's autosave of the draft gives it back.
+    let mut reloaded = Session::default();
+    let (_, r) = reloaded.run(Command::LoadDraft { text: export.json.clone() }, &sim1).unwrap();
+    assert_eq!((r.draft.title.as_str(), r.draft.steps.len()), ("Mine", 3));
+    let (_, again) = reloaded.run(cmd(r#"{"op": "export"}"#), &sim1).unwrap();
+    assert_eq!(again.export.unwrap().json, export.json);
+    // Resuming a lesson keeps the scene on screen.
+    let (load, r) = reloaded.run(Command::Resume { fragment: "lesson=paper&step=4".into() }, &sim1).unwrap();
+    assert!(load.is_none());
+    assert_eq!(r.bar.unwrap().status.step, 3);
     s.run(cmd(r#"{"op": "remove_step", "step": 0}"#), &sim1).unwrap();
     let (_, r) = s.run(cmd(r#"{"op": "clear_draft"}"#), &sim1).unwrap();
     assert!(r.draft.steps.is_empty());

@@ -518,7 +518,7 @@ async function boot() {
   teach = createTeach({ S, avi, message, guard, files, stored, store, setPlaying, resetRun });
   // The presenter view names compare mode's two controllers (or the scene's own when it is off).
   teach.setNames(() => S.pg.compare_pair());
-  lessons = createLessons({ S, avi, message, guard, afterLoad, files, setPlaying });
+  lessons = createLessons({ S, avi, message, guard, afterLoad, files, setPlaying, stored, store, unstore });
 
   // Link first, then the autosave, then the default preset (already open).
   const hash = location.hash.slice(1);
@@ -545,6 +545,7 @@ async function boot() {
   select(null);
   setTool('select');
   if (source === 'autosave') message('Restored your last scene (autosaved in this browser).', 'info');
+  lessons.resume(source === 'autosave');
   if (source === 'link' && stored(PREVIOUS_KEY)) {
     const back = document.createElement('button');
     back.textContent = 'Reopen my previous scene';

@@ -11,6 +11,11 @@ const text = (e) => (e && e.message ? e.message : String(e));
 const TAGS = { plain: null, em: 'em', strong: 'strong', code: 'code' };
 /** What the check's state reads as, besides its colour. */
 const STATE_WORDS = { pending: 'Not yet', passed: 'Passed ✓', statement: 'Statement' };
+/** Browser-storage keys: the teacher's draft (lesson JSON) and the lesson open (its link), kept over a reload. */
+export const DRAFT_KEY = 'avi-playground.lesson-draft.v1';
+export const OPEN_KEY = 'avi-playground.lesson-open.v1';
+/** The commands that change the draft (after them the draft is saved). */
+const DRAFT_EDITS = ['add_step', 'remove_step', 'set_title', 'clear_draft'];
 
 /** Fills `box` with the paragraphs of parsed markup `paragraphs` (text nodes only). */
 export function renderMarkup(box, paragraphs) {
@@ -33,8 +38,8 @@ export function renderMarkup(box, paragraphs) {
 
 /**
  * Wires the lessons. `app` gives: S, avi, message, guard, afterLoad, files
- * (download), setPlaying. Returns {openLink, frame, reply, ...} for app.js
- * and the tests.
+ * (download), setPlaying, stored / store / unstore (browser storage).
+ * Returns {openLink, frame, resume, reply, ...} for app.js and the tests.
  */
 export function createLessons(app) {
   const { S, avi, message } = app;
@@ -46,6 +51,9 @@ export function createLessons(app) {
       const r = S.pg.lesson(command);
       show(r);
       if (r.note) message(r.note, 'info', undefined, 'lesson');
+      if (DRAFT_EDITS.includes(command.op)) saveDraft(r);
+      if (r.bar) app.store(OPEN_KEY, r.bar.link);
+      else app.unstore(OPEN_KEY);
       return r;
     } catch (e) {
       if (!quiet) app.guard(e);
@@ -64,6 +72,31 @@ export function createLessons(app) {
       $('lesson-live').textContent = `${b.lesson}, step ${b.step + 1} of ${b.of}: ${b.title}.`;
     }
     return r;
+  }
+
+  // ----- kept over a reload -----
+  function saveDraft(r) {
+    if (!r.draft.steps.length) { app.unstore(DRAFT_KEY); return; }
+    const e = app.store(DRAFT_KEY, S.pg.lesson({ op: 'export' }).export.json);
+    if (e) message(`The lesson being built could not be kept in this browser (${text(e)}): export its JSON to keep it.`, 'error', undefined, 'lesson-build');
+  }
+  function restoreDraft() {
+    const draft = app.stored(DRAFT_KEY);
+    if (!draft) return;
+    try { show(S.pg.lesson({ op: 'load_draft', text: draft })); } catch (e) { message(`The lesson being built could not be restored (it stays in this browser's storage): ${text(e)}`, 'error', undefined, 'lesson-build'); }
+  }
+  /**
+   * At load: with `on` (the page reopened its autosaved scene) the lesson
+   * that was open comes back at its step, over that scene; otherwise (a link,
+   * the default scene) it is forgotten.
+   */
+  function resume(on) {
+    const open = app.stored(OPEN_KEY);
+    if (!open) return;
+    if (on) {
+      try { show(S.pg.lesson({ op: 'resume', fragment: open })); return; } catch (_) { /* a lesson this build no longer has */ }
+    }
+    if (!last.bar) app.unstore(OPEN_KEY);
   }
 
   // ----- the bar -----
@@ -277,6 +310,7 @@ export function createLessons(app) {
   });
 
   show(S.pg.lesson({ op: 'show' }));
+  restoreDraft();
   // The bar's height, for the presenter view's plots to fit beside it (style.css --lesson-h).
   new ResizeObserver(() => {
     const h = $('lesson-bar').hidden ? 0 : $('lesson-bar').offsetHeight;
@@ -287,6 +321,7 @@ export function createLessons(app) {
     openLink,
     openFile,
     frame,
+    resume,
     reply: () => last,
     command: (c) => run(c, true),
     open: (name, step = 0) => openStep({ op: 'open', name, step }, true),

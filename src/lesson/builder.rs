@@ -231,6 +231,11 @@ impl Draft {
         }))
     }
 
+    /// A draft holding a lesson file's title and steps.
+    pub fn from_file(file: LessonFile) -> Draft {
+        Draft { title: file.title, steps: file.steps }
+    }
+
     /// Removes step `k` (from 0).
     pub fn remove(&mut self, k: usize) -> Result<(), String> {
         if k >= self.steps.len() {

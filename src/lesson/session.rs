@@ -35,6 +35,12 @@ pub enum Command {
         /// The fragment.
         fragment: String,
     },
+    /// Reopens a lesson link's lesson at its step with the scene on screen
+    /// kept (the page, reloaded, resumes the lesson over its autosaved scene).
+    Resume {
+        /// The fragment.
+        fragment: String,
+    },
     /// Opens step `step` (from 0) of the lesson open.
     Go {
         /// The step.
@@ -67,6 +73,11 @@ pub enum Command {
     },
     /// Empties the draft.
     ClearDraft,
+    /// Replaces the draft by a lesson file's steps and title (the page's autosave of it).
+    LoadDraft {
+        /// The file's text.
+        text: String,
+    },
     /// Exports the draft: its JSON and its link, in the reply.
     Export,
     /// Changes nothing (the page reads the reply).
@@ -144,60 +155,52 @@ struct Open {
 impl Session {
     /// Runs `command` with `sc` on screen; returns the scene to load (a step's) and the reply.
     pub fn run(&mut self, command: Command, sc: &Scenario) -> Result<(Option<Scenario>, Reply), String> {
-        let (mut note, mut export) = (None, None);
-        let load = match command {
-            Command::Open { name, step } => Some(self.start(bundled::load(&name)?, LinkLesson::Bundled(name), step)?),
+        let packed = |lesson: Lesson| {
+            let file = lesson.file().clone();
+            (lesson, LinkLesson::Packed(file), 0)
+        };
+        let (lesson, from, step) = match command {
+            Command::Open { name, step } => (bundled::load(&name)?, LinkLesson::Bundled(name), step),
             Command::OpenFile { text } => {
-                let lesson = Lesson::from_json(&text).map_err(|e| format!("this file is not a valid lesson: {e}"))?;
-                let file = lesson.file().clone();
-                Some(self.start(lesson, LinkLesson::Packed(file), 0)?)
+                packed(Lesson::from_json(&text).map_err(|e| format!("this file is not a valid lesson: {e}"))?)
             }
-            Command::OpenLink { fragment } => {
+            Command::OpenLink { fragment } => link::decode(&fragment)?,
+            Command::Try => packed(self.draft.lesson()?),
+            Command::Resume { fragment } => {
                 let (lesson, from, step) = link::decode(&fragment)?;
-                Some(self.start(lesson, from, step)?)
+                self.start(lesson, from, step)?;
+                return Ok((None, self.reply(None)));
             }
-            Command::Go { step } => Some(self.go(step)?),
+            Command::Go { step } => return Ok((Some(self.go(step)?), self.reply(None))),
+            Command::Solution { run } => return Ok((Some(self.solution(run)?), self.reply(None))),
             Command::Close => {
                 self.open = None;
-                None
+                return Ok((None, self.reply(None)));
             }
-            Command::Solution { run } => Some(self.solution(run)?),
-            Command::Try => {
-                let lesson = self.draft.lesson()?;
-                let file = lesson.file().clone();
-                Some(self.start(lesson, LinkLesson::Packed(file), 0)?)
-            }
-            Command::AddStep { step } => {
-                note = self.draft.add(sc, step)?;
-                None
-            }
-            Command::RemoveStep { step } => {
-                self.draft.remove(step)?;
-                None
-            }
-            Command::SetTitle { title } => {
-                self.draft.set_title(&title);
-                None
-            }
-            Command::ClearDraft => {
-                self.draft.clear();
-                None
-            }
-            Command::Export => {
-                let file = self.draft.lesson()?.file().clone();
-                let link = link::encode(&LinkLesson::Packed(file), 0);
-                export = Some(Export {
-                    json: self.draft.lesson()?.to_json(),
-                    link_ok: link.len() <= COMFORTABLE_LINK_CHARS,
-                    link,
-                });
-                None
-            }
-            Command::Show => None,
+            other => return Ok((None, self.edit_draft(other, sc)?)),
         };
-        let mut reply = self.reply(note);
-        reply.export = export;
-        Ok((load, reply))
+        let sc = self.start(lesson, from, step)?;
+        Ok((Some(sc), self.reply(None)))
+    }
+
+    /// The commands on the teacher's draft (and [`Command::Show`]).
+    fn edit_draft(&mut self, command: Command, sc: &Scenario) -> Result<Reply, String> {
+        let mut note = None;
+        match command {
+            Command::AddStep { step } => note = self.draft.add(sc, step)?,
+            Command::RemoveStep { step } => self.draft.remove(step)?,
+            Command::SetTitle { title } => self.draft.set_title(&title),
+            Command::ClearDraft => self.draft.clear(),
+            Command::LoadDraft { text } => self.draft = Draft::from_file(Lesson::from_json(&text)?.file().clone()),
+            Command::Export => {
+                let lesson = self.draft.lesson()?;
+                let link = link::encode(&LinkLesson::Packed(lesson.file().clone()), 0);
+                let export = Export { json: lesson.to_json(), link_ok: link.len() <= COMFORTABLE_LINK_CHARS, link };
+                return Ok(Reply { export: Some(export), ..self.reply(None) });
+            }
+            _ => {}
+        }
+        Ok(self.reply(note))
     }
 
     /// The reply to the page now.

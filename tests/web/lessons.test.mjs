@@ -156,6 +156,34 @@ test('a student does tasks with the page\'s own controls; a run that breaks a co
   await ctx.close();
 });
 
+test('a reload keeps the lesson open (over the autosaved scene) and the lesson being built', async () => {
+  const ctx = await env.browser.newContext(HD);
+  const { page, errors } = await open(ctx, env.server.url);
+  await page.selectOption('#lesson-menu', 'paper');
+  await page.click('#lesson-next');
+  await page.click('#lesson-next');
+  await page.fill('#param-security_zone', '0.45');
+  await page.press('#param-security_zone', 'Enter');
+  await page.click('#build-box summary');
+  await page.fill('#build-step-title', 'Kept');
+  await page.click('#build-add');
+  await page.waitForFunction(() => localStorage.getItem('avi-playground.scene.v1') === window.__avi.pg.link(), null, { timeout: 5000 });
+  await page.reload();
+  await page.waitForFunction(() => window.__avi && window.__avi.ready);
+  const b = await bar(page);
+  assert.deepEqual([b.lesson, b.step], [LESSONS[0][1].title, 2], 'the lesson, at its step');
+  assert.equal(await page.evaluate(() => window.__avi.pg.param('security_zone')), 0.45, 'the scene as it was left');
+  assert.deepEqual((await page.evaluate(() => window.__avi.lessons.reply().draft.steps)).map(([t]) => t), ['Kept']);
+  // Closed, it stays closed; the draft stays.
+  await page.click('#lesson-close');
+  await page.reload();
+  await page.waitForFunction(() => window.__avi && window.__avi.ready);
+  assert.equal(await bar(page), null);
+  assert.equal(await page.locator('#build-steps li').count(), 1);
+  assert.deepEqual(errors, []);
+  await ctx.close();
+});
+
 test('a link opens a lesson at a step; the bar\'s link is that link; bad links keep everything', async () => {
   const ctx = await env.browser.newContext(HD);
   const { page, errors } = await open(ctx, `${env.server.url}#lesson=paper&step=3`);
