@@ -364,3 +364,31 @@ fn the_defaults_versions_cross_and_an_up_to_date_scene_has_nothing_to_upgrade() 
     assert_eq!(get(&pg.defaults_versions().unwrap(), "scene").as_f64(), Some(f64::from(CURRENT_DEFAULTS)));
     assert_eq!(pg.undo_len(), undo + usize::from(upgraded));
 }
+
+#[wasm_bindgen_test]
+fn a_lesson_opens_a_step_records_a_finished_run_once_and_refuses_bad_commands() {
+    let mut pg = Playground::new().unwrap();
+    let catalog = avi_playground::web::lessons::lesson_catalog().unwrap();
+    assert_eq!(js_sys::Array::from(&get(&catalog, "lessons")).length(), 2);
+    assert!(avi_playground::web::lessons::is_lesson_link("#lesson=paper&step=3"));
+    let reply = pg.lesson(obj(r#"{"op": "open", "name": "paper", "step": 2}"#)).unwrap();
+    let bar = get(&reply, "bar");
+    assert_eq!(get(&bar, "step").as_f64(), Some(2.0));
+    assert_eq!(get(&bar, "check_state").as_string().as_deref(), Some("pending"));
+    assert_eq!(get(&bar, "link").as_string().as_deref(), Some("lesson=paper&step=3"));
+    assert_eq!(pg.undo_len(), 1, "the step's scene is loaded, undoably");
+    assert!(pg.lesson_record().unwrap().is_null(), "not finished");
+    pg.set_param("security_zone", 0.5).unwrap();
+    pg.step(u32::MAX);
+    let bar = pg.lesson_record().unwrap();
+    assert_eq!(get(&bar, "check_state").as_string().as_deref(), Some("passed"));
+    assert_eq!(get(&get(&bar, "task"), "runs").as_f64(), Some(1.0));
+    assert!(pg.lesson_record().unwrap().is_null(), "recorded once");
+    let json = pg.to_json();
+    let e = message(pg.lesson(obj(r#"{"op": "fly"}"#)).unwrap_err());
+    assert!(e.starts_with("lesson command: unknown variant `fly`"), "{e}");
+    let e = message(pg.lesson(obj(r#"{"op": "open_link", "fragment": "lesson=paper&step=99"}"#)).unwrap_err());
+    assert_eq!(e, "step 99: the lesson has steps 1 to 8");
+    assert_eq!(pg.to_json(), json, "nothing changed");
+    assert!(get(&pg.lesson(obj(r#"{"op": "close"}"#)).unwrap(), "bar").is_null());
+}

@@ -30,7 +30,8 @@ pub fn to_js<T: Serialize + ?Sized>(v: &T) -> Result<JsValue, JsValue> {
 
 /// A typed value from JavaScript; `what` names it in the message.
 pub fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsValue> {
-    serde_wasm_bindgen::from_value(v).map_err(|e| err(format!("{what}: {e}")))
+    serde_wasm_bindgen::from_value(v)
+        .map_err(|e| err(format!("{what}: {}", e.to_string().trim_start_matches("Error: "))))
 }
 
 /// A string naming an enum variant: `unknown WHAT "x" (expected EXPECTED)` when it names none.
