@@ -419,7 +419,7 @@ fn on_a_phone_and_in_the_presenter_view_the_force_legend_is_one_line_under_the_m
     use avi_playground::view::camera::LEGEND_PX;
     use avi_playground::view::legend;
     let w = editor("paper-sim1").build_world();
-    for (css_w, css_h, zoom) in [(390.0, 450.0, 1.0), (880.0, 620.0, 2.0), (880.0, 620.0, 1.2)] {
+    for (css_w, css_h, zoom) in [(390.0, 450.0, 1.0), (880.0, 620.0, 2.0), (880.0, 620.0, 1.2), (200.0, 320.0, 1.0)] {
         let mut cam = Camera { css_w, css_h, zoom, ..Camera::default() };
         cam.fit(w.known().origin(), w.known().extent());
         assert!(legend::folded(&cam), "{css_w} px at zoom {zoom}");
@@ -427,7 +427,10 @@ fn on_a_phone_and_in_the_presenter_view_the_force_legend_is_one_line_under_the_m
         // In CSS px: below the fitted map, above the page's legend (none in the presenter view), one line.
         let (top, bottom, right) = (at.y * zoom, (at.y + size.y) * zoom, (at.x + size.x) * zoom);
         let map_bottom = cam.to_screen(w.known().origin()).y;
-        assert!(top >= map_bottom - 1e-9, "{css_w} px at zoom {zoom}: the legend's top {top} is over the map (bottom {map_bottom})");
+        assert!(
+            top >= map_bottom - 1e-9,
+            "{css_w} px at zoom {zoom}: the legend's top {top} is over the map (bottom {map_bottom})"
+        );
         let floor = css_h - if zoom > 1.0 { 0.0 } else { LEGEND_PX };
         assert!(bottom <= floor + 1e-9 && right <= css_w, "inside the canvas, clear of the page's legend");
         assert!(size.y * zoom <= 24.0, "one line: {} px", size.y * zoom);
@@ -438,5 +441,17 @@ fn on_a_phone_and_in_the_presenter_view_the_force_legend_is_one_line_under_the_m
         let texts = f.shapes.iter().filter(|s| matches!(s, Shape::Text { layer: Layer::Legend, .. })).count();
         assert_eq!(texts, 6);
     }
-    assert!(!legend::folded(&Camera { css_w: 900.0, css_h: 600.0, ..Camera::default() }), "a desktop canvas keeps the whole legend");
+    assert!(
+        !legend::folded(&Camera { css_w: 900.0, css_h: 600.0, ..Camera::default() }),
+        "a desktop canvas keeps the whole legend"
+    );
+}
+
+#[test]
+fn the_layer_badges_differ_in_shape_as_well_as_colour() {
+    use avi_playground::sim::world::LayerState;
+    use avi_playground::view::marks::badge_sides;
+    let sides: Vec<usize> =
+        [LayerState::Waiting, LayerState::Replanning, LayerState::Yielding].into_iter().map(badge_sides).collect();
+    assert_eq!(sides, [4, 0, 3], "a square, a circle, a triangle");
 }

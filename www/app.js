@@ -14,6 +14,7 @@ import { createCompare } from './compare.js';
 import { createTimeline } from './timeline.js';
 import { loadVocabulary, updateLegend, attachLegendToggle } from './names.js';
 import { attachKeys } from './keys.js';
+import { createLessons } from './lesson.js';
 
 const $ = (id) => document.getElementById(id);
 const AUTOSAVE_KEY = 'avi-playground.scene.v1';
@@ -123,7 +124,7 @@ function act(fn, quiet) {
 
 // ----- scene state -----
 
-let plots, panels, files, teach, compareUi, timeline;
+let plots, panels, files, teach, compareUi, timeline, lessons;
 let autosaveTimer = null;
 
 function changed() {
@@ -291,6 +292,9 @@ function afterLoad() {
   S.pg.fit_view();
 }
 
+// A lesson link (Rust tells) opens the lesson at its step; any other link a scene.
+const openLink = (link, quiet) => (avi.is_lesson_link(link) ? lessons.openLink(link) : loadLink(link, quiet));
+
 function loadLink(link, quiet) {
   try {
     S.pg.load_link(link);
@@ -355,6 +359,7 @@ function frame(now) {
     const drew = pg.render(false);
     frameStats.renderMs += performance.now() - r0;
     if (drew) readoutsDue();
+    lessons.frame();
     timeline.update();
     if (plotsDue && now - lastPlots > 100) { plots.draw(); lastPlots = now; plotsDue = false; }
     if (metricsDue && now - lastMetrics > 500) { panels.updateMetrics(); lastMetrics = now; metricsDue = false; }
@@ -435,7 +440,7 @@ function wire() {
   window.addEventListener('hashchange', () => {
     const h = location.hash.slice(1);
     if (!h) return;
-    const ok = loadLink(h);
+    const ok = openLink(h);
     // Consumed either way, as at load: the same link opened again is a change again (and gets its message again).
     history.replaceState(null, '', location.pathname + location.search);
     if (ok && !S.reducedMotion) setPlaying(true);
@@ -498,7 +503,7 @@ async function boot() {
   // The layer badges' legend: names and colours from the core.
   for (const [name, color] of S.pg.layer_legend()) {
     const dot = document.createElement('i');
-    dot.className = 'sw badge';
+    dot.className = `sw badge badge-${name}`; // its shape, as on the canvas (style.css)
     dot.style.background = color;
     $('legend-layer').append(' ', dot, name);
   }
@@ -508,19 +513,20 @@ async function boot() {
   plots = createPlots(S, avi, $('plots-section'), { download: (n, b) => files.download(n, b), safeName: () => files.safeName(), guard });
   attachInput($('view'), S, inputApi);
   attachKeys($('view'), S, inputApi);
-  files = createFiles({ S, avi, message, guard, afterLoad });
+  files = createFiles({ S, avi, message, guard, afterLoad, openLesson: (f) => lessons.openFile(f) });
   wire();
   S.pg.resize_view();
   teach = createTeach({ S, avi, message, guard, files, stored, store, setPlaying, resetRun });
   // The presenter view names compare mode's two controllers (or the scene's own when it is off).
   teach.setNames(() => S.pg.compare_pair());
+  lessons = createLessons({ S, avi, message, guard, afterLoad, files, setPlaying, stored, store, unstore });
 
   // Link first, then the autosave, then the default preset (already open).
   const hash = location.hash.slice(1);
   let source = 'default';
   const saved = stored(AUTOSAVE_KEY);
   if (hash) {
-    if (loadLink(hash)) {
+    if (openLink(hash)) {
       source = 'link';
       // The link's scene will be autosaved over the user's own: keep that one aside.
       if (saved) store(PREVIOUS_KEY, saved);
@@ -540,6 +546,7 @@ async function boot() {
   select(null);
   setTool('select');
   if (source === 'autosave') message('Restored your last scene (autosaved in this browser).', 'info');
+  lessons.resume(source === 'autosave');
   if (source === 'link' && stored(PREVIOUS_KEY)) {
     const back = document.createElement('button');
     back.textContent = 'Reopen my previous scene';
@@ -578,6 +585,7 @@ async function boot() {
     reset: () => resetRun(),
     fit: () => S.pg.fit_view(),
     teach,
+    lessons,
     compare: compareUi,
     timeline,
     plots,

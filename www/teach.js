@@ -14,7 +14,6 @@ const WEBM_TYPES = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/web
 /** Frames per second of a recorded clip. */
 const CLIP_FPS = 30;
 
-const label = (name) => String(name).replace(/_/g, '-');
 const clock = (s) => `${Math.floor(s / 60)}:${String(Math.floor(s % 60)).padStart(2, '0')}`;
 
 /** The WebM type this browser can record the canvas in, or null (with why, in `why`). */
@@ -96,7 +95,7 @@ export function createTeach(app) {
       }
       const s = document.createElement('span');
       s.className = 'pres-name';
-      s.textContent = label(n);
+      s.textContent = S.names.label(n); // the core's name of the controller
       box.append(s);
     });
     if (!names.length) box.textContent = 'no robots';

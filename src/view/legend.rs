@@ -109,24 +109,30 @@ fn values(world: &World, i: usize) -> Option<String> {
 /// Where the folded legend goes and its size, in the drawing units of `cam`
 /// (its drawing camera): in the strip under the fitted map, above the page's legend.
 pub fn folded_box(cam: &Camera, measure: &dyn Measure) -> (DVec2, DVec2) {
-    let k = (1.25 / cam.zoom).min(1.0);
+    let (at, size, _) = folded_layout(cam, measure);
+    (at, size)
+}
+
+/// [`folded_box`] and the scale the line is drawn at (smaller on a canvas too narrow for it).
+fn folded_layout(cam: &Camera, measure: &dyn Measure) -> (DVec2, DVec2, f64) {
     let h = LINE + 2.0;
     let scale = format!("1 N = {:.1} m", ARROW_M_PER_N);
     let label_w: f64 = SHORT.iter().map(|t| measure.text_width(FONT, t)).sum();
     let w = 6.0 + SHORT.len() as f64 * 25.0 + label_w + measure.text_width(FONT, &scale) + 6.0;
+    // At most 1.25 times the view's own size in the presenter view, and no wider than the canvas.
+    let k = (1.25 / cam.zoom).min(1.0).min((cam.css_w - 20.0 / cam.zoom) / w);
     // Drawing units are `zoom` CSS px: the strip is FIT_PAD_PX CSS px high.
     let below = if cam.zoom > 1.0 { 0.0 } else { LEGEND_PX };
     let strip = FIT_PAD_PX / cam.zoom;
     let at = DVec2::new(10.0 / cam.zoom, cam.css_h - below / cam.zoom - strip + (strip - h * k) / 2.0);
-    (at, DVec2::new(w, h) * k)
+    (at, DVec2::new(w, h) * k, k)
 }
 
 /// The legend folded to one line (colours and the arrows' scale, no values),
 /// in the strip that fitting the map keeps free under it, above the page's
 /// legend (the presenter view has none): it covers no part of the fitted map.
 fn draw_folded(f: &mut Frame, v: &RunView, cam: &Camera) {
-    let (at, size) = folded_box(cam, v.measure);
-    let k = (1.25 / cam.zoom).min(1.0);
+    let (at, size, k) = folded_layout(cam, v.measure);
     let (w, h, arrow_px) = (size.x / k, size.y / k, 14.0);
     let scale = format!("1 N = {:.1} m", ARROW_M_PER_N);
     f.push(Shape::Save);

@@ -6,7 +6,7 @@ use super::frame::{fill, line, Frame, Layer};
 use super::input::RunView;
 use super::lod;
 use super::palette::{LAYER_BADGES, STALL, STALL_EDGE, STUCK, STUCK_EDGE};
-use crate::sim::world::World;
+use crate::sim::world::{LayerState, World};
 use glam::DVec2;
 use std::f64::consts::TAU;
 
@@ -93,9 +93,32 @@ pub fn layer_badges(f: &mut Frame, world: &World, cam: &Camera) -> u32 {
     for (state, color) in LAYER_BADGES {
         f.begin();
         for r in world.robots.iter().filter(|r| r.layer_state(p, t) == state) {
-            f.circle(cam.to_screen(r.pose.position) + offset, radius);
+            badge(f, state, cam.to_screen(r.pose.position) + offset, radius);
         }
         drawn += f.end(Layer::Badges, fill(color), None);
     }
     drawn
+}
+
+/// The sides of the badge of `state`: 4 (waiting, a square), 3 (yielding, a
+/// triangle), 0 (a circle: replanning).
+pub fn badge_sides(state: LayerState) -> usize {
+    match state {
+        LayerState::Waiting => 4,
+        LayerState::Yielding => 3,
+        _ => 0,
+    }
+}
+
+/// One badge of `state` at `c`: a square (waiting), a circle (replanning) or a
+/// triangle (yielding), so that the states differ in shape as well as colour.
+fn badge(f: &mut Frame, state: LayerState, c: DVec2, r: f64) {
+    match badge_sides(state) {
+        4 => f.square(c, r * 0.85),
+        3 => {
+            let (h, w) = (r * 1.15, r * 1.1);
+            f.poly([c + DVec2::new(0.0, -h), c + DVec2::new(w, h * 0.8), c + DVec2::new(-w, h * 0.8)], true);
+        }
+        _ => f.circle(c, r),
+    }
 }

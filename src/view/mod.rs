@@ -23,6 +23,7 @@ pub mod palette;
 pub mod pick;
 pub mod plots;
 pub mod robots;
+pub mod run_data;
 pub mod scene;
 pub mod summary;
 pub mod svg;

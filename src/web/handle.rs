@@ -15,7 +15,7 @@ use crate::sim::timeline::{all_finished, Timeline};
 use crate::sim::world::World;
 use crate::view::palette::robot_color as color_of;
 use crate::view::plots::PLOTS;
-use crate::view::{Camera, Ui};
+use crate::view::{run_data, Camera, Ui};
 use wasm_bindgen::prelude::*;
 
 /// Installs the panic hook: the message goes to the console and to the
@@ -103,6 +103,7 @@ pub struct Playground {
     pub(super) twin: Option<World>,
     /// The run's history (both runs in compare mode): lockstep steps and snapshots.
     pub(super) timeline: Timeline,
+    pub(super) lessons: crate::lesson::session::Session,
 }
 
 /// The runs stepped together: the world, then the twin if there is one.
@@ -133,6 +134,7 @@ impl Playground {
             painter: None,
             twin: None,
             timeline,
+            lessons: Default::default(),
         };
         pg.rebuild();
         Ok(pg)
@@ -337,24 +339,12 @@ impl Playground {
 
     /// Robots whose goal a wall will likely hold them short of: [{robot, message}].
     pub fn goal_warnings(&self) -> Result<JsValue, JsValue> {
-        let v: Vec<convert::RobotMessage> = self
-            .world
-            .goal_warnings()
-            .into_iter()
-            .map(|(robot, message)| convert::RobotMessage { robot, message })
-            .collect();
-        to_js(&v)
+        to_js(&run_data::goal_warnings(&self.world))
     }
 
     /// Robots whose planning failed: [{robot, message}].
     pub fn plan_errors(&self) -> Result<JsValue, JsValue> {
-        let v: Vec<convert::RobotMessage> = self
-            .world
-            .plan_errors()
-            .into_iter()
-            .map(|(robot, e)| convert::RobotMessage { robot, message: e.to_string() })
-            .collect();
-        to_js(&v)
+        to_js(&run_data::plan_errors(&self.world))
     }
 }
 

@@ -217,6 +217,8 @@ test('overlay and split switch; the split views share the camera; the metrics ta
     await page.click('#compare-split');
     await page.evaluate(() => window.__avi.redraw());
     assert.equal(await page.evaluate(() => window.__avi.pg.compare_layout()), 'split');
+    // Back to the canvas (the tablet's one column scrolled down to the metrics).
+    await page.locator('#view').scrollIntoViewIfNeeded();
     const box = await page.locator('#view').boundingBox();
     assert.deepEqual((await pixel(page, box.width / 2, box.height / 2)).slice(0, 3), [0x5b, 0x67, 0x77], 'the divider');
     await shot(page, `compare-split-${w}x${h}`);
