@@ -455,3 +455,26 @@ fn the_layer_badges_differ_in_shape_as_well_as_colour() {
         [LayerState::Waiting, LayerState::Replanning, LayerState::Yielding].into_iter().map(badge_sides).collect();
     assert_eq!(sides, [4, 0, 3], "a square, a circle, a triangle");
 }
+
+#[test]
+fn the_force_arrows_are_named_at_their_tips_for_a_few_robots_only() {
+    use avi_playground::view::ui::ForceView;
+    let names = |f: &Frame| -> Vec<String> {
+        f.shapes
+            .iter()
+            .filter_map(|s| match s {
+                Shape::Text { layer: Layer::Forces, text, .. } => Some(text.clone()),
+                _ => None,
+            })
+            .collect()
+    };
+    let w = stepped(editor("arena").build_world(), 0.02, 300);
+    let cam = camera(&w);
+    let f = frame_of(&w, &cam, &Ui::default());
+    assert!(f.forces_drawn == 1 && names(&f).contains(&"v_c".to_string()), "{:?}", names(&f));
+    let crowd = stepped(editor("circle-swap-16").build_world(), 0.02, 300);
+    let ui = Ui { forces: ForceView::All, ..Ui::default() };
+    let f = frame_of(&crowd, &camera(&crowd), &ui);
+    assert!(f.forces_drawn > 3);
+    assert!(names(&f).is_empty(), "a crowd's arrows go unnamed");
+}

@@ -9,7 +9,7 @@
 //! [`crate::sim::controller::ForceInputs`]); nothing is re-derived here.
 
 use super::camera::Camera;
-use super::frame::{fill, line, Frame, Layer};
+use super::frame::{fill, line, Align, Baseline, Frame, Layer, Shape};
 use super::input::RunView;
 use super::palette::{
     E_COLOR, E_FILL, HOLD_EDGE, HOLD_FILL, RAY_ACTIVE, SHARE_COLOR, U_COLOR, VC_COLOR, V_COLOR, ZONE_ACTIVE,
@@ -157,12 +157,12 @@ pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) -> u32 {
         }
     }
     end_arrows(f, Layer::Forces, &tips, SHARE_COLOR, 1.4);
-    let vectors: [(Pick, f64, &'static str); 3] = [
-        (|r| r.control.repulsion, ARROW_M_PER_N, V_COLOR),
-        (|r| r.forces.attraction, ARROW_M_PER_N, U_COLOR),
-        (|r| r.control.v_c, ARROW_M_PER_MPS, VC_COLOR),
+    let vectors: [(Pick, f64, &'static str, &'static str); 3] = [
+        (|r| r.control.repulsion, ARROW_M_PER_N, V_COLOR, "V"),
+        (|r| r.forces.attraction, ARROW_M_PER_N, U_COLOR, "U"),
+        (|r| r.control.v_c, ARROW_M_PER_MPS, VC_COLOR, "v_c"),
     ];
-    for (get, scale, color) in vectors {
+    for (get, scale, color, _) in vectors {
         tips.clear();
         f.begin();
         for r in &robots {
@@ -170,7 +170,38 @@ pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) -> u32 {
         }
         end_arrows(f, Layer::Forces, &tips, color, 3.0);
     }
+    // Each arrow named at its tip, so that no arrow is told apart by its colour alone
+    // (a few robots only: a crowd's names would hide the arrows).
+    if robots.len() <= TIP_NAMES_UP_TO {
+        for r in &robots {
+            for (get, scale, color, name) in vectors {
+                let d = screen_vec(cam, get(r), scale);
+                if d.length() >= TIP_NAME_MIN_PX {
+                    tip_name(f, cam.to_screen(r.pose.position) + d, d, name, color);
+                }
+            }
+        }
+    }
     picked.len() as u32
+}
+
+/// Up to this many robots with forces shown, their arrows are named at the tip.
+pub const TIP_NAMES_UP_TO: usize = 3;
+/// Arrows shorter than this are not named (the name would sit on the body), px.
+const TIP_NAME_MIN_PX: f64 = 14.0;
+
+/// The name of the arrow along `d` ending at `tip`, just past its tip.
+fn tip_name(f: &mut Frame, tip: DVec2, d: DVec2, name: &str, color: &'static str) {
+    let at = tip + d.normalize_or_zero() * 9.0;
+    f.push(Shape::Text {
+        layer: Layer::Forces,
+        at,
+        text: name.to_string(),
+        font: "bold 11px system-ui",
+        align: Align::Center,
+        baseline: Baseline::Middle,
+        color,
+    });
 }
 
 /// The security zones lit while a ray inside pushes, the block sectors of

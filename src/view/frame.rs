@@ -157,8 +157,21 @@ pub enum Layer {
 pub enum Align {
     /// At its left end.
     Left,
+    /// At its middle.
+    Center,
     /// At its right end.
     Right,
+}
+
+impl Align {
+    /// The canvas's `textAlign` value.
+    pub fn canvas(self) -> &'static str {
+        match self {
+            Align::Left => "left",
+            Align::Center => "center",
+            Align::Right => "right",
+        }
+    }
 }
 
 /// How text is anchored vertically.

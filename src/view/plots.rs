@@ -7,7 +7,9 @@
 //! names, titles, series, columns and colours are decided here only.
 
 use super::frame::{fill, Align, Baseline, Color, Dash, Frame, Layer, Measure, Shape, Stroke, SOLID};
+use super::names::controller_name;
 use super::palette::{PLOT_D, PLOT_E, PLOT_GRID, PLOT_K, PLOT_TICK, PLOT_V, PLOT_W, PLOT_ZERO, TEXT, WHITE};
+use crate::sim::controller::ControllerKind;
 use crate::sim::metrics::TelemetryRow;
 use crate::sim::world::World;
 use glam::DVec2;
@@ -239,6 +241,8 @@ const TICK: TextStyle = (TICK_FONT, Align::Right, Baseline::Middle);
 const AXIS: TextStyle = (TICK_FONT, Align::Left, Baseline::Top);
 /// The title.
 const TITLE: TextStyle = (TITLE_FONT, Align::Left, Baseline::Top);
+/// A series' name at the end of its line.
+const END_NAME: TextStyle = (TICK_FONT, Align::Right, Baseline::Bottom);
 /// The series' labels.
 const SERIES_LABEL: TextStyle = (TITLE_FONT, Align::Right, Baseline::Top);
 /// The runs' names.
@@ -278,7 +282,20 @@ pub fn build(f: &mut Frame, plot: Plot, input: &PlotInput) -> Axes {
             f.end(Layer::PlotSeries, None, stroke(s.color, SERIES_WIDTH, dash));
         }
     }
+    end_names(f, plot, &area, input.runs.first().copied().unwrap_or_default());
     axes
+}
+
+/// Each series named at the end of run 1's line, just above its last point,
+/// so that no line is told apart by its colour alone ("V", "ω", "K", "D", "e").
+fn end_names(f: &mut Frame, plot: Plot, a: &Area, rows: &[TelemetryRow]) {
+    for s in plot.series() {
+        let last = rows.iter().rev().map(|r| DVec2::new(a.x(r.t), a.y((s.value)(r)))).find(|p| p.is_finite());
+        if let Some(p) = last {
+            let name = s.label.split(' ').next().unwrap_or(s.label);
+            text(f, Layer::PlotLabels, p + DVec2::new(-2.0, -3.0), name.into(), END_NAME, s.color);
+        }
+    }
 }
 
 /// The grid lines with their values, the zero line and the time axis's label.
@@ -319,7 +336,8 @@ fn run_legend(f: &mut Frame, names: [&str; 2], m: &dyn Measure) {
         f.begin();
         f.segment(DVec2::new(x, 20.0), DVec2::new(x + 18.0, 20.0));
         f.end(Layer::PlotLabels, None, stroke(TEXT, SERIES_WIDTH, if i > 0 { RUN2_DASH } else { SOLID }));
-        let label = format!("{}: {}", i + 1, name.replacen('_', "-", 1));
+        let label = ControllerKind::parse(name).map_or(name.to_string(), |k| controller_name(k).label.to_string());
+        let label = format!("{}: {label}", i + 1);
         let w = m.text_width(RUN_FONT, &label);
         text(f, Layer::PlotLabels, DVec2::new(x + 22.0, 15.0), label, RUN_LABEL, TEXT);
         x += 22.0 + w + 14.0;

@@ -221,7 +221,11 @@ impl Writer {
             words.get(k + 1..).map_or(String::new(), |w| w.join(" ")).replace("system-ui", "system-ui, sans-serif");
         let weight = words[..k].iter().find(|w| w.parse::<u32>().is_ok() || **w == "bold");
         let weight = weight.map_or(String::new(), |w| format!(" font-weight=\"{}\"", escape(w)));
-        let anchor = if align == Align::Left { "start" } else { "end" };
+        let anchor = match align {
+            Align::Left => "start",
+            Align::Center => "middle",
+            Align::Right => "end",
+        };
         let base = match baseline {
             Baseline::Top => "text-before-edge",
             Baseline::Middle => "central",

@@ -294,7 +294,7 @@ impl Styles {
             self.font = Some(font);
         }
         if self.align != Some(align) {
-            ctx.set_text_align(if align == Align::Left { "left" } else { "right" });
+            ctx.set_text_align(align.canvas());
             self.align = Some(align);
         }
         if self.baseline != Some(baseline) {
