@@ -17,6 +17,7 @@ const REMEDIES_OFF: &[(&str, f64)] = &[
     ("gain_leakage", 0.0),
     ("repulsion_filter_time", 0.0),
     ("crossing_yield", 0.0),
+    ("tracking_rays", 0.0),
     ("keep_right_gain", 0.5),
     ("goal_fade_still_robots", 0.0),
     ("progress_time", 0.0),

@@ -62,6 +62,43 @@ fn a_disc_crossing_at_right_angles_is_yielded_to_without_contact() {
     }
 }
 
+/// The room of [`crossing`]; a disc of radius 0.15 m, faster than the robot
+/// (0.45 m/s), from `from` to `to` after `delay` s: it comes from behind the
+/// robot's left, where the paper's seven rays do not look.
+fn overtaking(controller: &str, from: [f64; 2], to: [f64; 2], delay: f64, rays: f64) -> Scenario {
+    let rows = common::room(160, 80);
+    let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+    let robots = format!(r#"[{{"start":[1.0,2.0,0.0],"goal":[7.0,2.0],"controller":"{controller}"}}]"#);
+    let extra = format!(
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"tracking_rays":{rays}}},"dynamic_obstacles":[{{"radius":0.15,"speed":0.45,"mode":"once","start_delay_s":{delay},"waypoints":[[{},{}],[{},{}]]}}],"sim":{{"dt":0.02,"duration_s":90,"seed":1}}"#,
+        from[0], from[1], to[0], to[1]
+    );
+    common::inline(&rows, &robots, &extra)
+}
+
+#[test]
+fn with_rays_all_round_the_yield_sees_a_faster_disc_from_behind() {
+    // Crossings that hit the robot when the tracker reads the paper's seven
+    // rays (the defaults), found by trying delays of 2 to 12 s; with 360
+    // rays round the robot (`tracking_rays`) it keeps out of the way.
+    for controller in ["conventional", "adaptive"] {
+        for (from, to, delay) in
+            [([2.0, 0.3], [5.0, 3.7], 12.0), ([1.0, 0.5], [6.0, 3.5], 10.0), ([1.0, 0.5], [6.0, 3.5], 12.0)]
+        {
+            let seven = common::run(&overtaking(controller, from, to, delay, 0.0)).reports()[0].clone();
+            assert!(seven.collisions > 0, "{controller} {from:?} {delay} s: the scene is a test: {seven:?}");
+            let all = overtaking(controller, from, to, delay, 360.0);
+            let r = common::run(&all).reports()[0].clone();
+            assert!(r.collisions == 0 && r.min_clearance_m > 0.0, "{controller} {from:?} {delay} s: {r:?}");
+            assert!(r.reached_goal, "{controller} {from:?} {delay} s: {r:?}");
+            // Its own rays are cast, and the controller's scan is still the paper's seven.
+            let mut w = World::new(&all.world_spec());
+            w.step(0.02);
+            assert_eq!((w.robots[0].scan.ranges.len(), w.robots[0].track_scan.ranges.len()), (7, 360));
+        }
+    }
+}
+
 #[test]
 fn with_the_yield_off_nothing_of_it_runs_and_the_paper_law_is_untouched() {
     // The paper's law, and the paper's law with only the new switch changed,
@@ -80,6 +117,7 @@ fn with_the_yield_off_nothing_of_it_runs_and_the_paper_law_is_untouched() {
             a.step(0.02);
             b.step(0.02);
             assert!(a.robots.iter().all(|r| r.control.tracker.tracks.is_empty() && !r.yielding));
+            assert!(a.robots.iter().all(|r| r.track_scan.ranges.is_empty()), "no rays of its own are cast");
         }
         assert_eq!(a.state_text(), b.state_text(), "{controller}");
         // The defaults with the yield at 0: the same with or without sharing.

@@ -69,7 +69,8 @@ impl ControlState {
     /// At rest at `start`, with the parameters' K and D.
     pub fn new(p: &Params, start: DVec2) -> ControlState {
         let tracker = if p.beyond_paper.crossing_yield > 0.0 {
-            Tracker::with_capacity(crate::sim::lidar::scan_angles(p.sensing.scan).len())
+            let own = crate::sim::crossing::tracking_angles(p.beyond_paper.tracking_rays).len();
+            Tracker::with_capacity(own.max(crate::sim::lidar::scan_angles(p.sensing.scan).len()))
         } else {
             Tracker::default()
         };
@@ -96,6 +97,9 @@ pub struct Sensed<'a> {
     pub reference: (DVec2, DVec2),
     /// Its LiDAR scan of this step.
     pub scan: &'a Scan,
+    /// The scan the crossing yield reads: the same as `scan`, or its own
+    /// rays all round with `tracking_rays`.
+    pub track: &'a Scan,
     /// The angular rate of its last command, rad/s (the tracking law keeps a committed turn).
     pub last_w: f64,
     /// Its known map, for the crossing yield's look behind before it backs up (None: no map).
@@ -154,7 +158,7 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     let mut drive = track(p, state.v_c, s.pose.theta, !held, s.last_w);
     let mut yielding = false;
     if p.beyond_paper.crossing_yield > 0.0 && crate::sim::crossing::can_yield(s) {
-        state.tracker.update(s.scan, p.sensing.sensing_envelope, dt, s.team);
+        state.tracker.update(s.track, p.sensing.sensing_envelope, dt, s.team);
         if let Some(d) = yield_drive(p, &mut state.tracker, s, drive, held, dt) {
             (drive, yielding) = (d, true);
             // The yield's motion is not the impedance law's: the adaptation

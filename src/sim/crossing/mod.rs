@@ -105,6 +105,20 @@ pub const WENT: f64 = 0.5;
 /// ... and at least this far, m.
 pub const WENT_AT_LEAST: f64 = 0.1;
 
+/// The angles of the crossing yield's own scan (`tracking_rays`): `rays`
+/// rays evenly round the robot, the first straight ahead (empty for 0).
+///
+/// ```
+/// let a = avi_playground::sim::crossing::tracking_angles(4.0);
+/// assert_eq!(a.len(), 4);
+/// assert!(a[0] == 0.0 && (a[2].abs() - std::f64::consts::PI).abs() < 1e-12, "ahead, ..., behind");
+/// assert!(avi_playground::sim::crossing::tracking_angles(0.0).is_empty());
+/// ```
+pub fn tracking_angles(rays: f64) -> Vec<f64> {
+    let n = rays.max(0.0).round() as usize;
+    (0..n).map(|i| crate::sim::geometry::wrap_angle(std::f64::consts::TAU * i as f64 / n as f64)).collect()
+}
+
 /// What a robot knows of its team when the robots share their poses and
 /// velocities (`sharing`): the discs of the step, the robots first.
 #[derive(Clone, Copy, Debug)]

@@ -52,7 +52,7 @@ fn arc(pose: Pose, v: f64, w: f64, t: f64) -> DVec2 {
 /// sharing on, to its teammates' discs, less its footprint and a 2 cm
 /// margin; at most `reach`.
 pub fn free_along(p: &Params, s: &Sensed, heading: f64, reach: f64) -> f64 {
-    let (fp, pose, scan) = (p.robot.footprint_radius, s.pose, s.scan);
+    let (fp, pose, scan) = (p.robot.footprint_radius, s.pose, s.track);
     let ahead = DVec2::from_angle(heading);
     let side = DVec2::new(-ahead.y, ahead.x);
     let mut free = reach;
@@ -135,7 +135,7 @@ fn judge(tracker: &Tracker, reach: f64, horizon: f64, at: impl Fn(f64) -> DVec2)
 /// included; and braking alone does not keep it out of the way of what does
 /// not avoid. It then neither tracks nor yields.
 pub fn can_yield(s: &Sensed) -> bool {
-    s.team.is_some() || s.scan.angles.iter().any(|a| a.abs() > 2.0 * std::f64::consts::FRAC_PI_3)
+    s.team.is_some() || s.track.angles.iter().any(|a| a.abs() > 2.0 * std::f64::consts::FRAC_PI_3)
 }
 
 /// Marks the tracks the yield reckons with ([`super::Track::threat`]): those that

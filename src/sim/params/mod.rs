@@ -255,6 +255,8 @@ pub struct BeyondPaperParams {
     pub spin_limit: f64,
     /// Horizon of the crossing yield: moving discs are tracked from the robot's own scans, and when the drive command would meet one within this time at constant velocities, the robot brakes, stops or backs out of its way (velocity obstacles, Fiorini and Shiller 1998), s (0: off, the paper's law).
     pub crossing_yield: f64,
+    /// The crossing yield's own scan: this many rays evenly round the robot, read by its tracker and its look for room, while the controller's forces keep the scan of `scan`; the LiDAR sees all round (the TurtleBot3's LDS-01 does), the paper's controller reads seven of its rays (0: off, the tracker reads the controller's scan).
+    pub tracking_rays: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -297,6 +299,7 @@ impl Default for BeyondPaperParams {
             clearance_guard: 0.0,
             spin_limit: 0.0,
             crossing_yield: 0.0,
+            tracking_rays: 0.0,
         }
     }
 }

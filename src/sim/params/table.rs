@@ -209,6 +209,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         false,
         "Tracks moving discs in the scans; brakes or backs out of the way of one that would hit within this time (velocity obstacles)."
     ),
+    info!(
+        beyond_paper.tracking_rays,
+        "crossing yield's rays all round (0: off)",
+        0.0,
+        360.0,
+        false,
+        "The tracker of moving discs reads this many rays round the robot, behind it too; the forces keep the controller's scan."
+    ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),

@@ -49,6 +49,8 @@ pub struct World {
     steps: u64,
     rng: Rng,
     angles: Vec<f64>,
+    /// The crossing yield's own rays all round (`tracking_rays`; empty: off).
+    track_angles: Vec<f64>,
     /// Record a telemetry row every this many steps (0 = never).
     pub telemetry_every: u32,
     scratch: Scratch,
@@ -167,6 +169,10 @@ impl World {
             })
             .collect();
         let angles = scan_angles(params.sensing.scan);
+        // Only the crossing yield reads them.
+        let b = &params.beyond_paper;
+        let track_angles =
+            crate::sim::crossing::tracking_angles(if b.crossing_yield > 0.0 { b.tracking_rays } else { 0.0 });
         World {
             params,
             maps,
@@ -176,6 +182,7 @@ impl World {
             steps: 0,
             rng: Rng::new(spec.seed),
             angles,
+            track_angles,
             telemetry_every: 1,
             scratch: Scratch::default(),
         }

@@ -40,6 +40,8 @@ pub struct Robot {
     pub ref_state: ReferenceState,
     /// Latest LiDAR scan.
     pub scan: Scan,
+    /// The crossing yield's own scan all round, with `tracking_rays` (else empty).
+    pub track_scan: Scan,
     /// True once the goal is reached.
     pub reached: bool,
     /// True while the security constraint (Eq. (6)) holds the robot.
@@ -80,6 +82,7 @@ impl Robot {
             reference: Reference::new(),
             ref_state: ReferenceState { position: start.position, velocity: DVec2::ZERO, cross_track: 0.0 },
             scan: Scan::default(),
+            track_scan: Scan::default(),
             reached: false,
             held: false,
             yielding: false,

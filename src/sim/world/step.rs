@@ -71,7 +71,7 @@ impl World {
     /// Sensing (§3): marks the robots that act, then each casts its scan
     /// against the static world and every other disc, with seeded range noise.
     fn sense(&mut self) {
-        let World { params: p, maps, robots, dynamic, scratch, rng, angles, time, .. } = self;
+        let World { params: p, maps, robots, dynamic, scratch, rng, angles, track_angles, time, .. } = self;
         scratch.active.clear();
         scratch.active.extend(robots.iter().map(|r| r.path.is_some() && !r.reached));
         let limits = range_limits(p);
@@ -91,20 +91,11 @@ impl World {
                 (&maps.truth, &maps.known, &scratch.sensed, maps.static_clear(r.pose.position));
             let world = SensedWorld { truth, known, discs, robots: n, clear };
             cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
-            let noise = p.sensing.range_noise_std;
-            if noise > 0.0 {
-                for d in r.scan.ranges.iter_mut().filter(|d| d.is_finite()) {
-                    let noisy = *d + noise * rng.gaussian();
-                    // A reading pushed outside the sensor's range is no reading.
-                    *d = if noisy < limits.0 || noisy > limits.1 { f64::INFINITY } else { noisy.max(0.0) };
-                }
-                // A reading that noise pushed out of range hit nothing.
-                for j in 0..r.scan.ranges.len() {
-                    if r.scan.ranges[j].is_infinite() {
-                        r.scan.hits[j] = crate::sim::lidar::RayHit::Nothing;
-                        r.scan.hit_velocity[j] = DVec2::ZERO;
-                    }
-                }
+            add_noise(&mut r.scan, p.sensing.range_noise_std, limits, rng);
+            if !track_angles.is_empty() {
+                // Beyond the paper (`tracking_rays`): the crossing yield's own rays all round.
+                cast(&world, Some(i), r.pose, (track_angles, limits), &mut r.track_scan);
+                add_noise(&mut r.track_scan, p.sensing.range_noise_std, limits, rng);
             }
         }
     }
@@ -136,6 +127,7 @@ impl World {
                 goal: r.goal,
                 reference: (r.ref_state.position, r.ref_state.velocity),
                 scan: &r.scan,
+                track: if r.track_scan.angles.is_empty() { &r.scan } else { &r.track_scan },
                 last_w: r.cmd.w,
                 map: Some(&maps.known),
                 team: shared.then_some(crate::sim::crossing::Team { discs: &scratch.sensed, robots: n, me }),
@@ -237,6 +229,24 @@ impl World {
                 cross_track: r.ref_state.cross_track,
                 nearest,
             });
+        }
+    }
+}
+
+/// Seeded range noise of standard deviation `noise` on a scan's readings; a
+/// reading pushed outside the sensor's `limits` is no reading and hit nothing.
+fn add_noise(scan: &mut crate::sim::lidar::Scan, noise: f64, limits: (f64, f64), rng: &mut crate::sim::rng::Rng) {
+    if noise <= 0.0 {
+        return;
+    }
+    for d in scan.ranges.iter_mut().filter(|d| d.is_finite()) {
+        let noisy = *d + noise * rng.gaussian();
+        *d = if noisy < limits.0 || noisy > limits.1 { f64::INFINITY } else { noisy.max(0.0) };
+    }
+    for j in 0..scan.ranges.len() {
+        if scan.ranges[j].is_infinite() {
+            scan.hits[j] = crate::sim::lidar::RayHit::Nothing;
+            scan.hit_velocity[j] = DVec2::ZERO;
         }
     }
 }
