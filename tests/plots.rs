@@ -348,7 +348,10 @@ fn plots_as_svg_match_their_golden_documents() {
             "{name}: series and legend lines"
         );
         // Ticks and axis, the title, each series' label and its name at its line's end, the runs' legend.
-        assert_eq!(names.iter().filter(|n| *n == "text").count(), 5 + 1 + 2 * plot.series().len() + 2 * (runs.len() - 1));
+        assert_eq!(
+            names.iter().filter(|n| *n == "text").count(),
+            5 + 1 + 2 * plot.series().len() + 2 * (runs.len() - 1)
+        );
         let file = golden(name);
         if write {
             std::fs::create_dir_all(file.parent().unwrap()).unwrap();
