@@ -9,7 +9,7 @@
 //! [`crate::sim::controller::ForceInputs`]); nothing is re-derived here.
 
 use super::camera::Camera;
-use super::frame::{fill, line, Align, Baseline, Frame, Layer, Shape};
+use super::frame::{dashed, fill, line, Align, Baseline, Dash, Frame, Layer, Shape, SOLID};
 use super::input::RunView;
 use super::palette::{
     E_COLOR, E_FILL, HOLD_EDGE, HOLD_FILL, RAY_ACTIVE, SHARE_COLOR, U_COLOR, VC_COLOR, V_COLOR, ZONE_ACTIVE,
@@ -118,9 +118,21 @@ pub fn arrow(f: &mut Frame, heads: &mut Vec<[DVec2; 3]>, a: DVec2, d: DVec2, hea
     heads.push([b, base + side, base - side]);
 }
 
-/// Ends the open path of arrow shafts with `stroke`, then fills the heads `arrow` gathered.
+/// The dash of the shafts of the arrows drawn in `color`: U solid, V dashed,
+/// v_c dotted, so that the arrows differ in more than their colour (the
+/// legend's samples too).
+pub fn shaft_dash(color: &'static str) -> Dash {
+    match color {
+        V_COLOR => &[7.0, 3.0],
+        VC_COLOR => &[2.0, 2.5],
+        _ => SOLID,
+    }
+}
+
+/// Ends the open path of arrow shafts with `stroke` (dashed as [`shaft_dash`] says), then fills the
+/// heads `arrow` gathered.
 pub fn end_arrows(f: &mut Frame, layer: Layer, heads: &[[DVec2; 3]], color: &'static str, width: f64) {
-    f.end(layer, None, line(color, width));
+    f.end(layer, None, dashed(color, width, shaft_dash(color)));
     f.begin();
     for h in heads {
         f.poly(*h, true);
