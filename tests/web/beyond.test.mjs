@@ -126,10 +126,11 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 0 of 18 off, 1 away from its default/);
+  // tracking_rays is off by default (0, its off value): one of the 18 is off at its default.
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 1 of 18 off \(marked below\), 1 away from its default/);
   await page.fill('#param-keep_right_gain', '0');
   await page.press('#param-keep_right_gain', 'Enter');
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 1 of 18 off \(marked below\), 1 away/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 2 of 18 off \(marked below\), 1 away/);
   assert.ok(await page.locator('label[for=param-keep_right_gain]').evaluate((el) => el.classList.contains('is-off')));
   await sw.click();
   s = await switchState(page);
