@@ -275,7 +275,9 @@ test('a thousand robots draw in a few dozen fills and strokes', async () => {
   });
   assert.equal(await page.evaluate(() => window.__avi.pg.robot_count()), 1000);
   assert.ok(calls.fill + calls.stroke < 120, `fills ${calls.fill}, strokes ${calls.stroke} for 1000 robots`);
-  assert.ok(calls.fillText <= 2, `text draws: ${calls.fillText}`);
+  // Text does not grow with the crowd: the scale bar and the legend's line, and the names at the
+  // tips of the selected robot's three force arrows (view/forces.rs, colour-alone).
+  assert.ok(calls.fillText <= 2 + 3, `text draws: ${calls.fillText}`);
   await shot(page, 'crowd');
   assert.deepEqual(errors, []);
   await ctx.close();
