@@ -27,6 +27,10 @@ const ROWS: [(&str, &str); 5] = [
 /// Below this canvas width, CSS px, the legend folds to one line (a phone, a
 /// split view's half), as it does in the presenter view.
 pub const FOLD_BELOW_PX: f64 = 480.0;
+/// The length of the folded legend's sample arrows, px.
+const FOLDED_ARROW_PX: f64 = 14.0;
+/// The room round each arrow's name besides the name itself (3 px before it, 8 after), px.
+const FOLDED_GAP_PX: f64 = 11.0;
 /// The folded legend's short names, in [`ROWS`]'s order.
 const SHORT: [&str; 5] = ["U", "V", "v_c", "e", "ray"];
 
@@ -60,6 +64,28 @@ fn scale_text() -> String {
     format!("arrows: 1 N = {:.1} m, 0.1 m/s = {:.1} m", ARROW_M_PER_N, 0.1 * ARROW_M_PER_MPS)
 }
 
+/// The folded legend's scale line.
+fn folded_scale_text() -> String {
+    format!("1 N = {:.1} m", ARROW_M_PER_N)
+}
+
+/// A line of the legend's text at `at`, anchored at its left and middle.
+fn legend_text(f: &mut Frame, text: &str, at: DVec2) {
+    let (font, align, baseline) = (FONT, Align::Left, Baseline::Middle);
+    f.push(Shape::Text { layer: Layer::Legend, at, text: text.to_string(), font, align, baseline, color: TEXT });
+}
+
+/// Opens the legend's box of `size` (its own units) at `at`, drawn at scale `k`: the caller pushes its
+/// contents, then [`Shape::Restore`].
+fn open_box(f: &mut Frame, at: DVec2, k: f64, size: DVec2) {
+    f.push(Shape::Save);
+    f.push(Shape::Translate(at));
+    f.push(Shape::Scale(k));
+    f.begin();
+    f.rect(DVec2::ZERO, size);
+    f.end(Layer::Legend, fill(LEGEND_BG), line(LEGEND_EDGE, 1.0));
+}
+
 /// The size of the legend's fixed part, CSS px.
 pub fn fixed_size(measure: &dyn Measure) -> DVec2 {
     let mut width: f64 = measure.text_width(FONT, &scale_text()) + 12.0;
@@ -73,10 +99,6 @@ pub fn fixed_size(measure: &dyn Measure) -> DVec2 {
 /// per CSS px, for the painter's image [`ImageId::ForceLegend`]; returns its size, CSS px.
 pub fn fixed(f: &mut Frame, measure: &dyn Measure, dpr: f64) -> DVec2 {
     f.push(Shape::Transform([dpr, 0.0, 0.0, dpr, 0.0, 0.0]));
-    let text = |f: &mut Frame, text: &str, at: DVec2| {
-        let (font, align, baseline) = (FONT, Align::Left, Baseline::Middle);
-        f.push(Shape::Text { layer: Layer::Legend, at, text: text.to_string(), font, align, baseline, color: TEXT });
-    };
     let mut y = 5.0 + LINE / 2.0;
     let mut tips = Vec::new();
     for (color, t) in ROWS {
@@ -84,10 +106,10 @@ pub fn fixed(f: &mut Frame, measure: &dyn Measure, dpr: f64) -> DVec2 {
         tips.clear();
         arrow(f, &mut tips, DVec2::new(6.0, y), DVec2::new(18.0, 0.0), 7.0);
         end_arrows(f, Layer::Legend, &tips, color, 2.5);
-        text(f, t, DVec2::new(30.0, y));
+        legend_text(f, t, DVec2::new(30.0, y));
         y += LINE;
     }
-    text(f, &scale_text(), DVec2::new(6.0, y));
+    legend_text(f, &scale_text(), DVec2::new(6.0, y));
     fixed_size(measure)
 }
 
@@ -116,9 +138,9 @@ pub fn folded_box(cam: &Camera, measure: &dyn Measure) -> (DVec2, DVec2) {
 /// [`folded_box`] and the scale the line is drawn at (smaller on a canvas too narrow for it).
 fn folded_layout(cam: &Camera, measure: &dyn Measure) -> (DVec2, DVec2, f64) {
     let h = LINE + 2.0;
-    let scale = format!("1 N = {:.1} m", ARROW_M_PER_N);
     let label_w: f64 = SHORT.iter().map(|t| measure.text_width(FONT, t)).sum();
-    let w = 6.0 + SHORT.len() as f64 * 25.0 + label_w + measure.text_width(FONT, &scale) + 6.0;
+    let items = SHORT.len() as f64 * (FOLDED_ARROW_PX + FOLDED_GAP_PX);
+    let w = 6.0 + items + label_w + measure.text_width(FONT, &folded_scale_text()) + 6.0;
     // At most 1.25 times the view's own size in the presenter view, and no wider than the canvas.
     let k = (1.25 / cam.zoom).min(1.0).min((cam.css_w - 20.0 / cam.zoom) / w);
     // Drawing units are `zoom` CSS px: the strip is FIT_PAD_PX CSS px high.
@@ -133,29 +155,18 @@ fn folded_layout(cam: &Camera, measure: &dyn Measure) -> (DVec2, DVec2, f64) {
 /// legend (the presenter view has none): it covers no part of the fitted map.
 fn draw_folded(f: &mut Frame, v: &RunView, cam: &Camera) {
     let (at, size, k) = folded_layout(cam, v.measure);
-    let (w, h, arrow_px) = (size.x / k, size.y / k, 14.0);
-    let scale = format!("1 N = {:.1} m", ARROW_M_PER_N);
-    f.push(Shape::Save);
-    f.push(Shape::Translate(at));
-    f.push(Shape::Scale(k));
-    f.begin();
-    f.rect(DVec2::ZERO, DVec2::new(w, h));
-    f.end(Layer::Legend, fill(LEGEND_BG), line(LEGEND_EDGE, 1.0));
-    let (mut x, y, mut tips) = (6.0, h / 2.0, Vec::new());
-    let text = |f: &mut Frame, text: &str, x: f64| {
-        let (font, align, baseline) = (FONT, Align::Left, Baseline::Middle);
-        let at = DVec2::new(x, y);
-        f.push(Shape::Text { layer: Layer::Legend, at, text: text.to_string(), font, align, baseline, color: TEXT });
-    };
+    let size = size / k;
+    open_box(f, at, k, size);
+    let (mut x, y, mut tips) = (6.0, size.y / 2.0, Vec::new());
     for ((color, _), label) in ROWS.iter().zip(SHORT) {
         f.begin();
         tips.clear();
-        arrow(f, &mut tips, DVec2::new(x, y), DVec2::new(arrow_px, 0.0), 6.0);
+        arrow(f, &mut tips, DVec2::new(x, y), DVec2::new(FOLDED_ARROW_PX, 0.0), 6.0);
         end_arrows(f, Layer::Legend, &tips, color, 2.5);
-        text(f, label, x + arrow_px + 3.0);
-        x += arrow_px + 11.0 + v.measure.text_width(FONT, label);
+        legend_text(f, label, DVec2::new(x + FOLDED_ARROW_PX + 3.0, y));
+        x += FOLDED_ARROW_PX + FOLDED_GAP_PX + v.measure.text_width(FONT, label);
     }
-    text(f, &scale, x);
+    legend_text(f, &folded_scale_text(), DVec2::new(x, y));
     f.push(Shape::Restore);
 }
 
@@ -186,12 +197,7 @@ pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) {
     let w = fixed.x.max(sample + 18.0 + v.measure.text_width(FONT, &text)) + 6.0;
     let h = fixed.y + LINE + 5.0;
     let corner = legend_corner(world, cam, w * k, h * k, v.labelled);
-    f.push(Shape::Save);
-    f.push(Shape::Translate(corner));
-    f.push(Shape::Scale(k));
-    f.begin();
-    f.rect(DVec2::ZERO, DVec2::new(w, h));
-    f.end(Layer::Legend, fill(LEGEND_BG), line(LEGEND_EDGE, 1.0));
+    open_box(f, corner, k, DVec2::new(w, h));
     f.push(Shape::Image {
         layer: Layer::Legend,
         id: ImageId::ForceLegend { dpr: cam.dpr * k },
