@@ -4,10 +4,12 @@
 // native one for the same scene (native: the `avi` runner, timed from here).
 //
 // Usage: node scripts/bench-web.mjs [--avi PATH]   (after scripts/build-web.sh)
-//        node scripts/bench-web.mjs --old DIR      (DIR: an older build's www/pkg)
-// With --old, the drawing of the old build and of www/pkg are compared: three
-// runs of each, alternating, in one go; medians of the frame rates and the
-// ratio new / old.
+//        node scripts/bench-web.mjs --old DIR      (DIR: an older build's www/, its pkg/ built)
+// With --old, the page of the old build (its own HTML, JavaScript and wasm)
+// and of www/ are compared: three runs of each, alternating, in one go;
+// medians of the frame rates and the ratio new / old. An old build is made
+// from a worktree of its commit: `git worktree add ../old COMMIT`, then
+// `scripts/build-web.sh --test-hooks` there (both builds the same way).
 // The native figure needs a release `avi` binary: PATH, $AVI_BIN, or
 // target/release/avi; without one only the wasm figures are printed.
 import fs from 'node:fs';
@@ -87,10 +89,10 @@ async function frameRates(page, n) {
   return { fps: f.n / 4, drawOnly, renderMs: f.renderMs / f.n, syncMs };
 }
 
-/** The old build in `oldPkg` against www/pkg: three alternating runs each, medians. */
-async function compareBuilds(oldPkg) {
+/** The old build's page folder `oldWww` against www/: three alternating runs each, medians. */
+async function compareBuilds(oldWww) {
   const sizes = (process.env.AVI_BENCH_SIZES || '10,100,500,1000,2000').split(',').map(Number);
-  const servers = { old: await startServer({ pkg: oldPkg }), new: await startServer() };
+  const servers = { old: await startServer({ www: oldWww }), new: await startServer() };
   const browser = await launch();
   const runs = { old: [], new: [] };
   for (let rep = 0; rep < 3; rep++) {
@@ -109,7 +111,7 @@ async function compareBuilds(oldPkg) {
   await servers.new.close();
   const median = (xs) => [...xs].sort((a, b) => a - b)[1];
   const pad = (v, w) => String(v).padStart(w);
-  console.log(`Old build ${oldPkg} against www/pkg, headless Chromium (software rendering: a floor), medians of 3 alternating runs`);
+  console.log(`Old build ${oldWww} against www/, headless Chromium (software rendering: a floor), medians of 3 alternating runs`);
   console.log(`${pad('robots', 7)} ${pad('old f/s', 8)} ${pad('new f/s', 8)} ${pad('new/old', 8)} ${pad('old draw-only', 14)} ${pad('new draw-only', 14)} ${pad('new/old', 8)} ${pad('old draw ms', 12)} ${pad('new draw ms', 12)} ${pad('old render ms', 14)} ${pad('new render ms', 14)} ${pad('new/old', 8)}`);
   for (const n of sizes) {
     const m = (b, k) => median(runs[b].map((r) => r[n][k]));
@@ -117,6 +119,10 @@ async function compareBuilds(oldPkg) {
       + `${pad(m('old', 'drawOnly').toFixed(1), 14)} ${pad(m('new', 'drawOnly').toFixed(1), 14)} ${pad((m('new', 'drawOnly') / m('old', 'drawOnly')).toFixed(3), 8)} `
       + `${pad(m('old', 'renderMs').toFixed(2), 12)} ${pad(m('new', 'renderMs').toFixed(2), 12)} `
       + `${pad(m('old', 'syncMs').toFixed(2), 14)} ${pad(m('new', 'syncMs').toFixed(2), 14)} ${pad((m('new', 'syncMs') / m('old', 'syncMs')).toFixed(3), 8)}`);
+  }
+  console.log('Each run (f/s playing / draw-only f/s / render ms paused):');
+  for (const build of ['old', 'new']) {
+    runs[build].forEach((r, i) => console.log(`  ${build} run ${i + 1}: ${sizes.map((n) => `${n}: ${r[n].fps.toFixed(1)} / ${r[n].drawOnly.toFixed(1)} / ${r[n].syncMs.toFixed(2)}`).join(', ')}`));
   }
   console.log('f/s = animation frames per second playing at 1x; draw-only = forced redraws per second, paused; draw ms = the render() call per frame while playing; render ms = the median render() call of 41 forced redraws, paused, one an animation frame.');
 }

@@ -19,19 +19,19 @@ const TYPES = {
 
 /**
  * Serves www/ on 127.0.0.1 at a free port; resolves to {url, close}. With
- * `pkg`, the wasm build (www/pkg/) is served from that folder instead (the
- * benchmark's old build against the new).
+ * `www`, another build's page folder (its own HTML, JavaScript and pkg/) is
+ * served instead: the benchmark's old build against the new.
  */
-export function startServer({ pkg = null } = {}) {
-  const pkgDir = pkg ? path.resolve(pkg) : path.join(WWW, 'pkg');
+export function startServer({ www = WWW } = {}) {
+  const root = path.resolve(www);
+  const pkgDir = path.join(root, 'pkg');
   if (!fs.existsSync(path.join(pkgDir, 'avi_playground_bg.wasm'))) {
     throw new Error(`${pkgDir} holds no wasm build: run scripts/build-web.sh first`);
   }
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://x');
     const name = decodeURIComponent(url.pathname);
-    const [root, rel] = name.startsWith('/pkg/') ? [pkgDir, name.slice(5)] : [WWW, name];
-    let p = path.normalize(path.join(root, rel));
+    let p = path.normalize(path.join(root, name));
     if (!p.startsWith(root)) { res.writeHead(403).end(); return; }
     if (fs.existsSync(p) && fs.statSync(p).isDirectory()) p = path.join(p, 'index.html');
     fs.readFile(p, (err, data) => {
