@@ -26,6 +26,8 @@ const REMEDIES_OFF: &[(&str, f64)] = &[
     ("yield_time", 0.0),
     ("clearance_guard", 0.0),
     ("spin_limit", 0.0),
+    ("spin_counts_guard", 0.0),
+    ("passage_width", 0.0),
 ];
 
 fn with(name: &str, c: ControllerKind, off: bool) -> Scenario {

@@ -120,9 +120,10 @@ fn with_the_yield_off_nothing_of_it_runs_and_the_paper_law_is_untouched() {
             assert!(a.robots.iter().all(|r| r.track_scan.ranges.is_empty()), "no rays of its own are cast");
         }
         assert_eq!(a.state_text(), b.state_text(), "{controller}");
-        // The defaults with the yield at 0: the same with or without sharing.
+        // The defaults with the yield at 0: the same with or without sharing (one way at a
+        // time, which finds a robot's passages only when robots share their state, off too).
         let mut on = crossing(controller, true, 12.0);
-        on.file.params.beyond_paper.crossing_yield = 0.0;
+        (on.file.params.beyond_paper.crossing_yield, on.file.params.beyond_paper.passage_width) = (0.0, 0.0);
         let mut lidar = on.clone();
         lidar.file.params.beyond_paper.share_state = 0.0;
         assert_eq!(common::run(&on).state_text(), common::run(&lidar).state_text(), "{controller}");

@@ -322,13 +322,15 @@ fn map_version_moves_with_the_map_only() {
 #[test]
 fn beyond_the_paper_switches_off_and_back_as_one_undoable_edit() {
     let mut ed = Editor::new(avi_playground::formats::presets::load("corridor").unwrap());
-    assert_eq!(ed.scenario().file.params.beyond_paper(), Some(true));
+    // All on, as the scene's version of the defaults has them (as the page's switch reads them).
+    let on = |ed: &Editor| ed.scenario().file.params.beyond_paper_for(ed.scenario().file.defaults);
+    assert_eq!(on(&ed), Some(true));
     ed.set_beyond_paper(false).unwrap();
     let p = &ed.scenario().file.params;
-    assert_eq!((p.beyond_paper(), p.beyond_paper.known_wall_zone), (Some(false), 0.0));
+    assert_eq!((on(&ed), p.beyond_paper.known_wall_zone), (Some(false), 0.0));
     assert_eq!(ed.undo_len(), 1);
     assert!(ed.undo());
-    assert_eq!(ed.scenario().file.params.beyond_paper(), Some(true));
+    assert_eq!(on(&ed), Some(true));
 }
 
 #[test]

@@ -66,13 +66,13 @@ fn a_goal_half_a_metre_from_parked_neighbours_is_reached_with_the_still_robots_f
 
 /// Two robots meet head-on in a 2 m passage 0.6 m wide (one robot wide for the planner),
 /// with the right of way of `yield_time` and without the spin limit (which alone
-/// also gets them past each other here).
+/// also gets them past each other here) or one way at a time (which keeps them from meeting).
 fn narrow_passage(controller: &str, yield_time: f64) -> Scenario {
     let robots = format!(
         r#"[{{"start":[0.8,1.5,0.0],"goal":[5.2,1.5],"controller":"{controller}"}},{{"start":[5.2,1.5,3.14159],"goal":[0.8,1.5],"controller":"{controller}"}}]"#
     );
     let extra = format!(
-        r#","defaults":{CURRENT_DEFAULTS},"params":{{"yield_time":{yield_time},"spin_limit":0}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"yield_time":{yield_time},"spin_limit":0,"passage_width":0}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#
     );
     scene(6.0, 3.0, |x, y| x > 2.0 && x < 4.0 && (y - 1.5).abs() > 0.3, &robots, &extra)
 }
@@ -86,6 +86,59 @@ fn in_a_one_robot_passage_one_robot_backs_out_and_both_pass() {
     // Off: nose to nose in the passage until the time limit.
     let w = common::run(&narrow_passage("conventional", 0.0));
     assert_eq!(arrived(&w), 0, "{:?}", w.reports());
+}
+
+/// Two rooms of 3 x 3 m joined by a door `door` m wide in a wall at x = 3 m; three robots
+/// on each side swap rooms, with one way at a time through passages narrower than `width`.
+fn doorway(controller: &str, door: f64, width: f64) -> Scenario {
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| {
+        format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
+    };
+    let robots = [
+        r(1.8, 1.0, 4.2, 2.0, 0.0),
+        r(1.8, 1.5, 4.2, 1.5, 0.0),
+        r(1.8, 2.0, 4.2, 1.0, 0.0),
+        r(4.2, 1.0, 1.8, 2.0, std::f64::consts::PI),
+        r(4.2, 1.5, 1.8, 1.5, std::f64::consts::PI),
+        r(4.2, 2.0, 1.8, 1.0, std::f64::consts::PI),
+    ]
+    .join(",");
+    let extra = format!(
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"passage_width":{width}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
+    );
+    scene(6.0, 3.0, |x, y| (x - 3.0).abs() < 0.1 && (y - 1.5).abs() > door / 2.0, &format!("[{robots}]"), &extra)
+}
+
+#[test]
+fn through_a_door_robots_go_one_way_at_a_time_and_more_swap_rooms() {
+    let (mut with, mut without) = (0, 0);
+    for c in ["adaptive", "conventional"] {
+        for door in [0.5, 0.6, 0.7] {
+            let mut w = World::new(&doorway(c, door, 0.75).world_spec());
+            let (mut waits, mut head_on) = (0, 0);
+            while w.time() < 150.0 && !w.robots.iter().all(|r| r.reached) {
+                w.step(0.02);
+                // Which ways the robots in the door (|x - 3| < 0.2 m) go.
+                let ways: Vec<f64> = w
+                    .robots
+                    .iter()
+                    .filter(|r| (r.pose.position.x - 3.0).abs() < 0.2 && !r.reached)
+                    .map(|r| (r.goal.x - r.start.position.x).signum())
+                    .collect();
+                head_on += usize::from(ways.contains(&1.0) && ways.contains(&-1.0));
+                waits += w.robots.iter().filter(|r| r.stall.yield_until > w.time()).count();
+            }
+            assert!(waits > 0, "{c}, door {door}: some robot waited for the door");
+            assert_eq!(head_on, 0, "{c}, door {door}: never two robots going opposite ways in the door at once");
+            assert_eq!(collisions(&w), 0, "{c}, door {door}");
+            with += arrived(&w);
+            // Off: the robots meet in the door.
+            without += arrived(&common::run(&doorway(c, door, 0.0)));
+        }
+    }
+    // Over the six scenes, more robots swap rooms in the time (not in every one: 32 of 36
+    // against 23 when this was written; a scene may lose one).
+    assert!(with > without, "{with} of 36 swapped rooms with one way at a time, {without} without");
 }
 
 /// A small random scene: a 5 x 4 m room with up to two known boxes, 2 to 5 robots on free

@@ -48,6 +48,14 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             b.crossing_yield = 4.0;
         },
     },
+    DefaultsVersion {
+        what: "one way at a time through doors and gaps narrower than 0.75 m; the spin limit counts a robot the clearance guard stops while it turns (docs/arrival.md)",
+        apply: |p| {
+            // Chosen on the generalisation suite's choose half (docs/arrival.md).
+            let b = &mut p.beyond_paper;
+            (b.passage_width, b.spin_counts_guard) = (0.75, 1.0);
+        },
+    },
 ];
 
 /// A version the crate's own unit tests add after the real ones, so that an

@@ -50,7 +50,7 @@ test('Beyond the paper: its own section, every remedy with its note and off valu
   assert.ok(await section.locator('.beyond-title').isVisible());
   const table = await page.evaluate(() => window.__avi.avi.param_table());
   const remedies = table.filter((p) => p.group === 'beyond_paper');
-  assert.equal(remedies.length, 18);
+  assert.equal(remedies.length, 20);
   assert.ok(table.filter((p) => p.group !== 'beyond_paper').every((p) => p.off === null), 'the paper\'s own parameters have no off value');
   for (const p of remedies) {
     assert.ok(p.note.length > 10 && typeof p.off === 'number', `${p.name}: note and off value in the table`);
@@ -126,11 +126,11 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  // tracking_rays is off by default (0, its off value): one of the 18 is off at its default.
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 1 of 18 off \(marked below\), 1 away from its default/);
+  // tracking_rays is off by default (0, its off value): one of the 20 is off at its default.
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 1 of 20 off \(marked below\), 1 away from its default/);
   await page.fill('#param-keep_right_gain', '0');
   await page.press('#param-keep_right_gain', 'Enter');
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 2 of 18 off \(marked below\), 1 away/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 2 of 20 off \(marked below\), 1 away/);
   assert.ok(await page.locator('label[for=param-keep_right_gain]').evaluate((el) => el.classList.contains('is-off')));
   await sw.click();
   s = await switchState(page);

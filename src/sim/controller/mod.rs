@@ -172,21 +172,27 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     // Beyond the paper (`spin_limit`): a robot that has turned on the spot for this
     // long stops chasing v_c (whose direction turns with what the forward-looking scan
     // sees as the robot turns) and turns to face its reference point x_d instead.
-    let limit = p.beyond_paper.spin_limit;
-    if limit > 0.0 && !yielding {
-        if state.spinning >= limit {
-            let to = x_d - x;
-            let e =
-                if to.length() > 1e-9 { crate::sim::geometry::wrap_angle(to.to_angle() - s.pose.theta) } else { 0.0 };
-            let max_w = p.robot.max_angular_speed;
-            drive = crate::sim::kinematics::saturate(p, 0.0, (p.tracking.heading_gain * e).clamp(-max_w, max_w));
-        }
-        // Turning on the spot as the metrics count it.
+    // The time is counted by [`count_spin`] on the command the robot is given.
+    if p.beyond_paper.spin_limit > 0.0 && !yielding && state.spinning >= p.beyond_paper.spin_limit {
+        let to = x_d - x;
+        let e = if to.length() > 1e-9 { crate::sim::geometry::wrap_angle(to.to_angle() - s.pose.theta) } else { 0.0 };
+        let max_w = p.robot.max_angular_speed;
+        drive = crate::sim::kinematics::saturate(p, 0.0, (p.tracking.heading_gain * e).clamp(-max_w, max_w));
+    }
+    Command { drive, held, forces, yielding }
+}
+
+/// Beyond the paper (`spin_limit`): counts how long the robot has turned on the
+/// spot (as the metrics count it: under 1 cm/s, over 0.5 rad/s), from `drive`: the
+/// controller's command, or with `spin_counts_guard` the command the robot is finally
+/// given (the clearance guard may cut its forward speed and leave it turning on the
+/// spot). The count stands still while the crossing yield drives.
+pub fn count_spin(p: &Params, state: &mut ControlState, drive: &DriveCommand, yielding: bool, dt: f64) {
+    if p.beyond_paper.spin_limit > 0.0 && !yielding {
         use crate::sim::metrics::{TURN_IN_PLACE_RATE, TURN_IN_PLACE_SPEED};
         let spins = drive.v.abs() < TURN_IN_PLACE_SPEED && drive.w.abs() > TURN_IN_PLACE_RATE;
         state.spinning = if spins { state.spinning + dt } else { 0.0 };
     }
-    Command { drive, held, forces, yielding }
 }
 
 /// The security constraint of Eq. (6): true while a ray in the sector ahead

@@ -249,10 +249,14 @@ pub struct BeyondPaperParams {
     pub yield_time: f64,
     /// How far back along its path a robot that gives way is pulled, m.
     pub yield_distance: f64,
+    /// One way at a time: a stretch of a robot's path narrower than this (a door, a gap) is a passage; robots coming at it from opposite sides settle before they meet which goes first (in it already, then the longer wait, the nearer entry, the lower index), and the others wait `yield_distance` before their entry; needs `share_state`, m (0: off).
+    pub passage_width: f64,
     /// The clearance guard: no step forward brings the robot nearer than this to a wall of its map, a ray's hit ahead or (with `share_state`) another robot, nor nearer still once closer, m (0: off).
     pub clearance_guard: f64,
     /// A robot that has turned on the spot (under 1 cm/s, over 0.5 rad/s) for this long turns to face its reference point instead of chasing v_c, until it stops turning, s (0: off).
     pub spin_limit: f64,
+    /// The spin limit counts the turning the clearance guard leaves, when it cuts the forward speed of a command that turns (1), not the controller's own command (0: as in version 2 of the defaults, where a robot held by the guard could turn on the spot past the limit).
+    pub spin_counts_guard: f64,
     /// Horizon of the crossing yield: moving discs are tracked from the robot's own scans, and when the drive command would meet one within this time at constant velocities, the robot brakes, stops or backs out of its way (velocity obstacles, Fiorini and Shiller 1998), s (0: off, the paper's law).
     pub crossing_yield: f64,
     /// The crossing yield's own scan: this many rays evenly round the robot, read by its tracker and its look for room, while the controller's forces keep the scan of `scan`; the LiDAR sees all round (the TurtleBot3's LDS-01 does), the paper's controller reads seven of its rays (0: off, the tracker reads the controller's scan).
@@ -296,8 +300,10 @@ impl Default for BeyondPaperParams {
             share_state: 0.0,
             yield_time: 0.0,
             yield_distance: 0.0,
+            passage_width: 0.0,
             clearance_guard: 0.0,
             spin_limit: 0.0,
+            spin_counts_guard: 0.0,
             crossing_yield: 0.0,
             tracking_rays: 0.0,
         }

@@ -186,6 +186,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         "How far back along its path a robot that gives way is pulled."
     ),
     info!(
+        beyond_paper.passage_width,
+        "one way at a time: passage width (m, 0: off)",
+        0.0,
+        5.0,
+        false,
+        "A door or gap narrower than this is crossed one way at a time: robots settle who goes first before they meet."
+    ),
+    info!(
         beyond_paper.clearance_guard,
         "clearance guard (m, 0: off)",
         0.0,
@@ -200,6 +208,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         600.0,
         false,
         "Turning on the spot this long: face the reference point instead of chasing v_c round."
+    ),
+    info!(
+        beyond_paper.spin_counts_guard,
+        "spin limit counts the guard's cut (0/1)",
+        0.0,
+        1.0,
+        false,
+        "The spin limit also counts a robot the clearance guard stops while it turns."
     ),
     info!(
         beyond_paper.crossing_yield,

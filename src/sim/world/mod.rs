@@ -10,6 +10,7 @@ mod give_way;
 mod goals;
 mod guard;
 mod maps;
+mod passage;
 mod replan;
 mod robot;
 mod run;
@@ -19,6 +20,7 @@ mod step;
 
 pub use describe::{describe_runs, DESCRIBED_ROBOTS};
 pub use maps::{plan_path, Planner};
+pub use passage::{find_passages, Passage, Passages};
 pub use robot::Robot;
 pub use spec::{RobotSpec, WorldSpec};
 pub use stall::{LayerState, StallWatch, REMEMBERED_POINTS, STALL_DISTANCE};

@@ -54,6 +54,8 @@ pub struct Robot {
     pub telemetry: Vec<TelemetryRow>,
     /// The watch for stalls (beyond the paper, `stall_time`).
     pub stall: StallWatch,
+    /// The narrow passages of its path and its wait for the next (beyond the paper, `passage_width`).
+    pub passages: super::Passages,
 }
 
 impl Robot {
@@ -89,6 +91,7 @@ impl Robot {
             metrics: MetricsAcc::default(),
             telemetry: Vec::new(),
             stall: StallWatch::new(start.position, remember),
+            passages: super::Passages::default(),
         }
     }
 

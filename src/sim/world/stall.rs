@@ -166,6 +166,9 @@ impl World {
     /// Resolves stalls at the end of a step (after [`World::evaluate`]):
     /// the stall replans of `stall_time`, then the progress watch of `progress_time`.
     pub(super) fn resolve_stalls(&mut self) {
+        if self.params.beyond_paper.passage_width > 0.0 && self.params.beyond_paper.share_state > 0.0 {
+            self.keep_passages();
+        }
         if self.params.beyond_paper.yield_time > 0.0 && self.params.beyond_paper.share_state > 0.0 {
             self.give_way();
         }

@@ -29,6 +29,8 @@ pub(super) struct Scratch {
     pub(super) replanner: super::replan::Replanner,
     /// The robots that give way this step (`yield_time`), by index.
     pub(super) yielders: Vec<usize>,
+    /// The robots near their next passage this step (`passage_width`).
+    pub(super) claims: Vec<super::passage::Claim>,
 }
 
 impl World {
@@ -134,6 +136,9 @@ impl World {
             };
             let c = command(p, &sensed, &mut r.control, dt);
             let drive = super::guard::guard(p, maps, (&scratch.sensed, n), me, r, c.drive, dt);
+            // Beyond the paper (`spin_counts_guard`): the spin limit counts what the guard leaves.
+            let counted = if p.beyond_paper.spin_counts_guard > 0.0 { &drive } else { &c.drive };
+            crate::sim::controller::count_spin(p, &mut r.control, counted, c.yielding, dt);
             (r.cmd, r.held, r.forces, r.yielding) = (drive, c.held, c.forces, c.yielding);
         }
     }
