@@ -5,12 +5,14 @@
 //! query of their `.scen` files in `tests/data/movingai`; a seeded 1024x1024
 //! random map, a 1024x1024 map of rooms, and a 511x511 maze of one-cell
 //! corridors. Jump Point Search's bit grid is built
-//! once per map, outside the timing, as the world builds it once per map.
+//! once per map, outside the timing, as the world builds it once per map;
+//! JPS+ reads the same bit grid's jump table, also built once per map and
+//! timed apart (`jps+ table`).
 
 use avi_playground::formats::movingai::parse_scen;
 use avi_playground::sim::astar::{octile, AStar};
 use avi_playground::sim::grid::{BitGrid, Grid};
-use avi_playground::sim::jps::{Jps, JpsCounts};
+use avi_playground::sim::jps::{Jps, JpsCounts, JumpTable};
 use avi_playground::sim::rng::Rng;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use glam::DVec2;
@@ -217,9 +219,11 @@ fn bench(c: &mut Criterion) {
     ] {
         // Same answers first: the comparison is only fair if all find the same optimum.
         let (mut ours, mut jps, bits) = (AStar::new(), Jps::new(), BitGrid::new(&g));
+        let plus = BitGrid::new(&g).with_jumps();
         for &(s, t) in &queries {
             let a = ours.plan(&g, s, t).ok().map(|p| p.cost);
             let j = jps.plan(&bits, s, t).ok().map(|p| p.cost);
+            assert_eq!(jps.plan(&plus, s, t).ok().map(|p| p.cost), j, "{name}: JPS+ against JPS");
             let b = their_astar(&g, s, t);
             assert_eq!((a.is_some(), j.is_some()), (b.is_some(), b.is_some()));
             if let (Some(a), Some(j), Some(b)) = (a, j, b) {
@@ -228,6 +232,16 @@ fn bench(c: &mut Criterion) {
             }
         }
         profile(name, &bits, &queries);
+        group.bench_with_input(BenchmarkId::new("jps+", name), &queries, |bch, qs| {
+            bch.iter(|| {
+                for &(s, t) in qs {
+                    black_box(jps.plan(&plus, s, t).ok());
+                }
+            })
+        });
+        group.bench_with_input(BenchmarkId::new("jps+ table", name), &bits, |bch, bits| {
+            bch.iter(|| black_box(JumpTable::new(bits)))
+        });
         group.bench_with_input(BenchmarkId::new("jps", name), &queries, |bch, qs| {
             bch.iter(|| {
                 for &(s, t) in qs {

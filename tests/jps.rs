@@ -2,8 +2,10 @@
 //! Dijkstra in tests/planner.rs) on random grids of every density and of
 //! widths either side of the bit grid's 64-cell words, on mazes, and on every
 //! query of the Moving AI maps arena, den312d and den520d (where both also
-//! match the published optima), with paths that are valid moves; and the
-//! world plans paths of the same lengths with either planner.
+//! match the published optima), with paths that are valid moves; JPS+ (the
+//! jumps read from a precomputed table) plans the very same cells as the
+//! scans everywhere; and the world plans paths of the same lengths with
+//! either planner.
 mod common;
 
 use avi_playground::formats::movingai::{parse_map, parse_scen, Steps, Verdict};
@@ -46,10 +48,13 @@ fn random_grid(rng: &mut Rng, w: usize, h: usize, density: f64) -> Grid {
 fn compare(g: &Grid, queries: usize, rng: &mut Rng, a: &mut AStar, j: &mut Jps) {
     let (w, h) = (g.width() as f64, g.height() as f64);
     let bits = BitGrid::new(g);
+    let plus = BitGrid::new(g).with_jumps();
     for _ in 0..queries {
         let s = ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
         let t = ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
-        match (a.plan(g, s, t), j.plan(&bits, s, t)) {
+        let scanned = j.plan(&bits, s, t);
+        assert_eq!(j.plan(&plus, s, t), scanned, "{s:?} -> {t:?}: JPS+ plans other cells than the scans");
+        match (a.plan(g, s, t), scanned) {
             (Ok(pa), Ok(pj)) => {
                 assert!((pa.cost - pj.cost).abs() < 1e-9, "{s:?} -> {t:?}: A* {} JPS {}", pa.cost, pj.cost);
                 assert_eq!((pj.cells.first(), pj.cells.last()), (Some(&s), Some(&t)));
@@ -140,12 +145,14 @@ fn every_moving_ai_query_has_a_stars_cost_and_the_published_optimum() {
         assert!(queries.len() >= 160, "{name}: {} queries", queries.len());
         let h = grid.height() as i64;
         let (mut a, mut j, bits) = (AStar::new(), Jps::new(), BitGrid::new(&grid));
+        let plus = BitGrid::new(&grid).with_jumps();
         // The 512 x 512 maps' A* is slow in a debug build: every 10th query there
         // (`avi scen` and tests/scen.rs run JPS on all of Paris's).
         let every = if grid.width() >= 512 { 10 } else { 1 };
         for q in queries.iter().step_by(every) {
             let (s, t) = ((q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1));
             let (pa, pj) = (a.plan(&grid, s, t).unwrap(), j.plan(&bits, s, t).unwrap());
+            assert_eq!(j.plan(&plus, s, t).as_ref(), Ok(&pj), "{name} {q:?}: JPS+ plans other cells than the scans");
             assert!((pa.cost - pj.cost).abs() < 1e-9, "{name} {q:?}: A* {} JPS {}", pa.cost, pj.cost);
             // Judged on its exact step counts, with the tolerance of the
             // print and the generator's shortened sqrt 2 (formats::movingai).

@@ -46,17 +46,17 @@ fn parse_xy(s: &str) -> Result<DVec2, String> {
 
 /// One planner with its buffers, reused across queries on one grid.
 pub enum Planner {
-    /// Jump Point Search, on the grid's bit lines.
+    /// Jump Point Search, on the grid's bit lines and their jump table (JPS+).
     Jps(Jps, BitGrid),
     /// A*.
     Astar(AStar),
 }
 
 impl Planner {
-    /// The planner `kind` for `grid`.
+    /// The planner `kind` for `grid` (for JPS, with the grid's jump table computed).
     pub fn new(kind: PlannerKind, grid: &Grid) -> Planner {
         match kind {
-            PlannerKind::Jps => Planner::Jps(Jps::new(), BitGrid::new(grid)),
+            PlannerKind::Jps => Planner::Jps(Jps::new(), BitGrid::new(grid).with_jumps()),
             PlannerKind::Astar => Planner::Astar(AStar::new()),
         }
     }

@@ -88,6 +88,8 @@ struct Tally<'a> {
     longer: Vec<Mismatch<'a>>,
     unreachable: Vec<Mismatch<'a>>,
     plan_s: f64,
+    /// The planner's set-up on the map (JPS+'s jump table), s.
+    setup_s: f64,
 }
 
 /// Loads the queries and their map, checking that they fit it.
@@ -128,8 +130,9 @@ fn load(a: &ScenArgs) -> Result<(Vec<ScenQuery>, Grid, PathBuf), Fail> {
 /// Plans every query and judges it.
 fn check<'a>(queries: &'a [ScenQuery], grid: &Grid, kind: PlannerKind) -> Tally<'a> {
     let h = grid.height() as i64;
+    let started = std::time::Instant::now();
     let mut planner = Planner::new(kind, grid);
-    let mut t = Tally::default();
+    let mut t = Tally { setup_s: started.elapsed().as_secs_f64(), ..Tally::default() };
     for q in queries {
         let started = std::time::Instant::now();
         let plan = planner.plan(grid, (q.start.0, h - 1 - q.start.1), (q.goal.0, h - 1 - q.goal.1));
@@ -246,7 +249,7 @@ pub fn scen(a: &ScenArgs) -> Result<(), Fail> {
             "optimal": t.optimal, "matched": t.optimal, "pinned": t.pinned,
             "shorter": t.shorter.len(), "longer": t.longer.len(), "unreachable": t.unreachable.len(),
             "worst_shorter": worst(&t.shorter), "worst_longer": worst(&t.longer), "worst_unreachable": worst(&t.unreachable),
-            "worst_abs_error": t.worst_abs_error, "plan_ms_total": ms, "rule": rule(), "diagnosis": notes,
+            "worst_abs_error": t.worst_abs_error, "plan_ms_total": ms, "setup_ms": t.setup_s * 1e3, "rule": rule(), "diagnosis": notes,
         });
         println!("{v}");
         return Ok(());
@@ -275,7 +278,11 @@ pub fn scen(a: &ScenArgs) -> Result<(), Fail> {
     for note in &notes {
         println!("  note: {note}");
     }
-    println!("  worst error {:.3e}, planning {ms:.2} ms in all", t.worst_abs_error);
+    println!(
+        "  worst error {:.3e}, planning {ms:.2} ms in all, after {:.2} ms of set-up (the bit grid and JPS+'s jump table)",
+        t.worst_abs_error,
+        t.setup_s * 1e3
+    );
     println!("  rule: {}", rule());
     Ok(())
 }

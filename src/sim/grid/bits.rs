@@ -1,6 +1,8 @@
 //! The free cells of a grid as bit lines, for Jump Point Search.
 
 use super::Grid;
+use crate::sim::jps::JumpTable;
+use std::sync::OnceLock;
 
 /// The free cells of a grid as bit lines, for Jump Point Search's
 /// word-at-a-time scans (Harabor and Grastien, ICAPS 2014): the rows, and a
@@ -8,8 +10,9 @@ use super::Grid;
 /// (and bit `y + 1` of column `x`) is set when cell (x, y) is free; bit 0,
 /// the bits past the end and a zero line before and after each set stand
 /// for the blocked cells off the map, so every scan stops on its own.
-/// Built once per map and shared by every query on it.
-#[derive(Clone, Debug, Default, PartialEq)]
+/// Built once per map and shared by every query on it; it may carry the
+/// map's [`JumpTable`] too (JPS+), dropped when the lines are refilled.
+#[derive(Clone, Debug, Default)]
 pub struct BitGrid {
     width: usize,
     height: usize,
@@ -17,6 +20,14 @@ pub struct BitGrid {
     col_words: usize,
     rows: Vec<u64>,
     cols: Vec<u64>,
+    jumps: OnceLock<JumpTable>,
+}
+
+/// The same cells (the jump table, made from them, is left out).
+impl PartialEq for BitGrid {
+    fn eq(&self, o: &Self) -> bool {
+        (self.width, self.height, &self.rows, &self.cols) == (o.width, o.height, &o.rows, &o.cols)
+    }
 }
 
 /// Words a line of `len` cells takes: the cells at bits 1..=len, a blocked bit each side.
@@ -57,6 +68,7 @@ impl BitGrid {
     /// ```
     pub fn refill(&mut self, grid: &Grid) {
         let (w, h) = (grid.width, grid.height);
+        self.jumps = OnceLock::new();
         (self.width, self.height, self.row_words, self.col_words) = (w, h, line_words(w), line_words(h));
         self.rows.clear();
         self.rows.resize((h + 2) * self.row_words, 0);
@@ -67,6 +79,53 @@ impl BitGrid {
             self.rows[(y + 1) * self.row_words + (x + 1) / 64] |= 1 << ((x + 1) % 64);
             self.cols[(x + 1) * self.col_words + (y + 1) / 64] |= 1 << ((y + 1) % 64);
         }
+    }
+
+    /// These bit lines with their [`JumpTable`] (computed, if not yet), so
+    /// that [`crate::sim::jps::Jps::plan`] reads its jumps from it (JPS+).
+    ///
+    /// ```
+    /// use avi_playground::sim::grid::{BitGrid, Grid};
+    /// use glam::DVec2;
+    /// let g = Grid::from_rows(&["..#..", "....."], 1.0, DVec2::ZERO).unwrap();
+    /// let bits = BitGrid::new(&g).with_jumps();
+    /// assert!(bits.jumps().is_some() && BitGrid::new(&g).jumps().is_none());
+    /// assert_eq!(bits, BitGrid::new(&g), "the same cells");
+    /// ```
+    pub fn with_jumps(self) -> BitGrid {
+        self.build_jumps();
+        self
+    }
+
+    /// The [`JumpTable`] of these lines, computed on the first call (for bit
+    /// lines shared behind a reference, as the world's are); a
+    /// [`BitGrid::refill`] drops it.
+    ///
+    /// ```
+    /// use avi_playground::sim::grid::{BitGrid, Grid};
+    /// use glam::DVec2;
+    /// let mut g = Grid::new(4, 3, 1.0, DVec2::ZERO).unwrap();
+    /// let mut bits = BitGrid::new(&g);
+    /// assert_eq!(bits.build_jumps().jump(0, 0, (1, 0)), -3);
+    /// g.set(2, 0, true);
+    /// bits.refill(&g);
+    /// assert!(bits.jumps().is_none(), "a new map, no table yet");
+    /// assert_eq!(bits.build_jumps().jump(0, 0, (1, 0)), -1);
+    /// ```
+    pub fn build_jumps(&self) -> &JumpTable {
+        self.jumps.get_or_init(|| JumpTable::new(self))
+    }
+
+    /// The [`JumpTable`], if computed ([`BitGrid::with_jumps`]).
+    ///
+    /// ```
+    /// use avi_playground::sim::grid::{BitGrid, Grid};
+    /// use glam::DVec2;
+    /// let bits = BitGrid::new(&Grid::new(3, 3, 1.0, DVec2::ZERO).unwrap());
+    /// assert!(bits.jumps().is_none());
+    /// ```
+    pub fn jumps(&self) -> Option<&JumpTable> {
+        self.jumps.get()
     }
 
     /// Width in cells.

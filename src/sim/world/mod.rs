@@ -29,7 +29,7 @@ use crate::sim::grid::Grid;
 use crate::sim::kinematics::Pose;
 use crate::sim::lidar::scan_angles;
 use crate::sim::obstacles::DynamicObstacle;
-use crate::sim::params::Params;
+use crate::sim::params::{Params, PlannerKind};
 use crate::sim::rng::Rng;
 use maps::StaticMaps;
 use std::sync::Arc;
@@ -143,6 +143,11 @@ impl World {
             Some(w) => Arc::clone(&w.maps),
             None => Arc::new(StaticMaps::new(spec)),
         };
+        if params.planner == PlannerKind::Jps {
+            // JPS+: the jump table of the inflated map, computed once and
+            // shared by the worlds that share the maps.
+            maps.inflated_bits.build_jumps();
+        }
         let inflated = (&maps.inflated, &maps.inflated_bits);
         let dynamic = spec.dynamic.clone();
         let mut planner = Planner::new();

@@ -115,7 +115,7 @@ impl Placer {
     pub(super) fn new(known: &Grid, separation: f64, max_plan: Option<f64>) -> Placer {
         let params = Params::default();
         let inflated = known.inflate(params.inflation_radius());
-        let bits = BitGrid::new(&inflated);
+        let bits = BitGrid::new(&inflated).with_jumps();
         Placer {
             inflated,
             bits,

@@ -20,53 +20,22 @@
 //! reads 64 cells a word, finding the first blocked cell, forced neighbour
 //! or goal ahead with one trailing- or leading-zero count; vertical jumps read
 //! the transposed copy. A diagonal jump steps cell by cell and spawns the two
-//! straight scans at each step.
+//! straight scans at each step ([`scan`]).
+//!
+//! JPS+ (the same paper) reads the jumps from a [`JumpTable`] computed once
+//! for a static map ([`BitGrid::jumps`]); [`Jps::plan`] does when the bit
+//! grid carries one. The search is the same: the same jump points, found in
+//! the same order, so the same plans.
+
+mod scan;
+mod table;
+
+pub use table::JumpTable;
 
 use crate::sim::astar::{octile, Plan, PlanError, SearchBuffers};
 use crate::sim::grid::BitGrid;
-
-/// Scans a line from position `p` (exclusive), forward (to larger
-/// positions) or back: `lines` holds the line before it, the line and the
-/// line after it, `n` words each. The first stop ends the scan: a blocked
-/// cell gives None; a cell with a forced neighbour (a side cell free, the
-/// one beside the previous cell blocked), or the position `target`, gives
-/// its position.
-#[inline(always)]
-fn scan<T: Tally>(lines: &[u64], n: usize, p: i64, forward: bool, target: Option<i64>, tally: &T) -> Option<i64> {
-    let (b, c, a) = (&lines[..n], &lines[n..2 * n], &lines[2 * n..3 * n]);
-    // The target's word and bit (none: a word index never reached).
-    let (tk, tm) = target.map_or((usize::MAX, 0), |t| ((t + 1) as usize / 64, 1u64 << ((t + 1) % 64)));
-    let stop_at = |k: usize, i: usize| (c[k] >> i & 1 == 1).then_some((k * 64 + i) as i64 - 1);
-    if forward {
-        let bit = (p + 2) as usize; // the bit of the cell after p
-        let (mut k, mut mask) = (bit / 64, !0u64 << (bit % 64));
-        loop {
-            // The bit below each bit: the cell before it on the side line.
-            let (ca, cb) = if k > 0 { (a[k - 1] >> 63, b[k - 1] >> 63) } else { (0, 0) };
-            let forced = (a[k] & !(a[k] << 1 | ca)) | (b[k] & !(b[k] << 1 | cb));
-            let stop = (!c[k] | forced | if k == tk { tm } else { 0 }) & mask;
-            tally.add(|c| c.words += 1);
-            if stop != 0 {
-                return stop_at(k, stop.trailing_zeros() as usize);
-            }
-            (k, mask) = (k + 1, !0);
-        }
-    } else {
-        let bit = p as usize; // the bit of the cell before p
-        let (mut k, mut mask) = (bit / 64, !0u64 >> (63 - bit % 64));
-        loop {
-            let (ca, cb) = if k + 1 < n { (a[k + 1] << 63, b[k + 1] << 63) } else { (0, 0) };
-            let forced = (a[k] & !(a[k] >> 1 | ca)) | (b[k] & !(b[k] >> 1 | cb));
-            let stop = (!c[k] | forced | if k == tk { tm } else { 0 }) & mask;
-            tally.add(|c| c.words += 1);
-            if stop != 0 {
-                return stop_at(k, 63 - stop.leading_zeros() as usize);
-            }
-            // Bit 0 of every line is blocked, so k never goes below 0.
-            (k, mask) = (k - 1, !0);
-        }
-    }
-}
+use scan::{NoTally, Scans, Tally};
+use table::{Table, DIRECTIONS};
 
 /// What a search did, counted by [`Jps::profile`] to show where its time
 /// goes: the open list's work (pops, pushes) against the scans'.
@@ -84,83 +53,21 @@ pub struct JpsCounts {
     pub diagonal_steps: u64,
 }
 
-/// Where the search's events go: nowhere in [`Jps::plan`] (compiled away),
-/// into a [`JpsCounts`] in [`Jps::profile`].
-trait Tally {
-    fn add(&self, f: impl Fn(&mut JpsCounts));
-}
-
-/// Counts nothing.
-struct NoTally;
-
-impl Tally for NoTally {
-    #[inline(always)]
-    fn add(&self, _: impl Fn(&mut JpsCounts)) {}
-}
-
-impl Tally for std::cell::Cell<JpsCounts> {
-    #[inline(always)]
-    fn add(&self, f: impl Fn(&mut JpsCounts)) {
-        let mut c = self.get();
-        f(&mut c);
-        self.set(c);
-    }
-}
-
-/// The grid as the search reads it, the goal, and the tally of events.
-struct Cells<'a, T: Tally> {
-    bits: &'a BitGrid,
-    goal: (i64, i64),
-    tally: &'a T,
-}
-
-impl<T: Tally> Cells<'_, T> {
-    /// Whether a cell on the map or next to it is free.
-    #[inline]
-    fn free(&self, x: i64, y: i64) -> bool {
-        self.bits.free_near(x, y)
-    }
-
-    /// The straight jump from (x, y) in direction (dx, dy), one of them 0:
-    /// the first jump point met, if any.
-    #[inline(always)]
-    fn straight(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)> {
-        let (b, g) = (self.bits, self.goal);
-        self.tally.add(|c| c.scans += 1);
-        if dy == 0 {
-            let (lines, n) = b.rows_around(y);
-            scan(lines, n, x, dx > 0, (g.1 == y).then_some(g.0), self.tally).map(|jx| (jx, y))
-        } else {
-            let (lines, n) = b.cols_around(x);
-            scan(lines, n, y, dy > 0, (g.0 == x).then_some(g.1), self.tally).map(|jy| (x, jy))
-        }
-    }
+/// How a search finds its jumps: by scanning the bit lines, or from a table.
+trait Jumper {
+    /// The map's bit lines.
+    fn bits(&self) -> &BitGrid;
 
     /// Follows direction (dx, dy) from (x, y); the first jump point met, if any.
-    fn jump(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)> {
-        if dx == 0 || dy == 0 {
-            return self.straight(x, y, dx, dy);
-        }
-        let (mut x, mut y) = (x, y);
-        loop {
-            // No corner cutting: both side cells must be free too.
-            if !self.free(x + dx, y + dy) || !self.free(x + dx, y) || !self.free(x, y + dy) {
-                return None;
-            }
-            (x, y) = (x + dx, y + dy);
-            self.tally.add(|c| c.diagonal_steps += 1);
-            if (x, y) == self.goal || self.straight(x, y, dx, 0).is_some() || self.straight(x, y, 0, dy).is_some() {
-                return Some((x, y));
-            }
-        }
-    }
+    fn jump(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)>;
 
     /// For a straight arrival at (x, y) in direction (dx, dy): whether the
     /// neighbour on the left of the motion, and the one on the right, are forced.
     #[inline]
     fn forced(&self, x: i64, y: i64, dx: i64, dy: i64) -> (bool, bool) {
+        let b = self.bits();
         // The two sides of the motion: (-dy, dx) and (dy, -dx).
-        let side = |sx: i64, sy: i64| !self.free(x - dx + sx, y - dy + sy) && self.free(x + sx, y + sy);
+        let side = |sx: i64, sy: i64| !b.free_near(x - dx + sx, y - dy + sy) && b.free_near(x + sx, y + sy);
         (side(-dy, dx), side(dy, -dx))
     }
 }
@@ -190,7 +97,9 @@ impl Jps {
 
     /// Plans from `start` to `goal` (cells) on the grid of `bits`: the same
     /// cost as [`crate::sim::astar::AStar::plan`], the cells of one optimal
-    /// path (the jump points and every cell between them).
+    /// path (the jump points and every cell between them). It reads the
+    /// jumps from the grid's [`JumpTable`] when it carries one
+    /// ([`BitGrid::with_jumps`]), else scans for them: the same plan either way.
     ///
     /// ```
     /// use avi_playground::sim::{grid::{BitGrid, Grid}, jps::Jps};
@@ -199,13 +108,18 @@ impl Jps {
     /// let plan = Jps::new().plan(&BitGrid::new(&g), (0, 0), (2, 2)).unwrap();
     /// assert!((plan.cost - 4.0).abs() < 1e-12); // around the block, no corner cutting
     /// assert_eq!(plan.cells.len(), 5);
+    /// let plus = Jps::new().plan(&BitGrid::new(&g).with_jumps(), (0, 0), (2, 2));
+    /// assert_eq!(plus, Ok(plan), "JPS+: the same plan");
     /// ```
     pub fn plan(&mut self, bits: &BitGrid, start: (i64, i64), goal: (i64, i64)) -> Result<Plan, PlanError> {
-        self.search(bits, start, goal, &NoTally)
+        match bits.jumps() {
+            Some(table) => self.search(&Table { bits, table, goal }, start, goal, &NoTally),
+            None => self.search(&Scans { bits, goal, tally: &NoTally }, start, goal, &NoTally),
+        }
     }
 
-    /// [`Jps::plan`], counting what the search does: the same plan, and
-    /// where its time goes (a little slower than `plan`, which counts nothing).
+    /// [`Jps::plan`] by scans, counting what the search does: the same plan,
+    /// and where its time goes (a little slower than `plan`, which counts nothing).
     ///
     /// ```
     /// use avi_playground::sim::{grid::{BitGrid, Grid}, jps::Jps};
@@ -223,23 +137,22 @@ impl Jps {
         goal: (i64, i64),
     ) -> (Result<Plan, PlanError>, JpsCounts) {
         let tally = std::cell::Cell::new(JpsCounts::default());
-        let plan = self.search(bits, start, goal, &tally);
+        let plan = self.search(&Scans { bits, goal, tally: &tally }, start, goal, &tally);
         (plan, tally.get())
     }
 
-    fn search<T: Tally>(
+    fn search<J: Jumper, T: Tally>(
         &mut self,
-        bits: &BitGrid,
+        c: &J,
         start: (i64, i64),
         goal: (i64, i64),
         tally: &T,
     ) -> Result<Plan, PlanError> {
+        let bits = c.bits();
         let w = bits.width();
         let gen = self.b.begin((w, bits.height()), |x, y| bits.free(x, y), start, goal)?;
-        let c = Cells { bits, goal, tally };
         let at = |x: i64, y: i64| (y * w as i64 + x) as usize;
         let (s, t) = (at(start.0, start.1), at(goal.0, goal.1));
-        const ALL: [(i64, i64); 8] = [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)];
         let mut dirs = [(0i64, 0i64); 8];
         while let Some((g, idx)) = self.b.pop(gen) {
             let i = idx as usize;
@@ -248,29 +161,7 @@ impl Jps {
             }
             tally.add(|c| c.expanded += 1);
             let (x, y) = ((i % w) as i64, (i / w) as i64);
-            let count = if i == s {
-                dirs = ALL;
-                8
-            } else {
-                let p = self.b.parent(i);
-                let (dx, dy) = (((i % w) as i64 - (p % w) as i64).signum(), ((i / w) as i64 - (p / w) as i64).signum());
-                if dx != 0 && dy != 0 {
-                    dirs[..3].copy_from_slice(&[(dx, 0), (0, dy), (dx, dy)]);
-                    3
-                } else {
-                    dirs[0] = (dx, dy);
-                    let mut k = 1;
-                    let (left, right) = c.forced(x, y, dx, dy);
-                    for (on, (sx, sy)) in [(left, (-dy, dx)), (right, (dy, -dx))] {
-                        if on {
-                            dirs[k] = (sx, sy);
-                            dirs[k + 1] = (dx + sx, dy + sy);
-                            k += 2;
-                        }
-                    }
-                    k
-                }
-            };
+            let count = self.directions(c, i, s, w, &mut dirs);
             for &(dx, dy) in &dirs[..count] {
                 let Some((jx, jy)) = c.jump(x, y, dx, dy) else { continue };
                 let j = at(jx, jy);
@@ -282,6 +173,34 @@ impl Jps {
             }
         }
         Err(PlanError::NoPath)
+    }
+
+    /// The directions to jump in from cell `i` (the start `s`: all eight),
+    /// written to `dirs`; returns how many.
+    #[inline]
+    fn directions<J: Jumper>(&self, c: &J, i: usize, s: usize, w: usize, dirs: &mut [(i64, i64); 8]) -> usize {
+        if i == s {
+            *dirs = DIRECTIONS;
+            return 8;
+        }
+        let p = self.b.parent(i);
+        let (x, y) = ((i % w) as i64, (i / w) as i64);
+        let (dx, dy) = ((x - (p % w) as i64).signum(), (y - (p / w) as i64).signum());
+        if dx != 0 && dy != 0 {
+            dirs[..3].copy_from_slice(&[(dx, 0), (0, dy), (dx, dy)]);
+            return 3;
+        }
+        dirs[0] = (dx, dy);
+        let mut k = 1;
+        let (left, right) = c.forced(x, y, dx, dy);
+        for (on, (sx, sy)) in [(left, (-dy, dx)), (right, (dy, -dx))] {
+            if on {
+                dirs[k] = (sx, sy);
+                dirs[k + 1] = (dx + sx, dy + sy);
+                k += 2;
+            }
+        }
+        k
     }
 
     /// The cells from start to goal: the jump points, and the straight or
@@ -345,6 +264,43 @@ mod tests {
             assert!(plan.is_ok(), "{s:?} to {t:?}: {plan:?}");
             assert!(counts.expanded >= 1 && counts.offered >= counts.expanded - 1, "{counts:?}");
             assert!(counts.words >= counts.scans, "every scan reads a word: {counts:?}");
+        }
+    }
+
+    #[test]
+    fn the_table_holds_the_jumps_the_scans_find() {
+        let mut rng = crate::sim::rng::Rng::new(3);
+        for &(w, h, density) in &[(1, 1, 0.0), (5, 3, 0.2), (62, 9, 0.1), (63, 17, 0.3), (130, 70, 0.2), (7, 140, 0.4)]
+        {
+            let mut g = Grid::new(w, h, 1.0, DVec2::ZERO).unwrap();
+            for y in 0..h as i64 {
+                for x in 0..w as i64 {
+                    g.set(x, y, rng.uniform() < density);
+                }
+            }
+            let bits = BitGrid::new(&g);
+            let table = JumpTable::new(&bits);
+            for k in 0..20 {
+                // Off the map (no goal to meet), then goals anywhere.
+                let goal = if k == 0 {
+                    (-9, -9)
+                } else {
+                    ((rng.uniform() * w as f64) as i64, (rng.uniform() * h as f64) as i64)
+                };
+                let (scans, read) =
+                    (Scans { bits: &bits, goal, tally: &NoTally }, Table { bits: &bits, table: &table, goal });
+                for (x, y) in
+                    (0..h as i64).flat_map(|y| (0..w as i64).map(move |x| (x, y))).filter(|&(x, y)| bits.free(x, y))
+                {
+                    for (dx, dy) in DIRECTIONS {
+                        assert_eq!(
+                            read.jump(x, y, dx, dy),
+                            scans.jump(x, y, dx, dy),
+                            "{w}x{h} ({x}, {y}) ({dx}, {dy}) to {goal:?}"
+                        );
+                    }
+                }
+            }
         }
     }
 
