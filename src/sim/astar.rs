@@ -89,20 +89,20 @@ pub fn octile(dx: i64, dy: i64) -> f64 {
     (hi - lo) as f64 + lo as f64 * SQRT2
 }
 
-/// What a search knows of one cell: cost so far, parent, and the
-/// generations in which it was last reached and closed (one record, so a
-/// visit touches one cache line).
+/// What a search knows of one cell: cost so far, parent, and its stamp:
+/// the query's (even) generation when it was last reached, one more once
+/// closed (16 bytes, so four records share a cache line).
 #[derive(Clone, Copy, Default)]
 pub(crate) struct CellState {
     g: f64,
     parent: u32,
     stamp: u32,
-    closed: u32,
 }
 
 /// The buffers of a best-first grid search (A* and Jump Point Search): a
 /// [`CellState`] per cell and the open list. They survive between queries
-/// on grids of the same size; a new generation clears them in O(1).
+/// on grids of the same size; a new generation (even: its closed cells
+/// are stamped one more) clears them in O(1).
 #[derive(Default)]
 pub(crate) struct SearchBuffers {
     cells: Vec<CellState>,
@@ -139,15 +139,15 @@ impl SearchBuffers {
             self.cells = vec![CellState::default(); n];
             self.generation = 0;
         }
-        self.generation = self.generation.wrapping_add(1);
+        self.generation = self.generation.wrapping_add(2);
         if self.generation == 0 {
-            self.cells.iter_mut().for_each(|c| (c.stamp, c.closed) = (0, 0));
-            self.generation = 1;
+            self.cells.iter_mut().for_each(|c| c.stamp = 0);
+            self.generation = 2;
         }
         let gen = self.generation;
         let s = start.1 as usize * w + start.0 as usize;
         self.heap.clear();
-        self.cells[s] = CellState { g: 0.0, parent: s as u32, stamp: gen, closed: 0 };
+        self.cells[s] = CellState { g: 0.0, parent: s as u32, stamp: gen };
         self.heap.push(Node::new(octile(goal.0 - start.0, goal.1 - start.1), 0.0, s as u32));
         Ok(gen)
     }
@@ -158,16 +158,16 @@ impl SearchBuffers {
     pub(crate) fn pop(&mut self, gen: u32) -> Option<(f64, u32)> {
         while let Some(Node { g, idx, .. }) = self.heap.pop() {
             let c = &mut self.cells[idx as usize];
-            if c.closed != gen {
-                c.closed = gen;
+            if c.stamp != gen + 1 {
+                c.stamp = gen + 1;
                 return Some((f64::from_bits(g), idx));
             }
         }
         None
     }
 
-    /// Offers cell `j` at cost `g` from `parent` (with heuristic `h`): kept
-    /// when it is new this generation or cheaper than before.
+    /// Offers cell `j`, not closed, at cost `g` from `parent` (with
+    /// heuristic `h`): kept when it is new this generation or cheaper than before.
     #[inline]
     pub(crate) fn relax(&mut self, gen: u32, j: usize, g: f64, h: f64, parent: u32) {
         let c = &mut self.cells[j];
@@ -186,7 +186,7 @@ impl SearchBuffers {
     /// True when cell `j` was closed in generation `gen`.
     #[inline]
     pub(crate) fn closed(&self, j: usize, gen: u32) -> bool {
-        self.cells[j].closed == gen
+        self.cells[j].stamp == gen + 1
     }
 }
 

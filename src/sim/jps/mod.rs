@@ -61,6 +61,11 @@ trait Jumper {
     /// Follows direction (dx, dy) from (x, y); the first jump point met, if any.
     fn jump(&self, x: i64, y: i64, dx: i64, dy: i64) -> Option<(i64, i64)>;
 
+    /// Reads what expanding cell `i` will read, so that it is in cache
+    /// by then (a jump point found is read while its record is).
+    #[inline(always)]
+    fn touch(&self, _i: usize) {}
+
     /// For a straight arrival at (x, y) in direction (dx, dy): whether the
     /// neighbour on the left of the motion, and the one on the right, are forced.
     #[inline]
@@ -153,7 +158,7 @@ impl Jps {
         let gen = self.b.begin((w, bits.height()), |x, y| bits.free(x, y), start, goal)?;
         let at = |x: i64, y: i64| (y * w as i64 + x) as usize;
         let (s, t) = (at(start.0, start.1), at(goal.0, goal.1));
-        let mut dirs = [(0i64, 0i64); 8];
+        let (mut dirs, mut found) = ([(0i64, 0i64); 8], [(0usize, 0.0, 0.0); 8]);
         while let Some((g, idx)) = self.b.pop(gen) {
             let i = idx as usize;
             if i == t {
@@ -162,14 +167,21 @@ impl Jps {
             tally.add(|c| c.expanded += 1);
             let (x, y) = ((i % w) as i64, (i / w) as i64);
             let count = self.directions(c, i, s, w, &mut dirs);
+            // The jumps first, then their records: the records' reads (far
+            // apart in memory) overlap instead of waiting one by one.
+            let mut n = 0;
             for &(dx, dy) in &dirs[..count] {
-                let Some((jx, jy)) = c.jump(x, y, dx, dy) else { continue };
-                let j = at(jx, jy);
-                if self.b.closed(j, gen) {
-                    continue;
+                if let Some((jx, jy)) = c.jump(x, y, dx, dy) {
+                    c.touch(at(jx, jy));
+                    found[n] = (at(jx, jy), octile(jx - x, jy - y), octile(goal.0 - jx, goal.1 - jy));
+                    n += 1;
                 }
-                tally.add(|c| c.offered += 1);
-                self.b.relax(gen, j, g + octile(jx - x, jy - y), octile(goal.0 - jx, goal.1 - jy), idx);
+            }
+            for &(j, step, h) in &found[..n] {
+                if !self.b.closed(j, gen) {
+                    tally.add(|c| c.offered += 1);
+                    self.b.relax(gen, j, g + step, h, idx);
+                }
             }
         }
         Err(PlanError::NoPath)

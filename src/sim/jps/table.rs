@@ -49,18 +49,21 @@ impl JumpTable {
     pub fn new(bits: &BitGrid) -> JumpTable {
         let (w, h) = (bits.width(), bits.height());
         let mut t = JumpTable { width: w, jumps: vec![[0; 8]; w * h] };
+        // The free cells, with a blocked border: one byte a cell to read.
+        let (pw, ph) = (w as i64 + 2, h as i64 + 2);
+        let open: Vec<bool> = (0..ph * pw).map(|i| bits.free_near(i % pw - 1, i / pw - 1)).collect();
         for (k, &(dx, dy)) in DIRECTIONS.iter().enumerate() {
-            t.sweep(bits, k, dx, dy);
+            t.sweep(&open, (w as i64, h as i64), k, (dx, dy));
         }
         t
     }
 
     /// Fills direction `k`, (dx, dy), from the far side of the map back, so
     /// that the cell ahead is done first (and, for a diagonal, the straight
-    /// jumps of every cell).
-    fn sweep(&mut self, bits: &BitGrid, k: usize, dx: i64, dy: i64) {
-        let (w, h) = (bits.width() as i64, bits.height() as i64);
-        let free = |x: i64, y: i64| bits.free_near(x, y);
+    /// jumps of every cell); `open` holds the free cells of the map of
+    /// size (w, h), with a blocked border.
+    fn sweep(&mut self, open: &[bool], (w, h): (i64, i64), k: usize, (dx, dy): (i64, i64)) {
+        let free = |x: i64, y: i64| open[((y + 1) * (w + 2) + x + 1) as usize];
         // A straight arrival at (x, y) has a forced neighbour: a side cell
         // free whose neighbour behind is blocked.
         let forced = |x: i64, y: i64| {
@@ -168,6 +171,11 @@ impl Table<'_> {
 impl Jumper for Table<'_> {
     fn bits(&self) -> &BitGrid {
         self.bits
+    }
+
+    #[inline(always)]
+    fn touch(&self, i: usize) {
+        std::hint::black_box(self.table.jumps[i]);
     }
 
     #[inline]
