@@ -188,3 +188,26 @@ fn the_world_plans_with_the_planner_its_parameters_name() {
         }
     }
 }
+
+#[test]
+fn an_edit_of_the_known_map_replans_on_a_fresh_jump_table() {
+    // A block painted on the middle of the first robot's path: the world
+    // rebuilt after the edit must plan round it, as the scans do on the new
+    // map (a stale JPS+ table would jump through it).
+    let mut spec = common::preset("corridor").world_spec();
+    spec.params.planner = PlannerKind::Jps;
+    let first = World::new(&spec);
+    let path = first.robots[0].planned.as_ref().unwrap();
+    let mid = path.point_at(path.length() / 2.0);
+    let mut edited = spec.clone();
+    edited.known.fill_box(mid.x - 0.1, mid.y - 0.1, mid.x + 0.1, mid.y + 0.1);
+    let again = World::rebuilt(&edited, &first);
+    let map = again.inflated();
+    let (bits, mut planner) = (BitGrid::new(map), Planner::new());
+    for r in &again.robots {
+        let own = plan_path(&mut planner, PlannerKind::Jps, (map, &bits), r.start.position, r.goal).ok();
+        assert_eq!(r.planned, own, "not the scans' path on the edited map");
+    }
+    let moved = again.robots[0].planned.as_ref().expect("a way round the block");
+    assert_ne!(Some(moved), first.robots[0].planned.as_ref(), "the edit moved no path: the test shows nothing");
+}
