@@ -126,11 +126,12 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  // tracking_rays is off by default (0, its off value): one of the 20 is off at its default.
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 1 of 20 off \(marked below\), 1 away from its default/);
+  // Three of the 20 are off at the corridor's defaults (version 2): tracking_rays (off in
+  // every version), passage_width and spin_counts_guard (version 3 turns them on).
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 3 of 20 off \(marked below\), 1 away from its default/);
   await page.fill('#param-keep_right_gain', '0');
   await page.press('#param-keep_right_gain', 'Enter');
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 2 of 20 off \(marked below\), 1 away/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 4 of 20 off \(marked below\), 1 away/);
   assert.ok(await page.locator('label[for=param-keep_right_gain]').evaluate((el) => el.classList.contains('is-off')));
   await sw.click();
   s = await switchState(page);
