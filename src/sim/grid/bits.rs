@@ -69,6 +69,35 @@ impl BitGrid {
         }
     }
 
+    /// Sets cell (x, y), on the map, free or blocked in the rows and the
+    /// columns alike: the lines [`BitGrid::refill`] would give after the
+    /// same change to the grid.
+    ///
+    /// ```
+    /// use avi_playground::sim::grid::{BitGrid, Grid};
+    /// use glam::DVec2;
+    ///
+    /// let mut g = Grid::new(70, 3, 0.05, DVec2::ZERO).unwrap();
+    /// let mut bits = BitGrid::new(&g);
+    /// g.set(66, 1, true);
+    /// bits.set_free(66, 1, false);
+    /// assert_eq!(bits, BitGrid::new(&g));
+    /// g.set(66, 1, false);
+    /// bits.set_free(66, 1, true);
+    /// assert_eq!(bits, BitGrid::new(&g));
+    /// ```
+    pub fn set_free(&mut self, x: usize, y: usize, free: bool) {
+        let put = |word: &mut u64, bit: usize| {
+            if free {
+                *word |= 1 << (bit % 64);
+            } else {
+                *word &= !(1 << (bit % 64));
+            }
+        };
+        put(&mut self.rows[(y + 1) * self.row_words + (x + 1) / 64], x + 1);
+        put(&mut self.cols[(x + 1) * self.col_words + (y + 1) / 64], y + 1);
+    }
+
     /// Width in cells.
     ///
     /// ```

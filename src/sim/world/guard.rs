@@ -40,8 +40,12 @@ pub(super) fn guard(
     }
     let step = cmd.v * dt;
     for (&a, &d) in r.scan.angles.iter().zip(&r.scan.ranges) {
+        // A hit the whole step away stays beyond the margin whatever the ray's angle.
+        if !(d.is_finite() && d - fp - step < margin) {
+            continue;
+        }
         let toward = libm::cos(a);
-        if d.is_finite() && toward > 0.0 && breaks(d - fp, d - fp - step * toward) {
+        if toward > 0.0 && breaks(d - fp, d - fp - step * toward) {
             return saturate(p, 0.0, cmd.w);
         }
     }

@@ -105,6 +105,12 @@ impl StaticMaps {
         let reach = footprint + 0.05;
         let (o, e) = (g.origin(), g.extent());
         let mut best = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y).min(reach);
+        // The known walls are blocked on the true map too, so its distance
+        // transform less a cell diagonal (see `static_clear`) is a lower
+        // bound on the distance to them: beyond the reach, no cell can lower `best`.
+        if self.border_and_transform(p).1 - 1.5 * res > reach {
+            return best - footprint;
+        }
         let (lo, hi) = (g.cell_of(p - DVec2::splat(reach)), g.cell_of(p + DVec2::splat(reach)));
         for gy in lo.1..=hi.1 {
             for gx in lo.0..=hi.0 {
