@@ -268,6 +268,24 @@ impl DiscSet {
     /// lies farther than the least so far plus `slack`; `f` is called for
     /// the discs of the buckets visited, maybe more than once for a disc.
     pub fn least(&self, p: DVec2, bound: f64, slack: f64, mut f: impl FnMut(usize) -> f64) -> f64 {
+        self.least_at(p, bound, slack, |i, _| f(i))
+    }
+
+    /// [`DiscSet::least`] with `f` given each disc's centre as well, from
+    /// the bucket's own copy (no look-up in [`DiscSet::discs`]): the same
+    /// buckets visited, in the same order, and the same result.
+    ///
+    /// ```
+    /// use avi_playground::sim::discs::{Disc, DiscSet};
+    /// use glam::DVec2;
+    ///
+    /// let disc = |x: f64| Disc { center: DVec2::new(x, 0.0), radius: 0.1, velocity: DVec2::ZERO };
+    /// let set = DiscSet::new(vec![disc(0.0), disc(1.0), disc(3.0)]);
+    /// let gap = |c: DVec2| c.distance(DVec2::new(0.5, 0.0)) - 0.1;
+    /// assert_eq!(set.least_at(DVec2::new(0.5, 0.0), 9.0, 0.0, |_, c| gap(c)), 0.4);
+    /// assert_eq!(set.least(DVec2::new(0.5, 0.0), 9.0, 0.0, |i| gap(set.discs[i].center)), 0.4);
+    /// ```
+    pub fn least_at(&self, p: DVec2, bound: f64, slack: f64, mut f: impl FnMut(usize, DVec2) -> f64) -> f64 {
         let mut best = bound;
         if self.cols == 0 {
             return best;
@@ -283,7 +301,7 @@ impl DiscSet {
             let (x0, x1) = (x0.max(0), x1.min(cols - 1));
             if by >= 0 && by < rows && x0 <= x1 {
                 for e in self.row(by as usize, x0 as usize, x1 as usize) {
-                    *best = best.min(f(e.index as usize));
+                    *best = best.min(f(e.index as usize, e.center));
                 }
             }
         };

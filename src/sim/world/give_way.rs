@@ -34,11 +34,13 @@ impl World {
             }
             let pos = r.pose.position;
             let mut nearest = (f64::INFINITY, usize::MAX);
-            scratch.bodies.least(pos, zone, fp, |j| {
-                let d = if j == i || j >= n {
+            // A robot farther than this is beyond the zone: it cannot be the one that counts.
+            let far = zone + 2.0 * fp + 1e-6;
+            scratch.bodies.least_at(pos, zone, fp, |j, c| {
+                let d = if j == i || j >= n || pos.distance_squared(c) > far * far {
                     f64::INFINITY
                 } else {
-                    pos.distance(scratch.bodies.discs[j].center) - 2.0 * fp
+                    pos.distance(c) - 2.0 * fp
                 };
                 if d < nearest.0 {
                     nearest = (d, j);

@@ -52,9 +52,12 @@ pub(super) fn guard(
     if p.beyond_paper.share_state > 0.0 {
         // The other may step towards us too, at most at top speed.
         let theirs = p.robot.max_linear_speed * dt;
-        let mut hit = false;
-        discs.least(now, margin + fp + step + theirs, fp, |j| {
-            if j == i || j >= robots {
+        let (mut hit, bound) = (false, margin + fp + step + theirs);
+        // Farther than this, a robot's disc (a footprint) neither breaks the
+        // guard nor lowers the bound: the query may pass it by unread.
+        let far = bound + 2.0 * fp + step + 1e-6;
+        discs.least_at(now, bound, fp, |j, c| {
+            if j == i || j >= robots || now.distance_squared(c) > far * far {
                 return f64::INFINITY;
             }
             let q = &discs.discs[j];
