@@ -271,6 +271,43 @@ impl DiscSet {
         self.least_at(p, bound, slack, |i, _| f(i))
     }
 
+    /// Calls `f` with the index and centre of each disc kept in the buckets
+    /// that the square of half-side `reach` round `p` overlaps (maybe more
+    /// than once for a disc): every disc that comes within `reach` of `p` is
+    /// among them. Only when those buckets lie among `p`'s own and its eight
+    /// neighbours, which [`DiscSet::least`] always visits from a `p` inside
+    /// the buckets' box, that is when the square is narrower than a bucket
+    /// with room to spare; else it calls nothing and returns false.
+    ///
+    /// ```
+    /// use avi_playground::sim::discs::{Disc, DiscSet};
+    /// use glam::DVec2;
+    ///
+    /// let disc = |x: f64| Disc { center: DVec2::new(x, 0.0), radius: 0.1, velocity: DVec2::ZERO };
+    /// let set = DiscSet::new((0..10).map(|k| disc(k as f64)).collect());
+    /// let mut seen = vec![];
+    /// assert!(set.visit_near(DVec2::new(3.2, 0.0), 0.05, |i, _| seen.push(i)));
+    /// assert!(seen.contains(&3) && !seen.contains(&0) && !seen.contains(&9));
+    /// assert!(!set.visit_near(DVec2::new(3.2, 0.0), 5.0, |_, _| ()), "too wide a square");
+    /// ```
+    pub fn visit_near(&self, p: DVec2, reach: f64, mut f: impl FnMut(usize, DVec2)) -> bool {
+        if self.cols == 0 {
+            return true;
+        }
+        let (bx, by) = self.bucket_of(p);
+        let inside = bx >= 0 && by >= 0 && bx < self.cols as i64 && by < self.rows as i64;
+        if !(inside && reach >= 0.0 && reach + self.margin < 0.5 * self.cell) {
+            return false;
+        }
+        let ((x0, y0), (x1, y1)) = (self.clamped_bucket(p - reach), self.clamped_bucket(p + reach));
+        for y in y0..=y1 {
+            for e in self.row(y, x0, x1) {
+                f(e.index as usize, e.center);
+            }
+        }
+        true
+    }
+
     /// [`DiscSet::least`] with `f` given each disc's centre as well, from
     /// the bucket's own copy (no look-up in [`DiscSet::discs`]): the same
     /// buckets visited, in the same order, and the same result.

@@ -151,6 +151,10 @@ impl Tracker {
     /// each to the nearest free track inside the [`GATE`]) and corrects the
     /// matched tracks through the alpha-beta filter.
     fn correct(&mut self, scan: &Scan, dt: f64) {
+        if self.clusters.is_empty() || self.tracks.is_empty() {
+            // Nothing to match.
+            return;
+        }
         let gamma = 1.0 - libm::exp(-dt / EVIDENCE_TIME);
         // Benedict-Bordner: the velocity gain of the least squared error for a given position gain.
         let gains = |tau: f64| {

@@ -56,7 +56,7 @@ pub(super) fn guard(
         // Farther than this, a robot's disc (a footprint) neither breaks the
         // guard nor lowers the bound: the query may pass it by unread.
         let far = bound + 2.0 * fp + step + 1e-6;
-        discs.least_at(now, bound, fp, |j, c| {
+        let mut check = |j: usize, c: DVec2| {
             if j == i || j >= robots || now.distance_squared(c) > far * far {
                 return f64::INFINITY;
             }
@@ -65,7 +65,15 @@ pub(super) fn guard(
             let after = next.distance(q.center) - q.radius - fp - theirs;
             hit |= breaks(before, after);
             (before - step).max(0.0)
-        });
+        };
+        // A robot that breaks the guard comes within `bound` of us. When the
+        // buckets near enough are all among those the ring search visits
+        // first, they alone decide, as they do in it.
+        if !discs.visit_near(now, bound + 1e-6, |j, c| {
+            check(j, c);
+        }) {
+            discs.least_at(now, bound, fp, check);
+        }
         if hit {
             return saturate(p, 0.0, cmd.w);
         }
