@@ -35,7 +35,8 @@ pub(super) fn guard(
     let (now, next) = (r.pose.position, r.pose.position + dir * (cmd.v * dt));
     // A gap may not fall below the margin, nor fall at all once below it.
     let breaks = |before: f64, after: f64| after < margin && after < before;
-    if breaks(maps.known_clearance(now, fp), maps.known_clearance(next, fp)) {
+    let (wall_now, wall_next) = maps.known_clearances(now, next, fp);
+    if breaks(wall_now, wall_next) {
         return saturate(p, 0.0, cmd.w);
     }
     let step = cmd.v * dt;

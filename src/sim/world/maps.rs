@@ -105,10 +105,8 @@ impl StaticMaps {
         let reach = footprint + 0.05;
         let (o, e) = (g.origin(), g.extent());
         let mut best = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y).min(reach);
-        // The known walls are blocked on the true map too, so its distance
-        // transform less a cell diagonal (see `static_clear`) is a lower
-        // bound on the distance to them: beyond the reach, no cell can lower `best`.
-        if self.border_and_transform(p).1 - 1.5 * res > reach {
+        // Beyond the reach, no cell can lower `best`.
+        if self.known_far(p, reach, 0.0) {
             return best - footprint;
         }
         let (lo, hi) = (g.cell_of(p - DVec2::splat(reach)), g.cell_of(p + DVec2::splat(reach)));
@@ -121,6 +119,30 @@ impl StaticMaps {
             }
         }
         best - footprint
+    }
+}
+
+impl StaticMaps {
+    /// True when every blocked cell of the known map lies farther than
+    /// `reach` from every point within `moved` of `p`. The known walls are
+    /// blocked on the true map too, so its distance transform at `p`'s cell,
+    /// less a cell diagonal (see `static_clear`) and `moved`, bounds the
+    /// distance to them from below (with a tenth of a cell to spare).
+    fn known_far(&self, p: DVec2, reach: f64, moved: f64) -> bool {
+        self.border_and_transform(p).1 - 1.5 * self.truth.resolution() - moved > reach
+    }
+
+    /// [`StaticMaps::known_clearance`] at `now` and at `next`, both from the
+    /// map's edge alone when no known wall lies within reach of either (the
+    /// same values, one look-up fewer).
+    pub(super) fn known_clearances(&self, now: DVec2, next: DVec2, footprint: f64) -> (f64, f64) {
+        let reach = footprint + 0.05;
+        if !self.known_far(now, reach, now.distance(next) + 1e-9) {
+            return (self.known_clearance(now, footprint), self.known_clearance(next, footprint));
+        }
+        let (o, e) = (self.known.origin(), self.known.extent());
+        let border = |p: DVec2| (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y).min(reach);
+        (border(now) - footprint, border(next) - footprint)
     }
 }
 
