@@ -108,6 +108,9 @@ pub struct Tracker {
     snapshots: Vec<(Pose, f64)>,
     /// Their ranges, one scan after another.
     snapshot_ranges: Vec<f64>,
+    /// The time of the newest copy (the latest kept: the clock only moves
+    /// on), None while there is none.
+    newest: Option<f64>,
 }
 
 impl Tracker {
@@ -258,11 +261,12 @@ impl Tracker {
         if !self.snapshots.is_empty() && self.snapshot_ranges.len() != self.snapshots.len() * n {
             self.snapshots.clear();
             self.snapshot_ranges.clear();
+            self.newest = None;
         }
-        let newest = self.snapshots.iter().map(|s| s.1).fold(f64::NEG_INFINITY, f64::max);
-        if self.clock - newest < SNAPSHOT_EVERY - 1e-9 {
+        if self.clock - self.newest.unwrap_or(f64::NEG_INFINITY) < SNAPSHOT_EVERY - 1e-9 {
             return;
         }
+        self.newest = Some(self.clock);
         if self.snapshots.len() < SNAPSHOTS {
             self.snapshots.push((scan.pose, self.clock));
             self.snapshot_ranges.extend_from_slice(&scan.ranges);
