@@ -14,12 +14,13 @@ use crate::sim::kinematics::{saturate, DriveCommand};
 use crate::sim::params::Params;
 use glam::DVec2;
 
-/// `cmd` for robot `i` (its forward speed cut to zero if the step would break the guard).
+/// `cmd` for robot `i` (its forward speed cut to zero if the step would break the guard);
+/// `clear` is the robot's [`StaticMaps::static_clear`] where it stands.
 /// `discs` holds the robots' broadcast discs first, `robots` of them; what follows (the
 /// moving obstacles) is never read: a moving thing is known only through the scan.
 pub(super) fn guard(
     p: &Params,
-    maps: &StaticMaps,
+    (maps, clear): (&StaticMaps, f64),
     (discs, robots): (&DiscSet, usize),
     i: usize,
     r: &Robot,
@@ -35,7 +36,7 @@ pub(super) fn guard(
     let (now, next) = (r.pose.position, r.pose.position + dir * (cmd.v * dt));
     // A gap may not fall below the margin, nor fall at all once below it.
     let breaks = |before: f64, after: f64| after < margin && after < before;
-    let (wall_now, wall_next) = maps.known_clearances(now, next, fp);
+    let (wall_now, wall_next) = maps.known_clearances((now, clear), next, fp);
     if breaks(wall_now, wall_next) {
         return saturate(p, 0.0, cmd.w);
     }

@@ -134,10 +134,12 @@ impl StaticMaps {
 
     /// [`StaticMaps::known_clearance`] at `now` and at `next`, both from the
     /// map's edge alone when no known wall lies within reach of either (the
-    /// same values, one look-up fewer).
-    pub(super) fn known_clearances(&self, now: DVec2, next: DVec2, footprint: f64) -> (f64, f64) {
+    /// same values without a look-up): when `clear`, `now`'s
+    /// [`StaticMaps::static_clear`], less a tenth of a cell and the step, exceeds the reach.
+    pub(super) fn known_clearances(&self, (now, clear): (DVec2, f64), next: DVec2, footprint: f64) -> (f64, f64) {
         let reach = footprint + 0.05;
-        if !self.known_far(now, reach, now.distance(next) + 1e-9) {
+        // A positive `clear` is at most the transform less a cell diagonal (see `known_far`).
+        if clear - 0.1 * self.truth.resolution() - (now.distance(next) + 1e-9) <= reach {
             return (self.known_clearance(now, footprint), self.known_clearance(next, footprint));
         }
         let (o, e) = (self.known.origin(), self.known.extent());

@@ -29,6 +29,9 @@ pub(super) struct Scratch {
     pub(super) replanner: super::replan::Replanner,
     /// The robots that give way this step (`yield_time`), by index.
     pub(super) yielders: Vec<usize>,
+    /// Each acting robot's lower bound on its distance to the true static
+    /// world where it sensed from ([`super::maps::StaticMaps::static_clear`]; 0 for the others).
+    clear: Vec<f64>,
 }
 
 impl World {
@@ -86,9 +89,12 @@ impl World {
             }));
         scratch.sensed.rebuild(discs);
         let n = robots.len();
+        scratch.clear.clear();
+        scratch.clear.resize(n, 0.0);
         for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
             let (truth, known, discs, clear) =
                 (&maps.truth, &maps.known, &scratch.sensed, maps.static_clear(r.pose.position));
+            scratch.clear[i] = clear;
             let world = SensedWorld { truth, known, discs, robots: n, clear };
             cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
             add_noise(&mut r.scan, p.sensing.range_noise_std, limits, rng);
@@ -133,7 +139,7 @@ impl World {
                 team: shared.then_some(crate::sim::crossing::Team { discs: &scratch.sensed, robots: n, me }),
             };
             let c = command(p, &sensed, &mut r.control, dt);
-            let drive = super::guard::guard(p, maps, (&scratch.sensed, n), me, r, c.drive, dt);
+            let drive = super::guard::guard(p, (maps, scratch.clear[me]), (&scratch.sensed, n), me, r, c.drive, dt);
             (r.cmd, r.held, r.forces, r.yielding) = (drive, c.held, c.forces, c.yielding);
         }
     }
