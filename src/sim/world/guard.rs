@@ -51,34 +51,45 @@ pub(super) fn guard(
             return saturate(p, 0.0, cmd.w);
         }
     }
-    if p.beyond_paper.share_state > 0.0 {
-        // The other may step towards us too, at most at top speed.
-        let theirs = p.robot.max_linear_speed * dt;
-        let (mut hit, bound) = (false, margin + fp + step + theirs);
-        // Farther than this, a robot's disc (a footprint) neither breaks the
-        // guard nor lowers the bound: the query may pass it by unread.
-        let far = bound + 2.0 * fp + step + 1e-6;
-        let mut check = |j: usize, c: DVec2| {
-            if j == i || j >= robots || now.distance_squared(c) > far * far {
-                return f64::INFINITY;
-            }
-            let q = &discs.discs[j];
-            let before = now.distance(q.center) - q.radius - fp;
-            let after = next.distance(q.center) - q.radius - fp - theirs;
-            hit |= breaks(before, after);
-            (before - step).max(0.0)
-        };
-        // A robot that breaks the guard comes within `bound` of us. When the
-        // buckets near enough are all among those the ring search visits
-        // first, they alone decide, as they do in it.
-        if !discs.visit_near(now, bound + 1e-6, |j, c| {
-            check(j, c);
-        }) {
-            discs.least_at(now, bound, fp, check);
-        }
-        if hit {
-            return saturate(p, 0.0, cmd.w);
-        }
+    let theirs = p.robot.max_linear_speed * dt;
+    if p.beyond_paper.share_state > 0.0 && robot_breaks((discs, robots), i, (now, next), (fp, step, theirs), margin) {
+        return saturate(p, 0.0, cmd.w);
     }
     cmd
+}
+
+/// True when the step of robot `i` from `now` to `next` (`step` long, its
+/// disc `fp` in radius) breaks the guard's `margin` to another robot's
+/// broadcast disc, which may step `theirs` towards it too (at most at top speed).
+fn robot_breaks(
+    (discs, robots): (&DiscSet, usize),
+    i: usize,
+    (now, next): (DVec2, DVec2),
+    (fp, step, theirs): (f64, f64, f64),
+    margin: f64,
+) -> bool {
+    let breaks = |before: f64, after: f64| after < margin && after < before;
+    let (mut hit, bound) = (false, margin + fp + step + theirs);
+    // Farther than this, a robot's disc (a footprint) neither breaks the
+    // guard nor lowers the bound: the query may pass it by unread.
+    let far = bound + 2.0 * fp + step + 1e-6;
+    let mut check = |j: usize, c: DVec2| {
+        if j == i || j >= robots || now.distance_squared(c) > far * far {
+            return f64::INFINITY;
+        }
+        let q = &discs.discs[j];
+        let before = now.distance(q.center) - q.radius - fp;
+        let after = next.distance(q.center) - q.radius - fp - theirs;
+        hit |= breaks(before, after);
+        (before - step).max(0.0)
+    };
+    // A robot that breaks the guard comes within `bound` of us. When the
+    // buckets near enough are all among those the ring search visits
+    // first, they alone decide, as they do in it.
+    if !discs.visit_near(now, bound + 1e-6, |j, c| {
+        check(j, c);
+    }) {
+        discs.least_at(now, bound, fp, check);
+    }
+    hit
 }
