@@ -322,10 +322,28 @@ impl DiscSet {
     /// assert_eq!(set.least_at(DVec2::new(0.5, 0.0), 9.0, 0.0, |_, c| gap(c)), 0.4);
     /// assert_eq!(set.least(DVec2::new(0.5, 0.0), 9.0, 0.0, |i| gap(set.discs[i].center)), 0.4);
     /// ```
-    pub fn least_at(&self, p: DVec2, bound: f64, slack: f64, mut f: impl FnMut(usize, DVec2) -> f64) -> f64 {
+    pub fn least_at(&self, p: DVec2, bound: f64, slack: f64, f: impl FnMut(usize, DVec2) -> f64) -> f64 {
+        self.least_reach(p, bound, slack, f).0
+    }
+
+    /// [`DiscSet::least_at`], and how far the search went: every disc it did
+    /// not visit lies at least that far from `p` (to its edge) less `slack`
+    /// (infinite when it visited every bucket).
+    ///
+    /// ```
+    /// use avi_playground::sim::discs::{Disc, DiscSet};
+    /// use glam::DVec2;
+    ///
+    /// let disc = |x: f64| Disc { center: DVec2::new(x, 0.0), radius: 0.1, velocity: DVec2::ZERO };
+    /// let set = DiscSet::new((0..40).map(|k| disc(k as f64)).collect());
+    /// let p = DVec2::new(0.5, 0.0);
+    /// let (least, reach) = set.least_reach(p, 9.0, 0.0, |_, c| c.distance(p) - 0.1);
+    /// assert!((least - 0.4).abs() < 1e-12 && reach > least && reach.is_finite());
+    /// ```
+    pub fn least_reach(&self, p: DVec2, bound: f64, slack: f64, mut f: impl FnMut(usize, DVec2) -> f64) -> (f64, f64) {
         let mut best = bound;
         if self.cols == 0 {
-            return best;
+            return (best, f64::INFINITY);
         }
         let (cols, rows) = (self.cols as i64, self.rows as i64);
         // Far outside, the rings stop at the first that meets a bucket.
@@ -344,8 +362,9 @@ impl DiscSet {
         };
         for k in first..=last {
             // Every point of ring k lies at least k - 1 buckets from p.
-            if (k - 1) as f64 * self.cell - self.margin - slack > best {
-                break;
+            let reach = (k - 1) as f64 * self.cell - self.margin - slack;
+            if reach > best {
+                return (best, reach);
             }
             visit(by - k, bx - k, bx + k, &mut best);
             if k > 0 {
@@ -356,7 +375,7 @@ impl DiscSet {
                 visit(by + k, bx - k, bx + k, &mut best);
             }
         }
-        best
+        (best, f64::INFINITY)
     }
 }
 

@@ -32,22 +32,7 @@ impl World {
             if !scratch.active[i] || r.reached || r.stall.yield_until > t || waited(r) < b.yield_time {
                 continue;
             }
-            let pos = r.pose.position;
-            let mut nearest = (f64::INFINITY, usize::MAX);
-            // A robot farther than this is beyond the zone: it cannot be the one that counts.
-            let far = zone + 2.0 * fp + 1e-6;
-            scratch.bodies.least_at(pos, zone, fp, |j, c| {
-                let d = if j == i || j >= n || pos.distance_squared(c) > far * far {
-                    f64::INFINITY
-                } else {
-                    pos.distance(c) - 2.0 * fp
-                };
-                if d < nearest.0 {
-                    nearest = (d, j);
-                }
-                d
-            });
-            let (d, j) = nearest;
+            let (d, j) = nearest_robot(scratch, i, n, (zone, fp));
             if d >= zone || robots[j].reached {
                 continue;
             }
@@ -75,4 +60,32 @@ impl World {
             w.yields += 1;
         }
     }
+}
+
+/// The nearest other robot to acting robot `i` after the move (the distance
+/// between the discs and its index; of two as near, the one the search meets first) when it
+/// is nearer than `zone`; else something no nearer than it. The evaluation's
+/// query met it when that query went farther than it (every robot it did not
+/// visit lies farther off); else a query of its own within the zone finds it.
+fn nearest_robot(scratch: &super::step::Scratch, i: usize, n: usize, (zone, fp): (f64, f64)) -> (f64, usize) {
+    let (met, reach) = scratch.nearest[i];
+    if met.0 < reach {
+        return met;
+    }
+    let pos = scratch.bodies.discs[i].center;
+    let mut nearest = (f64::INFINITY, usize::MAX);
+    // A robot farther than this is beyond the zone: it cannot be the one that counts.
+    let far = zone + 2.0 * fp + 1e-6;
+    scratch.bodies.least_at(pos, zone, fp, |j, c| {
+        let d = if j == i || j >= n || pos.distance_squared(c) > far * far {
+            f64::INFINITY
+        } else {
+            pos.distance(c) - 2.0 * fp
+        };
+        if d < nearest.0 {
+            nearest = (d, j);
+        }
+        d
+    });
+    nearest
 }

@@ -32,6 +32,10 @@ pub(super) struct Scratch {
     /// Each acting robot's lower bound on its distance to the true static
     /// world where it sensed from ([`super::maps::StaticMaps::static_clear`]; 0 for the others).
     clear: Vec<f64>,
+    /// Each robot's nearest other robot after the move, as the evaluation's
+    /// clearance query met it: (distance between the discs, index), and how
+    /// far that query went ([`crate::sim::discs::DiscSet::least_reach`]).
+    pub(super) nearest: Vec<((f64, usize), f64)>,
 }
 
 impl World {
@@ -170,19 +174,24 @@ impl World {
         let obstacles = dynamic.iter().map(|d| Disc { center: d.position(t), radius: d.radius, velocity: DVec2::ZERO });
         scratch.bodies.rebuild(bodies.chain(obstacles));
         let discs = &scratch.bodies;
+        scratch.nearest.resize(n, ((f64::INFINITY, usize::MAX), 0.0));
         for (i, r) in robots.iter_mut().enumerate() {
             let q = scratch.next[i];
             // The least of the wall clearance and the clearances to every
             // other robot and every dynamic obstacle; the index visits only
-            // those that may be nearer.
-            let clearance = discs.least(q.position, maps.wall_clearance(q.position, fp), fp, |j| {
-                let c = discs.discs[j].center;
-                match j {
+            // those that may be nearer. The nearest robot met is kept (for the right of way).
+            let mut near = (f64::INFINITY, usize::MAX);
+            let (clearance, reach) =
+                discs.least_reach(q.position, maps.wall_clearance(q.position, fp), fp, |j, c| match j {
                     _ if j == i => f64::INFINITY,
-                    _ if j < n => q.position.distance(c) - 2.0 * fp,
+                    _ if j < n => {
+                        let d = q.position.distance(c) - 2.0 * fp;
+                        near = if d < near.0 { (d, j) } else { near };
+                        d
+                    }
                     _ => q.position.distance(c) - discs.discs[j].radius - fp,
-                }
-            });
+                });
+            scratch.nearest[i] = (near, reach);
             if !scratch.active[i] {
                 // Parked at its goal, or without a plan: it stays, and only
                 // its clearance counts (and, without a plan, its lack of progress).
