@@ -76,7 +76,8 @@ pub(super) fn replan(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut 
     // grown by the inflation; unknown obstacles as the remembered
     // points and the surfaces between adjacent rays, grown by it;
     // anything else as the hit point grown by it.
-    let (map, bits) = rp.copy.get_or_insert_with(|| (maps.inflated.clone(), maps.inflated_bits.clone()));
+    // Bit lines of its own, made once: never a table of jumps (JPS+) that the stamps would outdate.
+    let (map, bits) = rp.copy.get_or_insert_with(|| (maps.inflated.clone(), BitGrid::new(&maps.inflated)));
     let mut sheet = Sheet { map, bits, flipped: &mut rp.flipped };
     clear_start(&mut sheet, &maps.known, pos, p.inflation_radius());
     stamp_seen(p, &mut sheet, r, movers);
