@@ -10,6 +10,7 @@ mod give_way;
 mod goals;
 mod guard;
 mod maps;
+mod passage;
 mod replan;
 mod robot;
 mod run;
@@ -19,6 +20,7 @@ mod step;
 
 pub use describe::{describe_runs, DESCRIBED_ROBOTS};
 pub use maps::{plan_path, Planner};
+pub use passage::{find_passages, Passage, Passages};
 pub use robot::Robot;
 pub use spec::{RobotSpec, WorldSpec};
 pub use stall::{LayerState, StallWatch, REMEMBERED_POINTS, STALL_DISTANCE};
@@ -29,7 +31,7 @@ use crate::sim::grid::Grid;
 use crate::sim::kinematics::Pose;
 use crate::sim::lidar::scan_angles;
 use crate::sim::obstacles::DynamicObstacle;
-use crate::sim::params::Params;
+use crate::sim::params::{Params, PlannerKind};
 use crate::sim::rng::Rng;
 use maps::StaticMaps;
 use std::sync::Arc;
@@ -143,6 +145,11 @@ impl World {
             Some(w) => Arc::clone(&w.maps),
             None => Arc::new(StaticMaps::new(spec)),
         };
+        if params.planner == PlannerKind::Jps {
+            // JPS+: the jump table of the inflated map, computed once and
+            // shared by the worlds that share the maps.
+            maps.inflated_bits.build_jumps();
+        }
         let inflated = (&maps.inflated, &maps.inflated_bits);
         let dynamic = spec.dynamic.clone();
         let mut planner = Planner::new();

@@ -36,6 +36,8 @@ pub(super) struct Scratch {
     /// clearance query met it: (distance between the discs, index), and how
     /// far that query went ([`crate::sim::discs::DiscSet::least_reach`]).
     pub(super) nearest: Vec<((f64, usize), f64)>,
+    /// The robots near their next passage this step (`passage_width`).
+    pub(super) claims: Vec<super::passage::Claim>,
 }
 
 impl World {
@@ -144,6 +146,9 @@ impl World {
             };
             let c = command(p, &sensed, &mut r.control, dt);
             let drive = super::guard::guard(p, (maps, scratch.clear[me]), (&scratch.sensed, n), me, r, c.drive, dt);
+            // Beyond the paper (`spin_counts_guard`): the spin limit counts what the guard leaves.
+            let counted = if p.beyond_paper.spin_counts_guard > 0.0 { &drive } else { &c.drive };
+            crate::sim::controller::count_spin(p, &mut r.control, counted, c.yielding, dt);
             (r.cmd, r.held, r.forces, r.yielding) = (drive, c.held, c.forces, c.yielding);
         }
     }
