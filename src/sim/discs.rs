@@ -268,9 +268,82 @@ impl DiscSet {
     /// lies farther than the least so far plus `slack`; `f` is called for
     /// the discs of the buckets visited, maybe more than once for a disc.
     pub fn least(&self, p: DVec2, bound: f64, slack: f64, mut f: impl FnMut(usize) -> f64) -> f64 {
+        self.least_at(p, bound, slack, |i, _| f(i))
+    }
+
+    /// Calls `f` with the index and centre of each disc kept in the buckets
+    /// that the square of half-side `reach` round `p` overlaps (maybe more
+    /// than once for a disc): every disc that comes within `reach` of `p` is
+    /// among them. Only when those buckets lie among `p`'s own and its eight
+    /// neighbours, which [`DiscSet::least`] always visits from a `p` inside
+    /// the buckets' box, that is when the square is narrower than a bucket
+    /// with room to spare; else it calls nothing and returns false.
+    ///
+    /// ```
+    /// use avi_playground::sim::discs::{Disc, DiscSet};
+    /// use glam::DVec2;
+    ///
+    /// let disc = |x: f64| Disc { center: DVec2::new(x, 0.0), radius: 0.1, velocity: DVec2::ZERO };
+    /// let set = DiscSet::new((0..10).map(|k| disc(k as f64)).collect());
+    /// let mut seen = vec![];
+    /// assert!(set.visit_near(DVec2::new(3.2, 0.0), 0.05, |i, _| seen.push(i)));
+    /// assert!(seen.contains(&3) && !seen.contains(&0) && !seen.contains(&9));
+    /// assert!(!set.visit_near(DVec2::new(3.2, 0.0), 5.0, |_, _| ()), "too wide a square");
+    /// ```
+    pub fn visit_near(&self, p: DVec2, reach: f64, mut f: impl FnMut(usize, DVec2)) -> bool {
+        if self.cols == 0 {
+            return true;
+        }
+        let (bx, by) = self.bucket_of(p);
+        let inside = bx >= 0 && by >= 0 && bx < self.cols as i64 && by < self.rows as i64;
+        if !(inside && reach >= 0.0 && reach + self.margin < 0.5 * self.cell) {
+            return false;
+        }
+        let ((x0, y0), (x1, y1)) = (self.clamped_bucket(p - reach), self.clamped_bucket(p + reach));
+        for y in y0..=y1 {
+            for e in self.row(y, x0, x1) {
+                f(e.index as usize, e.center);
+            }
+        }
+        true
+    }
+
+    /// [`DiscSet::least`] with `f` given each disc's centre as well, from
+    /// the bucket's own copy (no look-up in [`DiscSet::discs`]): the same
+    /// buckets visited, in the same order, and the same result.
+    ///
+    /// ```
+    /// use avi_playground::sim::discs::{Disc, DiscSet};
+    /// use glam::DVec2;
+    ///
+    /// let disc = |x: f64| Disc { center: DVec2::new(x, 0.0), radius: 0.1, velocity: DVec2::ZERO };
+    /// let set = DiscSet::new(vec![disc(0.0), disc(1.0), disc(3.0)]);
+    /// let gap = |c: DVec2| c.distance(DVec2::new(0.5, 0.0)) - 0.1;
+    /// assert_eq!(set.least_at(DVec2::new(0.5, 0.0), 9.0, 0.0, |_, c| gap(c)), 0.4);
+    /// assert_eq!(set.least(DVec2::new(0.5, 0.0), 9.0, 0.0, |i| gap(set.discs[i].center)), 0.4);
+    /// ```
+    pub fn least_at(&self, p: DVec2, bound: f64, slack: f64, f: impl FnMut(usize, DVec2) -> f64) -> f64 {
+        self.least_reach(p, bound, slack, f).0
+    }
+
+    /// [`DiscSet::least_at`], and how far the search went: every disc it did
+    /// not visit lies at least that far from `p` (to its edge) less `slack`
+    /// (infinite when it visited every bucket).
+    ///
+    /// ```
+    /// use avi_playground::sim::discs::{Disc, DiscSet};
+    /// use glam::DVec2;
+    ///
+    /// let disc = |x: f64| Disc { center: DVec2::new(x, 0.0), radius: 0.1, velocity: DVec2::ZERO };
+    /// let set = DiscSet::new((0..40).map(|k| disc(k as f64)).collect());
+    /// let p = DVec2::new(0.5, 0.0);
+    /// let (least, reach) = set.least_reach(p, 9.0, 0.0, |_, c| c.distance(p) - 0.1);
+    /// assert!((least - 0.4).abs() < 1e-12 && reach > least && reach.is_finite());
+    /// ```
+    pub fn least_reach(&self, p: DVec2, bound: f64, slack: f64, mut f: impl FnMut(usize, DVec2) -> f64) -> (f64, f64) {
         let mut best = bound;
         if self.cols == 0 {
-            return best;
+            return (best, f64::INFINITY);
         }
         let (cols, rows) = (self.cols as i64, self.rows as i64);
         // Far outside, the rings stop at the first that meets a bucket.
@@ -283,14 +356,15 @@ impl DiscSet {
             let (x0, x1) = (x0.max(0), x1.min(cols - 1));
             if by >= 0 && by < rows && x0 <= x1 {
                 for e in self.row(by as usize, x0 as usize, x1 as usize) {
-                    *best = best.min(f(e.index as usize));
+                    *best = best.min(f(e.index as usize, e.center));
                 }
             }
         };
         for k in first..=last {
             // Every point of ring k lies at least k - 1 buckets from p.
-            if (k - 1) as f64 * self.cell - self.margin - slack > best {
-                break;
+            let reach = (k - 1) as f64 * self.cell - self.margin - slack;
+            if reach > best {
+                return (best, reach);
             }
             visit(by - k, bx - k, bx + k, &mut best);
             if k > 0 {
@@ -301,7 +375,7 @@ impl DiscSet {
                 visit(by + k, bx - k, bx + k, &mut best);
             }
         }
-        best
+        (best, f64::INFINITY)
     }
 }
 

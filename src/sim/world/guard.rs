@@ -14,12 +14,13 @@ use crate::sim::kinematics::{saturate, DriveCommand};
 use crate::sim::params::Params;
 use glam::DVec2;
 
-/// `cmd` for robot `i` (its forward speed cut to zero if the step would break the guard).
+/// `cmd` for robot `i` (its forward speed cut to zero if the step would break the guard);
+/// `clear` is the robot's [`StaticMaps::static_clear`] where it stands.
 /// `discs` holds the robots' broadcast discs first, `robots` of them; what follows (the
 /// moving obstacles) is never read: a moving thing is known only through the scan.
 pub(super) fn guard(
     p: &Params,
-    maps: &StaticMaps,
+    (maps, clear): (&StaticMaps, f64),
     (discs, robots): (&DiscSet, usize),
     i: usize,
     r: &Robot,
@@ -35,33 +36,60 @@ pub(super) fn guard(
     let (now, next) = (r.pose.position, r.pose.position + dir * (cmd.v * dt));
     // A gap may not fall below the margin, nor fall at all once below it.
     let breaks = |before: f64, after: f64| after < margin && after < before;
-    if breaks(maps.known_clearance(now, fp), maps.known_clearance(next, fp)) {
+    let (wall_now, wall_next) = maps.known_clearances((now, clear), next, fp);
+    if breaks(wall_now, wall_next) {
         return saturate(p, 0.0, cmd.w);
     }
     let step = cmd.v * dt;
     for (&a, &d) in r.scan.angles.iter().zip(&r.scan.ranges) {
+        // A hit the whole step away stays beyond the margin whatever the ray's angle.
+        if !(d.is_finite() && d - fp - step < margin) {
+            continue;
+        }
         let toward = libm::cos(a);
-        if d.is_finite() && toward > 0.0 && breaks(d - fp, d - fp - step * toward) {
+        if toward > 0.0 && breaks(d - fp, d - fp - step * toward) {
             return saturate(p, 0.0, cmd.w);
         }
     }
-    if p.beyond_paper.share_state > 0.0 {
-        // The other may step towards us too, at most at top speed.
-        let theirs = p.robot.max_linear_speed * dt;
-        let mut hit = false;
-        discs.least(now, margin + fp + step + theirs, fp, |j| {
-            if j == i || j >= robots {
-                return f64::INFINITY;
-            }
-            let q = &discs.discs[j];
-            let before = now.distance(q.center) - q.radius - fp;
-            let after = next.distance(q.center) - q.radius - fp - theirs;
-            hit |= breaks(before, after);
-            (before - step).max(0.0)
-        });
-        if hit {
-            return saturate(p, 0.0, cmd.w);
-        }
+    let theirs = p.robot.max_linear_speed * dt;
+    if p.beyond_paper.share_state > 0.0 && robot_breaks((discs, robots), i, (now, next), (fp, step, theirs), margin) {
+        return saturate(p, 0.0, cmd.w);
     }
     cmd
+}
+
+/// True when the step of robot `i` from `now` to `next` (`step` long, its
+/// disc `fp` in radius) breaks the guard's `margin` to another robot's
+/// broadcast disc, which may step `theirs` towards it too (at most at top speed).
+fn robot_breaks(
+    (discs, robots): (&DiscSet, usize),
+    i: usize,
+    (now, next): (DVec2, DVec2),
+    (fp, step, theirs): (f64, f64, f64),
+    margin: f64,
+) -> bool {
+    let breaks = |before: f64, after: f64| after < margin && after < before;
+    let (mut hit, bound) = (false, margin + fp + step + theirs);
+    // Farther than this, a robot's disc (a footprint) neither breaks the
+    // guard nor lowers the bound: the query may pass it by unread.
+    let far = bound + 2.0 * fp + step + 1e-6;
+    let mut check = |j: usize, c: DVec2| {
+        if j == i || j >= robots || now.distance_squared(c) > far * far {
+            return f64::INFINITY;
+        }
+        let q = &discs.discs[j];
+        let before = now.distance(q.center) - q.radius - fp;
+        let after = next.distance(q.center) - q.radius - fp - theirs;
+        hit |= breaks(before, after);
+        (before - step).max(0.0)
+    };
+    // A robot that breaks the guard comes within `bound` of us. When the
+    // buckets near enough are all among those the ring search visits
+    // first, they alone decide, as they do in it.
+    if !discs.visit_near(now, bound + 1e-6, |j, c| {
+        check(j, c);
+    }) {
+        discs.least_at(now, bound, fp, check);
+    }
+    hit
 }
