@@ -59,7 +59,7 @@ async function attempt(page, sel, text, { what, commit, reset }) {
     if (reset !== undefined) { e.value = reset; e.dispatchEvent(new Event('input')); }
     e.focus();
     e.select();
-    return { json: window.__avi.pg.to_json(), version: window.__avi.pg.version() };
+    return { json: window.__avi.pg.to_json(), version: window.__avi.pg.version(), value: e.value };
   }, [sel, reset]);
   await page.keyboard.press('Delete');
   if (text.length <= 3) await page.keyboard.type(text);
@@ -81,7 +81,9 @@ async function attempt(page, sel, text, { what, commit, reset }) {
   const edited = after.version !== before.version;
   if (!edited) {
     assert.equal(after.json, before.json, `${label}: the scene is unchanged`);
-    assert.ok(after.messages.length > 0, `${label}: a visible message`);
+    // The value the field already held, typed again, is no edit and nothing wrong: no message.
+    const same = seen.trim() !== '' && Number(seen) === Number(before.value);
+    if (!same) assert.ok(after.messages.length > 0, `${label}: a visible message`);
   } else {
     assert.ok(seen.trim() !== '' && Number.isFinite(Number(seen)), `${label}: only a finite number is taken`);
     await page.click('#undo');
