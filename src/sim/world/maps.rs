@@ -128,7 +128,7 @@ impl StaticMaps {
     /// blocked on the true map too, so its distance transform at `p`'s cell,
     /// less a cell diagonal (see `static_clear`) and `moved`, bounds the
     /// distance to them from below (with a tenth of a cell to spare).
-    fn known_far(&self, p: DVec2, reach: f64, moved: f64) -> bool {
+    pub(super) fn known_far(&self, p: DVec2, reach: f64, moved: f64) -> bool {
         self.border_and_transform(p).1 - 1.5 * self.truth.resolution() - moved > reach
     }
 

@@ -55,24 +55,36 @@ impl Default for Passages {
     }
 }
 
-/// The free width across `path` at arc length `s` on `known`: the free
-/// distance to each side along the path's normal, sampled every `step`, each
-/// at most `cap`, m.
-fn width_at(known: &Grid, path: &Path, s: f64, step: f64, cap: f64) -> f64 {
-    let (p, t) = (path.point_at(s), path.tangent_at(s));
-    let n = t.perp();
+/// True when the free width across `path` at arc length `s` on `known` is
+/// under `width`: the free distances to the two sides along the path's normal,
+/// sampled every `step`, sum to less than `width`. The second side is sampled
+/// only while the sum stays under `width`: the result is the one of sampling both to `width`.
+fn narrow_at(known: &Grid, path: &Path, s: f64, step: f64, width: f64) -> bool {
+    let p = path.point_at(s);
+    let n = path.tangent_at(s).perp();
     let free = |q: DVec2| {
         let (gx, gy) = known.cell_of(q);
         known.contains_cell(gx, gy) && !known.blocked(gx, gy)
     };
-    let side = |dir: DVec2| {
+    // Each side's probes go on while `under(d)`.
+    let side = |dir: DVec2, under: &dyn Fn(f64) -> bool| {
         let mut d = 0.0;
-        while d < cap && free(p + dir * (d + step)) {
+        while under(d) && free(p + dir * (d + step)) {
             d += step;
         }
         d
     };
-    side(n) + side(-n)
+    let first = side(n, &|d| d < width);
+    // Past the step where `first + d` reaches `width`, the sum is not under it.
+    first < width && first + side(-n, &|d| first + d < width) < width
+}
+
+/// True when `far` says no blocked cell lies within `reach` of `p` and the
+/// map's edge lies farther than `reach` too (a probe off the map is not free).
+fn wide_there(known: &Grid, p: DVec2, reach: f64, far: &impl Fn(DVec2, f64) -> bool) -> bool {
+    let (o, e) = (known.origin(), known.extent());
+    let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
+    border > reach && far(p, reach)
 }
 
 /// The stretches of `path` where the free width across it on `known` is under
@@ -97,15 +109,34 @@ fn width_at(known: &Grid, path: &Path, s: f64, step: f64, cap: f64) -> f64 {
 /// assert_eq!(found[0].dir, DVec2::X);
 /// ```
 pub fn find_passages(known: &Grid, path: &Path, width: f64, pad: f64) -> Vec<Passage> {
+    find_passages_far(known, path, width, pad, |_, _| false)
+}
+
+/// [`find_passages`], with `far(p, reach)` true only when no blocked cell of
+/// `known` lies within `reach` of `p`: there a sample is wide without probing,
+/// and the result is the same (a sample is narrow when the free widths to its
+/// two sides sum to less than `width`, so one of them is under half of it:
+/// a probe within half of `width` and a probe step of the path found no free cell).
+pub(super) fn find_passages_far(
+    known: &Grid,
+    path: &Path,
+    width: f64,
+    pad: f64,
+    far: impl Fn(DVec2, f64) -> bool,
+) -> Vec<Passage> {
     let res = known.resolution();
     let (ds, step) = ((0.5 * res).min(0.05), (0.25 * res).min(0.025));
     let len = path.length();
     let mut found: Vec<Passage> = Vec::new();
     let mut open: Option<f64> = None;
     let samples = (len / ds).ceil() as usize;
+    // A narrow sample has a side under half the width, so a blocked probe (or one off
+    // the map) within half the width and a probe step of the path, and a margin.
+    let reach = 0.5 * width + step + 1e-6;
     for k in 0..=samples {
         let s = (k as f64 * ds).min(len);
-        let narrow = k < samples && width_at(known, path, s, step, width) < width;
+        let narrow =
+            k < samples && !wide_there(known, path.point_at(s), reach, &far) && narrow_at(known, path, s, step, width);
         match (narrow, open) {
             (true, None) => open = Some(s),
             (false, Some(s0)) => {
@@ -192,7 +223,8 @@ impl World {
         for (i, r) in robots.iter_mut().enumerate() {
             let Some(path) = r.path.as_ref().filter(|_| scratch.active[i]) else { continue };
             if r.passages.of_plan.to_bits() != r.stall.replanned_at.to_bits() {
-                r.passages.list = find_passages(&maps.known, path, b.passage_width, fp);
+                let far = |q: DVec2, reach: f64| maps.known_far(q, reach, 0.0);
+                r.passages.list = find_passages_far(&maps.known, path, b.passage_width, fp, far);
                 (r.passages.of_plan, r.passages.near_since) = (r.stall.replanned_at, f64::NAN);
             }
             match claim(r, i, LOOK_AHEAD * b.yield_distance, t) {
@@ -265,5 +297,61 @@ mod tests {
         g.fill_box(1.95, 1.6, 2.05, 2.0);
         assert!(find_passages(&g, &path, 0.9, 0.1).is_empty());
         assert_eq!(find_passages(&g, &path, 1.5, 0.1).len(), 1);
+    }
+
+    #[test]
+    fn probing_less_finds_the_same_passages() {
+        // Rooms with random wall boxes and random paths through them: a side probed only
+        // while the sum is under the width, and the samples the distance transform calls
+        // far taken for wide, give the verdicts of every probe.
+        let mut seed = 7u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (skipped, mut found) = (std::cell::Cell::new(0usize), 0usize);
+        for _ in 0..40 {
+            let res = if next() < 0.5 { 0.05 } else { 0.1 };
+            let mut g = Grid::new((8.0 / res) as usize, (6.0 / res) as usize, res, DVec2::ZERO).unwrap();
+            for _ in 0..6 {
+                let (x, y) = (next() * 8.0, next() * 6.0);
+                g.fill_box(x, y, x + 0.1 + next() * 1.5, y + 0.1 + next() * 1.5);
+            }
+            let dt = g.distance_transform();
+            let far = |p: DVec2, reach: f64| {
+                let (cx, cy) = g.cell_of(p);
+                g.contains_cell(cx, cy) && dt[cy as usize * g.width() + cx as usize] - 1.5 * res > reach
+            };
+            let counted = |p: DVec2, reach: f64| {
+                let f = far(p, reach);
+                skipped.set(skipped.get() + usize::from(f));
+                f
+            };
+            let points: Vec<DVec2> = (0..4).map(|_| DVec2::new(next() * 8.0, next() * 6.0)).collect();
+            let path = Path::new(points);
+            let width = 0.4 + next() * 0.8;
+            // The probes of the second side, cut short, give the verdict of both probed in full.
+            let step = (0.25 * res).min(0.025);
+            for k in 0..200 {
+                let s = path.length() * k as f64 / 200.0;
+                let (p, n) = (path.point_at(s), path.tangent_at(s).perp());
+                let full = |dir: DVec2| {
+                    let mut d = 0.0;
+                    while d < width && {
+                        let (gx, gy) = g.cell_of(p + dir * (d + step));
+                        g.contains_cell(gx, gy) && !g.blocked(gx, gy)
+                    } {
+                        d += step;
+                    }
+                    d
+                };
+                assert_eq!(narrow_at(&g, &path, s, step, width), full(n) + full(-n) < width, "at {s} of {path:?}");
+            }
+            let all = find_passages(&g, &path, width, 0.105);
+            assert_eq!(find_passages_far(&g, &path, width, 0.105, counted), all, "width {width}");
+            found += all.len();
+        }
+        let skipped = skipped.get();
+        assert!(skipped > 1000 && found > 10, "the maps have far samples ({skipped}) and passages ({found})");
     }
 }
