@@ -2,14 +2,16 @@
 //! Dijkstra in tests/planner.rs) on random grids of every density and of
 //! widths either side of the bit grid's 64-cell words, on mazes, and on every
 //! query of the Moving AI maps arena, den312d and den520d (where both also
-//! match the published optima), with paths that are valid moves; JPS+ (the
+//! match the published optima), with paths that are valid moves, and on the
+//! first 50 of the bench's drawn queries of maze512-2-0 where its map is
+//! found (ignored by default: not in the repository); JPS+ (the
 //! jumps read from a precomputed table) plans the very same cells as the
 //! scans everywhere; and the world plans paths of the same lengths with
 //! either planner.
 mod common;
 
 use avi_playground::formats::movingai::{parse_map, parse_scen, Steps, Verdict};
-use avi_playground::sim::astar::AStar;
+use avi_playground::sim::astar::{octile, AStar};
 use avi_playground::sim::grid::{BitGrid, Grid};
 use avi_playground::sim::jps::Jps;
 use avi_playground::sim::params::PlannerKind;
@@ -163,6 +165,36 @@ fn every_moving_ai_query_has_a_stars_cost_and_the_published_optimum() {
             assert_eq!((pj.cells.first(), pj.cells.last()), (Some(&s), Some(&t)));
             assert_valid(&grid, &pj.cells, pj.cost);
         }
+    }
+}
+
+#[test]
+#[ignore = "maze512-2-0.map is not in the repository (tests/data/README.md)"]
+fn the_drawn_maze512_2_0_queries_have_a_stars_cost() {
+    // The map is looked for where benches/astar.rs looks for it.
+    let dirs = [common::repo("tests/data/movingai"), common::repo("../shared/data/movingai")];
+    let path = dirs.iter().map(|d| d.join("maze512-2-0.map")).find(|p| p.is_file());
+    let path = path.expect("maze512-2-0.map in tests/data/movingai or ../shared/data/movingai");
+    let grid = parse_map(&std::fs::read_to_string(&path).unwrap(), 1.0, DVec2::ZERO).unwrap();
+    let (w, h) = (grid.width() as f64, grid.height() as f64);
+    let (mut a, mut j, bits) = (AStar::new(), Jps::new(), BitGrid::new(&grid));
+    let plus = BitGrid::new(&grid).with_jumps();
+    // The bench's draw (seed 2020, free cells more than 300 apart); the map is
+    // one component, so every query has a path.
+    let mut rng = Rng::new(2020);
+    let mut done = 0;
+    while done < 50 {
+        let mut cell = || ((rng.uniform() * w) as i64, (rng.uniform() * h) as i64);
+        let (s, t) = (cell(), cell());
+        if grid.blocked(s.0, s.1) || grid.blocked(t.0, t.1) || octile(t.0 - s.0, t.1 - s.1) <= 300.0 {
+            continue;
+        }
+        let (pa, pj) = (a.plan(&grid, s, t).unwrap(), j.plan(&bits, s, t).unwrap());
+        assert_eq!(j.plan(&plus, s, t).as_ref(), Ok(&pj), "{s:?} -> {t:?}: JPS+ plans other cells than the scans");
+        assert!((pa.cost - pj.cost).abs() < 1e-9, "{s:?} -> {t:?}: A* {} JPS {}", pa.cost, pj.cost);
+        assert_eq!((pj.cells.first(), pj.cells.last()), (Some(&s), Some(&t)));
+        assert_valid(&grid, &pj.cells, pj.cost);
+        done += 1;
     }
 }
 
