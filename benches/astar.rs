@@ -4,8 +4,7 @@
 //! random512-20-0 (20 % random) and maze512-2-5 (2-cell corridors), every
 //! query of their `.scen` files in `tests/data/movingai`; maze512-2-0 (2-cell
 //! corridors, the named maze), which has no scenario file, on 200
-//! seeded queries drawn here, where its map can be found (it is not in the
-//! repository: tests/data/README.md); a seeded 1024x1024
+//! seeded queries drawn here (tests/data/README.md); a seeded 1024x1024
 //! random map, a 1024x1024 map of rooms, and a 511x511 maze of one-cell
 //! corridors. Jump Point Search's bit grid is built
 //! once per map, outside the timing, as the world builds it once per map;
@@ -84,17 +83,6 @@ fn moving_ai(name: &str) -> Bench {
     (g, q)
 }
 
-/// Where the Moving AI map `name` is: `tests/data/movingai`, else
-/// `shared/data/movingai` beside the checkout; `None` if neither has it.
-fn find_map(name: &str) -> Option<std::path::PathBuf> {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let file = format!("{name}.map");
-    [root.join("tests/data/movingai"), root.join("../shared/data/movingai")]
-        .into_iter()
-        .map(|dir| dir.join(&file))
-        .find(|p| p.is_file())
-}
-
 /// A label per cell, the same for cells joined by straight steps (with no
 /// corner cutting, the diagonal steps join no more); blocked cells get none.
 fn components(g: &Grid) -> Vec<Option<usize>> {
@@ -122,14 +110,10 @@ fn components(g: &Grid) -> Vec<Option<usize>> {
 }
 
 /// A Moving AI map with no scenario file: `count` queries drawn with `seed`
-/// by `queries`, kept where start and goal share a component; `None` (and a
-/// line saying so) where the map is not found.
-fn drawn(name: &str, seed: u64, count: usize, min_len: f64) -> Option<Bench> {
-    let Some(path) = find_map(name) else {
-        eprintln!("{name}: skipped, no {name}.map in tests/data/movingai nor ../shared/data/movingai");
-        return None;
-    };
-    let text = std::fs::read_to_string(&path).unwrap();
+/// by `queries`, kept where start and goal share a component.
+fn drawn(name: &str, seed: u64, count: usize, min_len: f64) -> Bench {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/data/movingai/{name}.map"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let g = avi_playground::formats::movingai::parse_map(&text, 1.0, DVec2::ZERO)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let (label, w) = (components(&g), g.width() as i64);
@@ -141,7 +125,7 @@ fn drawn(name: &str, seed: u64, count: usize, min_len: f64) -> Option<Bench> {
             q.push((s, t));
         }
     }
-    Some((g, q))
+    (g, q)
 }
 
 fn random_map() -> Bench {
@@ -269,21 +253,20 @@ fn profile(name: &str, bits: &BitGrid, queries: &[Query]) {
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("planners");
     group.sample_size(10);
-    let maps = [
-        ("arena", Some(moving_ai("arena"))),
-        ("den312d", Some(moving_ai("den312d"))),
-        ("den520d", Some(moving_ai("den520d"))),
-        ("Paris_1_256", Some(moving_ai("Paris_1_256"))),
-        ("random512-20-0", Some(moving_ai("random512-20-0"))),
-        ("maze512-2-5", Some(moving_ai("maze512-2-5"))),
+    for (name, (g, queries)) in [
+        ("arena", moving_ai("arena")),
+        ("den312d", moving_ai("den312d")),
+        ("den520d", moving_ai("den520d")),
+        ("Paris_1_256", moving_ai("Paris_1_256")),
+        ("random512-20-0", moving_ai("random512-20-0")),
+        ("maze512-2-5", moving_ai("maze512-2-5")),
         // Drawn more than 300 cells apart (octile): their optimal lengths
         // average 2,370 (median 2,146), maze512-2-5's published 2,459 (2,548).
         ("maze512-2-0", drawn("maze512-2-0", 2020, 200, 300.0)),
-        ("random1024", Some(random_map())),
-        ("rooms1024", Some(rooms())),
-        ("maze511", Some(maze())),
-    ];
-    for (name, (g, queries)) in maps.into_iter().filter_map(|(n, b)| Some((n, b?))) {
+        ("random1024", random_map()),
+        ("rooms1024", rooms()),
+        ("maze511", maze()),
+    ] {
         // Same answers first: the comparison is only fair if all find the same optimum.
         let (mut ours, mut jps, bits) = (AStar::new(), Jps::new(), BitGrid::new(&g));
         let plus = BitGrid::new(&g).with_jumps();

@@ -3,8 +3,7 @@
 //! widths either side of the bit grid's 64-cell words, on mazes, and on every
 //! query of the Moving AI maps arena, den312d and den520d (where both also
 //! match the published optima), with paths that are valid moves, and on the
-//! first 50 of the bench's drawn queries of maze512-2-0 where its map is
-//! found (ignored by default: not in the repository); JPS+ (the
+//! first 50 of the bench's drawn queries of maze512-2-0; JPS+ (the
 //! jumps read from a precomputed table) plans the very same cells as the
 //! scans everywhere; and the world plans paths of the same lengths with
 //! either planner.
@@ -169,12 +168,8 @@ fn every_moving_ai_query_has_a_stars_cost_and_the_published_optimum() {
 }
 
 #[test]
-#[ignore = "maze512-2-0.map is not in the repository (tests/data/README.md)"]
 fn the_drawn_maze512_2_0_queries_have_a_stars_cost() {
-    // The map is looked for where benches/astar.rs looks for it.
-    let dirs = [common::repo("tests/data/movingai"), common::repo("../shared/data/movingai")];
-    let path = dirs.iter().map(|d| d.join("maze512-2-0.map")).find(|p| p.is_file());
-    let path = path.expect("maze512-2-0.map in tests/data/movingai or ../shared/data/movingai");
+    let path = common::repo("tests/data/movingai/maze512-2-0.map");
     let grid = parse_map(&std::fs::read_to_string(&path).unwrap(), 1.0, DVec2::ZERO).unwrap();
     let (w, h) = (grid.width() as f64, grid.height() as f64);
     let (mut a, mut j, bits) = (AStar::new(), Jps::new(), BitGrid::new(&grid));
