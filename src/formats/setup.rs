@@ -127,8 +127,7 @@ fn first_near_box(points: &[DVec2], boxes: &[[f64; 4]], reach: f64) -> Option<(u
 /// map's edge (which counts as a wall, as it does for the planner, the LiDAR
 /// and the clearance). The message follows the robot's field name.
 pub fn wall_overlap(g: &Grid, p: DVec2, radius: f64) -> Option<String> {
-    let (o, e, res) = (g.origin(), g.extent(), g.resolution());
-    let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
+    let (o, res, border) = (g.origin(), g.resolution(), g.edge_distance(p));
     let (a, b) = (g.cell_of(p - DVec2::splat(radius)), g.cell_of(p + DVec2::splat(radius)));
     let (w, h) = (g.width() as i64, g.height() as i64);
     let mut wall = f64::INFINITY;

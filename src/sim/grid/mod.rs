@@ -354,6 +354,19 @@ impl Grid {
     pub fn extent(&self) -> DVec2 {
         DVec2::new(self.width as f64 * self.resolution, self.height as f64 * self.resolution)
     }
+    /// The distance (m) from `p` to the nearest edge of the map, negative off the map.
+    ///
+    /// ```
+    /// use avi_playground::sim::grid::Grid;
+    /// use glam::DVec2;
+    /// let g = Grid::new(40, 20, 0.1, DVec2::new(1.0, 0.0)).unwrap();
+    /// assert!((g.edge_distance(DVec2::new(2.0, 0.5)) - 0.5).abs() < 1e-12);
+    /// assert!(g.edge_distance(DVec2::new(0.5, 1.0)) < 0.0);
+    /// ```
+    pub fn edge_distance(&self, p: DVec2) -> f64 {
+        let (o, e) = (self.origin, self.extent());
+        (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y)
+    }
     /// Blocks every cell that overlaps the open box [x0, y0, x1, y1] (world metres).
     ///
     /// ```

@@ -49,8 +49,7 @@ impl StaticMaps {
     /// of the true world at `p`'s cell (0 off the map), m.
     fn border_and_transform(&self, p: DVec2) -> (f64, f64) {
         let g = &self.truth;
-        let (o, e) = (g.origin(), g.extent());
-        let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
+        let border = g.edge_distance(p);
         let (cx, cy) = g.cell_of(p);
         let approx =
             if g.contains_cell(cx, cy) { self.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
@@ -103,8 +102,7 @@ impl StaticMaps {
         let g = &self.known;
         let res = g.resolution();
         let reach = footprint + 0.05;
-        let (o, e) = (g.origin(), g.extent());
-        let mut best = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y).min(reach);
+        let mut best = g.edge_distance(p).min(reach);
         // Beyond the reach, no cell can lower `best`.
         if self.known_far(p, reach, 0.0) {
             return best - footprint;
@@ -142,8 +140,7 @@ impl StaticMaps {
         if clear - 0.1 * self.truth.resolution() - (now.distance(next) + 1e-9) <= reach {
             return (self.known_clearance(now, footprint), self.known_clearance(next, footprint));
         }
-        let (o, e) = (self.known.origin(), self.known.extent());
-        let border = |p: DVec2| (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y).min(reach);
+        let border = |p: DVec2| self.known.edge_distance(p).min(reach);
         (border(now) - footprint, border(next) - footprint)
     }
 }

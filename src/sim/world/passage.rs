@@ -82,9 +82,7 @@ fn narrow_at(known: &Grid, path: &Path, s: f64, step: f64, width: f64) -> bool {
 /// True when `far` says no blocked cell lies within `reach` of `p` and the
 /// map's edge lies farther than `reach` too (a probe off the map is not free).
 fn wide_there(known: &Grid, p: DVec2, reach: f64, far: &impl Fn(DVec2, f64) -> bool) -> bool {
-    let (o, e) = (known.origin(), known.extent());
-    let border = (p.x - o.x).min(o.x + e.x - p.x).min(p.y - o.y).min(o.y + e.y - p.y);
-    border > reach && far(p, reach)
+    known.edge_distance(p) > reach && far(p, reach)
 }
 
 /// The stretches of `path` where the free width across it on `known` is under
