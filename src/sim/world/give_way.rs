@@ -36,6 +36,10 @@ impl World {
             if d >= zone || robots[j].reached {
                 continue;
             }
+            let (mine, theirs) = (waited(r), if scratch.active[j] { waited(&robots[j]) } else { 0.0 });
+            if !(theirs > mine || (theirs == mine && j < i)) {
+                continue;
+            }
             // Only robots that meet head-on (their paths run against each other where they
             // stand) settle the right of way: in a crowd going one way nobody backs out.
             let heading = |k: usize| {
@@ -45,10 +49,7 @@ impl World {
             if heading(i).dot(heading(j)) > -HEAD_ON {
                 continue;
             }
-            let (mine, theirs) = (waited(r), if scratch.active[j] { waited(&robots[j]) } else { 0.0 });
-            if theirs > mine || (theirs == mine && j < i) {
-                scratch.yielders.push(i);
-            }
+            scratch.yielders.push(i);
         }
         for &i in &scratch.yielders {
             let r = &mut robots[i];

@@ -18,10 +18,12 @@ use glam::DVec2;
 /// `clear` is the robot's [`StaticMaps::static_clear`] where it stands.
 /// `discs` holds the robots' broadcast discs first, `robots` of them; what follows (the
 /// moving obstacles) is never read: a moving thing is known only through the scan.
+/// `apart` is a lower bound on the gap between robot `i`'s disc and every other
+/// robot's (`-inf` when none is known): a robot that far off cannot break the guard.
 pub(super) fn guard(
     p: &Params,
     (maps, clear): (&StaticMaps, f64),
-    (discs, robots): (&DiscSet, usize),
+    (discs, robots, apart): (&DiscSet, usize, f64),
     i: usize,
     r: &Robot,
     cmd: DriveCommand,
@@ -31,16 +33,9 @@ pub(super) fn guard(
     if margin <= 0.0 || cmd.v <= 0.0 {
         return cmd;
     }
-    let fp = p.robot.footprint_radius;
-    let dir = DVec2::from_angle(r.pose.theta);
-    let (now, next) = (r.pose.position, r.pose.position + dir * (cmd.v * dt));
+    let (fp, step) = (p.robot.footprint_radius, cmd.v * dt);
     // A gap may not fall below the margin, nor fall at all once below it.
     let breaks = |before: f64, after: f64| after < margin && after < before;
-    let (wall_now, wall_next) = maps.known_clearances((now, clear), next, fp);
-    if breaks(wall_now, wall_next) {
-        return saturate(p, 0.0, cmd.w);
-    }
-    let step = cmd.v * dt;
     for (&a, &d) in r.scan.angles.iter().zip(&r.scan.ranges) {
         // A hit the whole step away stays beyond the margin whatever the ray's angle.
         if !(d.is_finite() && d - fp - step < margin) {
@@ -51,8 +46,24 @@ pub(super) fn guard(
             return saturate(p, 0.0, cmd.w);
         }
     }
+    // Where the robot would be after the step (its heading's sine and cosine are
+    // taken only where a wall or a robot is near enough to need them).
+    let now = r.pose.position;
+    let next = || now + DVec2::from_angle(r.pose.theta) * step;
+    if !maps.known_clear_of((now, clear), step, fp) {
+        let (wall_now, wall_next) = maps.known_clearances((now, clear), next(), fp);
+        if breaks(wall_now, wall_next) {
+            return saturate(p, 0.0, cmd.w);
+        }
+    }
     let theirs = p.robot.max_linear_speed * dt;
-    if p.beyond_paper.share_state > 0.0 && robot_breaks((discs, robots), i, (now, next), (fp, step, theirs), margin) {
+    // A step that breaks the guard to a robot starts less than the margin, the step
+    // and its own step away from it (a hair kept for rounding).
+    let near = apart < margin + step + theirs + 1e-9;
+    if p.beyond_paper.share_state > 0.0
+        && near
+        && robot_breaks((discs, robots), i, (now, next()), (fp, step, theirs), margin)
+    {
         return saturate(p, 0.0, cmd.w);
     }
     cmd
@@ -61,7 +72,7 @@ pub(super) fn guard(
 /// True when the step of robot `i` from `now` to `next` (`step` long, its
 /// disc `fp` in radius) breaks the guard's `margin` to another robot's
 /// broadcast disc, which may step `theirs` towards it too (at most at top speed).
-fn robot_breaks(
+pub(super) fn robot_breaks(
     (discs, robots): (&DiscSet, usize),
     i: usize,
     (now, next): (DVec2, DVec2),

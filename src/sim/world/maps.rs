@@ -120,6 +120,12 @@ impl StaticMaps {
     }
 }
 
+/// How far [`StaticMaps::known_clearances`] looks for known walls round a
+/// robot of `footprint`, m: its footprint and 5 cm.
+fn known_reach(footprint: f64) -> f64 {
+    footprint + 0.05
+}
+
 impl StaticMaps {
     /// True when every blocked cell of the known map lies farther than
     /// `reach` from every point within `moved` of `p`. The known walls are
@@ -127,7 +133,13 @@ impl StaticMaps {
     /// less a cell diagonal (see `static_clear`) and `moved`, bounds the
     /// distance to them from below (with a tenth of a cell to spare).
     pub(super) fn known_far(&self, p: DVec2, reach: f64, moved: f64) -> bool {
-        self.border_and_transform(p).1 - 1.5 * self.truth.resolution() - moved > reach
+        self.known_room(p) - moved > reach
+    }
+
+    /// A lower bound on the distance from `p` to every blocked cell of the
+    /// known map, m (see [`StaticMaps::known_far`]; the map's edge left out).
+    pub(super) fn known_room(&self, p: DVec2) -> f64 {
+        self.border_and_transform(p).1 - 1.5 * self.truth.resolution()
     }
 
     /// [`StaticMaps::known_clearance`] at `now` and at `next`, both from the
@@ -135,13 +147,22 @@ impl StaticMaps {
     /// same values without a look-up): when `clear`, `now`'s
     /// [`StaticMaps::static_clear`], less a tenth of a cell and the step, exceeds the reach.
     pub(super) fn known_clearances(&self, (now, clear): (DVec2, f64), next: DVec2, footprint: f64) -> (f64, f64) {
-        let reach = footprint + 0.05;
+        let reach = known_reach(footprint);
         // A positive `clear` is at most the transform less a cell diagonal (see `known_far`).
         if clear - 0.1 * self.truth.resolution() - (now.distance(next) + 1e-9) <= reach {
             return (self.known_clearance(now, footprint), self.known_clearance(next, footprint));
         }
         let border = |p: DVec2| self.known.edge_distance(p).min(reach);
         (border(now) - footprint, border(next) - footprint)
+    }
+
+    /// True when [`StaticMaps::known_clearances`] gives the same clearance,
+    /// its reach less the footprint, at `now` and at every point within `step`
+    /// of it: no known wall lies within reach of either, nor the map's edge
+    /// (two nanometres kept for the rounding of the points and distances).
+    pub(super) fn known_clear_of(&self, (now, clear): (DVec2, f64), step: f64, footprint: f64) -> bool {
+        let (reach, moved) = (known_reach(footprint), step + 2e-9);
+        clear - 0.1 * self.truth.resolution() - moved > reach && self.known.edge_distance(now) - moved > reach
     }
 }
 

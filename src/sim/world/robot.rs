@@ -12,50 +12,55 @@ use crate::sim::path::{Path, Reference, ReferenceState};
 use glam::DVec2;
 
 /// One simulated robot: its plan, controller state, sensing and metrics.
+///
+/// Laid out in the order of its fields (`repr(C)`): what every step reads of
+/// every robot comes first, side by side, so that the passes over a
+/// thousand robots read a few cache lines of each, not one line from each of many places.
 #[derive(Clone, Debug)]
+#[repr(C)]
 pub struct Robot {
-    /// Which controller it runs.
-    pub controller: ControllerKind,
-    /// Start pose.
-    pub start: Pose,
-    /// Goal position.
-    pub goal: DVec2,
     /// Current pose.
     pub pose: Pose,
-    /// The controller's state: v_c, the V applied, the adaptation.
-    pub control: ControlState,
-    /// The attraction U and the inputs of V of the last step (for display).
-    pub forces: ForceInputs,
-    /// Last drive command after saturation.
-    pub cmd: DriveCommand,
-    /// The path planned at the start, by the scene's planner (None when planning failed).
-    pub planned: Option<Path>,
     /// The path followed now: the planned one, or a replan around a stall.
     pub path: Option<Path>,
-    /// Why planning failed, if it did.
-    pub plan_error: Option<PlanError>,
     /// The reference point's progress.
     pub reference: Reference,
+    /// The watch for stalls (beyond the paper, `stall_time`).
+    pub stall: StallWatch,
+    /// The narrow passages of its path and its wait for the next (beyond the paper, `passage_width`).
+    pub passages: super::Passages,
+    /// Last drive command after saturation.
+    pub cmd: DriveCommand,
     /// The reference point this step (x_d, xdot_d, cross-track).
     pub ref_state: ReferenceState,
-    /// Latest LiDAR scan.
-    pub scan: Scan,
-    /// The crossing yield's own scan all round, with `tracking_rays` (else empty).
-    pub track_scan: Scan,
+    /// Goal position.
+    pub goal: DVec2,
     /// True once the goal is reached.
     pub reached: bool,
     /// True while the security constraint (Eq. (6)) holds the robot.
     pub held: bool,
     /// True while the crossing yield replaces its command (beyond the paper, `crossing_yield`).
     pub yielding: bool,
+    /// Which controller it runs.
+    pub controller: ControllerKind,
+    /// Start pose.
+    pub start: Pose,
+    /// The controller's state: v_c, the V applied, the adaptation.
+    pub control: ControlState,
+    /// The attraction U and the inputs of V of the last step (for display).
+    pub forces: ForceInputs,
+    /// The path planned at the start, by the scene's planner (None when planning failed).
+    pub planned: Option<Path>,
+    /// Why planning failed, if it did.
+    pub plan_error: Option<PlanError>,
+    /// Latest LiDAR scan.
+    pub scan: Scan,
+    /// The crossing yield's own scan all round, with `tracking_rays` (else empty).
+    pub track_scan: Scan,
     /// Metrics so far.
     pub metrics: MetricsAcc,
     /// Telemetry samples (when recording).
     pub telemetry: Vec<TelemetryRow>,
-    /// The watch for stalls (beyond the paper, `stall_time`).
-    pub stall: StallWatch,
-    /// The narrow passages of its path and its wait for the next (beyond the paper, `passage_width`).
-    pub passages: super::Passages,
 }
 
 impl Robot {

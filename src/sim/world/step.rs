@@ -6,7 +6,7 @@
 //! [`Scratch`], so that a running world allocates nothing per step (beyond
 //! the telemetry it is asked to record).
 
-use super::World;
+use super::{Robot, World};
 use crate::sim::controller::{command, Sensed};
 use crate::sim::discs::{Disc, DiscSet};
 use crate::sim::kinematics::{integrate, DriveCommand, Pose};
@@ -38,6 +38,20 @@ pub(super) struct Scratch {
     pub(super) nearest: Vec<((f64, usize), f64)>,
     /// The robots near their next passage this step (`passage_width`).
     pub(super) claims: Vec<super::passage::Claim>,
+}
+
+impl Scratch {
+    /// A lower bound on the gap from each robot's disc to every other robot's
+    /// disc, from the last evaluation's clearance query (the nearest robot it
+    /// met, or, when it met none as near, how far it went), while every robot
+    /// still stands where that query saw it with a disc of `footprint`; else `-inf`.
+    fn apart(&self, robots: &[Robot], footprint: f64) -> impl Fn(usize) -> f64 + '_ {
+        let discs = &self.bodies.discs;
+        let fresh = self.nearest.len() == robots.len()
+            && discs.len() >= robots.len()
+            && robots.iter().zip(discs).all(|(r, d)| r.pose.position == d.center && d.radius == footprint);
+        move |i| if fresh { self.nearest[i].0 .0.min(self.nearest[i].1) } else { f64::NEG_INFINITY }
+    }
 }
 
 impl World {
@@ -120,6 +134,7 @@ impl World {
         // The sensed discs of this step, robots first, hold the robots'
         // broadcast poses and velocities, when they share them.
         let (n, shared) = (robots.len(), p.beyond_paper.share_state > 0.0);
+        let apart = scratch.apart(robots, p.robot.footprint_radius);
         for (me, (r, &active)) in robots.iter_mut().zip(&scratch.active).enumerate() {
             if r.reached {
                 r.cmd = DriveCommand::default();
@@ -145,7 +160,8 @@ impl World {
                 team: shared.then_some(crate::sim::crossing::Team { discs: &scratch.sensed, robots: n, me }),
             };
             let c = command(p, &sensed, &mut r.control, dt);
-            let drive = super::guard::guard(p, (maps, scratch.clear[me]), (&scratch.sensed, n), me, r, c.drive, dt);
+            let drive =
+                super::guard::guard(p, (maps, scratch.clear[me]), (&scratch.sensed, n, apart(me)), me, r, c.drive, dt);
             // Beyond the paper (`spin_counts_guard`): the spin limit counts what the guard leaves.
             let counted = if p.beyond_paper.spin_counts_guard > 0.0 { &drive } else { &c.drive };
             crate::sim::controller::count_spin(p, &mut r.control, counted, c.yielding, dt);
@@ -268,5 +284,65 @@ fn add_noise(scan: &mut crate::sim::lidar::Scan, noise: f64, limits: (f64, f64),
             scan.hits[j] = crate::sim::lidar::RayHit::Nothing;
             scan.hit_velocity[j] = DVec2::ZERO;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::controller::ControllerKind;
+    use crate::sim::grid::Grid;
+    use crate::sim::params::Params;
+    use crate::sim::world::{RobotSpec, WorldSpec};
+
+    #[test]
+    fn a_robot_the_last_evaluation_put_far_enough_off_cannot_break_the_guard() {
+        // Two crowds of twelve cross an open room head-on; after every step, each robot
+        // the evaluation's bound lets the guard pass by is checked against every other
+        // robot's broadcast disc, for a step at top speed in each of 16 headings.
+        let mut robots = Vec::new();
+        for k in 0..24 {
+            let (row, left) = ((k % 12) as f64, k < 12);
+            let y = 0.6 + row * 0.45 + if left { 0.0 } else { 0.2 };
+            let (x0, x1) = if left { (0.6, 5.4) } else { (5.4, 0.6) };
+            let theta = if left { 0.0 } else { std::f64::consts::PI };
+            let start = Pose { position: DVec2::new(x0, y), theta };
+            robots.push(RobotSpec { start, goal: DVec2::new(x1, y), controller: ControllerKind::Adaptive });
+        }
+        let known = Grid::new(120, 130, 0.05, DVec2::ZERO).unwrap();
+        let spec = WorldSpec { params: Params::default(), known, unknown: vec![], dynamic: vec![], robots, seed: 3 };
+        let mut world = World::new(&spec);
+        let (p, dt) = (world.params.clone(), 0.02);
+        let (fp, margin) = (p.robot.footprint_radius, p.beyond_paper.clearance_guard);
+        let (step, theirs) = (p.robot.max_linear_speed * dt, p.robot.max_linear_speed * dt);
+        let (mut passed, mut checked) = (0, 0);
+        for _ in 0..1500 {
+            world.step(dt);
+            // The sensed discs as the next step casts them.
+            world.sense();
+            let World { robots, scratch, .. } = &world;
+            let apart = scratch.apart(robots, fp);
+            for (i, r) in robots.iter().enumerate() {
+                let near = apart(i) < margin + step + theirs + 1e-9;
+                checked += 1;
+                if near {
+                    continue;
+                }
+                passed += 1;
+                for k in 0..16 {
+                    let next = r.pose.position + DVec2::from_angle(k as f64 * std::f64::consts::FRAC_PI_8) * step;
+                    let discs = (&scratch.sensed, robots.len());
+                    let breaks = super::super::guard::robot_breaks(
+                        discs,
+                        i,
+                        (r.pose.position, next),
+                        (fp, step, theirs),
+                        margin,
+                    );
+                    assert!(!breaks, "robot {i} at {:?}, {} apart by the bound", r.pose.position, apart(i));
+                }
+            }
+        }
+        assert!(passed > 1000 && passed < checked, "{passed} of {checked} passed by");
     }
 }

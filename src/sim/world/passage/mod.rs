@@ -1,0 +1,288 @@
+//! One way at a time through narrow passages (beyond the paper,
+//! `passage_width`; needs `share_state`). A door or a gap narrower than
+//! `passage_width` on a robot's path is a passage. Robots coming at it from
+//! opposite sides settle who goes first before they meet in it, by a total
+//! order that every robot computes alike from the broadcast state: a robot
+//! already in the passage goes first, then the one that came near it first
+//! (first come, first served: the order does not change while robots wait),
+//! then the one nearer its entry, then the lower index. The others wait
+//! `yield_distance` before their entry (their reference point held there, as
+//! the right of way holds it), so that the one going first can come out.
+//! Robots going the same way follow each other through.
+
+mod find;
+
+use super::{Robot, World};
+use find::find_passages_far;
+pub use find::{find_passages, Passage};
+use glam::DVec2;
+
+/// A robot counts as in a passage from this far before its entry, m (past it, it is committed).
+const COMMITTED_M: f64 = 0.15;
+/// A robot looks this many `yield_distance`s ahead along its path for its next passage.
+const LOOK_AHEAD: f64 = 2.5;
+/// A wait is settled again every step: the hold lasts a moment past the step's end, s.
+const HELD_S: f64 = 1e-6;
+/// A robot claims one passage at most this long, s; then it goes on regardless
+/// (the progress watch and the right of way take over).
+pub const MAX_WAIT_S: f64 = 60.0;
+
+/// A robot's passages and its wait for the next one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Passages {
+    /// The narrow stretches of its path, in order along it.
+    pub list: Vec<Passage>,
+    /// The time of the plan they were found on (`StallWatch::replanned_at`); NaN before any.
+    pub of_plan: f64,
+    /// Since when it has been near its next passage, s (NaN while it is not).
+    pub near_since: f64,
+    /// The last answer of [`Passages::next_at`], so that most steps need not
+    /// read the list: the next passage's index, the stretch of arc length
+    /// where it is the next (from the end of the one before to its own end),
+    /// and where it begins; none before the first look-up on a list.
+    next: Option<(usize, f64, f64, f64)>,
+}
+
+impl Default for Passages {
+    fn default() -> Self {
+        Passages { list: Vec::new(), of_plan: f64::NAN, near_since: f64::NAN, next: None }
+    }
+}
+
+impl Passages {
+    /// The index of the first passage that ends past arc length `s` (the
+    /// robot's next one) and where it begins; none past the last. The ends
+    /// grow along the list (passages that meet are merged).
+    fn next_at(&mut self, s: f64) -> Option<(usize, f64)> {
+        let (k, _, _, start) = match self.next {
+            Some(next @ (_, from, to, _)) if from <= s && s < to => next,
+            _ => {
+                let k = self.list.iter().position(|q| q.s.1 > s).unwrap_or(self.list.len());
+                let from = if k == 0 { f64::NEG_INFINITY } else { self.list[k - 1].s.1 };
+                let (to, start) = self.list.get(k).map_or((f64::INFINITY, f64::INFINITY), |q| (q.s.1, q.s.0));
+                *self.next.insert((k, from, to, start))
+            }
+        };
+        (k < self.list.len()).then_some((k, start))
+    }
+
+    /// A new list (of a new plan), found at time `of_plan`.
+    fn renew(&mut self, list: Vec<Passage>, of_plan: f64) {
+        (self.list, self.of_plan, self.near_since, self.next) = (list, of_plan, f64::NAN, None);
+    }
+}
+
+/// One robot's claim on its next passage this step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Claim {
+    /// The robot's index.
+    robot: usize,
+    /// In the passage (or committed to it).
+    inside: bool,
+    /// How long it has been near it, s.
+    near: f64,
+    /// How far its entry is ahead, m (0 inside).
+    to_entry: f64,
+    /// Where its entry is along its path, m.
+    entry: f64,
+    /// Its passage's box and direction (as in [`Passage`]).
+    bounds: (DVec2, DVec2),
+    /// Which way it goes through.
+    dir: DVec2,
+    /// The cell of a grid as wide as the widest box that holds its box's lower
+    /// corner (row, column): claims are sorted by it, and two boxes meet only
+    /// when their cells are neighbours.
+    cell: (i64, i64),
+}
+impl Claim {
+    /// True when `self` goes before `other` (a total order: in the passage first,
+    /// then the one that came near it first, then the nearer entry, then the lower index).
+    fn before(&self, other: &Claim) -> bool {
+        let key = |c: &Claim| (c.inside, c.near, -c.to_entry);
+        match key(self).partial_cmp(&key(other)) {
+            Some(std::cmp::Ordering::Greater) => true,
+            Some(std::cmp::Ordering::Less) => false,
+            _ => self.robot < other.robot,
+        }
+    }
+}
+
+/// The claim of robot `i` on its next passage at time `t`, if it is near one.
+fn claim(r: &mut Robot, i: usize, look: f64, t: f64) -> Option<Claim> {
+    let s = r.reference.s_robot;
+    let (k, entry) = r.passages.next_at(s)?;
+    let to_entry = (entry - s).max(0.0);
+    if to_entry > look {
+        return None;
+    }
+    let since = r.passages.near_since;
+    let near = if since.is_nan() { 0.0 } else { t - since };
+    let (q, inside) = (&r.passages.list[k], to_entry <= COMMITTED_M);
+    Some(Claim { robot: i, inside, near, to_entry, entry, bounds: q.bounds, dir: q.dir, cell: (0, 0) })
+}
+
+/// Sorts `claims` by the cell that holds their box's lower corner, on a grid
+/// of cells as wide as the widest box: two boxes meet only when their cells
+/// are the same or neighbours, so [`waits`] visits those nine cells, not every claim.
+fn sort_into_cells(claims: &mut [Claim]) {
+    let widest = claims.iter().map(|c| (c.bounds.1 - c.bounds.0).max_element()).fold(0.0, f64::max);
+    // A hair wider, so that rounding cannot put two boxes that meet two cells apart.
+    let cell = widest * (1.0 + 1e-9) + 1e-12;
+    for c in claims.iter_mut() {
+        let at = (c.bounds.0 / cell).floor();
+        c.cell = (at.y as i64, at.x as i64);
+    }
+    claims.sort_unstable_by_key(|c| (c.cell, c.robot));
+}
+
+/// True when a claim of `claims` (sorted by [`sort_into_cells`]) on the same
+/// passage the other way goes before `c`: their boxes meet, their directions
+/// are opposed, and it comes first in the order of [`Claim::before`].
+fn waits(claims: &[Claim], c: &Claim) -> bool {
+    let meets = |o: &Claim| {
+        o.robot != c.robot
+            && c.dir.dot(o.dir) < 0.0
+            && c.bounds.0.cmple(o.bounds.1).all()
+            && o.bounds.0.cmple(c.bounds.1).all()
+    };
+    let (row, col) = c.cell;
+    (row - 1..=row + 1).any(|y| {
+        let from = claims.partition_point(|o| o.cell < (y, col - 1));
+        claims[from..].iter().take_while(|o| o.cell <= (y, col + 1)).any(|o| meets(o) && o.before(c))
+    })
+}
+
+impl World {
+    /// One way at a time (beyond the paper, `passage_width`): finds the
+    /// passages of every new plan, then, for every robot near its next
+    /// passage, whether a robot coming the other way through it goes first;
+    /// a robot that must wait has its reference point held `yield_distance`
+    /// before its entry for this step, and its progress watch paused.
+    pub(super) fn keep_passages(&mut self) {
+        let World { params: p, maps, robots, scratch, time, .. } = self;
+        let (t, b) = (*time, &p.beyond_paper);
+        let fp = p.robot.footprint_radius;
+        scratch.claims.clear();
+        for (i, r) in robots.iter_mut().enumerate() {
+            let Some(path) = r.path.as_ref().filter(|_| scratch.active[i]) else { continue };
+            if r.passages.of_plan.to_bits() != r.stall.replanned_at.to_bits() {
+                let room = |q: DVec2| maps.known_room(q);
+                let list = find_passages_far(&maps.known, path, b.passage_width, fp, room);
+                r.passages.renew(list, r.stall.replanned_at);
+            }
+            match claim(r, i, LOOK_AHEAD * b.yield_distance, t) {
+                Some(c) if c.near < MAX_WAIT_S => {
+                    if r.passages.near_since.is_nan() {
+                        r.passages.near_since = t;
+                    }
+                    scratch.claims.push(c);
+                }
+                Some(_) => {}
+                None => r.passages.near_since = f64::NAN,
+            }
+        }
+        sort_into_cells(&mut scratch.claims);
+        for c in &scratch.claims {
+            if !waits(&scratch.claims, c) {
+                continue;
+            }
+            let w = &mut robots[c.robot].stall;
+            // Held for the next step only: the claims are settled again at its end.
+            (w.yield_until, w.yield_at) = (t + HELD_S, (c.entry - b.yield_distance).max(0.0));
+            w.progress_since = t;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(robot: usize, inside: bool, near: f64, to_entry: f64) -> Claim {
+        let bounds = (DVec2::ZERO, DVec2::ONE);
+        Claim { robot, inside, near, to_entry, entry: 0.0, bounds, dir: DVec2::X, cell: (0, 0) }
+    }
+
+    #[test]
+    fn claims_are_ordered_in_the_passage_first_then_first_come_then_nearer_then_lower_index() {
+        let cases = [
+            (c(5, true, 0.0, 0.1), c(1, false, 30.0, 0.2)),
+            (c(5, false, 3.0, 1.0), c(1, false, 2.0, 0.2)),
+            (c(5, false, 3.0, 0.5), c(1, false, 3.0, 0.9)),
+            (c(1, false, 3.0, 0.5), c(5, false, 3.0, 0.5)),
+        ];
+        for (first, second) in cases {
+            assert!(first.before(&second) && !second.before(&first), "{first:?} before {second:?}");
+        }
+    }
+
+    #[test]
+    fn the_cells_find_every_claim_that_goes_first() {
+        // Random boxes of random sizes and directions: visiting the nine cells round a
+        // claim gives the verdict of comparing it with every other claim.
+        let mut seed = 11u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut waiting = 0;
+        for round in 0..50 {
+            let side = 2.0 + next() * 20.0;
+            let mut claims: Vec<Claim> = (0..60)
+                .map(|robot| {
+                    let lo = DVec2::new(next() * side - 5.0, next() * side - 5.0);
+                    let size = DVec2::new(0.2 + next() * 2.0, 0.2 + next() * if round % 2 == 0 { 2.0 } else { 0.3 });
+                    let angle = next() * std::f64::consts::TAU;
+                    let mut c = c(robot, next() < 0.2, (next() * 4.0).floor(), next() * 1.5);
+                    (c.bounds, c.dir) = ((lo, lo + size), DVec2::from_angle(angle));
+                    c
+                })
+                .collect();
+            sort_into_cells(&mut claims);
+            for a in &claims {
+                let all = claims.iter().any(|o| {
+                    o.robot != a.robot
+                        && a.dir.dot(o.dir) < 0.0
+                        && a.bounds.0.cmple(o.bounds.1).all()
+                        && o.bounds.0.cmple(a.bounds.1).all()
+                        && o.before(a)
+                });
+                assert_eq!(waits(&claims, a), all, "claim {a:?} in round {round}");
+                waiting += usize::from(all);
+            }
+        }
+        assert!(waiting > 200, "the rounds have claims that wait ({waiting})");
+    }
+
+    #[test]
+    fn the_next_passage_looked_up_again_is_the_first_that_ends_ahead() {
+        // Random lists and arc lengths that go back and forth: the kept answer is the one
+        // of searching the list every time.
+        let mut seed = 5u64;
+        let mut next = move || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let none = (DVec2::ZERO, DVec2::ZERO);
+        let (mut kept, mut found) = (Passages::default(), 0);
+        for round in 0..40 {
+            let mut at = next() * 2.0;
+            let list: Vec<Passage> = (0..round % 4)
+                .map(|_| {
+                    let a = at + next() * 3.0;
+                    at = a + 0.2 + next();
+                    Passage { s: (a, at), bounds: none, dir: DVec2::X }
+                })
+                .collect();
+            kept.renew(list.clone(), round as f64);
+            let mut s = 0.0;
+            for _ in 0..200 {
+                s = (s + (next() - 0.3) * 0.4).max(0.0);
+                let first = list.iter().position(|q| q.s.1 > s).map(|k| (k, list[k].s.0));
+                assert_eq!(kept.next_at(s), first, "at {s} on {list:?}");
+                found += usize::from(first.is_some());
+            }
+        }
+        assert!(found > 1000, "most look-ups find a passage ({found})");
+    }
+}
