@@ -168,11 +168,8 @@ mod tests {
         // Rooms with random wall boxes and random paths through them: a side probed only
         // while the sum is under the width, and the samples the distance transform puts
         // far from every wall taken for wide, give the verdicts of every probe.
-        let mut seed = 7u64;
-        let mut next = move || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::sim::rng::Rng::new(7);
+        let mut next = move || rng.uniform();
         let (wide, mut found) = (std::cell::Cell::new(0usize), 0usize);
         for _ in 0..40 {
             let res = if next() < 0.5 { 0.05 } else { 0.1 };

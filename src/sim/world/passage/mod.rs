@@ -220,11 +220,8 @@ mod tests {
     fn the_cells_find_every_claim_that_goes_first() {
         // Random boxes of random sizes and directions: visiting the nine cells round a
         // claim gives the verdict of comparing it with every other claim.
-        let mut seed = 11u64;
-        let mut next = move || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::sim::rng::Rng::new(11);
+        let mut next = move || rng.uniform();
         let mut waiting = 0;
         for round in 0..50 {
             let side = 2.0 + next() * 20.0;
@@ -258,11 +255,8 @@ mod tests {
     fn the_next_passage_looked_up_again_is_the_first_that_ends_ahead() {
         // Random lists and arc lengths that go back and forth: the kept answer is the one
         // of searching the list every time.
-        let mut seed = 5u64;
-        let mut next = move || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::sim::rng::Rng::new(5);
+        let mut next = move || rng.uniform();
         let none = (DVec2::ZERO, DVec2::ZERO);
         let (mut kept, mut found) = (Passages::default(), 0);
         for round in 0..40 {
