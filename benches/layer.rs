@@ -18,6 +18,9 @@ use std::time::{Duration, Instant};
 
 /// Steps timed on one copy of the mid-run world before the next copy.
 const STEPS_PER_COPY: u64 = 25;
+/// Copies of each stepped in turn, layer on and off: 2,000 steps each, so that
+/// the 99th percentile is the 20th slowest step, not the 10th.
+const INTERLEAVED_COPIES: usize = 80;
 
 /// The layer's parameters off (everything else at the defaults).
 fn layer_off(mut p: Params) -> Params {
@@ -125,7 +128,7 @@ fn bench(c: &mut Criterion) {
     let (on, mut off) = (world.clone(), world.clone());
     off.params = layer_off(off.params.clone());
     let mut times = [Vec::new(), Vec::new()];
-    for _ in 0..40 {
+    for _ in 0..INTERLEAVED_COPIES {
         for (k, start) in [&on, &off].into_iter().enumerate() {
             let mut w = start.clone();
             w.step(0.02);
