@@ -132,7 +132,7 @@ impl StaticMaps {
     /// blocked on the true map too, so its distance transform at `p`'s cell,
     /// less a cell diagonal (see `static_clear`) and `moved`, bounds the
     /// distance to them from below (with a tenth of a cell to spare).
-    pub(super) fn known_far(&self, p: DVec2, reach: f64, moved: f64) -> bool {
+    fn known_far(&self, p: DVec2, reach: f64, moved: f64) -> bool {
         self.known_room(p) - moved > reach
     }
 

@@ -44,10 +44,12 @@ impl Scratch {
     /// A lower bound on the gap from each robot's disc to every other robot's
     /// disc, from the last evaluation's clearance query (the nearest robot it
     /// met, or, when it met none as near, how far it went), while every robot
-    /// still stands where that query saw it with a disc of `footprint`; else `-inf`.
-    fn apart(&self, robots: &[Robot], footprint: f64) -> impl Fn(usize) -> f64 + '_ {
+    /// still stands where that query saw it with a disc of `footprint`; else
+    /// (and without `needed`, when no guard will read it) `-inf`.
+    fn apart(&self, robots: &[Robot], footprint: f64, needed: bool) -> impl Fn(usize) -> f64 + '_ {
         let discs = &self.bodies.discs;
-        let fresh = self.nearest.len() == robots.len()
+        let fresh = needed
+            && self.nearest.len() == robots.len()
             && discs.len() >= robots.len()
             && robots.iter().zip(discs).all(|(r, d)| r.pose.position == d.center && d.radius == footprint);
         move |i| if fresh { self.nearest[i].0 .0.min(self.nearest[i].1) } else { f64::NEG_INFINITY }
@@ -134,7 +136,8 @@ impl World {
         // The sensed discs of this step, robots first, hold the robots'
         // broadcast poses and velocities, when they share them.
         let (n, shared) = (robots.len(), p.beyond_paper.share_state > 0.0);
-        let apart = scratch.apart(robots, p.robot.footprint_radius);
+        let guarded = shared && p.beyond_paper.clearance_guard > 0.0;
+        let apart = scratch.apart(robots, p.robot.footprint_radius, guarded);
         for (me, (r, &active)) in robots.iter_mut().zip(&scratch.active).enumerate() {
             if r.reached {
                 r.cmd = DriveCommand::default();
@@ -321,7 +324,7 @@ mod tests {
             // The sensed discs as the next step casts them.
             world.sense();
             let World { robots, scratch, .. } = &world;
-            let apart = scratch.apart(robots, fp);
+            let apart = scratch.apart(robots, fp, true);
             for (i, r) in robots.iter().enumerate() {
                 let near = apart(i) < margin + step + theirs + 1e-9;
                 checked += 1;

@@ -111,8 +111,8 @@ pub(in crate::sim::world) fn find_passages_far(
     let mut k = 0;
     while k <= samples {
         let s = (k as f64 * ds).min(len);
-        let free = if k < samples { room_there(known, path.point_at(s), &room) } else { f64::NEG_INFINITY };
-        let narrow = k < samples && free <= reach && narrow_at(known, path, (s, step, width), &room);
+        let here = if k < samples { room_there(known, path.point_at(s), &room) } else { f64::NEG_INFINITY };
+        let narrow = k < samples && here <= reach && narrow_at(known, path, (s, step, width), &room);
         match (narrow, open) {
             (true, None) => open = Some(s),
             (false, Some(s0)) => {
@@ -125,10 +125,10 @@ pub(in crate::sim::world) fn find_passages_far(
             }
             _ => {}
         }
-        // The samples nearer than `free - reach` along the path are wide as well (a
+        // The samples nearer than `here - reach` along the path are wide as well (a
         // hair is kept for rounding); the last sample is always visited.
         k += 1;
-        while k < samples && k as f64 * ds - s < (free - reach) * (1.0 - 1e-9) {
+        while k < samples && k as f64 * ds - s < (here - reach) * (1.0 - 1e-9) {
             k += 1;
         }
     }

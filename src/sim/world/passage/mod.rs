@@ -135,20 +135,24 @@ fn sort_into_cells(claims: &mut [Claim]) {
     claims.sort_unstable_by_key(|c| (c.cell, c.robot));
 }
 
-/// True when a claim of `claims` (sorted by [`sort_into_cells`]) on the same
-/// passage the other way goes before `c`: their boxes meet, their directions
-/// are opposed, and it comes first in the order of [`Claim::before`].
+/// True when claim `o`, another robot's, is on the same passage as `c` the
+/// other way and goes first: their boxes meet, their directions are opposed,
+/// and it comes first in the order of [`Claim::before`].
+fn goes_first(o: &Claim, c: &Claim) -> bool {
+    o.robot != c.robot
+        && c.dir.dot(o.dir) < 0.0
+        && c.bounds.0.cmple(o.bounds.1).all()
+        && o.bounds.0.cmple(c.bounds.1).all()
+        && o.before(c)
+}
+
+/// True when a claim of `claims` (sorted by [`sort_into_cells`]) goes first
+/// before `c` ([`goes_first`]); only the nine cells round `c`'s are visited.
 fn waits(claims: &[Claim], c: &Claim) -> bool {
-    let meets = |o: &Claim| {
-        o.robot != c.robot
-            && c.dir.dot(o.dir) < 0.0
-            && c.bounds.0.cmple(o.bounds.1).all()
-            && o.bounds.0.cmple(c.bounds.1).all()
-    };
     let (row, col) = c.cell;
     (row - 1..=row + 1).any(|y| {
         let from = claims.partition_point(|o| o.cell < (y, col - 1));
-        claims[from..].iter().take_while(|o| o.cell <= (y, col + 1)).any(|o| meets(o) && o.before(c))
+        claims[from..].iter().take_while(|o| o.cell <= (y, col + 1)).any(|o| goes_first(o, c))
     })
 }
 
@@ -237,13 +241,7 @@ mod tests {
                 .collect();
             sort_into_cells(&mut claims);
             for a in &claims {
-                let all = claims.iter().any(|o| {
-                    o.robot != a.robot
-                        && a.dir.dot(o.dir) < 0.0
-                        && a.bounds.0.cmple(o.bounds.1).all()
-                        && o.bounds.0.cmple(a.bounds.1).all()
-                        && o.before(a)
-                });
+                let all = claims.iter().any(|o| goes_first(o, a));
                 assert_eq!(waits(&claims, a), all, "claim {a:?} in round {round}");
                 waiting += usize::from(all);
             }
