@@ -102,3 +102,37 @@ fn the_counter_sees_allocations() {
     let v: Vec<u64> = std::hint::black_box((0..100).collect());
     assert!(allocations() > before && v.len() == 100);
 }
+
+/// Allocations over the first `steps` steps of `w`, recording a telemetry
+/// row every `every` steps (0: none).
+fn allocations_over(w: &mut avi_playground::sim::world::World, steps: usize, every: u32, dt: f64) -> u64 {
+    w.telemetry_every = every;
+    let before = allocations();
+    for _ in 0..steps {
+        w.step(dt);
+    }
+    allocations() - before
+}
+
+#[test]
+fn a_rerun_writes_its_telemetry_into_the_last_runs_buffers() {
+    // A run's first steps allocate their scratch buffers whatever it records;
+    // a rerun that takes the last run's telemetry buffers allocates no more
+    // than that, while a run that records into new ones grows them.
+    let sc = common::preset("circle-swap");
+    let (spec, dt) = (sc.world_spec(), sc.file.sim.dt);
+    let new = || avi_playground::sim::world::World::new(&spec);
+    let silent = allocations_over(&mut new(), 1500, 0, dt);
+    let mut first = new();
+    let grown = allocations_over(&mut first, 1500, 1, dt);
+    assert!(grown > silent, "recording into new buffers grows them: {grown} allocations against {silent}");
+    let mut rerun = new();
+    rerun.reuse_telemetry(&mut first);
+    assert!(rerun.robots.iter().all(|r| r.telemetry.is_empty()), "the buffers come emptied");
+    assert_eq!(allocations_over(&mut rerun, 1500, 1, dt), silent, "the rerun grows nothing");
+    let mut fresh = new();
+    allocations_over(&mut fresh, 1500, 1, dt);
+    for (a, b) in fresh.robots.iter().zip(&rerun.robots) {
+        assert_eq!(format!("{:?}", a.telemetry), format!("{:?}", b.telemetry));
+    }
+}

@@ -146,10 +146,16 @@ impl Playground {
         let sc = self.editor.scenario();
         let world = World::rebuilt(&sc.world_spec(), &self.world);
         // Compare mode: both runs from the one scene, every controller replaced.
-        (self.world, self.twin) = match sc.file.compare {
+        let (mut world, mut twin) = match sc.file.compare {
             Some(c) => (world.clone().with_controller(c.controllers[0]), Some(world.with_controller(c.controllers[1]))),
             None => (world, None),
         };
+        // The rows go into the memory the last run's rows grew (see World::reuse_telemetry).
+        world.reuse_telemetry(&mut self.world);
+        if let (Some(t), Some(old)) = (twin.as_mut(), self.twin.as_mut()) {
+            t.reuse_telemetry(old);
+        }
+        (self.world, self.twin) = (world, twin);
         let runs_n = 1 + usize::from(sc.file.compare.is_some());
         let every = telemetry::every(sc.file.robots.len(), runs_n, (sc.file.sim.duration_s / sc.file.sim.dt).ceil());
         self.world.telemetry_every = every;

@@ -167,10 +167,13 @@ for (const compare of [false, true]) test(`sixteen robots at ${SPEED}x for ${MIN
   assert.ok(state.snapshots <= 64 && state.snapshotBytes <= 48 * MB, `${state.snapshots} snapshots, ${mb(state.snapshotBytes)}`);
   const bound = mem0.wasm + 3 * state.rows * ROW_BYTES + state.snapshotBytes + 8 * MB;
   assert.ok(mem1.wasm <= bound, `wasm memory ${mb(mem1.wasm)} within ${mb(bound)}`);
-  // Later runs reuse the freed memory; the slack is two robots' row Vecs (3.4 MB each
-  // here) that the allocator's fragmentation may place anew.
+  // Later runs reuse the freed memory: their rows go into the first run's row
+  // Vecs (World::reuse_telemetry; before it, the Vecs grew anew beside the
+  // freed ones and a third run could take 10 MB more). The slack of 2 MB is
+  // for the allocator's placement of the snapshots and trails, which the
+  // page's frames interleave with the steps as the machine's timing falls.
   for (const [k, m] of [[2, mem2], [3, mem3]]) {
-    assert.ok(m.wasm <= mem1.wasm + 8 * MB, `run ${k} reuses the memory: ${mb(m.wasm)} after it, ${mb(mem1.wasm)} after the first`);
+    assert.ok(m.wasm <= mem1.wasm + 2 * MB, `run ${k} reuses the memory: ${mb(m.wasm)} after it, ${mb(mem1.wasm)} after the first`);
   }
   // The JS side keeps nothing per step (Rust draws the plots from the world's telemetry).
   const heapBound = mem0.heap + 16 * MB;

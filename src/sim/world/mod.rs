@@ -138,6 +138,22 @@ impl World {
         self
     }
 
+    /// Takes `old`'s telemetry buffers, emptied but with their capacity, for
+    /// this world's robots, robot by robot in order (a robot beyond `old`'s
+    /// count keeps its own). The page calls it when it restarts or rebuilds a
+    /// run, so the new run writes its rows into the blocks the last run grew
+    /// instead of growing new ones beside them: in wasm's linear memory,
+    /// which never shrinks, a rerun then needs no more memory than the run
+    /// before it. The rows written are the same either way.
+    pub fn reuse_telemetry(&mut self, old: &mut World) {
+        for (r, o) in self.robots.iter_mut().zip(&mut old.robots) {
+            if r.telemetry.is_empty() && o.telemetry.capacity() > r.telemetry.capacity() {
+                r.telemetry = std::mem::take(&mut o.telemetry);
+                r.telemetry.clear();
+            }
+        }
+    }
+
     fn build(spec: &WorldSpec, previous: Option<&World>) -> World {
         let params = spec.params.clone();
         let reused = previous.filter(|w| w.maps.fits(spec));
