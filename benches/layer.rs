@@ -28,6 +28,7 @@ fn layer_off(mut p: Params) -> Params {
     (b.goal_fade_still_robots, b.progress_time, b.off_path_replan) = (0.0, 0.0, 0.0);
     (b.share_state, b.yield_time, b.clearance_guard, b.spin_limit) = (0.0, 0.0, 0.0, 0.0);
     (b.passage_width, b.spin_counts_guard, b.crossing_yield) = (0.0, 0.0, 0.0);
+    (b.passage_follow, b.passage_aside) = (0.0, 0.0);
     p
 }
 

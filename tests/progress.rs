@@ -141,6 +141,80 @@ fn through_a_door_robots_go_one_way_at_a_time_and_more_swap_rooms() {
     assert!(with > without, "{with} of 36 swapped rooms with one way at a time, {without} without");
 }
 
+/// Two rooms of 3.5 x 4 m joined by a door 0.5 m wide in a wall at x = 3.5 m, five robots
+/// on each side swapping rooms in 150 s; one way at a time through passages under 0.85 m
+/// with `rule`'s settings of `passage_follow` and `passage_aside` (0, 0: version 3's rule).
+fn crowded_door(controller: &str, (follow, aside): (f64, f64)) -> Scenario {
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| {
+        format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
+    };
+    let pi = std::f64::consts::PI;
+    let robots: Vec<String> = (0..5)
+        .flat_map(|k| {
+            let (y, gy) = (1.0 + 0.5 * k as f64, 3.0 - 0.5 * k as f64);
+            let dx = 0.5 * (k % 2) as f64;
+            [r(2.2 - dx, y, 4.8 + dx, gy, 0.0), r(4.8 + dx, y, 2.2 - dx, gy, pi)]
+        })
+        .collect();
+    let extra = format!(
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"passage_width":0.85,"passage_follow":{follow},"passage_aside":{aside}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
+    );
+    scene(7.0, 4.0, |x, y| (x - 3.5).abs() < 0.1 && (y - 2.0).abs() > 0.25, &format!("[{}]", robots.join(",")), &extra)
+}
+
+#[test]
+fn through_a_crowded_door_robots_follow_each_other_and_wait_aside() {
+    // Each crossing of the door (x = 3.5 m) by a robot not yet arrived, in order: which way.
+    let run = |c: &str, rule: (f64, f64)| {
+        let mut w = World::new(&crowded_door(c, rule).world_spec());
+        let (mut crossings, mut head_on, mut aside) = (Vec::new(), 0, 0);
+        let mut side: Vec<bool> = w.robots.iter().map(|r| r.pose.position.x > 3.5).collect();
+        while w.time() < 150.0 && !w.robots.iter().all(|r| r.reached) {
+            // The holds settled at the end of the last step are this step's.
+            let held: Vec<bool> = w
+                .robots
+                .iter()
+                .map(|r| r.stall.yield_until > w.time() && r.stall.yield_aside != glam::DVec2::ZERO)
+                .collect();
+            w.step(0.02);
+            let mut ways = [false; 2];
+            for (k, r) in w.robots.iter().enumerate() {
+                let way = r.goal.x > r.start.position.x;
+                if (r.pose.position.x - 3.5).abs() < 0.2 && !r.reached {
+                    ways[usize::from(way)] = true;
+                }
+                if (r.pose.position.x > 3.5) != side[k] {
+                    side[k] = !side[k];
+                    crossings.push(way);
+                }
+                // Held aside (where: the unit tests of src/sim/world/passage/queue.rs).
+                if held[k] && !r.reached {
+                    aside += 1;
+                }
+            }
+            head_on += usize::from(ways[0] && ways[1]);
+        }
+        let turns = crossings.windows(2).filter(|p| p[0] != p[1]).count();
+        (arrived(&w), collisions(&w), head_on, aside, crossings.len(), turns)
+    };
+    let (mut with, mut without) = (0, 0);
+    for c in ["adaptive", "conventional"] {
+        let (arrived, collided, head_on, aside, crossed, turns) = run(c, (45.0, 0.7));
+        let old = run(c, (0.0, 0.0));
+        println!("{c}: follow only {:?}, aside only {:?}", run(c, (45.0, 0.0)), run(c, (0.0, 0.7)));
+        println!("{c}: {arrived} of 10 swap rooms, {crossed} crossings, {turns} turns of the way, {aside} robot-steps aside; version 3's rule {old:?}");
+        assert_eq!((collided, head_on), (0, 0), "{c}: no collision, never two ways in the door at once");
+        assert!(aside > 0, "{c}: robots waited aside");
+        assert!(turns + 2 <= crossed, "{c}: robots followed each other through ({crossed} crossings, {turns} turns)");
+        with += arrived;
+        without += old.0;
+    }
+    assert!(
+        with > without,
+        "{with} of 20 swapped rooms following through and waiting aside, {without} with version 3's rule"
+    );
+}
+
 /// A small random scene: a 5 x 4 m room with up to two known boxes, 2 to 5 robots on free
 /// starts and goals at least 0.5 m from each other and 0.3 m from every wall.
 fn small_scene(seed: u64, controller: &str) -> Option<Scenario> {

@@ -56,6 +56,14 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             (b.passage_width, b.spin_counts_guard) = (0.75, 1.0);
         },
     },
+    DefaultsVersion {
+        what: "through doors and gaps narrower than 0.85 m, robots going the way of one that goes follow it through, and robots that wait hold 0.7 m aside of the passage's line (docs/arrival.md)",
+        apply: |p| {
+            // Chosen on the generalisation suite's choose half (docs/arrival.md).
+            let b = &mut p.beyond_paper;
+            (b.passage_width, b.passage_follow, b.passage_aside) = (0.85, 45.0, 0.7);
+        },
+    },
 ];
 
 /// A version the crate's own unit tests add after the real ones, so that an

@@ -126,12 +126,13 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  // Three of the 20 are off at the corridor's defaults (version 2): tracking_rays (off in
-  // every version), passage_width and spin_counts_guard (version 3 turns them on).
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 3 of 20 off \(marked below\), 1 away from its default/);
+  // Five of the 22 are off at the corridor's defaults (version 2): tracking_rays (off in
+  // every version), passage_width and spin_counts_guard (version 3 turns them on),
+  // passage_follow and passage_aside (version 4).
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 5 of 22 off \(marked below\), 1 away from its default/);
   await page.fill('#param-keep_right_gain', '0');
   await page.press('#param-keep_right_gain', 'Enter');
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 4 of 20 off \(marked below\), 1 away/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 6 of 22 off \(marked below\), 1 away/);
   assert.ok(await page.locator('label[for=param-keep_right_gain]').evaluate((el) => el.classList.contains('is-off')));
   await sw.click();
   s = await switchState(page);

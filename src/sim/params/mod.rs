@@ -251,6 +251,10 @@ pub struct BeyondPaperParams {
     pub yield_distance: f64,
     /// One way at a time: a stretch of a robot's path narrower than this (a door, a gap) is a passage; robots coming at it from opposite sides settle before they meet which goes first (in it already, then the longer wait, the nearer entry, the lower index), and the others wait `yield_distance` before their entry; needs `share_state`, m (0: off).
     pub passage_width: f64,
+    /// One way at a time lets robots follow through: the claims on passages are settled in their order, and a claim waits for one before it the other way only when that one goes, or has waited this long. So robots going the same way as one that goes follow it through, even though a robot waiting on the other side came near before them, until that robot has waited this long, s (0: off, as in version 3 of the defaults, where a claim waited for every claim before it the other way, waiting or not).
+    pub passage_follow: f64,
+    /// A robot that waits for a passage holds its reference point at least this far to the side of the passage's line (on the side it stands, or the other when that is walled), so that the one going first can come out of the passage past the waiting robots, m (0: off, held on its own path as in version 3).
+    pub passage_aside: f64,
     /// The clearance guard: no step forward brings the robot nearer than this to a wall of its map, a ray's hit ahead or (with `share_state`) another robot, nor nearer still once closer, m (0: off).
     pub clearance_guard: f64,
     /// A robot that has turned on the spot (under 1 cm/s, over 0.5 rad/s) for this long turns to face its reference point instead of chasing v_c, until it stops turning, s (0: off).
@@ -301,6 +305,8 @@ impl Default for BeyondPaperParams {
             yield_time: 0.0,
             yield_distance: 0.0,
             passage_width: 0.0,
+            passage_follow: 0.0,
+            passage_aside: 0.0,
             clearance_guard: 0.0,
             spin_limit: 0.0,
             spin_counts_guard: 0.0,

@@ -194,6 +194,22 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         "A door or gap narrower than this is crossed one way at a time: robots settle who goes first before they meet."
     ),
     info!(
+        beyond_paper.passage_follow,
+        "one way at a time: follow through for (s, 0: off)",
+        0.0,
+        600.0,
+        false,
+        "Robots going the way of one that goes through a passage follow it, until one on the other side has waited this long."
+    ),
+    info!(
+        beyond_paper.passage_aside,
+        "one way at a time: wait aside (m, 0: off)",
+        0.0,
+        3.0,
+        false,
+        "A robot waiting for a passage waits this far to the side of its line, so the one coming out gets past."
+    ),
+    info!(
         beyond_paper.clearance_guard,
         "clearance guard (m, 0: off)",
         0.0,

@@ -56,7 +56,8 @@ impl World {
             let w = &mut r.stall;
             // Long enough to drive back there at the reference speed, then to wait `yield_time`.
             let hold = b.yield_time + b.yield_distance / p.tracking.nominal_speed.max(1e-3);
-            (w.yield_until, w.yield_at) = (t + hold, (r.reference.s_robot - b.yield_distance).max(0.0));
+            (w.yield_until, w.yield_at, w.yield_aside) =
+                (t + hold, (r.reference.s_robot - b.yield_distance).max(0.0), DVec2::ZERO);
             (w.progress_since, w.best_left) = (t + hold, f64::INFINITY);
             w.yields += 1;
         }

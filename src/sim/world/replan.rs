@@ -87,6 +87,8 @@ pub(super) fn replan(p: &Params, maps: &StaticMaps, rp: &mut Replanner, r: &mut 
         Ok(path) => {
             r.path = Some(path);
             r.stall.replanned_at = t;
+            // A hold aside (`passage_aside`) was worked out on the old path.
+            r.stall.yield_aside = DVec2::ZERO;
             r.reference = crate::sim::path::Reference::new();
             // The cross-track error now counts from the new path: an
             // excursion under way ends here, unmeasured.

@@ -46,6 +46,10 @@ pub struct StallWatch {
     pub yield_until: f64,
     /// The arc length its reference point is held at while it gives way, m.
     pub yield_at: f64,
+    /// Added to the held reference point while it waits for a passage
+    /// (`passage_aside`): off the passage's line, so that the one going
+    /// first can come out; zero otherwise, m.
+    pub yield_aside: DVec2,
     /// Times it gave way.
     pub yields: u32,
     /// When it last replanned (either watch), s.
@@ -81,6 +85,7 @@ impl StallWatch {
             progress_replans: 0,
             yield_until: f64::NEG_INFINITY,
             yield_at: 0.0,
+            yield_aside: DVec2::ZERO,
             yields: 0,
             replanned_at: f64::NEG_INFINITY,
             next: 0,

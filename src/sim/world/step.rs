@@ -38,6 +38,8 @@ pub(super) struct Scratch {
     pub(super) nearest: Vec<((f64, usize), f64)>,
     /// The robots near their next passage this step (`passage_width`).
     pub(super) claims: Vec<super::passage::Claim>,
+    /// The claims' indices in their order (`passage_follow`).
+    pub(super) claim_order: Vec<usize>,
 }
 
 impl Scratch {
@@ -147,7 +149,12 @@ impl World {
             let t = &p.tracking;
             r.ref_state = if r.stall.yield_until > *time {
                 // Beyond the paper (`yield_time`): x_d held back, the robot gives way.
-                r.reference.hold(path, r.pose.position, r.stall.yield_at)
+                let mut held = r.reference.hold(path, r.pose.position, r.stall.yield_at);
+                if r.stall.yield_aside != DVec2::ZERO {
+                    // Beyond the paper (`passage_aside`): held off the passage's line.
+                    held.position += r.stall.yield_aside;
+                }
+                held
             } else {
                 r.reference.advance(path, r.pose.position, (t.nominal_speed, t.lookahead, t.goal_deceleration), dt)
             };

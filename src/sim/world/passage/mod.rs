@@ -8,14 +8,19 @@
 //! then the one nearer its entry, then the lower index. The others wait
 //! `yield_distance` before their entry (their reference point held there, as
 //! the right of way holds it), so that the one going first can come out.
-//! Robots going the same way follow each other through.
+//! Robots going the same way follow each other through: with
+//! `passage_follow`, the claims are settled in order and a claim waits only
+//! for one that goes (or has run out of patience), and with `passage_aside`
+//! the robots that wait hold off the passage's line (`queue.rs`).
 
 mod find;
+mod queue;
 
 use super::{Robot, World};
 use find::find_passages_far;
 pub use find::{find_passages, Passage};
 use glam::DVec2;
+use queue::{admit_in_order, aside, on_the_left};
 
 /// A robot counts as in a passage from this far before its entry, m (past it, it is committed).
 const COMMITTED_M: f64 = 0.15;
@@ -36,6 +41,12 @@ pub struct Passages {
     pub of_plan: f64,
     /// Since when it has been near its next passage, s (NaN while it is not).
     pub near_since: f64,
+    /// Its claim on the next passage was admitted in the last step
+    /// (`passage_follow`): it keeps its place before the claims that wait.
+    pub went: bool,
+    /// The last hold aside worked out (`passage_aside`): for the hold point's
+    /// arc length (its bits) and the side, the offset; none on a new plan.
+    aside: Option<((u64, bool), DVec2)>,
     /// The last answer of [`Passages::next_at`], so that most steps need not
     /// read the list: the next passage's index, the stretch of arc length
     /// where it is the next (from the end of the one before to its own end),
@@ -45,7 +56,7 @@ pub struct Passages {
 
 impl Default for Passages {
     fn default() -> Self {
-        Passages { list: Vec::new(), of_plan: f64::NAN, near_since: f64::NAN, next: None }
+        Passages { list: Vec::new(), of_plan: f64::NAN, near_since: f64::NAN, went: false, aside: None, next: None }
     }
 }
 
@@ -68,7 +79,8 @@ impl Passages {
 
     /// A new list (of a new plan), found at time `of_plan`.
     fn renew(&mut self, list: Vec<Passage>, of_plan: f64) {
-        (self.list, self.of_plan, self.near_since, self.next) = (list, of_plan, f64::NAN, None);
+        (self.list, self.of_plan, self.near_since, self.went, self.aside, self.next) =
+            (list, of_plan, f64::NAN, false, None, None);
     }
 }
 
@@ -79,6 +91,8 @@ pub(super) struct Claim {
     robot: usize,
     /// In the passage (or committed to it).
     inside: bool,
+    /// Admitted in the last step (`passage_follow`; always false without it).
+    went: bool,
     /// How long it has been near it, s.
     near: f64,
     /// How far its entry is ahead, m (0 inside).
@@ -93,12 +107,15 @@ pub(super) struct Claim {
     /// corner (row, column): claims are sorted by it, and two boxes meet only
     /// when their cells are neighbours.
     cell: (i64, i64),
+    /// Admitted to go (`passage_follow`, [`admit_in_order`]).
+    admitted: bool,
 }
 impl Claim {
     /// True when `self` goes before `other` (a total order: in the passage first,
-    /// then the one that came near it first, then the nearer entry, then the lower index).
+    /// then, with `passage_follow`, the one admitted in the last step, then the
+    /// one that came near it first, then the nearer entry, then the lower index).
     fn before(&self, other: &Claim) -> bool {
-        let key = |c: &Claim| (c.inside, c.near, -c.to_entry);
+        let key = |c: &Claim| (c.inside, c.went, c.near, -c.to_entry);
         match key(self).partial_cmp(&key(other)) {
             Some(std::cmp::Ordering::Greater) => true,
             Some(std::cmp::Ordering::Less) => false,
@@ -118,7 +135,18 @@ fn claim(r: &mut Robot, i: usize, look: f64, t: f64) -> Option<Claim> {
     let since = r.passages.near_since;
     let near = if since.is_nan() { 0.0 } else { t - since };
     let (q, inside) = (&r.passages.list[k], to_entry <= COMMITTED_M);
-    Some(Claim { robot: i, inside, near, to_entry, entry, bounds: q.bounds, dir: q.dir, cell: (0, 0) })
+    Some(Claim {
+        robot: i,
+        inside,
+        went: r.passages.went,
+        near,
+        to_entry,
+        entry,
+        bounds: q.bounds,
+        dir: q.dir,
+        cell: (0, 0),
+        admitted: false,
+    })
 }
 
 /// Sorts `claims` by the cell that holds their box's lower corner, on a grid
@@ -146,14 +174,20 @@ fn goes_first(o: &Claim, c: &Claim) -> bool {
         && o.before(c)
 }
 
-/// True when a claim of `claims` (sorted by [`sort_into_cells`]) goes first
-/// before `c` ([`goes_first`]); only the nine cells round `c`'s are visited.
-fn waits(claims: &[Claim], c: &Claim) -> bool {
+/// The claims of `claims` (sorted by [`sort_into_cells`]) in the nine cells
+/// round `c`'s: only those can be on the same passage.
+fn near<'a>(claims: &'a [Claim], c: &Claim) -> impl Iterator<Item = &'a Claim> + 'a {
     let (row, col) = c.cell;
-    (row - 1..=row + 1).any(|y| {
+    (row - 1..=row + 1).flat_map(move |y| {
         let from = claims.partition_point(|o| o.cell < (y, col - 1));
-        claims[from..].iter().take_while(|o| o.cell <= (y, col + 1)).any(|o| goes_first(o, c))
+        claims[from..].iter().take_while(move |o| o.cell <= (y, col + 1))
     })
+}
+
+/// True when a claim of `claims` (sorted by [`sort_into_cells`]) goes first
+/// before `c` ([`goes_first`]); only the nine cells round `c`'s are visited ([`near`]).
+fn waits(claims: &[Claim], c: &Claim) -> bool {
+    near(claims, c).any(|o| goes_first(o, c))
 }
 
 impl World {
@@ -182,17 +216,44 @@ impl World {
                     scratch.claims.push(c);
                 }
                 Some(_) => {}
-                None => r.passages.near_since = f64::NAN,
+                None => (r.passages.near_since, r.passages.went) = (f64::NAN, false),
             }
         }
         sort_into_cells(&mut scratch.claims);
-        for c in &scratch.claims {
-            if !waits(&scratch.claims, c) {
+        if b.passage_follow > 0.0 {
+            admit_in_order(&mut scratch.claims, &mut scratch.claim_order, b.passage_follow);
+            // An admitted robot keeps its place: no later claim can take its turn away.
+            scratch.claims.iter().for_each(|c| robots[c.robot].passages.went = c.admitted);
+        }
+        let claims = &scratch.claims;
+        for c in claims {
+            let r = &mut robots[c.robot];
+            // Beyond version 3 (`passage_follow`): only a claim that goes holds the others up.
+            let waiting = if b.passage_follow > 0.0 { !c.admitted } else { waits(claims, c) };
+            if !waiting {
                 continue;
             }
-            let w = &mut robots[c.robot].stall;
+            let at = (c.entry - b.yield_distance).max(0.0);
+            let aside = match r.path.as_ref() {
+                // Beyond version 3 (`passage_aside`): held off the passage's line, worked
+                // out once for a hold point and side of its plan.
+                Some(path) if b.passage_aside > 0.0 => {
+                    let key = (at.to_bits(), on_the_left(c, r.pose.position));
+                    match r.passages.aside {
+                        Some((k, o)) if k == key => o,
+                        _ => {
+                            let (room, step) = (|q: DVec2| maps.known_room(q), maps.known.resolution());
+                            let o = aside(room, step, c, path.point_at(at), key.1, b.passage_aside, fp);
+                            r.passages.aside = Some((key, o));
+                            o
+                        }
+                    }
+                }
+                _ => DVec2::ZERO,
+            };
+            let w = &mut r.stall;
             // Held for the next step only: the claims are settled again at its end.
-            (w.yield_until, w.yield_at) = (t + HELD_S, (c.entry - b.yield_distance).max(0.0));
+            (w.yield_until, w.yield_at, w.yield_aside) = (t + HELD_S, at, aside);
             w.progress_since = t;
         }
     }
@@ -204,7 +265,18 @@ mod tests {
 
     fn c(robot: usize, inside: bool, near: f64, to_entry: f64) -> Claim {
         let bounds = (DVec2::ZERO, DVec2::ONE);
-        Claim { robot, inside, near, to_entry, entry: 0.0, bounds, dir: DVec2::X, cell: (0, 0) }
+        Claim {
+            robot,
+            inside,
+            went: false,
+            near,
+            to_entry,
+            entry: 0.0,
+            bounds,
+            dir: DVec2::X,
+            cell: (0, 0),
+            admitted: false,
+        }
     }
 
     #[test]
