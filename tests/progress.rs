@@ -201,7 +201,6 @@ fn through_a_crowded_door_robots_follow_each_other_and_wait_aside() {
     for c in ["adaptive", "conventional"] {
         let (arrived, collided, head_on, aside, crossed, turns) = run(c, (45.0, 0.7));
         let old = run(c, (0.0, 0.0));
-        println!("{c}: follow only {:?}, aside only {:?}", run(c, (45.0, 0.0)), run(c, (0.0, 0.7)));
         println!("{c}: {arrived} of 10 swap rooms, {crossed} crossings, {turns} turns of the way, {aside} robot-steps aside; version 3's rule {old:?}");
         assert_eq!((collided, head_on), (0, 0), "{c}: no collision, never two ways in the door at once");
         assert!(aside > 0, "{c}: robots waited aside");

@@ -3,8 +3,9 @@
 //! `passage_width` on a robot's path is a passage. Robots coming at it from
 //! opposite sides settle who goes first before they meet in it, by a total
 //! order that every robot computes alike from the broadcast state: a robot
-//! already in the passage goes first, then the one that came near it first
-//! (first come, first served: the order does not change while robots wait),
+//! already in the passage goes first, then (with `passage_follow`) one
+//! admitted in the last step, then the one that came near it first (first
+//! come, first served: the order does not change while robots wait),
 //! then the one nearer its entry, then the lower index. The others wait
 //! `yield_distance` before their entry (their reference point held there, as
 //! the right of way holds it), so that the one going first can come out.
@@ -41,12 +42,13 @@ pub struct Passages {
     pub of_plan: f64,
     /// Since when it has been near its next passage, s (NaN while it is not).
     pub near_since: f64,
-    /// Its claim on the next passage was admitted in the last step
-    /// (`passage_follow`): it keeps its place before the claims that wait.
-    pub went: bool,
-    /// The last hold aside worked out (`passage_aside`): for the hold point's
-    /// arc length (its bits) and the side, the offset; none on a new plan.
-    aside: Option<((u64, bool), DVec2)>,
+    /// The passage (its index in the list) whose claim was admitted in the
+    /// last step (`passage_follow`): on it the robot keeps its place before
+    /// the claims that wait, as long as its claim lasts.
+    pub went: Option<usize>,
+    /// The last hold aside worked out (`passage_aside`): for the passage, the
+    /// hold point's arc length (its bits) and the side, the offset; none on a new plan.
+    aside: Option<((usize, u64, bool), DVec2)>,
     /// The last answer of [`Passages::next_at`], so that most steps need not
     /// read the list: the next passage's index, the stretch of arc length
     /// where it is the next (from the end of the one before to its own end),
@@ -56,7 +58,7 @@ pub struct Passages {
 
 impl Default for Passages {
     fn default() -> Self {
-        Passages { list: Vec::new(), of_plan: f64::NAN, near_since: f64::NAN, went: false, aside: None, next: None }
+        Passages { list: Vec::new(), of_plan: f64::NAN, near_since: f64::NAN, went: None, aside: None, next: None }
     }
 }
 
@@ -80,7 +82,7 @@ impl Passages {
     /// A new list (of a new plan), found at time `of_plan`.
     fn renew(&mut self, list: Vec<Passage>, of_plan: f64) {
         (self.list, self.of_plan, self.near_since, self.went, self.aside, self.next) =
-            (list, of_plan, f64::NAN, false, None, None);
+            (list, of_plan, f64::NAN, None, None, None);
     }
 }
 
@@ -91,8 +93,10 @@ pub(super) struct Claim {
     robot: usize,
     /// In the passage (or committed to it).
     inside: bool,
-    /// Admitted in the last step (`passage_follow`; always false without it).
+    /// Admitted in the last step on this passage (`passage_follow`; always false without it).
     went: bool,
+    /// Its passage's index in the robot's list.
+    passage: usize,
     /// How long it has been near it, s.
     near: f64,
     /// How far its entry is ahead, m (0 inside).
@@ -138,7 +142,8 @@ fn claim(r: &mut Robot, i: usize, look: f64, t: f64) -> Option<Claim> {
     Some(Claim {
         robot: i,
         inside,
-        went: r.passages.went,
+        went: r.passages.went == Some(k),
+        passage: k,
         near,
         to_entry,
         entry,
@@ -190,6 +195,24 @@ fn waits(claims: &[Claim], c: &Claim) -> bool {
     near(claims, c).any(|o| goes_first(o, c))
 }
 
+/// Beyond version 3 (`passage_aside`): the offset of robot `r`'s hold at arc
+/// length `at` for claim `c`, off the passage's line by `far` ([`aside`],
+/// with footprint `fp`), worked out once for a passage, hold point and side
+/// of its plan (`Passages::aside`).
+fn held_aside(maps: &super::maps::StaticMaps, c: &Claim, r: &mut Robot, at: f64, (far, fp): (f64, f64)) -> DVec2 {
+    let Some(path) = r.path.as_ref() else { return DVec2::ZERO };
+    let key = (c.passage, at.to_bits(), on_the_left(c, r.pose.position));
+    match r.passages.aside {
+        Some((k, o)) if k == key => o,
+        _ => {
+            let (room, step) = (|q: DVec2| maps.known_room(q), maps.known.resolution());
+            let o = aside(room, step, c, path.point_at(at), key.2, far, fp);
+            r.passages.aside = Some((key, o));
+            o
+        }
+    }
+}
+
 impl World {
     /// One way at a time (beyond the paper, `passage_width`): finds the
     /// passages of every new plan, then, for every robot near its next
@@ -216,14 +239,14 @@ impl World {
                     scratch.claims.push(c);
                 }
                 Some(_) => {}
-                None => (r.passages.near_since, r.passages.went) = (f64::NAN, false),
+                None => (r.passages.near_since, r.passages.went) = (f64::NAN, None),
             }
         }
         sort_into_cells(&mut scratch.claims);
         if b.passage_follow > 0.0 {
             admit_in_order(&mut scratch.claims, &mut scratch.claim_order, b.passage_follow);
-            // An admitted robot keeps its place: no later claim can take its turn away.
-            scratch.claims.iter().for_each(|c| robots[c.robot].passages.went = c.admitted);
+            // An admitted robot comes before every claim that waits, on this passage.
+            scratch.claims.iter().for_each(|c| robots[c.robot].passages.went = c.admitted.then_some(c.passage));
         }
         let claims = &scratch.claims;
         for c in claims {
@@ -234,23 +257,8 @@ impl World {
                 continue;
             }
             let at = (c.entry - b.yield_distance).max(0.0);
-            let aside = match r.path.as_ref() {
-                // Beyond version 3 (`passage_aside`): held off the passage's line, worked
-                // out once for a hold point and side of its plan.
-                Some(path) if b.passage_aside > 0.0 => {
-                    let key = (at.to_bits(), on_the_left(c, r.pose.position));
-                    match r.passages.aside {
-                        Some((k, o)) if k == key => o,
-                        _ => {
-                            let (room, step) = (|q: DVec2| maps.known_room(q), maps.known.resolution());
-                            let o = aside(room, step, c, path.point_at(at), key.1, b.passage_aside, fp);
-                            r.passages.aside = Some((key, o));
-                            o
-                        }
-                    }
-                }
-                _ => DVec2::ZERO,
-            };
+            let aside =
+                if b.passage_aside > 0.0 { held_aside(maps, c, r, at, (b.passage_aside, fp)) } else { DVec2::ZERO };
             let w = &mut r.stall;
             // Held for the next step only: the claims are settled again at its end.
             (w.yield_until, w.yield_at, w.yield_aside) = (t + HELD_S, at, aside);
@@ -269,6 +277,7 @@ mod tests {
             robot,
             inside,
             went: false,
+            passage: 0,
             near,
             to_entry,
             entry: 0.0,

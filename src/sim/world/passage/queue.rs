@@ -81,6 +81,7 @@ mod tests {
             robot: 0,
             inside: false,
             went: false,
+            passage: 0,
             near: 0.0,
             to_entry: 1.0,
             entry: 2.0,
@@ -136,6 +137,24 @@ mod tests {
     }
 
     #[test]
+    fn a_waiter_out_of_patience_stops_new_followers_but_not_admitted_ones() {
+        // West 1 came near first and has waited 50 s; east 0 is in the passage, east 2
+        // was admitted in the last step, east 3 is new. With a patience of 45 s, east 3
+        // waits behind west 1, east 2 keeps its turn, and west 1 waits for east 0 and 2.
+        let mut cs = claims(&[true, false, true, true], &[40.0, 50.0, 30.0, 10.0]);
+        cs[0].inside = true;
+        cs[2].went = true;
+        super::super::sort_into_cells(&mut cs);
+        admit_in_order(&mut cs, &mut Vec::new(), 45.0);
+        let admitted: Vec<usize> = cs.iter().filter(|c| c.admitted).map(|c| c.robot).collect();
+        assert_eq!(admitted, vec![0, 2]);
+        // With patience to spare, east 3 follows too.
+        admit_in_order(&mut cs, &mut Vec::new(), 60.0);
+        let admitted: Vec<usize> = cs.iter().filter(|c| c.admitted).map(|c| c.robot).collect();
+        assert_eq!(admitted, vec![0, 2, 3]);
+    }
+
+    #[test]
     fn admission_by_cells_is_admission_against_every_claim() {
         // Random boxes, directions and waits: the cells' verdict is that of going
         // through the claims in order against every claim before, admitted or out
@@ -166,7 +185,11 @@ mod tests {
             let patience = [2.0, f64::INFINITY][round % 2];
             admit_in_order(&mut cs, &mut Vec::new(), patience);
             let mut order: Vec<Claim> = cs.clone();
-            order.sort_by(|a, b| if a.before(b) { std::cmp::Ordering::Less } else { std::cmp::Ordering::Greater });
+            order.sort_by(|a, b| match (a.robot == b.robot, a.before(b)) {
+                (true, _) => std::cmp::Ordering::Equal,
+                (false, true) => std::cmp::Ordering::Less,
+                (false, false) => std::cmp::Ordering::Greater,
+            });
             let mut settled: Vec<(Claim, bool)> = Vec::new();
             for c in &order {
                 let goes = !settled.iter().any(|(o, went)| (*went || o.near >= patience) && goes_first(o, c));
