@@ -126,6 +126,20 @@ impl Claim {
             _ => self.robot < other.robot,
         }
     }
+
+    /// [`Claim::before`] as an ordering for sorting: `Less` goes first.
+    fn order(&self, other: &Claim) -> std::cmp::Ordering {
+        match (self.robot == other.robot, self.before(other)) {
+            (true, _) => std::cmp::Ordering::Equal,
+            (false, true) => std::cmp::Ordering::Less,
+            (false, false) => std::cmp::Ordering::Greater,
+        }
+    }
+
+    /// The centre of its passage's box, on the passage's line.
+    fn centre(&self) -> DVec2 {
+        (self.bounds.0 + self.bounds.1) * 0.5
+    }
 }
 
 /// The claim of robot `i` on its next passage at time `t`, if it is near one.

@@ -16,11 +16,7 @@ use glam::DVec2;
 pub(super) fn admit_in_order(claims: &mut [Claim], order: &mut Vec<usize>, patience: f64) {
     order.clear();
     order.extend(0..claims.len());
-    order.sort_unstable_by(|&a, &b| match (a == b, claims[a].before(&claims[b])) {
-        (true, _) => std::cmp::Ordering::Equal,
-        (false, true) => std::cmp::Ordering::Less,
-        (false, false) => std::cmp::Ordering::Greater,
-    });
+    order.sort_unstable_by(|&a, &b| claims[a].order(&claims[b]));
     claims.iter_mut().for_each(|c| c.admitted = false);
     for &k in order.iter() {
         let c = claims[k];
@@ -32,17 +28,18 @@ pub(super) fn admit_in_order(claims: &mut [Claim], order: &mut Vec<usize>, patie
 /// True when `p` lies to the left of claim `c`'s passage line (through its
 /// box's centre along its direction); on the line counts as left.
 pub(super) fn on_the_left(c: &Claim, p: DVec2) -> bool {
-    (p - (c.bounds.0 + c.bounds.1) * 0.5).dot(c.dir.perp()) >= 0.0
+    (p - c.centre()).dot(c.dir.perp()) >= 0.0
 }
 
 /// Where a robot waiting on claim `c` holds its reference point, as an
 /// offset from `held`, the point of its path it would hold (`passage_aside`):
 /// moved across the passage's line (through its box's centre along its
 /// direction) until it is `far` from it, on the robot's side of it (`left`:
-/// to the left of its direction, see [`on_the_left`]), or on the other when the first is walled in on its map (the point
-/// and the way to it, in steps of `step`, at least the footprint and 5 cm
-/// from every known wall by `room`, a lower bound on the distance to them);
-/// zero when it is far enough already, or both sides are walled.
+/// to the left of its direction, see [`on_the_left`]), or on the other when
+/// the first is walled in on its map (the point and the way to it, in steps
+/// of `step`, at least the footprint and 5 cm from every known wall by
+/// `room`, a lower bound on the distance to them); zero when it is far
+/// enough already, or both sides are walled.
 pub(super) fn aside(
     room: impl Fn(DVec2) -> f64,
     step: f64,
@@ -52,9 +49,8 @@ pub(super) fn aside(
     far: f64,
     fp: f64,
 ) -> DVec2 {
-    let centre = (c.bounds.0 + c.bounds.1) * 0.5;
     let across = c.dir.perp();
-    let off = (held - centre).dot(across);
+    let off = (held - c.centre()).dot(across);
     if off.abs() >= far {
         return DVec2::ZERO;
     }
@@ -185,11 +181,7 @@ mod tests {
             let patience = [2.0, f64::INFINITY][round % 2];
             admit_in_order(&mut cs, &mut Vec::new(), patience);
             let mut order: Vec<Claim> = cs.clone();
-            order.sort_by(|a, b| match (a.robot == b.robot, a.before(b)) {
-                (true, _) => std::cmp::Ordering::Equal,
-                (false, true) => std::cmp::Ordering::Less,
-                (false, false) => std::cmp::Ordering::Greater,
-            });
+            order.sort_by(Claim::order);
             let mut settled: Vec<(Claim, bool)> = Vec::new();
             for c in &order {
                 let goes = !settled.iter().any(|(o, went)| (*went || o.near >= patience) && goes_first(o, c));
