@@ -1,6 +1,7 @@
 //! The layer beyond the paper that keeps robots getting on (issue 15), one
 //! mechanism at a time, on scenes built here: the goal fade of still robots
-//! (crowded goals) and the right of way (a one-robot-wide passage), each on
+//! (crowded goals, and a crowd converging on a lattice of them), the right
+//! of way (a one-robot-wide passage) and one way at a time (doors), each on
 //! and off. (The progress watch: tests/arrive.rs; the paper's controller
 //! with everything off: tests/paper.rs.)
 mod common;
@@ -278,4 +279,39 @@ fn random_small_scenes_have_no_collision_and_arrive_in_bounded_time() {
         }
     }
     assert!(ran >= cases, "only {ran} scenes ran");
+}
+
+/// Sixteen robots from a ring round a 7 m room converge, all at once, on the goals of a 4 x 4
+/// lattice 0.5 m apart in its middle (each on the point across the ring from its start, so the
+/// paths cross in the block), with `fade` as `goal_fade_still_robots` (none: the defaults').
+fn converging_lattice(controller: &str, fade: Option<f64>) -> Scenario {
+    let mut robots = Vec::new();
+    for k in 0..16 {
+        let a = std::f64::consts::TAU * k as f64 / 16.0;
+        let (sx, sy) = (3.5 + 3.0 * libm::cos(a), 3.5 + 3.0 * libm::sin(a));
+        let (i, j) = ((k + 8) % 16 % 4, (k + 8) % 16 / 4);
+        let (gx, gy) = (2.75 + 0.5 * i as f64, 2.75 + 0.5 * j as f64);
+        let heading = libm::atan2(gy - sy, gx - sx);
+        robots.push(format!(r#"{{"start":[{sx},{sy},{heading}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#));
+    }
+    let params = fade.map(|f| format!(r#","params":{{"goal_fade_still_robots":{f}}}"#)).unwrap_or_default();
+    let extra = format!(r#","defaults":{CURRENT_DEFAULTS}{params},"sim":{{"dt":0.02,"duration_s":250,"seed":1}}"#);
+    scene(7.0, 7.0, |_, _| false, &format!("[{}]", robots.join(",")), &extra)
+}
+
+#[test]
+fn a_crowd_converging_on_a_lattice_of_goals_gets_in_when_slowed_robots_fade_too() {
+    // Version 5 fades robots slower than 0.1 m/s near one's goal; version 4 only those under 0.02 m/s.
+    let (mut now, mut before) = (vec![], vec![]);
+    for c in ["adaptive", "conventional"] {
+        let (w5, w4) = (common::run(&converging_lattice(c, None)), common::run(&converging_lattice(c, Some(0.02))));
+        assert_eq!((collisions(&w5), collisions(&w4)), (0, 0), "{c}");
+        now.push((arrived(&w5), w5.time()));
+        before.push((arrived(&w4), w4.time()));
+    }
+    // Measured: adaptive 16 of 16 in 85 s against 16 in 189 s; conventional 15 of 16 against 10.
+    let (a5, a4, c5, c4) = (now[0], before[0], now[1], before[1]);
+    assert_eq!(a5.0, 16, "adaptive, version 5: {a5:?}");
+    assert!(a5.1 < 0.75 * a4.1, "adaptive: all in sooner than with version 4's fade: {a5:?} against {a4:?}");
+    assert!(c5.0 >= c4.0 + 3, "conventional: more get in than with version 4's fade: {c5:?} against {c4:?}");
 }

@@ -64,6 +64,13 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             (b.passage_width, b.passage_follow, b.passage_aside) = (0.85, 45.0, 0.7);
         },
     },
+    DefaultsVersion {
+        what: "near its goal, a robot's repulsion from robots slower than 0.1 m/s fades like a wall's (was: slower than 0.02 m/s), so a crowd converging on goals 0.5 m apart does not hold itself off them (docs/arrival.md)",
+        apply: |p| {
+            // Chosen on the generalisation suite's choose half (docs/arrival.md).
+            p.beyond_paper.goal_fade_still_robots = 0.1;
+        },
+    },
 ];
 
 /// A version the crate's own unit tests add after the real ones, so that an

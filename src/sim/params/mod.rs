@@ -237,7 +237,7 @@ pub struct BeyondPaperParams {
     pub gain_leakage: f64,
     /// Time constant of a first-order low-pass on the repulsion V, s (0: off, the paper's Eq. (4)-(5) as sensed).
     pub repulsion_filter_time: f64,
-    /// Robots sensed moving slower than this (parked at their goals, or waiting) fade near one's own goal like static obstacles (the goal fade of `goal_repulsion_radius`), so that a goal 0.5 m from a parked neighbour stays the equilibrium; Eq. (6) still holds, m/s (0: off, the paper's law).
+    /// Robots sensed moving slower than this (parked at their goals, waiting, or slowed in a crowd) fade near one's own goal like static obstacles (the goal fade of `goal_repulsion_radius`), so that a goal 0.5 m from a parked neighbour stays the equilibrium and a crowd converging on goals 0.5 m apart does not hold itself off them; Eq. (6) still holds, m/s (0: off, the paper's law; 0.02 in defaults 2 to 4, 0.1 from version 5).
     pub goal_fade_still_robots: f64,
     /// The progress watch: a robot whose path length left to its goal has not fallen by 0.1 m in this long, whatever holds it (robots, moving things, walls known or not, its own turning), replans from where it stands round what it has seen, s (0: off, the paper's controller).
     pub progress_time: f64,

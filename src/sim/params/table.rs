@@ -143,7 +143,7 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         0.0,
         1.0,
         false,
-        "Parked neighbours fade near one's own goal like walls: goals 0.5 m apart are reached."
+        "Parked and slowed neighbours fade near one's own goal like walls: goals 0.5 m apart are reached."
     ),
     info!(
         beyond_paper.progress_time,
