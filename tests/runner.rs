@@ -273,3 +273,21 @@ fn the_planner_is_set_from_the_command_line() {
     let v: serde_json::Value = serde_json::from_str(&jps).unwrap();
     assert_eq!(v["robots"][0]["reached_goal"], serde_json::Value::Bool(true), "{jps}");
 }
+
+#[test]
+fn a_reader_that_stops_reading_ends_the_run_quietly() {
+    use std::process::{Command, Stdio};
+    // `avi run --json | head -c 1`: the pipe closes before avi writes.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_avi"))
+        .args(["run", "maps/corridor.json", "--json", "--duration", "5"])
+        .current_dir(common::repo(""))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("internal error"), "a closed pipe is not an internal error: {err}");
+    assert_eq!(out.status.code(), Some(141), "the exit status of a program ended by SIGPIPE: {err}");
+}

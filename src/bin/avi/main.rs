@@ -87,7 +87,14 @@ mod cli {
                 .downcast_ref::<&str>()
                 .map(|s| s.to_string())
                 .or_else(|| info.payload().downcast_ref::<String>().cloned());
-            eprintln!("avi: internal error: {} (please report it)", msg.unwrap_or_else(|| "panic".into()));
+            let msg = msg.unwrap_or_else(|| "panic".into());
+            // A reader that stopped reading (`avi run --json | head`) is not
+            // an error of avi's: end quietly, as a program killed by SIGPIPE
+            // would (128 + 13).
+            if msg.starts_with("failed printing to stdout") && msg.contains("Broken pipe") {
+                std::process::exit(141);
+            }
+            eprintln!("avi: internal error: {msg} (please report it)");
         }));
         let cli = Cli::parse();
         let result = match cli.command {
