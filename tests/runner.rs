@@ -285,7 +285,8 @@ fn a_reader_that_stops_reading_ends_the_run_quietly() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    drop(child.stdout.take());
+    // Closing our end of the pipe before avi writes.
+    child.stdout = None;
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("internal error"), "a closed pipe is not an internal error: {err}");
