@@ -315,3 +315,61 @@ fn a_crowd_converging_on_a_lattice_of_goals_gets_in_when_slowed_robots_fade_too(
     assert!(a5.1 < 0.75 * a4.1, "adaptive: all in sooner than with version 4's fade: {a5:?} against {a4:?}");
     assert!(c5.0 >= c4.0 + 3, "conventional: more get in than with version 4's fade: {c5:?} against {c4:?}");
 }
+
+/// Two rooms of 4.5 x 4.5 m joined by a door 0.6 m wide in the middle of a wall at x = 4.5 m;
+/// seven robots on each side, 0.6 to 2.2 m from the wall, swap rooms onto the mirror images
+/// of the other side's starts, with `hold` as `passage_hold` (none: the defaults', off).
+fn two_rooms(controller: &str, hold: Option<f64>) -> Scenario {
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| {
+        format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
+    };
+    let pi = std::f64::consts::PI;
+    let spots = [(0.6, 1.6), (0.6, 2.9), (1.4, 1.0), (1.4, 2.25), (1.4, 3.5), (2.2, 1.6), (2.2, 2.9)];
+    let robots: Vec<String> = (0..7)
+        .flat_map(|k| {
+            let (d, y) = spots[k];
+            let (gd, gy) = spots[(k + 3) % 7];
+            [r(4.5 - d, y, 4.5 + gd, gy, 0.0), r(4.5 + d, 4.5 - y, 4.5 - gd, 4.5 - gy, pi)]
+        })
+        .collect();
+    let params = hold.map(|h| format!(r#","params":{{"passage_hold":{h}}}"#)).unwrap_or_default();
+    let extra = format!(r#","defaults":{CURRENT_DEFAULTS}{params},"sim":{{"dt":0.02,"duration_s":200,"seed":1}}"#);
+    scene(9.0, 4.5, |x, y| (x - 4.5).abs() < 0.1 && (y - 2.25).abs() > 0.3, &format!("[{}]", robots.join(",")), &extra)
+}
+
+#[test]
+fn with_passage_hold_robots_that_wait_for_a_door_leave_room_for_the_one_coming_out() {
+    // Robot-steps with a robot in the door (within 0.2 m of the wall's middle), and of those,
+    // steps with a robot waiting for its turn inside the door robot's 1 m security zone.
+    let run = |c: &str, hold: Option<f64>| {
+        let mut w = World::new(&two_rooms(c, hold).world_spec());
+        let (mut in_door, mut crowded) = (0usize, 0usize);
+        while w.time() < 200.0 && !w.robots.iter().all(|r| r.reached) {
+            let held: Vec<bool> = w.robots.iter().map(|r| r.stall.yield_until > w.time() && !r.reached).collect();
+            w.step(0.02);
+            for (k, r) in
+                w.robots.iter().enumerate().filter(|(_, r)| (r.pose.position.x - 4.5).abs() < 0.2 && !r.reached)
+            {
+                in_door += 1;
+                let near = |(j, o): (usize, &avi_playground::sim::world::Robot)| {
+                    j != k && held[j] && o.pose.position.distance(r.pose.position) < 1.0
+                };
+                crowded += usize::from(w.robots.iter().enumerate().any(near));
+            }
+        }
+        assert_eq!(collisions(&w), 0, "{c}, hold {hold:?}");
+        (arrived(&w), in_door, crowded)
+    };
+    for c in ["adaptive", "conventional"] {
+        // Held 1.5 m before the entry, against the defaults' hold at the yield distance, 0.8 m.
+        let (now, before) = (run(c, Some(1.5)), run(c, None));
+        println!("{c}: (arrived of 14, robot-steps in the door, with a waiting robot within 1 m): {now:?}, the defaults' hold {before:?}");
+        // Measured: adaptive 27 % of 2,816 against 89 % of 3,482; conventional 42 % of 1,460 against 80 % of 2,333.
+        let share = |(_, n, k): (usize, usize, usize)| k as f64 / n.max(1) as f64;
+        assert!(
+            share(now) < 0.6 * share(before),
+            "{c}: the way out of the door is clear more often: {now:?} against {before:?}"
+        );
+        assert!(now.1 < before.1, "{c}: robots spend less time in the door: {now:?} against {before:?}");
+    }
+}

@@ -261,7 +261,7 @@ fn the_view_draws_hits_handles_and_rebuilds_the_raster_only_for_map_edits() {
 fn beyond_the_paper_switches_as_one_undoable_edit() {
     let table: Vec<ParamRow> = serde_wasm_bindgen::from_value(param_table().unwrap()).unwrap();
     let remedies: Vec<&ParamRow> = table.iter().filter(|p| p.group == "beyond_paper").collect();
-    assert_eq!(remedies.len(), 22);
+    assert_eq!(remedies.len(), 23);
     for p in &remedies {
         let off = p.off.unwrap_or_else(|| panic!("{}: an off value", p.name));
         assert!(!p.note.is_empty() && off >= p.min && off <= p.max, "{}: note and off value", p.name);
@@ -371,6 +371,17 @@ fn the_defaults_versions_cross_and_an_up_to_date_scene_has_nothing_to_upgrade() 
     assert_eq!(upgraded, CURRENT_DEFAULTS > 1);
     assert_eq!(get(&pg.defaults_versions().unwrap(), "scene").as_f64(), Some(f64::from(CURRENT_DEFAULTS)));
     assert_eq!(pg.undo_len(), undo + usize::from(upgraded));
+}
+
+#[wasm_bindgen_test]
+fn the_defaults_a_scene_shows_are_those_of_its_version() {
+    let mut pg = Playground::new().unwrap();
+    // The presets record no version: version 1, without the layer beyond the paper.
+    let fade = |d: &JsValue| get(d, "goal_fade_still_robots").as_f64();
+    assert_eq!(fade(&pg.scene_param_defaults().unwrap()), Some(0.0));
+    assert_eq!(fade(&param_defaults().unwrap()), Some(0.1), "this build's (version 5)");
+    pg.upgrade_defaults().unwrap();
+    assert_eq!(fade(&pg.scene_param_defaults().unwrap()), Some(0.1));
 }
 
 #[wasm_bindgen_test]

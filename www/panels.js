@@ -94,7 +94,6 @@ export function createPanels(S, avi, api) {
   // "Beyond the paper": its own section, a switch for all of them at once
   // (one undoable edit), then each remedy with its note and its off value.
   function beyondSection(container, members) {
-    const defaults = avi.param_defaults();
     const wrap = document.createElement('div');
     wrap.className = 'beyond';
     wrap.id = 'beyond-paper';
@@ -143,11 +142,10 @@ export function createPanels(S, avi, api) {
       what.textContent = p.note;
       const values = document.createElement('span');
       values.className = 'values';
-      values.textContent = `Default ${shortNum(defaults[name])} · off: ${shortNum(p.off)}${p.off > Math.PI ? ' (≥ π)' : ''}`;
       note.append(what, ' ', values);
       grid.append(note);
       f.input.setAttribute('aria-describedby', note.id);
-      rows.push({ p, label: f.input.previousSibling, input: f.input });
+      rows.push({ p, label: f.input.previousSibling, input: f.input, values });
     }
     wrap.append(title, intro, sw, state, grid);
     container.append(wrap);
@@ -158,8 +156,11 @@ export function createPanels(S, avi, api) {
       sw.setAttribute('aria-pressed', on === true ? 'true' : on === false ? 'false' : 'mixed');
       sw.dataset.state = word;
       sw.querySelector('.state').textContent = word;
+      // The defaults of the scene's version: an old scene replays with its own.
+      const defaults = S.pg.scene_param_defaults();
       let off = 0, custom = 0;
       for (const r of rows) {
+        r.values.textContent = `Default ${shortNum(defaults[r.p.name])} · off: ${shortNum(r.p.off)}${r.p.off > Math.PI ? ' (≥ π)' : ''}`;
         const v = S.pg.param(r.p.name);
         const isOff = v === r.p.off;
         if (isOff) off++;

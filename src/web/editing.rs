@@ -214,6 +214,15 @@ impl Playground {
         f.params.beyond_paper_for(f.defaults)
     }
 
+    /// The default value of every parameter in the scene's version of the
+    /// defaults (what a reset puts back, and what the scene replays with), as
+    /// one flat object (as in scenario files); [`super::handle::param_defaults`]
+    /// gives this build's.
+    pub fn scene_param_defaults(&self) -> Result<JsValue, JsValue> {
+        let version = self.editor.scenario().file.defaults;
+        to_js(&crate::sim::params::Params::defaults(version).map_err(|e| err(e.to_string()))?)
+    }
+
     /// The scene's version of the defaults and this build's:
     /// {scene, current, changes}, `changes` a line for each version after the
     /// scene's (empty when the scene has this build's defaults).

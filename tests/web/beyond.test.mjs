@@ -50,7 +50,7 @@ test('Beyond the paper: its own section, every remedy with its note and off valu
   assert.ok(await section.locator('.beyond-title').isVisible());
   const table = await page.evaluate(() => window.__avi.avi.param_table());
   const remedies = table.filter((p) => p.group === 'beyond_paper');
-  assert.equal(remedies.length, 22);
+  assert.equal(remedies.length, 23);
   assert.ok(table.filter((p) => p.group !== 'beyond_paper').every((p) => p.off === null), 'the paper\'s own parameters have no off value');
   for (const p of remedies) {
     assert.ok(p.note.length > 10 && typeof p.off === 'number', `${p.name}: note and off value in the table`);
@@ -126,13 +126,15 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  // Five of the 22 are off at the corridor's defaults (version 2): tracking_rays (off in
+  // Six of the 23 are off at the corridor's defaults (version 2): tracking_rays (off in
   // every version), passage_width and spin_counts_guard (version 3 turns them on),
-  // passage_follow and passage_aside (version 4).
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 5 of 22 off \(marked below\), 1 away from its default/);
+  // passage_follow and passage_aside (version 4), passage_hold (off in every version: tried, not a default).
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 6 of 23 off \(marked below\), 1 away from its default/);
+  // The notes give the defaults of the scene's version (the corridor's 2), not this build's.
+  assert.match(await page.locator('#note-goal_fade_still_robots .values').textContent(), /^Default 0\.02 · off: 0$/);
   await page.fill('#param-keep_right_gain', '0');
   await page.press('#param-keep_right_gain', 'Enter');
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 6 of 22 off \(marked below\), 1 away/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 7 of 23 off \(marked below\), 1 away/);
   assert.ok(await page.locator('label[for=param-keep_right_gain]').evaluate((el) => el.classList.contains('is-off')));
   await sw.click();
   s = await switchState(page);

@@ -255,6 +255,8 @@ pub struct BeyondPaperParams {
     pub passage_follow: f64,
     /// A robot that waits for a passage holds its reference point at least this far to the side of the passage's line (on the side it stands, or the other when that is walled), so that the one going first can come out of the passage past the waiting robots, m (0: off, held on its own path as in version 3).
     pub passage_aside: f64,
+    /// How far before its entry a robot that waits for a passage holds its reference point, and (times 2.5) how far ahead of its entry it claims the passage; so that the one going first comes out into room, m (0: off, `yield_distance`, as in every version of the defaults: tried on the generalisation suite and not made a default, docs/arrival.md).
+    pub passage_hold: f64,
     /// The clearance guard: no step forward brings the robot nearer than this to a wall of its map, a ray's hit ahead or (with `share_state`) another robot, nor nearer still once closer, m (0: off).
     pub clearance_guard: f64,
     /// A robot that has turned on the spot (under 1 cm/s, over 0.5 rad/s) for this long turns to face its reference point instead of chasing v_c, until it stops turning, s (0: off).
@@ -307,6 +309,7 @@ impl Default for BeyondPaperParams {
             passage_width: 0.0,
             passage_follow: 0.0,
             passage_aside: 0.0,
+            passage_hold: 0.0,
             clearance_guard: 0.0,
             spin_limit: 0.0,
             spin_counts_guard: 0.0,

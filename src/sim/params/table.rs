@@ -210,6 +210,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         "A robot waiting for a passage waits this far to the side of its line, so the one coming out gets past."
     ),
     info!(
+        beyond_paper.passage_hold,
+        "one way at a time: wait before (m, 0: yield distance)",
+        0.0,
+        5.0,
+        false,
+        "A robot waiting for a passage waits this far before its entry (and claims it from 2.5 times as far), so the one coming out has room. Tried, not a default."
+    ),
+    info!(
         beyond_paper.clearance_guard,
         "clearance guard (m, 0: off)",
         0.0,

@@ -7,8 +7,9 @@
 //! admitted in the last step, then the one that came near it first (first
 //! come, first served: the order does not change while robots wait),
 //! then the one nearer its entry, then the lower index. The others wait
-//! `yield_distance` before their entry (their reference point held there, as
-//! the right of way holds it), so that the one going first can come out.
+//! `passage_hold` (or `yield_distance`) before their entry (their reference
+//! point held there, as the right of way holds it), so that the one going
+//! first can come out.
 //! Robots going the same way follow each other through: with
 //! `passage_follow`, the claims are settled in order and a claim waits only
 //! for one that goes (or has run out of patience), and with `passage_aside`
@@ -25,7 +26,7 @@ use queue::{admit_in_order, aside, on_the_left};
 
 /// A robot counts as in a passage from this far before its entry, m (past it, it is committed).
 const COMMITTED_M: f64 = 0.15;
-/// A robot looks this many `yield_distance`s ahead along its path for its next passage.
+/// A robot looks this many hold distances ([`hold_distance`]) ahead along its path for its next passage.
 const LOOK_AHEAD: f64 = 2.5;
 /// A wait is settled again every step: the hold lasts a moment past the step's end, s.
 const HELD_S: f64 = 1e-6;
@@ -227,16 +228,27 @@ fn held_aside(maps: &super::maps::StaticMaps, c: &Claim, r: &mut Robot, at: f64,
     }
 }
 
+/// How far before its entry a robot waiting for a passage holds its reference
+/// point: `passage_hold`, or `yield_distance` when that is off (as in every
+/// version of the defaults).
+fn hold_distance(b: &crate::sim::params::BeyondPaperParams) -> f64 {
+    if b.passage_hold > 0.0 {
+        b.passage_hold
+    } else {
+        b.yield_distance
+    }
+}
+
 impl World {
     /// One way at a time (beyond the paper, `passage_width`): finds the
     /// passages of every new plan, then, for every robot near its next
     /// passage, whether a robot coming the other way through it goes first;
-    /// a robot that must wait has its reference point held `yield_distance`
+    /// a robot that must wait has its reference point held [`hold_distance`]
     /// before its entry for this step, and its progress watch paused.
     pub(super) fn keep_passages(&mut self) {
         let World { params: p, maps, robots, scratch, time, .. } = self;
         let (t, b) = (*time, &p.beyond_paper);
-        let fp = p.robot.footprint_radius;
+        let (fp, hold) = (p.robot.footprint_radius, hold_distance(b));
         scratch.claims.clear();
         for (i, r) in robots.iter_mut().enumerate() {
             let Some(path) = r.path.as_ref().filter(|_| scratch.active[i]) else { continue };
@@ -245,7 +257,7 @@ impl World {
                 let list = find_passages_far(&maps.known, path, b.passage_width, fp, room);
                 r.passages.renew(list, r.stall.replanned_at);
             }
-            match claim(r, i, LOOK_AHEAD * b.yield_distance, t) {
+            match claim(r, i, LOOK_AHEAD * hold, t) {
                 Some(c) if c.near < MAX_WAIT_S => {
                     if r.passages.near_since.is_nan() {
                         r.passages.near_since = t;
@@ -270,7 +282,7 @@ impl World {
             if !waiting {
                 continue;
             }
-            let at = (c.entry - b.yield_distance).max(0.0);
+            let at = (c.entry - hold).max(0.0);
             let aside =
                 if b.passage_aside > 0.0 { held_aside(maps, c, r, at, (b.passage_aside, fp)) } else { DVec2::ZERO };
             let w = &mut r.stall;
