@@ -274,6 +274,7 @@ fn the_planner_is_set_from_the_command_line() {
     assert_eq!(v["robots"][0]["reached_goal"], serde_json::Value::Bool(true), "{jps}");
 }
 
+#[cfg(unix)]
 #[test]
 fn a_reader_that_stops_reading_ends_the_run_quietly() {
     use std::process::{Command, Stdio};

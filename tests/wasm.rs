@@ -376,7 +376,8 @@ fn the_defaults_versions_cross_and_an_up_to_date_scene_has_nothing_to_upgrade() 
 #[wasm_bindgen_test]
 fn the_defaults_a_scene_shows_are_those_of_its_version() {
     let mut pg = Playground::new().unwrap();
-    // The presets record no version: version 1, without the layer beyond the paper.
+    // The default preset is of version 1, without the layer beyond the paper (the page test
+    // checks a version-2 scene, where the fade's default is 0.02).
     let fade = |d: &JsValue| get(d, "goal_fade_still_robots").as_f64();
     assert_eq!(fade(&pg.scene_param_defaults().unwrap()), Some(0.0));
     assert_eq!(fade(&param_defaults().unwrap()), Some(0.1), "this build's (version 5)");

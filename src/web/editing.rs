@@ -217,10 +217,11 @@ impl Playground {
     /// The default value of every parameter in the scene's version of the
     /// defaults (what a reset puts back, and what the scene replays with), as
     /// one flat object (as in scenario files); [`super::handle::param_defaults`]
-    /// gives this build's.
+    /// gives this build's, and so does this for a version the build does not
+    /// know (as [`Playground::beyond_paper`] reads it; loading refuses one).
     pub fn scene_param_defaults(&self) -> Result<JsValue, JsValue> {
         let version = self.editor.scenario().file.defaults;
-        to_js(&crate::sim::params::Params::defaults(version).map_err(|e| err(e.to_string()))?)
+        to_js(&crate::sim::params::Params::defaults(version).unwrap_or_default())
     }
 
     /// The scene's version of the defaults and this build's:

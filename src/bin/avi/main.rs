@@ -91,7 +91,9 @@ mod cli {
             // A reader that stopped reading (`avi run --json | head`) is not
             // an error of avi's: end quietly, as a program killed by SIGPIPE
             // would (128 + 13).
-            if msg.starts_with("failed printing to stdout") && msg.contains("Broken pipe") {
+            if msg.starts_with("failed printing to stdout")
+                && (msg.contains("os error 32") || msg.contains("Broken pipe"))
+            {
                 std::process::exit(141);
             }
             eprintln!("avi: internal error: {msg} (please report it)");

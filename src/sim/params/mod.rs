@@ -249,7 +249,7 @@ pub struct BeyondPaperParams {
     pub yield_time: f64,
     /// How far back along its path a robot that gives way is pulled, m.
     pub yield_distance: f64,
-    /// One way at a time: a stretch of a robot's path narrower than this (a door, a gap) is a passage; robots coming at it from opposite sides settle before they meet which goes first (in it already, then with `passage_follow` one admitted in the last step, then the longer wait, the nearer entry, the lower index), and the others wait `yield_distance` before their entry; needs `share_state`, m (0: off).
+    /// One way at a time: a stretch of a robot's path narrower than this (a door, a gap) is a passage; robots coming at it from opposite sides settle before they meet which goes first (in it already, then with `passage_follow` one admitted in the last step, then the longer wait, the nearer entry, the lower index), and the others wait `passage_hold` (or, when that is 0, `yield_distance`) before their entry; needs `share_state`, m (0: off).
     pub passage_width: f64,
     /// One way at a time lets robots follow through: the claims on passages are settled in their order, and a claim waits for one before it the other way only when that one goes, or has waited this long. So robots going the same way as one that goes follow it through, even though a robot waiting on the other side came near before them, until that robot has waited this long; an admitted claim keeps its place before the claims that wait. Every claim is dropped after 60 s near its passage as before (the deadlock breaker), so a patience of 60 s or more never stops a follower, s (0: off, as in version 3 of the defaults, where a claim waited for every claim before it the other way, waiting or not).
     pub passage_follow: f64,
