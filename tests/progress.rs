@@ -33,6 +33,11 @@ fn scene(w_m: f64, h_m: f64, blocked: impl Fn(f64, f64) -> bool, robots: &str, e
     common::inline(&rows, robots, extra)
 }
 
+/// One robot as scenario JSON: from (`sx`, `sy`) heading `th` to (`gx`, `gy`).
+fn robot(controller: &str, (sx, sy, th): (f64, f64, f64), (gx, gy): (f64, f64)) -> String {
+    format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
+}
+
 fn arrived(w: &World) -> usize {
     w.reports().iter().filter(|r| r.reached_goal).count()
 }
@@ -43,9 +48,7 @@ fn collisions(w: &World) -> u32 {
 
 /// Three robots park first at goals 0.5 m round the fourth's goal, which comes last.
 fn crowded_goals(controller: &str, fade: f64) -> Scenario {
-    let r = |sx: f64, sy: f64, gx: f64, gy: f64| {
-        format!(r#"{{"start":[{sx},{sy},0.0],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
-    };
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64| robot(controller, (sx, sy, 0.0), (gx, gy));
     let robots = [r(1.0, 1.0, 4.0, 1.5), r(1.0, 3.0, 4.0, 2.5), r(1.0, 2.0, 4.5, 2.0), r(0.6, 2.0, 4.0, 2.0)].join(",");
     let extra = format!(
         r#","defaults":{CURRENT_DEFAULTS},"params":{{"goal_fade_still_robots":{fade}}},"sim":{{"dt":0.02,"duration_s":200,"seed":1}}"#
@@ -92,9 +95,7 @@ fn in_a_one_robot_passage_one_robot_backs_out_and_both_pass() {
 /// Two rooms of 3 x 3 m joined by a door `door` m wide in a wall at x = 3 m; three robots
 /// on each side swap rooms, with one way at a time through passages narrower than `width`.
 fn doorway(controller: &str, door: f64, width: f64) -> Scenario {
-    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| {
-        format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
-    };
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| robot(controller, (sx, sy, th), (gx, gy));
     let robots = [
         r(1.8, 1.0, 4.2, 2.0, 0.0),
         r(1.8, 1.5, 4.2, 1.5, 0.0),
@@ -146,9 +147,7 @@ fn through_a_door_robots_go_one_way_at_a_time_and_more_swap_rooms() {
 /// on each side swapping rooms in 150 s; one way at a time through passages under 0.85 m
 /// with `rule`'s settings of `passage_follow` and `passage_aside` (0, 0: version 3's rule).
 fn crowded_door(controller: &str, (follow, aside): (f64, f64)) -> Scenario {
-    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| {
-        format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
-    };
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| robot(controller, (sx, sy, th), (gx, gy));
     let pi = std::f64::consts::PI;
     let robots: Vec<String> = (0..5)
         .flat_map(|k| {
@@ -245,7 +244,7 @@ fn small_scene(seed: u64, controller: &str) -> Option<Scenario> {
         .map(|k| {
             let ((sx, sy), (gx, gy)) = (points[2 * k], points[2 * k + 1]);
             let th = (rng.uniform() - 0.5) * std::f64::consts::TAU;
-            format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
+            robot(controller, (sx, sy, th), (gx, gy))
         })
         .collect();
     let extra = format!(r#","defaults":{CURRENT_DEFAULTS},"sim":{{"dt":0.02,"duration_s":600,"seed":{seed}}}"#);
@@ -292,7 +291,7 @@ fn converging_lattice(controller: &str, fade: Option<f64>) -> Scenario {
         let (i, j) = ((k + 8) % 16 % 4, (k + 8) % 16 / 4);
         let (gx, gy) = (2.75 + 0.5 * i as f64, 2.75 + 0.5 * j as f64);
         let heading = libm::atan2(gy - sy, gx - sx);
-        robots.push(format!(r#"{{"start":[{sx},{sy},{heading}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#));
+        robots.push(robot(controller, (sx, sy, heading), (gx, gy)));
     }
     let params = fade.map(|f| format!(r#","params":{{"goal_fade_still_robots":{f}}}"#)).unwrap_or_default();
     let extra = format!(r#","defaults":{CURRENT_DEFAULTS}{params},"sim":{{"dt":0.02,"duration_s":250,"seed":1}}"#);
@@ -320,9 +319,7 @@ fn a_crowd_converging_on_a_lattice_of_goals_gets_in_when_slowed_robots_fade_too(
 /// seven robots on each side, 0.6 to 2.2 m from the wall, swap rooms onto the mirror images
 /// of the other side's starts, with `hold` as `passage_hold` (none: the defaults', off).
 fn two_rooms(controller: &str, hold: Option<f64>) -> Scenario {
-    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| {
-        format!(r#"{{"start":[{sx},{sy},{th}],"goal":[{gx},{gy}],"controller":"{controller}"}}"#)
-    };
+    let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| robot(controller, (sx, sy, th), (gx, gy));
     let pi = std::f64::consts::PI;
     let spots = [(0.6, 1.6), (0.6, 2.9), (1.4, 1.0), (1.4, 2.25), (1.4, 3.5), (2.2, 1.6), (2.2, 2.9)];
     let robots: Vec<String> = (0..7)
