@@ -278,18 +278,26 @@ fn the_planner_is_set_from_the_command_line() {
 #[test]
 fn a_reader_that_stops_reading_ends_the_run_quietly() {
     use std::process::{Command, Stdio};
-    // `avi run --json | head -c 1`: the pipe closes before avi writes.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_avi"))
-        .args(["run", "maps/corridor.json", "--json", "--duration", "5"])
-        .current_dir(common::repo(""))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    // Closing our end of the pipe before avi writes.
-    child.stdout = None;
-    let out = child.wait_with_output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!err.contains("internal error"), "a closed pipe is not an internal error: {err}");
-    assert_eq!(out.status.code(), Some(141), "the exit status of a program ended by SIGPIPE: {err}");
+    // `avi run --json | head -c 1` and `avi sweep --jsonl - | head -c 1`:
+    // the pipe closes before avi writes.
+    let runs: [&[&str]; 2] = [
+        &["run", "maps/corridor.json", "--json", "--duration", "5"],
+        &["sweep", "maps/corridor.json", "--duration", "5", "--jsonl", "-", "--quiet"],
+    ];
+    for args in runs {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_avi"))
+            .args(args)
+            .current_dir(common::repo(""))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Closing our end of the pipe before avi writes.
+        child.stdout = None;
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("internal error"), "{args:?}: a closed pipe is not an internal error: {err}");
+        assert!(err.is_empty(), "{args:?}: a closed pipe is not worth a message: {err}");
+        assert_eq!(out.status.code(), Some(141), "{args:?}: the exit status of a program ended by SIGPIPE: {err}");
+    }
 }

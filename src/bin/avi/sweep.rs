@@ -266,6 +266,16 @@ fn report(a: &SweepArgs, rows: &[Row], s: &Summary, defaults: Vec<(String, Strin
     crate::report::write(dir, rows, s, "avi sweep report", defaults, a.quiet)
 }
 
+/// A row that could not be written: to stdout whose reader stopped reading
+/// (`avi sweep --jsonl - | head`), a quiet end with 141 as SIGPIPE would
+/// give, like the panic hook's; otherwise exit 1 naming the output.
+fn write_failure(path: &str, e: &std::io::Error) -> Fail {
+    if path == "-" && e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(141);
+    }
+    Fail(1, format!("{path}: {e}"))
+}
+
 /// The row writers of `--csv` and `--jsonl`, with their paths.
 fn writers(a: &SweepArgs, sweep: &Sweep) -> Result<Vec<(RowWriter, String)>, Fail> {
     let outputs: Vec<(Format, &String)> = [(Format::Csv, a.csv.as_ref()), (Format::Jsonl, a.jsonl.as_ref())]
@@ -336,7 +346,7 @@ pub fn sweep(a: &SweepArgs) -> Result<(), Fail> {
     };
     execute(&sweep, &jobs, threads, !a.quiet, &exporting, &mut |row: Row| {
         for (w, path) in writers.iter_mut() {
-            w.write(&row).map_err(|e| Fail(1, format!("{path}: {e}")))?;
+            w.write(&row).map_err(|e| write_failure(path, &e))?;
         }
         rows.push(row);
         Ok(())
