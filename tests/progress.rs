@@ -282,8 +282,9 @@ fn random_small_scenes_have_no_collision_and_arrive_in_bounded_time() {
 
 /// Sixteen robots from a ring round a 7 m room converge, all at once, on the goals of a 4 x 4
 /// lattice 0.5 m apart in its middle (each on the point across the ring from its start, so the
-/// paths cross in the block), with `fade` as `goal_fade_still_robots` (none: the defaults').
-fn converging_lattice(controller: &str, fade: Option<f64>) -> Scenario {
+/// paths cross in the block), under version `defaults` of the defaults with `params` (JSON
+/// members, or empty) over them.
+fn converging_lattice(controller: &str, defaults: u32, params: &str) -> Scenario {
     let mut robots = Vec::new();
     for k in 0..16 {
         let a = std::f64::consts::TAU * k as f64 / 16.0;
@@ -293,8 +294,8 @@ fn converging_lattice(controller: &str, fade: Option<f64>) -> Scenario {
         let heading = libm::atan2(gy - sy, gx - sx);
         robots.push(robot(controller, (sx, sy, heading), (gx, gy)));
     }
-    let params = fade.map(|f| format!(r#","params":{{"goal_fade_still_robots":{f}}}"#)).unwrap_or_default();
-    let extra = format!(r#","defaults":{CURRENT_DEFAULTS}{params},"sim":{{"dt":0.02,"duration_s":250,"seed":1}}"#);
+    let extra =
+        format!(r#","defaults":{defaults},"params":{{{params}}},"sim":{{"dt":0.02,"duration_s":250,"seed":1}}"#);
     scene(7.0, 7.0, |_, _| false, &format!("[{}]", robots.join(",")), &extra)
 }
 
@@ -303,7 +304,11 @@ fn a_crowd_converging_on_a_lattice_of_goals_gets_in_when_slowed_robots_fade_too(
     // Version 5 fades robots slower than 0.1 m/s near one's goal; version 4 only those under 0.02 m/s.
     let (mut now, mut before) = (vec![], vec![]);
     for c in ["adaptive", "conventional"] {
-        let (w5, w4) = (common::run(&converging_lattice(c, None)), common::run(&converging_lattice(c, Some(0.02))));
+        // Version 5's defaults, which brought the fade's 0.1 m/s (the measure below is of that version).
+        let (w5, w4) = (
+            common::run(&converging_lattice(c, 5, "")),
+            common::run(&converging_lattice(c, 5, r#""goal_fade_still_robots":0.02"#)),
+        );
         assert_eq!((collisions(&w5), collisions(&w4)), (0, 0), "{c}");
         now.push((arrived(&w5), w5.time()));
         before.push((arrived(&w4), w4.time()));
@@ -317,7 +322,7 @@ fn a_crowd_converging_on_a_lattice_of_goals_gets_in_when_slowed_robots_fade_too(
 
 /// Two rooms of 4.5 x 4.5 m joined by a door 0.6 m wide in the middle of a wall at x = 4.5 m;
 /// seven robots on each side, 0.6 to 2.2 m from the wall, swap rooms onto the mirror images
-/// of the other side's starts, with `hold` as `passage_hold` (none: the defaults', off).
+/// of the other side's starts, with `hold` as `passage_hold` (none: version 5's, off).
 fn two_rooms(controller: &str, hold: Option<f64>) -> Scenario {
     let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| robot(controller, (sx, sy, th), (gx, gy));
     let pi = std::f64::consts::PI;
@@ -330,7 +335,8 @@ fn two_rooms(controller: &str, hold: Option<f64>) -> Scenario {
         })
         .collect();
     let params = hold.map(|h| format!(r#","params":{{"passage_hold":{h}}}"#)).unwrap_or_default();
-    let extra = format!(r#","defaults":{CURRENT_DEFAULTS}{params},"sim":{{"dt":0.02,"duration_s":200,"seed":1}}"#);
+    // Version 5's defaults, on which `passage_hold` was tried (the measure below is of that version).
+    let extra = format!(r#","defaults":5{params},"sim":{{"dt":0.02,"duration_s":200,"seed":1}}"#);
     scene(9.0, 4.5, |x, y| (x - 4.5).abs() < 0.1 && (y - 2.25).abs() > 0.3, &format!("[{}]", robots.join(",")), &extra)
 }
 

@@ -162,7 +162,12 @@ struct Threshold {
 /// Runs every scene of `suite` under each controller, as `avi sweep` does,
 /// on as many threads as there are cores; the rows in run order.
 fn sweep_rows(suite: &Suite) -> Vec<Row> {
-    let spec = SweepSpec { scenes: suite.scenes.iter().map(|s| s.file_name()).collect(), ..Default::default() };
+    sweep_rows_with(suite, Default::default())
+}
+
+/// The suite's scenes under both controllers, with `set` over each scene's parameters.
+fn sweep_rows_with(suite: &Suite, set: std::collections::BTreeMap<String, Vec<serde_json::Value>>) -> Vec<Row> {
+    let spec = SweepSpec { scenes: suite.scenes.iter().map(|s| s.file_name()).collect(), set, ..Default::default() };
     let sweep = Sweep::new(&spec, |label| {
         suite.scenes.iter().find(|s| s.file_name() == label).map(|s| s.scenario.clone()).ok_or(label.into())
     })
@@ -357,4 +362,35 @@ fn the_whole_suite_generates() {
         assert!((1..=64).contains(&n), "{}: {n} robots", s.name);
     }
     eprint!("{}", suite.manifest().totals_table());
+}
+
+#[test]
+fn on_the_ci_slice_robots_turn_less_when_turns_take_the_shorter_way() {
+    // Version 6 of the defaults turns the turn commitment off (the shorter way round, as the
+    // paper's §5.3 law); version 5 kept a turn's direction beyond 0.6 pi of heading error,
+    // and robots pushed about in crowds went on circling the same way.
+    let t: Thresholds =
+        avi_playground::formats::scenario::parse_json(&std::fs::read_to_string(thresholds_path()).unwrap()).unwrap();
+    let suite = generate(&Split::committed().unwrap(), &t.options).unwrap();
+    let commit = [("turn_commit_angle".to_string(), vec![serde_json::json!(0.6 * std::f64::consts::PI)])];
+    let (now, before) = (sweep_rows(&suite), sweep_rows_with(&suite, commit.into_iter().collect()));
+    let sum = |rows: &[Row], name: &str| rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum::<f64>();
+    // The rows give the mean per robot of a run's excess turning.
+    let turning = |rows: &[Row]| {
+        rows.iter()
+            .map(|r| r.metric("excess_turning_rad").unwrap_or(0.0) * r.metric("robots").unwrap_or(0.0))
+            .sum::<f64>()
+    };
+    let (arrived, collisions) = (|rows: &[Row]| sum(rows, "arrived_in_time"), |rows: &[Row]| sum(rows, "collisions"));
+    eprintln!(
+        "the CI slice, shorter way against committed: excess turning {:.0} against {:.0} rad, arrived {} against {}, collisions {} against {}",
+        turning(&now),
+        turning(&before),
+        arrived(&now),
+        arrived(&before),
+        collisions(&now),
+        collisions(&before)
+    );
+    assert!(turning(&now) < 0.9 * turning(&before), "less turning");
+    assert!(arrived(&now) >= arrived(&before), "no fewer arrivals");
 }

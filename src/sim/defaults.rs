@@ -71,6 +71,15 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             p.beyond_paper.goal_fade_still_robots = 0.1;
         },
     },
+    DefaultsVersion {
+        what: "a robot turns after its command the shorter way, as the paper's tracking law does (was: beyond 108 degrees it kept the way it was turning, round the long way), and a robot gives way to one head-on after 12 s without progress (was: 5 s) (docs/arrival.md)",
+        apply: |p| {
+            // Chosen on the generalisation suite's choose half (docs/arrival.md).
+            // 4 rad: the turn commitment's off setting (any angle of pi or more is off).
+            let b = &mut p.beyond_paper;
+            (b.turn_commit_angle, b.yield_time) = (4.0, 12.0);
+        },
+    },
 ];
 
 /// A version the crate's own unit tests add after the real ones, so that an
