@@ -8,7 +8,7 @@ mod common;
 
 use avi_playground::formats::scenario::{FileSource, Scenario};
 use avi_playground::sim::world::World;
-use avi_playground::sweep::rows::Row;
+use avi_playground::sweep::rows::{Row, Status};
 use avi_playground::sweep::suite::{
     family_results, family_table, generate, time_bound, FamilyResult, Half, Manifest, Options, Split, Suite, FAMILIES,
     MAPS, MIN_SEPARATION, MIN_TRAVEL, SPLIT_JSON,
@@ -374,6 +374,9 @@ fn on_the_ci_slice_robots_turn_less_when_turns_take_the_shorter_way() {
     let suite = generate(&Split::committed().unwrap(), &t.options).unwrap();
     let commit = [("turn_commit_angle".to_string(), vec![serde_json::json!(0.6 * std::f64::consts::PI)])];
     let (now, before) = (sweep_rows(&suite), sweep_rows_with(&suite, commit.into_iter().collect()));
+    // A run that failed has no metrics and would count as no turning.
+    assert_eq!(now.len(), before.len());
+    assert!(now.iter().chain(&before).all(|r| r.status == Status::Ok), "every run of the slice ran");
     let sum = |rows: &[Row], name: &str| rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum::<f64>();
     // The rows give the mean per robot of a run's excess turning.
     let turning = |rows: &[Row]| {
