@@ -195,6 +195,11 @@ fn sweep_rows_with(suite: &Suite, set: std::collections::BTreeMap<String, Vec<se
     rows
 }
 
+/// The committed thresholds of the CI slice, with the options that generate it.
+fn thresholds() -> Thresholds {
+    avi_playground::formats::scenario::parse_json(&std::fs::read_to_string(thresholds_path()).unwrap()).unwrap()
+}
+
 fn thresholds_path() -> std::path::PathBuf {
     common::repo("tests/data/suite/thresholds.json")
 }
@@ -222,8 +227,7 @@ fn thresholds_of(old: &Thresholds, scenes: usize, rs: &[FamilyResult]) -> Thresh
 
 #[test]
 fn the_ci_slice_meets_its_thresholds() {
-    let t: Thresholds =
-        avi_playground::formats::scenario::parse_json(&std::fs::read_to_string(thresholds_path()).unwrap()).unwrap();
+    let t = thresholds();
     assert_eq!(t.options.halves, [Half::Choose], "the slice is of the choose half only");
     let started = std::time::Instant::now();
     let suite = generate(&Split::committed().unwrap(), &t.options).unwrap();
@@ -369,9 +373,7 @@ fn on_the_ci_slice_robots_turn_less_when_turns_take_the_shorter_way() {
     // Version 6 of the defaults turns the turn commitment off (the shorter way round, as the
     // paper's §5.3 law); version 5 kept a turn's direction beyond 0.6 pi of heading error,
     // and robots pushed about in crowds went on circling the same way.
-    let t: Thresholds =
-        avi_playground::formats::scenario::parse_json(&std::fs::read_to_string(thresholds_path()).unwrap()).unwrap();
-    let suite = generate(&Split::committed().unwrap(), &t.options).unwrap();
+    let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
     let commit = [("turn_commit_angle".to_string(), vec![serde_json::json!(0.6 * std::f64::consts::PI)])];
     let (now, before) = (sweep_rows(&suite), sweep_rows_with(&suite, commit.into_iter().collect()));
     // A run that failed has no metrics and would count as no turning.

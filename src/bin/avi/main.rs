@@ -88,13 +88,11 @@ mod cli {
                 .map(|s| s.to_string())
                 .or_else(|| info.payload().downcast_ref::<String>().cloned());
             let msg = msg.unwrap_or_else(|| "panic".into());
-            // A reader that stopped reading (`avi run --json | head`) is not
-            // an error of avi's: end quietly, as a program killed by SIGPIPE
-            // would (128 + 13).
+            // A reader that stopped reading (`avi run --json | head`).
             if msg.starts_with("failed printing to stdout")
                 && (msg.contains("os error 32") || msg.contains("Broken pipe"))
             {
-                std::process::exit(141);
+                end_for_closed_pipe();
             }
             eprintln!("avi: internal error: {msg} (please report it)");
         }));
@@ -117,6 +115,13 @@ mod cli {
                 ExitCode::from(code)
             }
         }
+    }
+
+    /// Ends avi quietly when its stdout's reader stopped reading
+    /// (`avi run --json | head`): not an error of avi's, so exit as a
+    /// program killed by SIGPIPE would (128 + 13).
+    pub fn end_for_closed_pipe() -> ! {
+        std::process::exit(141)
     }
 
     /// The text of a file, or a failure naming it.

@@ -267,11 +267,11 @@ fn report(a: &SweepArgs, rows: &[Row], s: &Summary, defaults: Vec<(String, Strin
 }
 
 /// A row that could not be written: to stdout whose reader stopped reading
-/// (`avi sweep --jsonl - | head`), a quiet end with 141 as SIGPIPE would
-/// give, like the panic hook's; otherwise exit 1 naming the output.
+/// (`avi sweep --jsonl - | head`), a quiet end as the panic hook's;
+/// otherwise exit 1 naming the output.
 fn write_failure(path: &str, e: &std::io::Error) -> Fail {
     if path == "-" && e.kind() == std::io::ErrorKind::BrokenPipe {
-        std::process::exit(141);
+        crate::cli::end_for_closed_pipe();
     }
     Fail(1, format!("{path}: {e}"))
 }
