@@ -72,6 +72,17 @@ function watchCsp() {
 /** The browser-storage key of the first-use guide (www/teach.js GUIDE_KEY). */
 export const GUIDE_KEY = 'avi-playground.guide.v1';
 
+/** The browser-storage key of the autosaved scene (www/app.js AUTOSAVE_KEY). */
+export const AUTOSAVE_KEY = 'avi-playground.scene.v1';
+
+/**
+ * Waits until the page's autosave (debounced, 300 ms after the last change)
+ * holds the scene the page shows: a fixed wait can fall short on a loaded machine.
+ */
+export async function autosaved(page) {
+  await page.waitForFunction((key) => localStorage.getItem(key) === window.__avi.pg.link(), AUTOSAVE_KEY, { timeout: 5000 });
+}
+
 /**
  * Opens `url` in a page of `context`, recording console errors and page
  * errors (CSP violations among them); waits for the app. The first-use guide

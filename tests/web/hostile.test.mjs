@@ -8,7 +8,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import zlib from 'node:zlib';
-import { useBrowser, open, shot, worldToPage, drag } from './harness.mjs';
+import { useBrowser, open, shot, worldToPage, drag, autosaved } from './harness.mjs';
 import { rng } from './scenes.mjs';
 
 const env = useBrowser(before, after);
@@ -413,7 +413,7 @@ test('a scene whose name and description hold markup shows them as text; nothing
   await p2.waitForTimeout(300);
   dom = await assertInert(p2, 'link');
   assert.equal(dom.sceneName, `${IMG}: ${SCRIPT}`);
-  await p2.waitForTimeout(600); // autosaved
+  await autosaved(p2);
   await p2.reload();
   await p2.waitForFunction(() => window.__avi && window.__avi.ready);
   assert.equal(await p2.evaluate(() => window.__avi.source), 'autosave');

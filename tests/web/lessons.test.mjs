@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { useBrowser, open, shot, worldToPage, ROOT } from './harness.mjs';
+import { useBrowser, open, shot, worldToPage, ROOT, autosaved } from './harness.mjs';
 
 const env = useBrowser(before, after);
 const HD = { viewport: { width: 1280, height: 720 } };
@@ -167,7 +167,7 @@ test('a reload keeps the lesson open (over the autosaved scene) and the lesson b
   await page.click('#build-box summary');
   await page.fill('#build-step-title', 'Kept');
   await page.click('#build-add');
-  await page.waitForFunction(() => localStorage.getItem('avi-playground.scene.v1') === window.__avi.pg.link(), null, { timeout: 5000 });
+  await autosaved(page);
   await page.reload();
   await page.waitForFunction(() => window.__avi && window.__avi.ready);
   const b = await bar(page);

@@ -3,7 +3,7 @@
 // JSON import by drag-and-drop.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { useBrowser, open, shot, worldToPage, drag } from './harness.mjs';
+import { useBrowser, open, shot, worldToPage, drag, autosaved } from './harness.mjs';
 
 const env = useBrowser(before, after);
 const scene = (page) => page.evaluate(() => window.__avi.pg.to_json());
@@ -61,6 +61,7 @@ test('a corrupt link shows its message and keeps the scene', async () => {
   assert.match(await msg.textContent(), /damaged|invalid/);
   assert.equal(await scene(page), json, 'scene unchanged');
   await shot(page, 'corrupt-link');
+  await autosaved(page);
   // A corrupt link at load: the message, and the autosaved scene instead.
   const { page: p2 } = await open(ctx, env.server.url + '#v1.@@@');
   await p2.locator('.msg.error', { hasText: 'could not be opened' }).waitFor({ timeout: 5000 });
@@ -106,7 +107,7 @@ test('a reload keeps the edits (autosave)', async () => {
   const { page, errors } = await open(ctx, env.server.url);
   await edit(page);
   const json = await scene(page);
-  await page.waitForTimeout(600); // autosave is debounced
+  await autosaved(page);
   await page.reload();
   await page.waitForFunction(() => window.__avi && window.__avi.ready);
   assert.equal(await page.evaluate(() => window.__avi.source), 'autosave');
@@ -146,7 +147,7 @@ test('opening a link keeps the user\'s own autosaved scene, one click away', asy
   const { page, errors } = await open(ctx, env.server.url);
   await edit(page);
   const mine = await scene(page);
-  await page.waitForTimeout(600); // autosave is debounced
+  await autosaved(page);
   // A colleague's link: the U-trap preset.
   const link = await page.evaluate(() => {
     const pg = new window.__avi.avi.Playground();
@@ -156,7 +157,7 @@ test('opening a link keeps the user\'s own autosaved scene, one click away', asy
   const { page: linked, errors: errors2 } = await open(ctx, `${env.server.url}#${link}`); // same browser storage
   assert.equal(await linked.evaluate(() => window.__avi.source), 'link');
   assert.notEqual(await scene(linked), mine);
-  await linked.waitForTimeout(600); // the link's scene is autosaved now
+  await autosaved(linked); // the link's scene is autosaved now
   await linked.click('button:has-text("Reopen my previous scene")');
   assert.equal(await scene(linked), mine, 'the scene from before the link is back');
   assert.deepEqual(errors, []);
@@ -167,13 +168,13 @@ test('opening a link keeps the user\'s own autosaved scene, one click away', asy
 test('an autosave that cannot be read is kept aside, not overwritten', async () => {
   const ctx = await env.fresh();
   const { page } = await open(ctx, env.server.url);
-  await page.waitForTimeout(600); // let the first autosave happen
+  await autosaved(page); // the first autosave
   await page.evaluate(() => localStorage.setItem('avi-playground.scene.v1', 'v1.not-a-scene'));
   await page.reload();
   await page.waitForFunction(() => window.__avi && window.__avi.ready);
   await page.locator('.msg.error', { hasText: 'could not be restored' }).waitFor({ timeout: 5000 });
   assert.equal(await page.evaluate(() => window.__avi.source), 'default');
-  await page.waitForTimeout(600);
+  await autosaved(page); // the default scene autosaved over the key, the unreadable one aside
   assert.equal(await page.evaluate(() => localStorage.getItem('avi-playground.scene.v1.unreadable')), 'v1.not-a-scene');
   await ctx.close();
 });
