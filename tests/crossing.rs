@@ -79,8 +79,9 @@ fn overtaking(controller: &str, from: [f64; 2], to: [f64; 2], delay: f64, rays: 
 #[test]
 fn with_rays_all_round_the_yield_sees_a_faster_disc_from_behind() {
     // Crossings that hit the robot when the tracker reads the paper's seven
-    // rays (the defaults), found by trying delays of 2 to 12 s; with 360
-    // rays round the robot (`tracking_rays`) it keeps out of the way.
+    // rays (versions 1 to 6 of the defaults), found by trying delays of 2 to
+    // 12 s; with 360 rays round the robot (`tracking_rays`, the defaults since
+    // version 7) it keeps out of the way.
     for controller in ["conventional", "adaptive"] {
         for (from, to, delay) in
             [([2.0, 0.3], [5.0, 3.7], 12.0), ([1.0, 0.5], [6.0, 3.5], 10.0), ([1.0, 0.5], [6.0, 3.5], 12.0)]
@@ -97,6 +98,23 @@ fn with_rays_all_round_the_yield_sees_a_faster_disc_from_behind() {
             assert_eq!((w.robots[0].scan.ranges.len(), w.robots[0].track_scan.ranges.len()), (7, 360));
         }
     }
+}
+
+#[test]
+fn the_rays_all_round_follow_the_parameters_of_a_running_world() {
+    // A world's parameters may change between steps (the page's panel does
+    // it): the crossing yield's own rays are cast as the parameters now say.
+    let scene = overtaking("adaptive", [2.0, 0.3], [5.0, 3.7], 0.0, 360.0);
+    let mut w = World::new(&scene.world_spec());
+    w.params.beyond_paper.crossing_yield = 0.0;
+    w.step(0.02);
+    assert!(w.robots[0].track_scan.ranges.is_empty(), "the yield off: no rays of its own");
+    w.params.beyond_paper.crossing_yield = 4.0;
+    w.step(0.02);
+    assert_eq!(w.robots[0].track_scan.ranges.len(), 360, "on again: its 360 rays");
+    w.params.beyond_paper.tracking_rays = 90.0;
+    w.step(0.02);
+    assert_eq!(w.robots[0].track_scan.ranges.len(), 90);
 }
 
 #[test]

@@ -399,3 +399,32 @@ fn on_the_ci_slice_robots_turn_less_when_turns_take_the_shorter_way() {
     assert!(turning(&now) < 0.9 * turning(&before), "less turning");
     assert!(arrived(&now) >= arrived(&before), "no fewer arrivals");
 }
+
+#[test]
+fn on_the_ci_slice_robots_that_track_all_round_are_hit_less() {
+    // Version 7 of the defaults gives the crossing yield the LiDAR's 360 rays all round
+    // (`tracking_rays`); up to version 6 it read the controller's seven rays over the front
+    // half, and a disc that came from the side or behind was lost or never seen.
+    let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
+    let front = [("tracking_rays".to_string(), vec![serde_json::json!(0.0)])];
+    let (now, before) = (sweep_rows(&suite), sweep_rows_with(&suite, front.into_iter().collect()));
+    assert_eq!(now.len(), before.len());
+    assert!(now.iter().chain(&before).all(|r| r.status == Status::Ok), "every run of the slice ran");
+    let sum = |rows: &[Row], name: &str| rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum::<f64>();
+    let (arrived, collisions) = (|rows: &[Row]| sum(rows, "arrived_in_time"), |rows: &[Row]| sum(rows, "collisions"));
+    eprintln!(
+        "the CI slice, rays all round against the front half: collisions {} against {}, arrived {} against {}",
+        collisions(&now),
+        collisions(&before),
+        arrived(&now),
+        arrived(&before)
+    );
+    assert!(collisions(&before) > 0.0, "the slice has discs that hit robots reading the front half");
+    assert!(collisions(&now) < 0.5 * collisions(&before), "fewer than half as many collisions");
+    assert!(arrived(&now) >= arrived(&before), "no fewer arrivals");
+    // Only the discs' scenes have anything a robot tracks: every other row is the same.
+    let others = |rows: &[Row]| {
+        rows.iter().filter(|r| !r.scene.contains("-discs-")).map(|r| format!("{:?}", r.metrics)).collect::<Vec<_>>()
+    };
+    assert_eq!(others(&now), others(&before), "no row outside discs changes");
+}

@@ -80,6 +80,13 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             (b.turn_commit_angle, b.yield_time) = (4.0, 12.0);
         },
     },
+    DefaultsVersion {
+        what: "the crossing yield reads the LiDAR's 360 rays all round (was: the controller's seven rays over the front half), so a person coming from the side or behind is tracked (docs/arrival.md)",
+        apply: |p| {
+            // Chosen on the generalisation suite's choose half (docs/arrival.md).
+            p.beyond_paper.tracking_rays = 360.0;
+        },
+    },
 ];
 
 /// A version the crate's own unit tests add after the real ones, so that an

@@ -9,6 +9,9 @@ use crate::sim::params::{Params, ScanKind};
 use glam::DVec2;
 use std::f64::consts::PI;
 
+mod round;
+pub use round::{cast_round, round_directions, RoundScratch};
+
 /// Shortest range the LDS-01 reports, m (the 360-ray option).
 pub const LDS01_MIN_RANGE: f64 = 0.12;
 /// Longest range the LDS-01 reports, m (the 360-ray option).
@@ -150,6 +153,15 @@ pub struct Scan {
 }
 
 impl Scan {
+    /// Makes this a scan of no rays from `pose` (the buffers are kept).
+    pub fn empty_at(&mut self, pose: crate::sim::kinematics::Pose) {
+        self.angles.clear();
+        self.ranges.clear();
+        self.hit_velocity.clear();
+        self.hits.clear();
+        self.pose = pose;
+    }
+
     /// What ray `j` hit.
     pub fn hit(&self, j: usize) -> RayHit {
         self.hits.get(j).copied().unwrap_or_default()

@@ -126,8 +126,8 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  // Six of the 23 are off at the corridor's defaults (version 2): tracking_rays (off in
-  // every version), passage_width and spin_counts_guard (version 3 turns them on),
+  // Six of the 23 are off at the corridor's defaults (version 2): tracking_rays (off up to
+  // version 6), passage_width and spin_counts_guard (version 3 turns them on),
   // passage_follow and passage_aside (version 4), passage_hold (off in every version: tried, not a default).
   assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 6 of 23 off \(marked below\), 1 away from its default/);
   // The notes give the defaults of the scene's version (the corridor's 2), not this build's.

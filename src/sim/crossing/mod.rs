@@ -115,8 +115,13 @@ pub const WENT_AT_LEAST: f64 = 0.1;
 /// assert!(avi_playground::sim::crossing::tracking_angles(0.0).is_empty());
 /// ```
 pub fn tracking_angles(rays: f64) -> Vec<f64> {
-    let n = rays.max(0.0).round() as usize;
+    let n = tracking_angles_count(rays);
     (0..n).map(|i| crate::sim::geometry::wrap_angle(std::f64::consts::TAU * i as f64 / n as f64)).collect()
+}
+
+/// How many angles [`tracking_angles`] gives for `rays`.
+pub fn tracking_angles_count(rays: f64) -> usize {
+    rays.max(0.0).round() as usize
 }
 
 /// What a robot knows of its team when the robots share their poses and

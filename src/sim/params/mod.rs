@@ -265,7 +265,7 @@ pub struct BeyondPaperParams {
     pub spin_counts_guard: f64,
     /// Horizon of the crossing yield: moving discs are tracked from the robot's own scans, and when the drive command would meet one within this time at constant velocities, the robot brakes, stops or backs out of its way (velocity obstacles, Fiorini and Shiller 1998), s (0: off, the paper's law).
     pub crossing_yield: f64,
-    /// The crossing yield's own scan: this many rays evenly round the robot, read by its tracker and its look for room, while the controller's forces keep the scan of `scan`; the LiDAR sees all round (the TurtleBot3's LDS-01 does), the paper's controller reads seven of its rays (0: off, the tracker reads the controller's scan).
+    /// The crossing yield's own scan: this many rays evenly round the robot, read by its tracker and its look for room, while the controller's forces keep the scan of `scan`; the LiDAR sees all round (the TurtleBot3's LDS-01 does), the paper's controller reads seven of its rays (0: off, the tracker reads the controller's scan; 360 since version 7 of the defaults).
     pub tracking_rays: f64,
 }
 

@@ -251,7 +251,7 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
     ),
     info!(
         beyond_paper.tracking_rays,
-        "crossing yield's rays all round (0: off)",
+        "crossing yield's rays all round (0: the controller's)",
         0.0,
         360.0,
         false,

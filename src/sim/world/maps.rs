@@ -21,6 +21,9 @@ pub(super) struct StaticMaps {
     pub(super) inflated_bits: BitGrid,
     pub(super) truth: Grid,
     truth_distance: Vec<f64>,
+    /// The distance transform of the cells the true world blocks and the
+    /// known map does not (the unknown obstacles); empty when there are none.
+    unknown_distance: Vec<f64>,
     inflation: f64,
     unknown: Vec<[f64; 4]>,
 }
@@ -37,7 +40,8 @@ impl StaticMaps {
             truth.fill_box(b[0], b[1], b[2], b[3]);
         }
         let truth_distance = truth.distance_transform();
-        StaticMaps { known, inflated, inflated_bits, truth, truth_distance, inflation, unknown }
+        let unknown_distance = if unknown.is_empty() { Vec::new() } else { unknown_cells(&truth, &known) };
+        StaticMaps { known, inflated, inflated_bits, truth, truth_distance, unknown_distance, inflation, unknown }
     }
 
     /// True when these maps are the ones `spec` would give.
@@ -45,14 +49,31 @@ impl StaticMaps {
         self.inflation == spec.params.inflation_radius() && self.unknown == spec.unknown && self.known == spec.known
     }
 
+    /// A lower bound on the distance from `p` to the nearest cell that the
+    /// true world blocks and the known map does not (an unknown obstacle), m;
+    /// infinite when there is none.
+    pub(super) fn unknown_clear(&self, p: DVec2) -> f64 {
+        if self.unknown_distance.is_empty() {
+            return f64::INFINITY;
+        }
+        let g = &self.truth;
+        let (cx, cy) = g.cell_of(p);
+        // Off the map, nothing is known: 0.
+        let approx =
+            if g.contains_cell(cx, cy) { self.unknown_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
+        (approx - std::f64::consts::SQRT_2 * g.resolution()).max(0.0)
+    }
+
     /// The distance from `p` to the map's edge, and the distance transform
     /// of the true world at `p`'s cell (0 off the map), m.
     fn border_and_transform(&self, p: DVec2) -> (f64, f64) {
         let g = &self.truth;
         let border = g.edge_distance(p);
-        let (cx, cy) = g.cell_of(p);
-        let approx =
-            if g.contains_cell(cx, cy) { self.truth_distance[cy as usize * g.width() + cx as usize] } else { 0.0 };
+        // The cell of `p`, as [`Grid::cell_of`] finds it: truncation is the
+        // floor of what is not negative, and what is negative is off the map.
+        let (fx, fy) = ((p.x - g.origin().x) / g.resolution(), (p.y - g.origin().y) / g.resolution());
+        let on = fx >= 0.0 && fy >= 0.0 && (fx as usize) < g.width() && (fy as usize) < g.height();
+        let approx = if on { self.truth_distance[fy as usize * g.width() + fx as usize] } else { 0.0 };
         (border, approx)
     }
 
@@ -269,4 +290,15 @@ pub fn plan_path(
     }
     pts.push(goal);
     Ok(Path::new(pts))
+}
+
+/// The distance transform of the cells `truth` blocks and `known` does not.
+fn unknown_cells(truth: &Grid, known: &Grid) -> Vec<f64> {
+    let mut cells = truth.clone();
+    for gy in 0..truth.height() as i64 {
+        for gx in 0..truth.width() as i64 {
+            cells.set(gx, gy, truth.blocked(gx, gy) && !known.blocked(gx, gy));
+        }
+    }
+    cells.distance_transform()
 }

@@ -53,6 +53,8 @@ pub struct World {
     angles: Vec<f64>,
     /// The crossing yield's own rays all round (`tracking_rays`; empty: off).
     track_angles: Vec<f64>,
+    /// Their directions at a heading of 0, for [`crate::sim::lidar::cast_round`].
+    track_dirs: Vec<glam::DVec2>,
     /// Record a telemetry row every this many steps (0 = never).
     pub telemetry_every: u32,
     scratch: Scratch,
@@ -205,6 +207,7 @@ impl World {
             steps: 0,
             rng: Rng::new(spec.seed),
             angles,
+            track_dirs: crate::sim::lidar::round_directions(&track_angles),
             track_angles,
             telemetry_every: 1,
             scratch: Scratch::default(),

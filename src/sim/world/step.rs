@@ -10,7 +10,7 @@ use super::{Robot, World};
 use crate::sim::controller::{command, Sensed};
 use crate::sim::discs::{Disc, DiscSet};
 use crate::sim::kinematics::{integrate, DriveCommand, Pose};
-use crate::sim::lidar::{cast, range_limits, SensedWorld};
+use crate::sim::lidar::{cast, cast_round, range_limits, RoundScratch, SensedWorld};
 use crate::sim::metrics::{StepSample, TelemetryRow};
 use glam::DVec2;
 
@@ -36,6 +36,8 @@ pub(super) struct Scratch {
     /// clearance query met it: (distance between the discs, index), and how
     /// far that query went ([`crate::sim::discs::DiscSet::least_reach`]).
     pub(super) nearest: Vec<((f64, usize), f64)>,
+    /// The buffers of the crossing yield's scans all round (`tracking_rays`).
+    round: RoundScratch,
     /// The robots near their next passage this step (`passage_width`).
     pub(super) claims: Vec<super::passage::Claim>,
     /// The claims' indices in their order (`passage_follow`).
@@ -98,7 +100,14 @@ impl World {
     /// Sensing (§3): marks the robots that act, then each casts its scan
     /// against the static world and every other disc, with seeded range noise.
     fn sense(&mut self) {
-        let World { params: p, maps, robots, dynamic, scratch, rng, angles, track_angles, time, .. } = self;
+        // The crossing yield's own rays follow the parameters, which may change between steps.
+        let b = &self.params.beyond_paper;
+        let rays = if b.crossing_yield > 0.0 { b.tracking_rays } else { 0.0 };
+        if crate::sim::crossing::tracking_angles_count(rays) != self.track_angles.len() {
+            self.track_angles = crate::sim::crossing::tracking_angles(rays);
+            self.track_dirs = crate::sim::lidar::round_directions(&self.track_angles);
+        }
+        let World { params: p, maps, robots, dynamic, scratch, rng, angles, track_angles, track_dirs, time, .. } = self;
         scratch.active.clear();
         scratch.active.extend(robots.iter().map(|r| r.path.is_some() && !r.reached));
         let limits = range_limits(p);
@@ -112,7 +121,7 @@ impl World {
                 velocity: d.velocity(*time),
             }));
         scratch.sensed.rebuild(discs);
-        let n = robots.len();
+        let (n, shared) = (robots.len(), p.beyond_paper.share_state > 0.0);
         scratch.clear.clear();
         scratch.clear.resize(n, 0.0);
         for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
@@ -124,8 +133,19 @@ impl World {
             add_noise(&mut r.scan, p.sensing.range_noise_std, limits, rng);
             if !track_angles.is_empty() {
                 // Beyond the paper (`tracking_rays`): the crossing yield's own rays all round.
-                cast(&world, Some(i), r.pose, (track_angles, limits), &mut r.track_scan);
-                add_noise(&mut r.track_scan, p.sensing.range_noise_std, limits, rng);
+                if shared
+                    && r.control.tracker.tracks.is_empty()
+                    && nothing_to_track(&world, maps, r.pose.position, limits.1)
+                {
+                    // Every hit would be a known wall or a teammate, which the
+                    // tracker leaves out: it is told the robot saw nothing new.
+                    r.track_scan.empty_at(r.pose);
+                } else {
+                    let rays = (track_angles.as_slice(), track_dirs.as_slice(), limits);
+                    let clear_at = |q: DVec2| maps.static_clear(q);
+                    cast_round(&world, clear_at, Some(i), r.pose, rays, &mut scratch.round, &mut r.track_scan);
+                    add_noise(&mut r.track_scan, p.sensing.range_noise_std, limits, rng);
+                }
             }
         }
     }
@@ -134,7 +154,7 @@ impl World {
     /// controller ([`command`]: the impedance law, Eq. (1)-(5), the security
     /// constraint, Eq. (6), and the tracking law, §5.3). A robot at its goal stops.
     fn control(&mut self, dt: f64) {
-        let World { params: p, maps, robots, scratch, time, .. } = self;
+        let World { params: p, maps, robots, scratch, time, track_angles, .. } = self;
         // The sensed discs of this step, robots first, hold the robots'
         // broadcast poses and velocities, when they share them.
         let (n, shared) = (robots.len(), p.beyond_paper.share_state > 0.0);
@@ -164,7 +184,7 @@ impl World {
                 goal: r.goal,
                 reference: (r.ref_state.position, r.ref_state.velocity),
                 scan: &r.scan,
-                track: if r.track_scan.angles.is_empty() { &r.scan } else { &r.track_scan },
+                track: if track_angles.is_empty() { &r.scan } else { &r.track_scan },
                 last_w: r.cmd.w,
                 map: Some(&maps.known),
                 team: shared.then_some(crate::sim::crossing::Team { discs: &scratch.sensed, robots: n, me }),
@@ -295,6 +315,15 @@ fn add_noise(scan: &mut crate::sim::lidar::Scan, noise: f64, limits: (f64, f64),
             scan.hit_velocity[j] = DVec2::ZERO;
         }
     }
+}
+
+/// True when a scan all round from `at`, within `range`, can hit nothing but
+/// known walls and robots: no dynamic obstacle's edge and no cell of an
+/// unknown obstacle lies within `range` (the world's own knowledge, used
+/// only to skip casting rays whose every hit the tracker would leave out).
+fn nothing_to_track(world: &SensedWorld, maps: &super::maps::StaticMaps, at: DVec2, range: f64) -> bool {
+    let moving = &world.discs.discs[world.robots..];
+    maps.unknown_clear(at) > range && moving.iter().all(|d| d.center.distance(at) - d.radius > range)
 }
 
 #[cfg(test)]
