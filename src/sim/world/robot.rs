@@ -55,7 +55,7 @@ pub struct Robot {
     pub plan_error: Option<PlanError>,
     /// Latest LiDAR scan.
     pub scan: Scan,
-    /// The crossing yield's own scan all round, with `tracking_rays` (else empty).
+    /// The crossing yield's own scan all round, with `tracking_rays` (else empty; empty too in a step where nothing it tracks is in range, see model.md §5.5).
     pub track_scan: Scan,
     /// Metrics so far.
     pub metrics: MetricsAcc,
