@@ -141,7 +141,9 @@ fn run(scene: &str, kind: ControllerKind, sets: &[String]) -> Vec<(Case, &'stati
             for (k, c) in at_scan.iter().enumerate() {
                 let radius = world.dynamic[k].radius;
                 // The rays the tracker reads: the controller's, or its own all round (`tracking_rays`).
-                let s = if r.track_scan.ranges.is_empty() { &r.scan } else { &r.track_scan };
+                let own =
+                    world.params.beyond_paper.crossing_yield > 0.0 && world.params.beyond_paper.tracking_rays >= 0.5;
+                let s = if own { &r.track_scan } else { &r.scan };
                 let hit = (0..s.ranges.len()).any(|j| {
                     let point = s.pose.position + DVec2::from_angle(s.pose.theta + s.angles[j]) * s.ranges[j];
                     s.hit(j) == RayHit::Moving && point.distance(*c) < radius + 0.03

@@ -92,7 +92,8 @@ fn with_rays_all_round_the_yield_sees_a_faster_disc_from_behind() {
             let r = common::run(&all).reports()[0].clone();
             assert!(r.collisions == 0 && r.min_clearance_m > 0.0, "{controller} {from:?} {delay} s: {r:?}");
             assert!(r.reached_goal, "{controller} {from:?} {delay} s: {r:?}");
-            // Its own rays are cast, and the controller's scan is still the paper's seven.
+            // Its own rays are cast (the disc starts within range: its edge is
+            // about 1.8 m away), and the controller's scan is still the paper's seven.
             let mut w = World::new(&all.world_spec());
             w.step(0.02);
             assert_eq!((w.robots[0].scan.ranges.len(), w.robots[0].track_scan.ranges.len()), (7, 360));
@@ -104,6 +105,7 @@ fn with_rays_all_round_the_yield_sees_a_faster_disc_from_behind() {
 fn the_rays_all_round_follow_the_parameters_of_a_running_world() {
     // A world's parameters may change between steps (the page's panel does
     // it): the crossing yield's own rays are cast as the parameters now say.
+    // The disc starts within range (its edge about 1.8 m away), so rays are cast.
     let scene = overtaking("adaptive", [2.0, 0.3], [5.0, 3.7], 0.0, 360.0);
     let mut w = World::new(&scene.world_spec());
     w.params.beyond_paper.crossing_yield = 0.0;

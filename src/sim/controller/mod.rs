@@ -98,7 +98,8 @@ pub struct Sensed<'a> {
     /// Its LiDAR scan of this step.
     pub scan: &'a Scan,
     /// The scan the crossing yield reads: the same as `scan`, or its own
-    /// rays all round with `tracking_rays`.
+    /// rays all round with `tracking_rays` (a scan of no rays in a step where
+    /// nothing it would track is within range).
     pub track: &'a Scan,
     /// The angular rate of its last command, rad/s (the tracking law keeps a committed turn).
     pub last_w: f64,

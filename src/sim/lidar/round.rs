@@ -1,7 +1,7 @@
 //! A scan of many rays evenly round the robot (the crossing yield's own
 //! scan, `tracking_rays`), cast for the same hits as [`super::cast`] ray by
-//! ray, at a fraction of its cost. Casting 360 rays one by one walks up to
-//! 80 grid cells and a ring of disc buckets per ray; here
+//! ray, at a fraction of its cost. Casting 360 rays one by one walks about
+//! 60 grid cells (at 2 m and 5 cm cells) and a ring of disc buckets per ray; here
 //!
 //! - each ray runs through open space in strides as long as the true world's
 //!   distance transform allows (sphere tracing: no blocked cell lies nearer
@@ -11,7 +11,9 @@
 //!   each is tried only on the rays of its angular window.
 //!
 //! The rays' directions are the heading turned by precomputed directions, so
-//! a range may differ from the ray-by-ray cast in the last bits; what is hit,
+//! a range may differ from the ray-by-ray cast in the last bits, and a ray
+//! that grazes a disc's edge or runs exactly through a cell's corner may
+//! hit where that one misses, or the other way round; otherwise what is hit,
 //! and which of equal hits wins (a wall before a disc, the lower index among
 //! discs), are the same.
 
@@ -39,9 +41,10 @@ pub fn round_directions(angles: &[f64]) -> Vec<DVec2> {
     angles.iter().map(|&a| DVec2::from_angle(a)).collect()
 }
 
-/// Casts the rays of `rays` (angles evenly spaced all round, their
-/// directions from [`round_directions`], and the range limits) from
-/// `pose`, skipping disc `own`, into `scan`. `clear_at(q)` is a lower bound
+/// Casts the rays of `rays` (angles evenly spaced all round, counter-clockwise
+/// from the first, as [`crate::sim::crossing::tracking_angles`] gives them;
+/// their directions from [`round_directions`], one per angle; and the range
+/// limits) from `pose`, skipping disc `own`, into `scan`. `clear_at(q)` is a lower bound
 /// on the distance from `q` to the true static world (blocked cells and the
 /// map's edge), m. The hits are those of [`super::cast`] (see the module).
 pub fn cast_round(
@@ -54,6 +57,7 @@ pub fn cast_round(
     scan: &mut Scan,
 ) {
     let (angles, dirs, limits) = rays;
+    debug_assert_eq!(angles.len(), dirs.len(), "one direction per angle");
     scan.empty_at(pose);
     scan.angles.extend_from_slice(angles);
     let (o, turn) = (pose.position, DVec2::from_angle(pose.theta));
@@ -129,20 +133,21 @@ fn discs_round(
         }
         f64::INFINITY
     });
-    if scratch.near.is_empty() || n < 2 {
+    if scratch.near.is_empty() || n == 0 {
         return;
     }
     scratch.near.sort_unstable();
     scratch.near.dedup();
     scratch.disc.clear();
     scratch.disc.resize(n, (f64::INFINITY, usize::MAX));
-    let (a0, step) = (angles[0], crate::sim::geometry::wrap_angle(angles[1] - angles[0]).abs());
+    // The rays are evenly spaced all round (see [`cast_round`]).
+    let (a0, step) = (angles[0], std::f64::consts::TAU / n as f64);
     let heading = turn.to_angle();
     for &i in &scratch.near {
         let disc = &set.discs[i];
         let rel = disc.center - o;
         let dist = rel.length();
-        let rays = if dist <= disc.radius + 1e-9 || step <= 0.0 {
+        let rays = if dist <= disc.radius + 1e-9 {
             0..n as i64
         } else {
             let half = libm::asin((disc.radius / dist).min(1.0));
@@ -214,10 +219,12 @@ mod tests {
                 truth.edge_distance(q).min(d - std::f64::consts::SQRT_2 * 0.05).max(0.0)
             };
             let sensed = SensedWorld { truth: &truth, known: &known, discs: &discs, robots: 4, clear: 0.0 };
-            let angles = crate::sim::crossing::tracking_angles(360.0);
-            let dirs = round_directions(&angles);
             let mut scratch = RoundScratch::default();
-            for _ in 0..40 {
+            for k in 0..40 {
+                // Mostly the LDS-01's 360 rays, and a few sparse layouts.
+                let count = [360.0, 1.0, 2.0, 3.0, 7.0][k % 5];
+                let angles = crate::sim::crossing::tracking_angles(count);
+                let dirs = round_directions(&angles);
                 let pose =
                     Pose { position: DVec2::new(rng.uniform() * 6.0, rng.uniform() * 6.0), theta: rng.uniform() * 7.0 };
                 let own = Some(0);
@@ -235,6 +242,6 @@ mod tests {
                 }
             }
         }
-        assert!(compared > rays / 4, "most rays hit something: {compared} of {rays}");
+        assert!(compared > rays / 4, "a quarter of the rays at least hit something: {compared} of {rays}");
     }
 }

@@ -106,6 +106,8 @@ impl World {
         if crate::sim::crossing::tracking_angles_count(rays) != self.track_angles.len() {
             self.track_angles = crate::sim::crossing::tracking_angles(rays);
             self.track_dirs = crate::sim::lidar::round_directions(&self.track_angles);
+            // A scan of the old layout is not kept once the yield reads another.
+            self.robots.iter_mut().for_each(|r| r.track_scan.empty_at(r.pose));
         }
         let World { params: p, maps, robots, dynamic, scratch, rng, angles, track_angles, track_dirs, time, .. } = self;
         scratch.active.clear();
