@@ -197,6 +197,14 @@ pub struct SensedWorld<'a> {
     pub clear: f64,
 }
 
+impl SensedWorld<'_> {
+    /// Whether a ray of range `max` may reach the static world: the grid's
+    /// cells are entered at least `clear` out (1e-9 for the rounding of the walk).
+    fn walls_within(&self, max: f64) -> bool {
+        self.clear.is_nan() || self.clear <= max + 1e-9 * (1.0 + max)
+    }
+}
+
 /// Casts every ray (`rays` = angles and range limits) from `pose`, skipping
 /// disc `own` (the robot itself). Noise, if any, is added by the caller.
 /// A convenience over [`cast`], where every wall counts as known
@@ -232,8 +240,7 @@ pub fn cast(
     scan.ranges.clear();
     scan.hit_velocity.clear();
     scan.hits.clear();
-    // The grid's cells are entered at least `clear` out (1e-9 for the rounding of the walk).
-    let walls = world.clear.is_nan() || world.clear <= limits.1 + 1e-9 * (1.0 + limits.1);
+    let walls = world.walls_within(limits.1);
     for &a in angles {
         let dir = DVec2::from_angle(theta + a);
         let grid = if walls { cast_grid_cell(world.truth, position, dir, limits.1) } else { None };

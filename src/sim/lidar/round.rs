@@ -61,7 +61,7 @@ pub fn cast_round(
     scan.empty_at(pose);
     scan.angles.extend_from_slice(angles);
     let (o, turn) = (pose.position, DVec2::from_angle(pose.theta));
-    let walls = world.clear.is_nan() || world.clear <= limits.1 + 1e-9 * (1.0 + limits.1);
+    let walls = world.walls_within(limits.1);
     let res = world.truth.resolution();
     for &base in dirs {
         let d = turn.rotate(base);
