@@ -428,3 +428,47 @@ fn on_the_ci_slice_robots_that_track_all_round_are_hit_less() {
     };
     assert_eq!(others(&now), others(&before), "no row outside discs changes");
 }
+
+#[test]
+fn on_the_ci_slice_robots_pushed_from_all_round_turn_less() {
+    // `mates_all_round` (not a default): with shared state the other robots push from their
+    // broadcast discs all round, instead of through the seven rays over the front half, which
+    // sweep on and off them as a robot turns.
+    let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
+    let round = [("mates_all_round".to_string(), vec![serde_json::json!(0.3)])];
+    let (now, mates) = (sweep_rows(&suite), sweep_rows_with(&suite, round.into_iter().collect()));
+    assert_eq!(now.len(), mates.len());
+    assert!(now.iter().chain(&mates).all(|r| r.status == Status::Ok), "every run of the slice ran");
+    let sum = |rows: &[Row], name: &str| rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum::<f64>();
+    let turning = |rows: &[Row]| {
+        rows.iter()
+            .map(|r| r.metric("excess_turning_rad").unwrap_or(0.0) * r.metric("robots").unwrap_or(0.0))
+            .sum::<f64>()
+    };
+    let (arrived, collisions) = (|rows: &[Row]| sum(rows, "arrived_in_time"), |rows: &[Row]| sum(rows, "collisions"));
+    let least = |rows: &[Row]| {
+        rows.iter()
+            .filter(|r| !r.scene.contains("-discs-"))
+            .map(|r| r.metric("min_clearance_m").unwrap_or(f64::NEG_INFINITY))
+            .fold(f64::INFINITY, f64::min)
+    };
+    eprintln!(
+        "the CI slice, robots pushing from all round against the defaults: excess turning {:.0} against {:.0} rad, arrived {} against {}, collisions {} against {}, least clearance outside discs {:.3} against {:.3} m",
+        turning(&mates),
+        turning(&now),
+        arrived(&mates),
+        arrived(&now),
+        collisions(&mates),
+        collisions(&now),
+        least(&mates),
+        least(&now)
+    );
+    assert!(turning(&mates) < 0.8 * turning(&now), "less turning");
+    // Not fewer turns alone: on this slice two robots fewer arrive in time (169 against 171
+    // when this was written): a softer push lets a robot come within Eq. (6)'s block of a
+    // neighbour parked by its goal, where it stands (docs/arrival.md). Held to at most five
+    // fewer, a guard against a large loss, not a claim of no loss.
+    assert!(arrived(&mates) + 5.0 >= arrived(&now), "at most five arrivals fewer");
+    assert!(collisions(&mates) <= collisions(&now), "no more collisions");
+    assert!(least(&mates) >= 0.02, "the guard's margin holds outside the discs");
+}

@@ -45,6 +45,8 @@ pub struct ForceReadout {
     pub repulsion: [f64; 2],
     /// Each pushing ray's share of the step's V (before the low-pass), N.
     pub shares: Vec<ShareReadout>,
+    /// The other robots' share of the step's V from all round, with `mates_all_round` (zero when off), N.
+    pub mates: [f64; 2],
     /// The command velocity v_c, m/s.
     pub v_c: [f64; 2],
     /// The heading error e of §5.3 now, rad (0 when v_c is zero).
@@ -95,6 +97,7 @@ pub fn readout(world: &World, i: usize) -> Option<ForceReadout> {
         } else {
             Vec::new()
         },
+        mates: xy(if acting { r.forces.mates } else { DVec2::ZERO }),
         v_c: xy(r.control.v_c),
         heading_error: error_now(r).unwrap_or(0.0),
         held: r.held,
@@ -167,6 +170,8 @@ pub fn draw(f: &mut Frame, v: &RunView, cam: &Camera) -> u32 {
         for s in shares(world, r) {
             arrow(f, &mut tips, o, screen_vec(cam, s.total(), ARROW_M_PER_N), 7.0);
         }
+        // The robots' push from all round (`mates_all_round`) is a share too.
+        arrow(f, &mut tips, o, screen_vec(cam, r.forces.mates, ARROW_M_PER_N), 7.0);
     }
     end_arrows(f, Layer::Forces, &tips, SHARE_COLOR, 1.4);
     let vectors: [(Pick, f64, &'static str, &'static str); 3] = [

@@ -77,6 +77,9 @@ pub fn ray_shares<'a>(
         // Beyond the paper (`known_wall_zone`): a known wall pushes only
         // inside its own, smaller zone; the planner already kept the path off it.
         let hit = scan.hit(j);
+        if hit == RayHit::Robot && skips_robots(p) {
+            return None;
+        }
         let kz = p.beyond_paper.known_wall_zone;
         let s = if kz > 0.0 && hit == RayHit::Known { zone.min(kz) } else { zone };
         if d.is_nan() || d >= s {
@@ -102,6 +105,63 @@ pub fn ray_shares<'a>(
     })
 }
 
+/// Beyond the paper (`mates_all_round`): true when the robots' pushes come
+/// from their broadcast discs ([`mates_push`]), so the rays that hit a robot
+/// push nothing.
+fn skips_robots(p: &Params) -> bool {
+    p.beyond_paper.mates_all_round > 0.0 && p.beyond_paper.share_state > 0.0
+}
+
+/// Beyond the paper (`mates_all_round`): the repulsion from the other robots,
+/// from their broadcast discs all round the robot at `x` (heading `theta`),
+/// instead of from the rays that hit them. Each robot within the security
+/// zone pushes as a ray of Eq. (4)-(5) along the line of centres would (d its
+/// distance to the near edge, the damping on the closing speed against its
+/// broadcast velocity), weighed by the rays of the controller's scan its disc
+/// covers on average over headings (the angle it subtends over the rays'
+/// 30 degrees, as [`crate::sim::lidar::ray_weight`] counts them). So the push
+/// no longer changes as the robot turns and its rays sweep on and off its
+/// neighbours. Robots slower than `goal_fade_still_robots` fade by `fade`, as
+/// their rays do.
+pub fn mates_push(p: &Params, team: &crate::sim::crossing::Team, x: DVec2, theta: f64, v_c: DVec2, fade: f64) -> DVec2 {
+    let zone = p.sensing.security_zone;
+    let still = p.beyond_paper.goal_fade_still_robots;
+    let (ke, de) = (p.conventional.obstacle_stiffness, p.conventional.obstacle_damping);
+    // The robots whose edge lies within the zone, each once, in index order
+    // (the sum's order, so that the result does not hang on the buckets).
+    let mut near = Vec::new();
+    team.discs.least_at(x, zone, 0.0, |i, _| {
+        if i < team.robots && i != team.me {
+            near.push(i);
+        }
+        f64::INFINITY
+    });
+    near.sort_unstable();
+    near.dedup();
+    let mut f = DVec2::ZERO;
+    for m in near.into_iter().map(|i| &team.discs.discs[i]) {
+        let off = x - m.center;
+        let dist = off.length();
+        let d = (dist - m.radius).max(0.0);
+        if d >= zone || dist <= 1e-9 {
+            continue;
+        }
+        let n = off / dist;
+        // The rays of 30 degrees its disc covers, times the parameter's share.
+        let cover = 2.0 * libm::asin((m.radius / dist).min(1.0)) / (std::f64::consts::PI / 6.0);
+        let cover = cover * p.beyond_paper.mates_all_round;
+        let w = if still > 0.0 && m.velocity.length() < still { cover * fade } else { cover };
+        let ddot = n.dot(v_c - m.velocity);
+        let spring = w * ke * (zone - d);
+        f += n * (spring - w * de * ddot);
+        if p.beyond_paper.keep_right_gain > 0.0 {
+            let frontal = libm::cos((-n).to_angle() - theta).max(0.0);
+            f += DVec2::new(-n.y, n.x) * (p.beyond_paper.keep_right_gain * spring * frontal);
+        }
+    }
+    f
+}
+
 /// Repulsion of Eq. (4)-(5) from every ray hit inside the security zone S,
 /// plus the optional keep-right term (beyond the paper, model.md §5.1): the
 /// sum of the [`ray_shares`], each ray's radial term added before its
@@ -120,7 +180,8 @@ pub fn repulsion(p: &Params, theta: f64, scan: &Scan, v_c: DVec2, fade: f64) -> 
 /// What the impedance law of one robot worked from in its last step: the
 /// attraction U of Eq. (2) and the inputs of the repulsion (heading, v_c and
 /// goal fade before the step's update), from which [`ray_shares`] gives back
-/// the step's V ray by ray. Kept for display; it changes no result.
+/// the step's V ray by ray, and the push of the robots all round that the
+/// rays leave to `mates_all_round`. Kept for display; it changes no result.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ForceInputs {
     /// The attraction U, N.
@@ -131,6 +192,8 @@ pub struct ForceInputs {
     pub v_c: DVec2,
     /// The goal fade of the static hits ([`goal_fade`]).
     pub fade: f64,
+    /// The other robots' push from all round with `mates_all_round` ([`mates_push`]; zero when off), N.
+    pub mates: DVec2,
 }
 
 #[cfg(test)]
@@ -227,5 +290,77 @@ mod tests {
         let scan = one_ray(0.5, RayHit::Unknown);
         let f = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(f.y < 0.0, "heading +x, the right is -y: {f:?}");
+    }
+
+    /// A team of discs: `me` at the origin first, then robots at `others`
+    /// (centre, velocity), then one moving obstacle.
+    fn team_of(others: &[(DVec2, DVec2)]) -> crate::sim::discs::DiscSet {
+        use crate::sim::discs::{Disc, DiscSet};
+        let disc = |center, velocity| Disc { center, radius: 0.105, velocity };
+        let mut discs = vec![disc(DVec2::ZERO, DVec2::ZERO)];
+        discs.extend(others.iter().map(|&(c, v)| disc(c, v)));
+        discs.push(disc(DVec2::new(0.3, 0.0), DVec2::ZERO));
+        DiscSet::new(discs)
+    }
+
+    #[test]
+    fn the_robots_push_from_all_round_whatever_the_heading_each_once() {
+        use crate::sim::crossing::Team;
+        let mut p = Params::default();
+        (p.beyond_paper.keep_right_gain, p.beyond_paper.mates_all_round) = (0.0, 1.0);
+        let others = [
+            (DVec2::new(-0.4, 0.1), DVec2::new(0.1, 0.0)),
+            (DVec2::new(0.2, -0.5), DVec2::ZERO),
+            (DVec2::new(0.0, 1.3), DVec2::ZERO), // its edge beyond the 1 m zone
+        ];
+        let discs = team_of(&others);
+        let team = Team { discs: &discs, robots: 4, me: 0 };
+        let v_c = DVec2::new(0.05, 0.02);
+        let push = |theta| mates_push(&p, &team, DVec2::ZERO, theta, v_c, 1.0);
+        let f = push(0.0);
+        for theta in [1.0, 2.5, -3.0] {
+            assert_eq!(push(theta), f, "the same push at heading {theta}");
+        }
+        // Each robot within the zone, once, as a ray along the line of centres
+        // pushes, weighed by the 30-degree rays its disc covers; the moving
+        // obstacle (index 4) and the robot beyond the zone push nothing.
+        let mut want = DVec2::ZERO;
+        for &(c, v) in &others[..2] {
+            let (dist, n) = (c.length(), -c.normalize());
+            let cover = 2.0 * libm::asin(0.105 / dist) / (std::f64::consts::PI / 6.0);
+            let ddot = n.dot(v_c - v);
+            let (ke, de) = (p.conventional.obstacle_stiffness, p.conventional.obstacle_damping);
+            want += n * cover * (ke * (p.sensing.security_zone - (dist - 0.105)) - de * ddot);
+        }
+        assert!((f - want).length() < 1e-12, "{f:?} {want:?}");
+        assert!(f.x > 0.0 && f.y > 0.0, "pushed away from both, behind included: {f:?}");
+        // Its share halves the push.
+        p.beyond_paper.mates_all_round = 0.5;
+        assert!((mates_push(&p, &team, DVec2::ZERO, 0.0, v_c, 1.0) - f * 0.5).length() < 1e-12);
+    }
+
+    #[test]
+    fn with_the_robots_pushing_from_all_round_a_ray_that_hits_one_pushes_nothing() {
+        let mut p = Params::default();
+        p.beyond_paper.mates_all_round = 1.0;
+        let robot = one_ray(0.5, RayHit::Robot);
+        assert_eq!(repulsion(&p, 0.0, &robot, DVec2::ZERO, 1.0), DVec2::ZERO);
+        assert!(repulsion(&p, 0.0, &one_ray(0.5, RayHit::Unknown), DVec2::ZERO, 1.0).x < 0.0, "walls still push");
+        // Without shared state the robots' discs are not known: the rays push.
+        p.beyond_paper.share_state = 0.0;
+        assert!(repulsion(&p, 0.0, &robot, DVec2::ZERO, 1.0).x < 0.0);
+    }
+
+    #[test]
+    fn a_still_robot_near_ones_goal_fades_when_it_pushes_from_all_round() {
+        use crate::sim::crossing::Team;
+        let mut p = Params::default();
+        (p.beyond_paper.keep_right_gain, p.beyond_paper.mates_all_round) = (0.0, 1.0);
+        let discs = team_of(&[(DVec2::new(0.5, 0.0), DVec2::ZERO), (DVec2::new(-0.5, 0.0), DVec2::new(0.0, 0.3))]);
+        let team = Team { discs: &discs, robots: 3, me: 0 };
+        let near_goal = mates_push(&p, &team, DVec2::ZERO, 0.0, DVec2::ZERO, 0.25);
+        let far = mates_push(&p, &team, DVec2::ZERO, 0.0, DVec2::ZERO, 1.0);
+        // The still one ahead fades to a quarter; the moving one behind does not.
+        assert!(near_goal.x > far.x && near_goal.x > 0.0, "{near_goal:?} {far:?}");
     }
 }

@@ -147,8 +147,15 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     let (k, d) = (state.adaptation.k, state.adaptation.d);
     let u = attraction(k, d, x_d, xdot_d, x, state.v_c);
     let fade = goal_fade(p, x.distance(s.goal));
-    let v = repulsion(p, s.pose.theta, s.scan, state.v_c, fade);
-    let forces = ForceInputs { attraction: u, theta: s.pose.theta, v_c: state.v_c, fade };
+    // Beyond the paper (`mates_all_round`): with shared state, the other robots
+    // push from their broadcast discs all round, not through the rays.
+    let mut v = repulsion(p, s.pose.theta, s.scan, state.v_c, fade);
+    let mut mates = DVec2::ZERO;
+    if let (Some(team), true) = (&s.team, p.beyond_paper.mates_all_round > 0.0) {
+        mates = forces::mates_push(p, team, x, s.pose.theta, state.v_c, fade);
+        v += mates;
+    }
+    let forces = ForceInputs { attraction: u, theta: s.pose.theta, v_c: state.v_c, fade, mates };
     // Beyond the paper (`repulsion_filter_time`): a first-order low-pass
     // smooths the jumps of a sparse scan's rays sliding on and off an obstacle's edge.
     let tau = p.beyond_paper.repulsion_filter_time;

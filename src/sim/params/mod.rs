@@ -267,6 +267,8 @@ pub struct BeyondPaperParams {
     pub crossing_yield: f64,
     /// The crossing yield's own scan: this many rays evenly round the robot, read by its tracker and its look for room, while the controller's forces keep the scan of `scan`; the LiDAR sees all round (the TurtleBot3's LDS-01 does), the paper's controller reads seven of its rays (0: off, the tracker reads the controller's scan; 360 since version 7 of the defaults).
     pub tracking_rays: f64,
+    /// With `share_state`, the other robots push from their broadcast discs all round the robot instead of through the rays that hit them, each as a ray along the line of centres weighed by the 30-degree rays its disc covers times this share (0: off, the rays only, as in every version of the defaults: tried as a candidate version 8 on the generalisation suite and not made a default, docs/arrival.md).
+    pub mates_all_round: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -315,6 +317,7 @@ impl Default for BeyondPaperParams {
             spin_counts_guard: 0.0,
             crossing_yield: 0.0,
             tracking_rays: 0.0,
+            mates_all_round: 0.0,
         }
     }
 }

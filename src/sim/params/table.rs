@@ -257,6 +257,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         false,
         "The tracker of moving discs reads this many rays round the robot, behind it too; the forces keep the controller's scan."
     ),
+    info!(
+        beyond_paper.mates_all_round,
+        "robots push from all round (share, 0: off)",
+        0.0,
+        1.0,
+        false,
+        "With shared state, other robots push from their broadcast discs all round, at this share of the rays they cover, not through the rays that hit them."
+    ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
