@@ -368,25 +368,44 @@ fn the_whole_suite_generates() {
     eprint!("{}", suite.manifest().totals_table());
 }
 
+/// The CI slice run with the defaults and with `name` set to `value` on top,
+/// both checked to have run every scene; the rows of each in run order.
+fn slice_with(name: &str, value: serde_json::Value) -> (Vec<Row>, Vec<Row>) {
+    let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
+    let set = [(name.to_string(), vec![value])];
+    let (now, other) = (sweep_rows(&suite), sweep_rows_with(&suite, set.into_iter().collect()));
+    // A run that failed has no metrics and would count as nothing.
+    assert_eq!(now.len(), other.len());
+    assert!(now.iter().chain(&other).all(|r| r.status == Status::Ok), "every run of the slice ran");
+    (now, other)
+}
+
+/// The sum of metric `name` over `rows`.
+fn total(rows: &[Row], name: &str) -> f64 {
+    rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum()
+}
+
+/// The robots of `rows` that arrived in time.
+fn arrived(rows: &[Row]) -> f64 {
+    total(rows, "arrived_in_time")
+}
+
+/// The collisions of `rows`.
+fn collisions(rows: &[Row]) -> f64 {
+    total(rows, "collisions")
+}
+
+/// The excess turning of every robot of `rows` (a row gives the mean per robot of its run).
+fn turning(rows: &[Row]) -> f64 {
+    rows.iter().map(|r| r.metric("excess_turning_rad").unwrap_or(0.0) * r.metric("robots").unwrap_or(0.0)).sum()
+}
+
 #[test]
 fn on_the_ci_slice_robots_turn_less_when_turns_take_the_shorter_way() {
     // Version 6 of the defaults turns the turn commitment off (the shorter way round, as the
     // paper's §5.3 law); version 5 kept a turn's direction beyond 0.6 pi of heading error,
     // and robots pushed about in crowds went on circling the same way.
-    let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
-    let commit = [("turn_commit_angle".to_string(), vec![serde_json::json!(0.6 * std::f64::consts::PI)])];
-    let (now, before) = (sweep_rows(&suite), sweep_rows_with(&suite, commit.into_iter().collect()));
-    // A run that failed has no metrics and would count as no turning.
-    assert_eq!(now.len(), before.len());
-    assert!(now.iter().chain(&before).all(|r| r.status == Status::Ok), "every run of the slice ran");
-    let sum = |rows: &[Row], name: &str| rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum::<f64>();
-    // The rows give the mean per robot of a run's excess turning.
-    let turning = |rows: &[Row]| {
-        rows.iter()
-            .map(|r| r.metric("excess_turning_rad").unwrap_or(0.0) * r.metric("robots").unwrap_or(0.0))
-            .sum::<f64>()
-    };
-    let (arrived, collisions) = (|rows: &[Row]| sum(rows, "arrived_in_time"), |rows: &[Row]| sum(rows, "collisions"));
+    let (now, before) = slice_with("turn_commit_angle", serde_json::json!(0.6 * std::f64::consts::PI));
     eprintln!(
         "the CI slice, shorter way against committed: excess turning {:.0} against {:.0} rad, arrived {} against {}, collisions {} against {}",
         turning(&now),
@@ -405,13 +424,7 @@ fn on_the_ci_slice_robots_that_track_all_round_are_hit_less() {
     // Version 7 of the defaults gives the crossing yield the LiDAR's 360 rays all round
     // (`tracking_rays`); up to version 6 it read the controller's seven rays over the front
     // half, and a disc that came from the side or behind was lost or never seen.
-    let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
-    let front = [("tracking_rays".to_string(), vec![serde_json::json!(0.0)])];
-    let (now, before) = (sweep_rows(&suite), sweep_rows_with(&suite, front.into_iter().collect()));
-    assert_eq!(now.len(), before.len());
-    assert!(now.iter().chain(&before).all(|r| r.status == Status::Ok), "every run of the slice ran");
-    let sum = |rows: &[Row], name: &str| rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum::<f64>();
-    let (arrived, collisions) = (|rows: &[Row]| sum(rows, "arrived_in_time"), |rows: &[Row]| sum(rows, "collisions"));
+    let (now, before) = slice_with("tracking_rays", serde_json::json!(0.0));
     eprintln!(
         "the CI slice, rays all round against the front half: collisions {} against {}, arrived {} against {}",
         collisions(&now),
@@ -434,18 +447,7 @@ fn on_the_ci_slice_robots_pushed_from_all_round_turn_less() {
     // `mates_all_round` (not a default): with shared state the other robots push from their
     // broadcast discs all round, instead of through the seven rays over the front half, which
     // sweep on and off them as a robot turns.
-    let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
-    let round = [("mates_all_round".to_string(), vec![serde_json::json!(0.3)])];
-    let (now, mates) = (sweep_rows(&suite), sweep_rows_with(&suite, round.into_iter().collect()));
-    assert_eq!(now.len(), mates.len());
-    assert!(now.iter().chain(&mates).all(|r| r.status == Status::Ok), "every run of the slice ran");
-    let sum = |rows: &[Row], name: &str| rows.iter().map(|r| r.metric(name).unwrap_or(0.0)).sum::<f64>();
-    let turning = |rows: &[Row]| {
-        rows.iter()
-            .map(|r| r.metric("excess_turning_rad").unwrap_or(0.0) * r.metric("robots").unwrap_or(0.0))
-            .sum::<f64>()
-    };
-    let (arrived, collisions) = (|rows: &[Row]| sum(rows, "arrived_in_time"), |rows: &[Row]| sum(rows, "collisions"));
+    let (now, mates) = slice_with("mates_all_round", serde_json::json!(0.3));
     let least = |rows: &[Row]| {
         rows.iter()
             .filter(|r| !r.scene.contains("-discs-"))
