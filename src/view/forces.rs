@@ -221,13 +221,14 @@ fn tip_name(f: &mut Frame, tip: DVec2, d: DVec2, name: &str, color: &'static str
     });
 }
 
-/// The security zones lit while a ray inside pushes, the block sectors of
+/// The security zones lit while a ray inside pushes (or, with
+/// `mates_all_round`, a robot inside), the block sectors of
 /// Eq. (6) while they hold their robot, the rays that push and the heading errors.
 fn zones_and_rays(f: &mut Frame, world: &World, cam: &Camera, robots: &[&Robot]) {
     let p = &world.params;
     let body = (p.robot.footprint_radius * cam.scale).max(3.5);
     f.begin();
-    for r in robots.iter().filter(|r| shares(world, r).next().is_some()) {
+    for r in robots.iter().filter(|r| shares(world, r).next().is_some() || r.forces.mates != DVec2::ZERO) {
         f.circle(cam.to_screen(r.pose.position), p.sensing.security_zone * cam.scale);
     }
     f.end(Layer::Forces, fill(ZONE_ACTIVE_FILL), line(ZONE_ACTIVE, 2.5));

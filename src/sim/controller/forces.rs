@@ -107,8 +107,9 @@ pub fn ray_shares<'a>(
 
 /// Beyond the paper (`mates_all_round`): true when the robots' pushes come
 /// from their broadcast discs ([`mates_push`]), so the rays that hit a robot
-/// push nothing.
-fn skips_robots(p: &Params) -> bool {
+/// push nothing. The controller then adds [`mates_push`], from the team's
+/// broadcast, which [`super::Sensed::team`] carries whenever `share_state` is on.
+pub fn skips_robots(p: &Params) -> bool {
     p.beyond_paper.mates_all_round > 0.0 && p.beyond_paper.share_state > 0.0
 }
 
@@ -117,12 +118,16 @@ fn skips_robots(p: &Params) -> bool {
 /// instead of from the rays that hit them. Each robot within the security
 /// zone pushes as a ray of Eq. (4)-(5) along the line of centres would (d its
 /// distance to the near edge, the damping on the closing speed against its
-/// broadcast velocity), weighed by the rays of the controller's scan its disc
-/// covers on average over headings (the angle it subtends over the rays'
-/// 30 degrees, as [`crate::sim::lidar::ray_weight`] counts them). So the push
-/// no longer changes as the robot turns and its rays sweep on and off its
-/// neighbours. Robots slower than `goal_fade_still_robots` fade by `fade`, as
-/// their rays do.
+/// broadcast velocity), weighed by the angle its disc subtends over the
+/// paper's 30 degrees between rays (the rays of 30 degrees a scan all round
+/// would put on it, as [`crate::sim::lidar::ray_weight`] counts them; the
+/// seven rays over the front half put about 0.58 of that on it, averaged
+/// over headings), times the parameter. So the radial push no longer changes
+/// as the robot turns and its rays sweep on and off its neighbours; the
+/// keep-right term still goes by how frontal a robot is. The discs push
+/// through walls and through one another: a broadcast is not occluded.
+/// Robots slower than `goal_fade_still_robots` fade by `fade`, as their rays
+/// do.
 pub fn mates_push(p: &Params, team: &crate::sim::crossing::Team, x: DVec2, theta: f64, v_c: DVec2, fade: f64) -> DVec2 {
     let zone = p.sensing.security_zone;
     let still = p.beyond_paper.goal_fade_still_robots;
@@ -304,7 +309,7 @@ mod tests {
     }
 
     #[test]
-    fn the_robots_push_from_all_round_whatever_the_heading_each_once() {
+    fn the_robots_push_from_all_round_each_once_as_a_ray_would() {
         use crate::sim::crossing::Team;
         let mut p = Params::default();
         (p.beyond_paper.keep_right_gain, p.beyond_paper.mates_all_round) = (0.0, 1.0);
@@ -316,11 +321,7 @@ mod tests {
         let discs = team_of(&others);
         let team = Team { discs: &discs, robots: 4, me: 0 };
         let v_c = DVec2::new(0.05, 0.02);
-        let push = |theta| mates_push(&p, &team, DVec2::ZERO, theta, v_c, 1.0);
-        let f = push(0.0);
-        for theta in [1.0, 2.5, -3.0] {
-            assert_eq!(push(theta), f, "the same push at heading {theta}");
-        }
+        let f = mates_push(&p, &team, DVec2::ZERO, 0.0, v_c, 1.0);
         // Each robot within the zone, once, as a ray along the line of centres
         // pushes, weighed by the 30-degree rays its disc covers; the moving
         // obstacle (index 4) and the robot beyond the zone push nothing.
@@ -346,9 +347,37 @@ mod tests {
         let robot = one_ray(0.5, RayHit::Robot);
         assert_eq!(repulsion(&p, 0.0, &robot, DVec2::ZERO, 1.0), DVec2::ZERO);
         assert!(repulsion(&p, 0.0, &one_ray(0.5, RayHit::Unknown), DVec2::ZERO, 1.0).x < 0.0, "walls still push");
+        assert!(
+            repulsion(&p, 0.0, &one_ray(0.5, RayHit::Moving), DVec2::ZERO, 1.0).x < 0.0,
+            "moving things still push"
+        );
         // Without shared state the robots' discs are not known: the rays push.
         p.beyond_paper.share_state = 0.0;
         assert!(repulsion(&p, 0.0, &robot, DVec2::ZERO, 1.0).x < 0.0);
+    }
+
+    #[test]
+    fn a_robot_pushing_from_all_round_dead_ahead_turns_one_right_and_one_behind_does_not() {
+        use crate::sim::crossing::Team;
+        let mut p = Params::default();
+        (p.beyond_paper.keep_right_gain, p.beyond_paper.mates_all_round) = (1.0, 1.0);
+        let ahead = team_of(&[(DVec2::new(0.5, 0.0), DVec2::ZERO)]);
+        let behind = team_of(&[(DVec2::new(-0.5, 0.0), DVec2::ZERO)]);
+        let push = |discs| mates_push(&p, &Team { discs, robots: 2, me: 0 }, DVec2::ZERO, 0.0, DVec2::ZERO, 1.0);
+        let (a, b) = (push(&ahead), push(&behind));
+        // Heading +x: the right is -y, as for a ray's keep-right term (`keep_right_turns_to_the_right`).
+        assert!(a.x < 0.0 && a.y < 0.0, "pushed back and to the right: {a:?}");
+        assert!(b.x > 0.0 && b.y.abs() < 1e-12, "pushed on, not turned: {b:?}");
+        // Turned to face the one behind, the robot gets its keep-right part instead.
+        let facing = mates_push(
+            &p,
+            &Team { discs: &behind, robots: 2, me: 0 },
+            DVec2::ZERO,
+            std::f64::consts::PI,
+            DVec2::ZERO,
+            1.0,
+        );
+        assert!(facing.x > 0.0 && facing.y > 1e-6, "heading -x, its right is +y: {facing:?}");
     }
 
     #[test]

@@ -151,7 +151,7 @@ pub fn command(p: &Params, s: &Sensed, state: &mut ControlState, dt: f64) -> Com
     // push from their broadcast discs all round, not through the rays.
     let mut v = repulsion(p, s.pose.theta, s.scan, state.v_c, fade);
     let mut mates = DVec2::ZERO;
-    if let (Some(team), true) = (&s.team, p.beyond_paper.mates_all_round > 0.0) {
+    if let (Some(team), true) = (&s.team, forces::skips_robots(p)) {
         mates = forces::mates_push(p, team, x, s.pose.theta, state.v_c, fade);
         v += mates;
     }
