@@ -467,9 +467,9 @@ fn on_the_ci_slice_robots_pushed_from_all_round_turn_less() {
     );
     assert!(turning(&mates) < 0.8 * turning(&now), "less turning");
     // Not fewer turns alone: on this slice two robots fewer arrive in time (169 against 171
-    // when this was written); one stands held by Eq. (6) against a wall's corner short of its
-    // goal, by a parked neighbour that pushes it softly (docs/arrival.md). Held to at most
-    // five fewer, a guard against a large loss, not a claim of no loss.
+    // when this was written); one stands held by Eq. (6) short of its goal, a parked neighbour
+    // that pushes it softly inside the block sector (docs/arrival.md). Held to at most five
+    // fewer, a guard against a large loss, not a claim of no loss.
     assert!(arrived(&mates) + 5.0 >= arrived(&now), "at most five arrivals fewer");
     assert!(collisions(&mates) <= collisions(&now), "no more collisions");
     assert!(least(&mates) >= 0.02, "the guard's margin holds outside the discs");

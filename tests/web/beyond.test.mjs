@@ -50,7 +50,7 @@ test('Beyond the paper: its own section, every remedy with its note and off valu
   assert.ok(await section.locator('.beyond-title').isVisible());
   const table = await page.evaluate(() => window.__avi.avi.param_table());
   const remedies = table.filter((p) => p.group === 'beyond_paper');
-  assert.equal(remedies.length, 23);
+  assert.equal(remedies.length, 24);
   assert.ok(table.filter((p) => p.group !== 'beyond_paper').every((p) => p.off === null), 'the paper\'s own parameters have no off value');
   for (const p of remedies) {
     assert.ok(p.note.length > 10 && typeof p.off === 'number', `${p.name}: note and off value in the table`);
