@@ -93,16 +93,33 @@ pub fn ray_shares<'a>(
         let hit_v = scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO);
         let still_robot = still > 0.0 && hit == RayHit::Robot && hit_v.length() < still;
         let w = if hit.is_static() || still_robot { weight * fade } else { weight };
-        let spring = w * p.conventional.obstacle_stiffness * (s - d);
-        let radial = n * (spring - w * p.conventional.obstacle_damping * ddot);
-        // n turned a quarter turn left points to the robot's right when
-        // the hit is dead ahead; weight by how frontal the hit is.
-        let keep_right = (p.beyond_paper.keep_right_gain > 0.0).then(|| {
-            let frontal = libm::cos(a).max(0.0);
-            DVec2::new(-n.y, n.x) * (p.beyond_paper.keep_right_gain * spring * frontal)
-        });
+        let (radial, keep_right) = hit_push(p, n, w, s - d, ddot, || a);
         Some(RayShare { ray: j, radial, keep_right })
     })
+}
+
+/// One hit's push, Eq. (4)-(5): along `n` (from the hit to the robot), of
+/// weight `w`, `depth` = S - d inside its zone, closing at `ddot`; the radial
+/// spring-damper term, and the keep-right term when `keep_right_gain` is on,
+/// by how frontal the hit is (`bearing`: its angle from the heading, asked
+/// for only then).
+fn hit_push(
+    p: &Params,
+    n: DVec2,
+    w: f64,
+    depth: f64,
+    ddot: f64,
+    bearing: impl FnOnce() -> f64,
+) -> (DVec2, Option<DVec2>) {
+    let spring = w * p.conventional.obstacle_stiffness * depth;
+    let radial = n * (spring - w * p.conventional.obstacle_damping * ddot);
+    // n turned a quarter turn left points to the robot's right when
+    // the hit is dead ahead; weight by how frontal the hit is.
+    let keep_right = (p.beyond_paper.keep_right_gain > 0.0).then(|| {
+        let frontal = libm::cos(bearing()).max(0.0);
+        DVec2::new(-n.y, n.x) * (p.beyond_paper.keep_right_gain * spring * frontal)
+    });
+    (radial, keep_right)
 }
 
 /// Beyond the paper (`mates_all_round`): true when the robots' pushes come
@@ -131,7 +148,6 @@ pub fn skips_robots(p: &Params) -> bool {
 pub fn mates_push(p: &Params, team: &crate::sim::crossing::Team, x: DVec2, theta: f64, v_c: DVec2, fade: f64) -> DVec2 {
     let zone = p.sensing.security_zone;
     let still = p.beyond_paper.goal_fade_still_robots;
-    let (ke, de) = (p.conventional.obstacle_stiffness, p.conventional.obstacle_damping);
     // The robots whose edge lies within the zone, each once, in index order
     // (the sum's order, so that the result does not hang on the buckets).
     let mut near = Vec::new();
@@ -156,12 +172,10 @@ pub fn mates_push(p: &Params, team: &crate::sim::crossing::Team, x: DVec2, theta
         let cover = 2.0 * libm::asin((m.radius / dist).min(1.0)) / (std::f64::consts::PI / 6.0);
         let cover = cover * p.beyond_paper.mates_all_round;
         let w = if still > 0.0 && m.velocity.length() < still { cover * fade } else { cover };
-        let ddot = n.dot(v_c - m.velocity);
-        let spring = w * ke * (zone - d);
-        f += n * (spring - w * de * ddot);
-        if p.beyond_paper.keep_right_gain > 0.0 {
-            let frontal = libm::cos((-n).to_angle() - theta).max(0.0);
-            f += DVec2::new(-n.y, n.x) * (p.beyond_paper.keep_right_gain * spring * frontal);
+        let (radial, keep_right) = hit_push(p, n, w, zone - d, n.dot(v_c - m.velocity), || (-n).to_angle() - theta);
+        f += radial;
+        if let Some(k) = keep_right {
+            f += k;
         }
     }
     f
