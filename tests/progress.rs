@@ -376,3 +376,30 @@ fn with_passage_hold_robots_that_wait_for_a_door_leave_room_for_the_one_coming_o
         assert!(now.1 < before.1, "{c}: robots spend less time in the door: {now:?} against {before:?}");
     }
 }
+
+/// One robot just before a door 0.5 m wide in a wall 0.5 m thick (a MAPF room
+/// map's door at 0.5 m a cell), its path through the door and down the far side,
+/// with `keep_right_spares_walls` at `spare`: how long it takes to arrive (None: not in 300 s).
+fn through_a_tunnel(controller: &str, spare: f64) -> Option<f64> {
+    let rob = robot(controller, (2.37, 2.23, -1.63), (3.25, 0.35));
+    let extra = format!(
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"keep_right_spares_walls":{spare}}},"sim":{{"dt":0.02,"duration_s":300,"seed":1}}"#
+    );
+    let sc = scene(6.0, 3.0, |x, y| (2.5..3.0).contains(&x) && !(2.0..2.5).contains(&y), &format!("[{rob}]"), &extra);
+    let mut w = World::new(&sc.world_spec());
+    while w.time() < 300.0 && !w.robots[0].reached {
+        w.step(0.02);
+    }
+    assert_eq!(collisions(&w), 0, "{controller}, spare {spare}");
+    w.robots[0].reached.then(|| w.time())
+}
+
+#[test]
+fn known_walls_spared_the_keep_right_push_let_a_robot_through_a_door_in_a_thick_wall() {
+    for c in ["adaptive", "conventional"] {
+        let (now, before) = (through_a_tunnel(c, 1.0), through_a_tunnel(c, 0.0));
+        println!("{c}: arrived after {now:?} s, {before:?} s with the keep-right push on the door's frame");
+        assert!(now.is_some_and(|t| t < 120.0), "{c}: through the door: {now:?}");
+        assert!(before.is_none_or(|t| t > now.unwrap() + 20.0), "{c}: slid along the frame before: {before:?}");
+    }
+}

@@ -93,7 +93,13 @@ pub fn ray_shares<'a>(
         let hit_v = scan.hit_velocity.get(j).copied().unwrap_or(DVec2::ZERO);
         let still_robot = still > 0.0 && hit == RayHit::Robot && hit_v.length() < still;
         let w = if hit.is_static() || still_robot { weight * fade } else { weight };
-        let (radial, keep_right) = hit_push(p, n, w, s - d, ddot, || a);
+        let (radial, mut keep_right) = hit_push(p, n, w, s - d, ddot, || a);
+        // Beyond the paper (`keep_right_spares_walls`): the path is planned
+        // round a known wall already; sliding along it slides off the path.
+        let spare = p.beyond_paper.keep_right_spares_walls;
+        if let (Some(k), true) = (keep_right.as_mut(), spare > 0.0 && hit == RayHit::Known) {
+            *k *= 1.0 - spare;
+        }
         Some(RayShare { ray: j, radial, keep_right })
     })
 }
@@ -309,6 +315,23 @@ mod tests {
         let scan = one_ray(0.5, RayHit::Unknown);
         let f = repulsion(&p, 0.0, &scan, DVec2::ZERO, 1.0);
         assert!(f.y < 0.0, "heading +x, the right is -y: {f:?}");
+    }
+
+    #[test]
+    fn sparing_known_walls_takes_their_keep_right_share_only() {
+        let mut p = Params::default();
+        let (wall, unknown) = (one_ray(0.3, RayHit::Known), one_ray(0.3, RayHit::Unknown));
+        let share = |p: &Params, s: &Scan| ray_shares(p, 0.0, s, DVec2::ZERO, 1.0).next().unwrap();
+        let (before, box_before) = (share(&p, &wall), share(&p, &unknown));
+        let k = before.keep_right.unwrap();
+        assert!(k.y < 0.0);
+        for spare in [0.5, 1.0] {
+            p.beyond_paper.keep_right_spares_walls = spare;
+            let now = share(&p, &wall);
+            assert_eq!(now.radial, before.radial, "the radial push stays");
+            assert!((now.keep_right.unwrap() - k * (1.0 - spare)).length() < 1e-12, "{now:?}");
+            assert_eq!(share(&p, &unknown), box_before, "an unknown box keeps its keep-right push");
+        }
     }
 
     /// A team of discs: `me` at the origin first, then robots at `others`

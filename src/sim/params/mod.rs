@@ -269,6 +269,8 @@ pub struct BeyondPaperParams {
     pub tracking_rays: f64,
     /// With `share_state`, the other robots push from their broadcast discs all round the robot instead of through the rays that hit them, each as a ray along the line of centres weighed by the 30-degree rays its disc covers times this share (0: off, the rays only, as in every version of the defaults: tried as a candidate version 8 on the generalisation suite and not made a default, docs/arrival.md).
     pub mates_all_round: f64,
+    /// The share of the keep-right term (`keep_right_gain`) taken off the rays that hit a known wall, which the planner already routed round: at 1 a known wall pushes only radially, so a robot is not slid along the frame of a door its path goes through (0: off, every hit as before).
+    pub keep_right_spares_walls: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -318,6 +320,7 @@ impl Default for BeyondPaperParams {
             crossing_yield: 0.0,
             tracking_rays: 0.0,
             mates_all_round: 0.0,
+            keep_right_spares_walls: 0.0,
         }
     }
 }

@@ -265,6 +265,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         false,
         "With shared state, other robots push from their broadcast discs all round, at this share of the rays they cover, not through the rays that hit them."
     ),
+    info!(
+        beyond_paper.keep_right_spares_walls,
+        "keep-right spares known walls (share, 0: off)",
+        0.0,
+        1.0,
+        false,
+        "Known walls, which the path is already planned round, lose this share of their keep-right push, so robots are not slid along a door's frame."
+    ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),
