@@ -232,3 +232,37 @@ fn sharing_is_a_switch() {
     assert_eq!(p.with("share_state", 0.0).unwrap().beyond_paper.share_state, 0.0);
     assert_eq!(p.with_beyond_paper(false).beyond_paper.share_state, 0.0, "the paper's robots share nothing");
 }
+
+/// A robot from (1, 2) parked at its goal (3.5, 2); a disc of radius 0.25 m
+/// crosses the goal along x = 3.5 from below at 0.4 m/s 30 s in, when it has
+/// long arrived; `parked_yield` at `on`. Stepped to 60 s (a run would end
+/// when the one robot arrives): its collisions, whether it yielded after
+/// arriving, and how far from its goal it ends.
+fn parked_in_the_way(controller: &str, on: f64) -> (u32, bool, f64) {
+    let rows = common::room(160, 80);
+    let rows: Vec<&str> = rows.iter().map(String::as_str).collect();
+    let robots = format!(r#"[{{"start":[1.0,2.0,0.0],"goal":[3.5,2.0],"controller":"{controller}"}}]"#);
+    let extra = format!(
+        r#","defaults":{CURRENT_DEFAULTS},"params":{{"parked_yield":{on}}},"dynamic_obstacles":[{{"radius":0.25,"speed":0.4,"mode":"once","start_delay_s":30,"waypoints":[[3.5,0.3],[3.5,3.7]]}}],"sim":{{"dt":0.02,"duration_s":60,"seed":1}}"#
+    );
+    let mut w = World::new(&common::inline(&rows, &robots, &extra).world_spec());
+    let mut yielded = false;
+    while w.time() < 60.0 {
+        w.step(0.02);
+        yielded |= w.robots[0].reached && w.robots[0].yielding;
+    }
+    assert!(w.robots[0].reached, "{controller}: it arrived before the disc came");
+    (w.reports()[0].collisions, yielded, w.robots[0].pose.position.distance(w.robots[0].goal))
+}
+
+#[test]
+fn a_robot_parked_in_a_discs_way_steps_aside_and_comes_back() {
+    for c in ["adaptive", "conventional"] {
+        let (hits, yielded, _) = parked_in_the_way(c, 0.0);
+        assert!(hits > 0 && !yielded, "{c}: the scene is a test: parked robots neither sense nor move when it is off");
+        let (hits, yielded, off_goal) = parked_in_the_way(c, 1.0);
+        assert!(hits == 0 && yielded, "{c}: it stepped out of the disc's way ({hits} collisions)");
+        let tolerance = avi_playground::sim::params::Params::default().evaluation.goal_tolerance;
+        assert!(off_goal <= tolerance + 0.01, "{c}: and came back to its goal: {off_goal:.3} m off");
+    }
+}

@@ -261,7 +261,7 @@ fn the_view_draws_hits_handles_and_rebuilds_the_raster_only_for_map_edits() {
 fn beyond_the_paper_switches_as_one_undoable_edit() {
     let table: Vec<ParamRow> = serde_wasm_bindgen::from_value(param_table().unwrap()).unwrap();
     let remedies: Vec<&ParamRow> = table.iter().filter(|p| p.group == "beyond_paper").collect();
-    assert_eq!(remedies.len(), 25);
+    assert_eq!(remedies.len(), 26);
     for p in &remedies {
         let off = p.off.unwrap_or_else(|| panic!("{}: an off value", p.name));
         assert!(!p.note.is_empty() && off >= p.min && off <= p.max, "{}: note and off value", p.name);

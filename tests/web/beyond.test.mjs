@@ -50,7 +50,7 @@ test('Beyond the paper: its own section, every remedy with its note and off valu
   assert.ok(await section.locator('.beyond-title').isVisible());
   const table = await page.evaluate(() => window.__avi.avi.param_table());
   const remedies = table.filter((p) => p.group === 'beyond_paper');
-  assert.equal(remedies.length, 25);
+  assert.equal(remedies.length, 26);
   assert.ok(table.filter((p) => p.group !== 'beyond_paper').every((p) => p.off === null), 'the paper\'s own parameters have no off value');
   for (const p of remedies) {
     assert.ok(p.note.length > 10 && typeof p.off === 'number', `${p.name}: note and off value in the table`);
@@ -126,16 +126,16 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   await page.press('#param-stall_time', 'Enter');
   s = await switchState(page);
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
-  // Eight of the 25 are off at the corridor's defaults (version 2): tracking_rays (off up to
+  // Nine of the 26 are off at the corridor's defaults (version 2): tracking_rays (off up to
   // version 6), passage_width and spin_counts_guard (version 3 turns them on),
-  // passage_follow and passage_aside (version 4), mates_all_round and keep_right_spares_walls
-  // (off up to version 7), passage_hold (off in every version: tried, not a default).
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 8 of 25 off \(marked below\), 1 away from its default/);
+  // passage_follow and passage_aside (version 4), passage_hold, mates_all_round,
+  // keep_right_spares_walls and parked_yield (off in every version: tried, not defaults).
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 9 of 26 off \(marked below\), 1 away from its default/);
   // The notes give the defaults of the scene's version (the corridor's 2), not this build's.
   assert.match(await page.locator('#note-goal_fade_still_robots .values').textContent(), /^Default 0\.02 · off: 0$/);
   await page.fill('#param-keep_right_gain', '0');
   await page.press('#param-keep_right_gain', 'Enter');
-  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 9 of 25 off \(marked below\), 1 away/);
+  assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 10 of 26 off \(marked below\), 1 away/);
   assert.ok(await page.locator('label[for=param-keep_right_gain]').evaluate((el) => el.classList.contains('is-off')));
   await sw.click();
   s = await switchState(page);

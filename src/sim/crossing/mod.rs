@@ -158,3 +158,31 @@ impl Team<'_> {
         (first <= max).then_some(first)
     }
 }
+
+/// Beyond the paper (`parked_yield`): the command of a robot parked at its
+/// goal, which senses `s`. It stands, or drives back at the reference speed
+/// once farther than the goal tolerance from its goal; and, with the
+/// crossing yield on, it keeps its tracker and yields ([`yield_drive`]) to a
+/// disc that would meet that command within the horizon. True when it yields.
+pub fn parked_drive(
+    p: &crate::sim::params::Params,
+    s: &crate::sim::controller::Sensed,
+    tracker: &mut Tracker,
+    dt: f64,
+) -> (crate::sim::kinematics::DriveCommand, bool) {
+    use crate::sim::kinematics::{saturate, track};
+    let to = s.goal - s.pose.position;
+    let drive = if to.length() > p.evaluation.goal_tolerance {
+        let v_c = to.normalize() * p.tracking.nominal_speed.min(to.length());
+        track(p, v_c, s.pose.theta, true, s.last_w)
+    } else {
+        saturate(p, 0.0, 0.0)
+    };
+    if p.beyond_paper.crossing_yield > 0.0 && can_yield(s) {
+        tracker.update(s.track, p.sensing.sensing_envelope, dt, s.team);
+        if let Some(d) = yield_drive(p, tracker, s, drive, false, dt) {
+            return (d, true);
+        }
+    }
+    (drive, false)
+}

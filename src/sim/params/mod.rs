@@ -271,6 +271,8 @@ pub struct BeyondPaperParams {
     pub mates_all_round: f64,
     /// The share of the keep-right term (`keep_right_gain`) taken off the rays that hit a known wall, which the planner already routed round: at 1 a known wall pushes only radially, so a robot is not slid along the frame of a door its path goes through (0: off, every hit as before).
     pub keep_right_spares_walls: f64,
+    /// A robot parked at its goal keeps its crossing yield: it tracks what moves round it, steps out of the way of a disc that would meet it standing, and drives back to its goal once clear (0: off, a parked robot neither senses nor moves).
+    pub parked_yield: f64,
 }
 
 impl Default for BeyondPaperParams {
@@ -321,6 +323,7 @@ impl Default for BeyondPaperParams {
             tracking_rays: 0.0,
             mates_all_round: 0.0,
             keep_right_spares_walls: 0.0,
+            parked_yield: 0.0,
         }
     }
 }

@@ -273,6 +273,14 @@ pub const PARAM_TABLE: &[ParamInfo] = &[
         false,
         "Known walls, which the path is already planned round, lose this share of their keep-right push, so robots are not slid along a door's frame."
     ),
+    info!(
+        beyond_paper.parked_yield,
+        "parked robots yield (0: off)",
+        0.0,
+        1.0,
+        false,
+        "A robot parked at its goal keeps tracking what moves, steps out of the way of a disc that would hit it, and comes back."
+    ),
     info!(conventional.block_distance, "security constraint L_block (m)", 0.0, 5.0, false),
     info!(conventional.block_half_angle, "security constraint half-angle (rad)", 0.0, std::f64::consts::PI, false),
     info!(adaptive.adaptation_rate, "adaptation rate eta", 0.0, 1000.0, false),

@@ -19,6 +19,8 @@ use glam::DVec2;
 pub(super) struct Scratch {
     /// Which robots act this step: planned and not yet at the goal.
     pub(super) active: Vec<bool>,
+    /// Which robots are parked at their goal and still watch what moves (`parked_yield`).
+    pub(super) watching: Vec<bool>,
     /// What the LiDAR can hit at the start of the step: robots, then dynamic obstacles.
     sensed: DiscSet,
     /// Every robot's pose after this step's move.
@@ -110,8 +112,13 @@ impl World {
             self.robots.iter_mut().for_each(|r| r.track_scan.empty_at(r.pose));
         }
         let World { params: p, maps, robots, dynamic, scratch, rng, angles, track_angles, track_dirs, time, .. } = self;
+        let b = &p.beyond_paper;
         scratch.active.clear();
         scratch.active.extend(robots.iter().map(|r| r.path.is_some() && !r.reached));
+        // Beyond the paper (`parked_yield`): parked robots keep their crossing yield.
+        let watch = b.parked_yield > 0.0 && b.crossing_yield > 0.0;
+        scratch.watching.clear();
+        scratch.watching.extend(robots.iter().map(|r| watch && r.path.is_some() && r.reached));
         let limits = range_limits(p);
         let fp = p.robot.footprint_radius;
         let discs = robots
@@ -126,13 +133,16 @@ impl World {
         let (n, shared) = (robots.len(), p.beyond_paper.share_state > 0.0);
         scratch.clear.clear();
         scratch.clear.resize(n, 0.0);
-        for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i]) {
+        for (i, r) in robots.iter_mut().enumerate().filter(|(i, _)| scratch.active[*i] || scratch.watching[*i]) {
             let (truth, known, discs, clear) =
                 (&maps.truth, &maps.known, &scratch.sensed, maps.static_clear(r.pose.position));
             scratch.clear[i] = clear;
             let world = SensedWorld { truth, known, discs, robots: n, clear };
-            cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
-            add_noise(&mut r.scan, p.sensing.range_noise_std, limits, rng);
+            // A parked robot's yield reads only the scan all round, when there is one.
+            if !scratch.watching[i] || track_angles.is_empty() {
+                cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
+                add_noise(&mut r.scan, p.sensing.range_noise_std, limits, rng);
+            }
             if !track_angles.is_empty() {
                 // Beyond the paper (`tracking_rays`): the crossing yield's own rays all round.
                 if shared
@@ -166,6 +176,12 @@ impl World {
             if r.reached {
                 r.cmd = DriveCommand::default();
                 r.control.v_c = DVec2::ZERO;
+            }
+            if scratch.watching[me] {
+                // Beyond the paper (`parked_yield`): parked, it still yields.
+                let near = (&scratch.sensed, scratch.clear[me], apart(me));
+                parked_step(p, maps, near, (me, n), r, !track_angles.is_empty(), dt);
+                continue;
             }
             let (true, Some(path)) = (active, r.path.as_ref()) else { continue };
             let t = &p.tracking;
@@ -206,8 +222,8 @@ impl World {
     fn integrate(&mut self, dt: f64) {
         let World { robots, scratch, .. } = self;
         scratch.next.clear();
-        scratch.next.extend(robots.iter().zip(&scratch.active).map(|(r, &a)| {
-            if a {
+        scratch.next.extend(robots.iter().zip(scratch.active.iter().zip(&scratch.watching)).map(|(r, (&a, &w))| {
+            if a || w {
                 integrate(r.pose, &r.cmd, dt)
             } else {
                 r.pose
@@ -249,6 +265,9 @@ impl World {
                 // Parked at its goal, or without a plan: it stays, and only
                 // its clearance counts (and, without a plan, its lack of progress).
                 r.metrics.clearance(clearance);
+                if scratch.watching[i] {
+                    r.pose = q;
+                }
                 if r.path.is_none() {
                     r.metrics.unplanned(t);
                 }
@@ -303,6 +322,38 @@ impl World {
 
 /// Seeded range noise of standard deviation `noise` on a scan's readings; a
 /// reading pushed outside the sensor's `limits` is no reading and hit nothing.
+/// Beyond the paper (`parked_yield`): robot `r`, index `me` of the `n`
+/// robots, parked at its goal, given its command for the step
+/// ([`crate::sim::crossing::parked_drive`], then the clearance guard), with
+/// `near` the step's sensed discs, the static clearance it sensed from and
+/// the guard's bound on its distance to the other robots; `round`: its yield
+/// reads its scan all round.
+fn parked_step(
+    p: &crate::sim::params::Params,
+    maps: &super::maps::StaticMaps,
+    (discs, clear, apart): (&DiscSet, f64, f64),
+    (me, n): (usize, usize),
+    r: &mut Robot,
+    round: bool,
+    dt: f64,
+) {
+    let shared = p.beyond_paper.share_state > 0.0;
+    let sensed = Sensed {
+        kind: r.controller,
+        pose: r.pose,
+        goal: r.goal,
+        reference: (r.goal, DVec2::ZERO),
+        scan: &r.scan,
+        track: if round { &r.track_scan } else { &r.scan },
+        last_w: r.cmd.w,
+        map: Some(&maps.known),
+        team: shared.then_some(crate::sim::crossing::Team { discs, robots: n, me }),
+    };
+    let (drive, yielding) = crate::sim::crossing::parked_drive(p, &sensed, &mut r.control.tracker, dt);
+    let guarded = super::guard::guard(p, (maps, clear), (discs, n, apart), me, r, drive, dt);
+    (r.cmd, r.yielding) = (guarded, yielding);
+}
+
 fn add_noise(scan: &mut crate::sim::lidar::Scan, noise: f64, limits: (f64, f64), rng: &mut crate::sim::rng::Rng) {
     if noise <= 0.0 {
         return;
