@@ -29,6 +29,7 @@ fn layer_off(mut p: Params) -> Params {
     (b.share_state, b.yield_time, b.clearance_guard, b.spin_limit) = (0.0, 0.0, 0.0, 0.0);
     (b.passage_width, b.spin_counts_guard, b.crossing_yield) = (0.0, 0.0, 0.0);
     (b.passage_follow, b.passage_aside) = (0.0, 0.0);
+    (b.mates_all_round, b.keep_right_spares_walls, b.parked_yield) = (0.0, 0.0, 0.0);
     p
 }
 

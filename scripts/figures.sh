@@ -38,8 +38,8 @@ if [ "$claim" = 1 ]; then
     --set beyond_paper=on --quiet --report docs/img/claim-remedies > /dev/null
 fi
 
-"$avi" suite summarize --manifest results/suite/report-seed8/manifest.json \
-  results/suite/report-seed8/rows.jsonl --report docs/img/suite > /dev/null
+"$avi" suite summarize --manifest results/suite/report-seed16/manifest.json \
+  results/suite/report-seed16/rows.jsonl --report docs/img/suite > /dev/null
 
 if [ "$page" = 1 ]; then
   bash scripts/setup.sh > /dev/null

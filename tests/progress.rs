@@ -94,6 +94,9 @@ fn in_a_one_robot_passage_one_robot_backs_out_and_both_pass() {
 
 /// Two rooms of 3 x 3 m joined by a door `door` m wide in a wall at x = 3 m; three robots
 /// on each side swap rooms, with one way at a time through passages narrower than `width`.
+/// At version 7 of the defaults, the version that chose the passages' settings: from version
+/// 8 on, with the push from all round, every robot swaps rooms with one way at a time or
+/// without (36 of 36 either way when this was written).
 fn doorway(controller: &str, door: f64, width: f64) -> Scenario {
     let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| robot(controller, (sx, sy, th), (gx, gy));
     let robots = [
@@ -105,9 +108,8 @@ fn doorway(controller: &str, door: f64, width: f64) -> Scenario {
         r(4.2, 2.0, 1.8, 1.0, std::f64::consts::PI),
     ]
     .join(",");
-    let extra = format!(
-        r#","defaults":{CURRENT_DEFAULTS},"params":{{"passage_width":{width}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
-    );
+    let extra =
+        format!(r#","defaults":7,"params":{{"passage_width":{width}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#);
     scene(6.0, 3.0, |x, y| (x - 3.0).abs() < 0.1 && (y - 1.5).abs() > door / 2.0, &format!("[{robots}]"), &extra)
 }
 
@@ -146,6 +148,7 @@ fn through_a_door_robots_go_one_way_at_a_time_and_more_swap_rooms() {
 /// Two rooms of 3.5 x 4 m joined by a door 0.5 m wide in a wall at x = 3.5 m, five robots
 /// on each side swapping rooms in 150 s; one way at a time through passages under 0.85 m
 /// with `rule`'s settings of `passage_follow` and `passage_aside` (0, 0: version 3's rule).
+/// At version 7 of the defaults: from version 8 on, all 20 swap rooms under either rule.
 fn crowded_door(controller: &str, (follow, aside): (f64, f64)) -> Scenario {
     let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| robot(controller, (sx, sy, th), (gx, gy));
     let pi = std::f64::consts::PI;
@@ -157,7 +160,7 @@ fn crowded_door(controller: &str, (follow, aside): (f64, f64)) -> Scenario {
         })
         .collect();
     let extra = format!(
-        r#","defaults":{CURRENT_DEFAULTS},"params":{{"passage_width":0.85,"passage_follow":{follow},"passage_aside":{aside}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
+        r#","defaults":7,"params":{{"passage_width":0.85,"passage_follow":{follow},"passage_aside":{aside}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
     );
     scene(7.0, 4.0, |x, y| (x - 3.5).abs() < 0.1 && (y - 2.0).abs() > 0.25, &format!("[{}]", robots.join(",")), &extra)
 }

@@ -371,9 +371,25 @@ fn the_whole_suite_generates() {
 /// The CI slice run with the defaults and with `name` set to `value` on top,
 /// both checked to have run every scene; the rows of each in run order.
 fn slice_with(name: &str, value: serde_json::Value) -> (Vec<Row>, Vec<Row>) {
+    slice_over(&[], name, value)
+}
+
+/// Version 8's four settings at version 7's values: the slice's scenes run as version 7.
+const AS_VERSION_7: &[(&str, f64)] =
+    &[("mates_all_round", 0.0), ("keep_right_spares_walls", 0.0), ("parked_yield", 0.0), ("crossing_yield", 4.0)];
+
+/// As [`slice_with`], with `base` set on both sides.
+fn slice_over(base: &[(&str, f64)], name: &str, value: serde_json::Value) -> (Vec<Row>, Vec<Row>) {
     let suite = generate(&Split::committed().unwrap(), &thresholds().options).unwrap();
-    let set = [(name.to_string(), vec![value])];
-    let (now, other) = (sweep_rows(&suite), sweep_rows_with(&suite, set.into_iter().collect()));
+    let of = |extra: Option<(&str, serde_json::Value)>| {
+        let mut set: std::collections::BTreeMap<String, Vec<serde_json::Value>> =
+            base.iter().map(|&(k, v)| (k.to_string(), vec![serde_json::json!(v)])).collect();
+        if let Some((k, v)) = extra {
+            set.insert(k.to_string(), vec![v]);
+        }
+        set
+    };
+    let (now, other) = (sweep_rows_with(&suite, of(None)), sweep_rows_with(&suite, of(Some((name, value)))));
     // A run that failed has no metrics and would count as nothing.
     assert_eq!(now.len(), other.len());
     assert!(now.iter().chain(&other).all(|r| r.status == Status::Ok), "every run of the slice ran");
@@ -404,8 +420,10 @@ fn turning(rows: &[Row]) -> f64 {
 fn on_the_ci_slice_robots_turn_less_when_turns_take_the_shorter_way() {
     // Version 6 of the defaults turns the turn commitment off (the shorter way round, as the
     // paper's §5.3 law); version 5 kept a turn's direction beyond 0.6 pi of heading error,
-    // and robots pushed about in crowds went on circling the same way.
-    let (now, before) = slice_with("turn_commit_angle", serde_json::json!(0.6 * std::f64::consts::PI));
+    // and robots pushed about in crowds went on circling the same way. Measured as version 7:
+    // version 8's push from all round takes much of the circling away by itself (2,702 against
+    // 2,853 rad with and without the commitment at version 8, when this was written).
+    let (now, before) = slice_over(AS_VERSION_7, "turn_commit_angle", serde_json::json!(0.6 * std::f64::consts::PI));
     eprintln!(
         "the CI slice, shorter way against committed: excess turning {:.0} against {:.0} rad, arrived {} against {}, collisions {} against {}",
         turning(&now),
@@ -444,10 +462,10 @@ fn on_the_ci_slice_robots_that_track_all_round_are_hit_less() {
 
 #[test]
 fn on_the_ci_slice_robots_pushed_from_all_round_turn_less() {
-    // `mates_all_round` (not a default): with shared state the other robots push from their
-    // broadcast discs all round, instead of through the seven rays over the front half, which
-    // sweep on and off them as a robot turns.
-    let (now, mates) = slice_with("mates_all_round", serde_json::json!(0.3));
+    // Version 8 of the defaults: with shared state the other robots push from their broadcast
+    // discs all round (`mates_all_round` 0.3), instead of through the seven rays over the front
+    // half, which sweep on and off them as a robot turns. Against version 8 without it.
+    let (now, rays) = slice_with("mates_all_round", serde_json::json!(0.0));
     let least = |rows: &[Row]| {
         rows.iter()
             .filter(|r| !r.scene.contains("-discs-"))
@@ -455,22 +473,18 @@ fn on_the_ci_slice_robots_pushed_from_all_round_turn_less() {
             .fold(f64::INFINITY, f64::min)
     };
     eprintln!(
-        "the CI slice, robots pushing from all round against the defaults: excess turning {:.0} against {:.0} rad, arrived {} against {}, collisions {} against {}, least clearance outside discs {:.3} against {:.3} m",
-        turning(&mates),
+        "the CI slice, robots pushing from all round against through the rays: excess turning {:.0} against {:.0} rad, arrived {} against {}, collisions {} against {}, least clearance outside discs {:.3} against {:.3} m",
         turning(&now),
-        arrived(&mates),
+        turning(&rays),
         arrived(&now),
-        collisions(&mates),
+        arrived(&rays),
         collisions(&now),
-        least(&mates),
-        least(&now)
+        collisions(&rays),
+        least(&now),
+        least(&rays)
     );
-    assert!(turning(&mates) < 0.8 * turning(&now), "less turning");
-    // Not fewer turns alone: on this slice two robots fewer arrive in time (169 against 171
-    // when this was written); one stands held by Eq. (6) short of its goal, a parked neighbour
-    // that pushes it softly inside the block sector (docs/arrival.md). Held to at most five
-    // fewer, a guard against a large loss, not a claim of no loss.
-    assert!(arrived(&mates) + 5.0 >= arrived(&now), "at most five arrivals fewer");
-    assert!(collisions(&mates) <= collisions(&now), "no more collisions");
-    assert!(least(&mates) >= 0.02, "the guard's margin holds outside the discs");
+    assert!(turning(&now) < 0.8 * turning(&rays), "less turning");
+    assert!(arrived(&now) >= arrived(&rays), "no fewer arrivals");
+    assert!(collisions(&now) <= collisions(&rays), "no more collisions");
+    assert!(least(&now) >= 0.02, "the guard's margin holds outside the discs");
 }

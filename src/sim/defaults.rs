@@ -87,6 +87,14 @@ pub const DEFAULTS_VERSIONS: &[DefaultsVersion] = &[
             p.beyond_paper.tracking_rays = 360.0;
         },
     },
+    DefaultsVersion {
+        what: "with shared state the other robots push from all round, at 0.3 of the rays they cover (was: through the seven rays); known walls push without the keep-right term (was: with it); a robot parked at its goal still yields to a disc and comes back (was: it neither sensed nor moved); the crossing yield looks 8 s ahead (was: 4 s) (docs/arrival.md)",
+        apply: |p| {
+            // Chosen on the generalisation suite's choose half, judged on a fresh draw of its report half (docs/arrival.md).
+            let b = &mut p.beyond_paper;
+            (b.mates_all_round, b.keep_right_spares_walls, b.parked_yield, b.crossing_yield) = (0.3, 1.0, 1.0, 8.0);
+        },
+    },
 ];
 
 /// A version the crate's own unit tests add after the real ones, so that an

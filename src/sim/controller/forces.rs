@@ -250,7 +250,8 @@ mod tests {
     #[test]
     fn the_goal_fade_is_one_when_off_and_far_and_zero_at_the_goal() {
         let mut p = Params::default();
-        p.beyond_paper.goal_repulsion_radius = 1.5;
+        // The rays on robots push (version 8's push from all round would skip them).
+        (p.beyond_paper.goal_repulsion_radius, p.beyond_paper.mates_all_round) = (1.5, 0.0);
         assert_eq!((goal_fade(&p, 2.0), goal_fade(&p, 0.0)), (1.0, 0.0));
         assert!((goal_fade(&p, 0.75) - 0.25).abs() < 1e-12);
         let static_push = repulsion(&p, 0.0, &one_ray(0.5, RayHit::Known), DVec2::ZERO, 0.25);
@@ -271,7 +272,9 @@ mod tests {
         };
         for keep_right in [0.0, 1.0] {
             let mut p = Params::default();
-            p.beyond_paper.keep_right_gain = keep_right;
+            // Every ray as the rays push (version 8 skips those on robots and spares the walls' keep-right).
+            let b = &mut p.beyond_paper;
+            (b.keep_right_gain, b.mates_all_round, b.keep_right_spares_walls) = (keep_right, 0.0, 0.0);
             let v_c = DVec2::new(0.12, -0.03);
             let shares: Vec<RayShare> = ray_shares(&p, 0.7, &scan, v_c, 0.6).collect();
             // Known walls push inside the 0.5 m known-wall zone only: ray 0 (0.3 m) acts, 1 does not.
@@ -320,6 +323,7 @@ mod tests {
     #[test]
     fn sparing_known_walls_takes_their_keep_right_share_only() {
         let mut p = Params::default();
+        p.beyond_paper.keep_right_spares_walls = 0.0;
         let (wall, unknown) = (one_ray(0.3, RayHit::Known), one_ray(0.3, RayHit::Unknown));
         let share = |p: &Params, s: &Scan| ray_shares(p, 0.0, s, DVec2::ZERO, 1.0).next().unwrap();
         let (before, box_before) = (share(&p, &wall), share(&p, &unknown));
