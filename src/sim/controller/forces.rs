@@ -156,17 +156,34 @@ pub fn mates_push(p: &Params, team: &crate::sim::crossing::Team, x: DVec2, theta
     let still = p.beyond_paper.goal_fade_still_robots;
     // The robots whose edge lies within the zone, each once, in index order
     // (the sum's order, so that the result does not hang on the buckets).
-    let mut near = Vec::new();
+    // Only those that will push are kept (the test of the loop below), on
+    // the stack while they fit, so that a step allocates nothing.
+    let (mut kept, mut count, mut more) = ([0u32; 64], 0, Vec::new());
     team.discs.least_at(x, zone, 0.0, |i, _| {
-        if i < team.robots && i != team.me {
-            near.push(i);
+        let m = &team.discs.discs[i];
+        let dist = (x - m.center).length();
+        if i < team.robots && i != team.me && (dist - m.radius).max(0.0) < zone && dist > 1e-9 {
+            match kept.get_mut(count) {
+                Some(slot) => (*slot, count) = (i as u32, count + 1),
+                None => more.push(i as u32),
+            }
         }
         f64::INFINITY
     });
+    let near: &mut [u32] = if more.is_empty() {
+        &mut kept[..count]
+    } else {
+        more.extend_from_slice(&kept);
+        &mut more
+    };
     near.sort_unstable();
-    near.dedup();
     let mut f = DVec2::ZERO;
-    for m in near.into_iter().map(|i| &team.discs.discs[i]) {
+    let mut last = None;
+    for &i in near.iter() {
+        if last.replace(i) == Some(i) {
+            continue;
+        }
+        let m = &team.discs.discs[i as usize];
         let off = x - m.center;
         let dist = off.length();
         let d = (dist - m.radius).max(0.0);
