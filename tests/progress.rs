@@ -94,10 +94,8 @@ fn in_a_one_robot_passage_one_robot_backs_out_and_both_pass() {
 
 /// Two rooms of 3 x 3 m joined by a door `door` m wide in a wall at x = 3 m; three robots
 /// on each side swap rooms, with one way at a time through passages narrower than `width`.
-/// At version 7 of the defaults, the version that chose the passages' settings: from version
-/// 8 on, with the push from all round, every robot swaps rooms with one way at a time or
-/// without (36 of 36 either way when this was written).
-fn doorway(controller: &str, door: f64, width: f64) -> Scenario {
+/// At version `version` of the defaults.
+fn doorway(controller: &str, door: f64, width: f64, version: u32) -> Scenario {
     let r = |sx: f64, sy: f64, gx: f64, gy: f64, th: f64| robot(controller, (sx, sy, th), (gx, gy));
     let robots = [
         r(1.8, 1.0, 4.2, 2.0, 0.0),
@@ -108,17 +106,24 @@ fn doorway(controller: &str, door: f64, width: f64) -> Scenario {
         r(4.2, 2.0, 1.8, 1.0, std::f64::consts::PI),
     ]
     .join(",");
-    let extra =
-        format!(r#","defaults":7,"params":{{"passage_width":{width}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#);
+    let extra = format!(
+        r#","defaults":{version},"params":{{"passage_width":{width}}},"sim":{{"dt":0.02,"duration_s":150,"seed":1}}"#
+    );
     scene(6.0, 3.0, |x, y| (x - 3.0).abs() < 0.1 && (y - 1.5).abs() > door / 2.0, &format!("[{robots}]"), &extra)
 }
 
 #[test]
 fn through_a_door_robots_go_one_way_at_a_time_and_more_swap_rooms() {
     let (mut with, mut without) = (0, 0);
-    for c in ["adaptive", "conventional"] {
+    // One way at a time holds at this build's defaults and at version 7's, which chose the
+    // passages' settings; the arrivals are compared at version 7: from version 8 on, with the
+    // push from all round, every robot swaps rooms with one way at a time or without (36 of
+    // 36 either way when this was written).
+    for (c, version) in
+        [("adaptive", 7), ("conventional", 7), ("adaptive", CURRENT_DEFAULTS), ("conventional", CURRENT_DEFAULTS)]
+    {
         for door in [0.5, 0.6, 0.7] {
-            let mut w = World::new(&doorway(c, door, 0.75).world_spec());
+            let mut w = World::new(&doorway(c, door, 0.75, version).world_spec());
             let (mut waits, mut head_on) = (0, 0);
             while w.time() < 150.0 && !w.robots.iter().all(|r| r.reached) {
                 w.step(0.02);
@@ -132,12 +137,15 @@ fn through_a_door_robots_go_one_way_at_a_time_and_more_swap_rooms() {
                 head_on += usize::from(ways.contains(&1.0) && ways.contains(&-1.0));
                 waits += w.robots.iter().filter(|r| r.stall.yield_until > w.time()).count();
             }
-            assert!(waits > 0, "{c}, door {door}: some robot waited for the door");
-            assert_eq!(head_on, 0, "{c}, door {door}: never two robots going opposite ways in the door at once");
-            assert_eq!(collisions(&w), 0, "{c}, door {door}");
-            with += arrived(&w);
-            // Off: the robots meet in the door.
-            without += arrived(&common::run(&doorway(c, door, 0.0)));
+            let who = format!("{c}, version {version}, door {door}");
+            assert!(waits > 0, "{who}: some robot waited for the door");
+            assert_eq!(head_on, 0, "{who}: never two robots going opposite ways in the door at once");
+            assert_eq!(collisions(&w), 0, "{who}");
+            if version == 7 {
+                with += arrived(&w);
+                // Off: the robots meet in the door.
+                without += arrived(&common::run(&doorway(c, door, 0.0, 7)));
+            }
         }
     }
     // Over the six scenes, more robots swap rooms in the time (not in every one: 32 of 36

@@ -128,8 +128,8 @@ test('the Beyond the paper switch changes the corridor run, is one undoable edit
   assert.deepEqual([s.pressed, s.word, s.handle], ['mixed', 'mixed', 'mixed']);
   // Nine of the 26 are off at the corridor's defaults (version 2): tracking_rays (off up to
   // version 6), passage_width and spin_counts_guard (version 3 turns them on),
-  // passage_follow and passage_aside (version 4), passage_hold, mates_all_round,
-  // keep_right_spares_walls and parked_yield (off in every version: tried, not defaults).
+  // passage_follow and passage_aside (version 4), mates_all_round, keep_right_spares_walls
+  // and parked_yield (version 8 turns them on), passage_hold (off in every version).
   assert.match(await page.locator('#beyond-state').textContent(), /Mixed: 9 of 26 off \(marked below\), 1 away from its default/);
   // The notes give the defaults of the scene's version (the corridor's 2), not this build's.
   assert.match(await page.locator('#note-goal_fade_still_robots .values').textContent(), /^Default 0\.02 · off: 0$/);

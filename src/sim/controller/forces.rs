@@ -186,11 +186,8 @@ pub fn mates_push(p: &Params, team: &crate::sim::crossing::Team, x: DVec2, theta
         let m = &team.discs.discs[i as usize];
         let off = x - m.center;
         let dist = off.length();
-        let d = (dist - m.radius).max(0.0);
-        if d >= zone || dist <= 1e-9 {
-            continue;
-        }
-        let n = off / dist;
+        // Within the zone and off its centre: the test above.
+        let (d, n) = ((dist - m.radius).max(0.0), off / dist);
         // The rays of 30 degrees its disc covers, times the parameter's share.
         let cover = 2.0 * libm::asin((m.radius / dist).min(1.0)) / (std::f64::consts::PI / 6.0);
         let cover = cover * p.beyond_paper.mates_all_round;

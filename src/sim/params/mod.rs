@@ -267,11 +267,11 @@ pub struct BeyondPaperParams {
     pub crossing_yield: f64,
     /// The crossing yield's own scan: this many rays evenly round the robot, read by its tracker and its look for room, while the controller's forces keep the scan of `scan`; the LiDAR sees all round (the TurtleBot3's LDS-01 does), the paper's controller reads seven of its rays (0: off, the tracker reads the controller's scan; 360 since version 7 of the defaults).
     pub tracking_rays: f64,
-    /// With `share_state`, the other robots push from their broadcast discs all round the robot instead of through the rays that hit them, each as a ray along the line of centres weighed by the 30-degree rays its disc covers times this share (0: off, the rays only, as in every version of the defaults: tried as a candidate version 8 on the generalisation suite and not made a default, docs/arrival.md).
+    /// With `share_state`, the other robots push from their broadcast discs all round the robot instead of through the rays that hit them, each as a ray along the line of centres weighed by the 30-degree rays its disc covers times this share (0: off, the rays only, as up to version 7 of the defaults; 0.3 since version 8, docs/arrival.md).
     pub mates_all_round: f64,
-    /// The share of the keep-right term (`keep_right_gain`) taken off the rays that hit a known wall, which the planner already routed round: at 1 a known wall pushes only radially, so a robot is not slid along the frame of a door its path goes through (0: off, every hit as before).
+    /// The share of the keep-right term (`keep_right_gain`) taken off the rays that hit a known wall, which the planner already routed round: at 1 a known wall pushes only radially, so a robot is not slid along the frame of a door its path goes through (0: off, every hit as before, as up to version 7 of the defaults; 1 since version 8).
     pub keep_right_spares_walls: f64,
-    /// A robot parked at its goal keeps its crossing yield: it tracks what moves round it, steps out of the way of a disc that would meet it standing, and drives back to its goal once clear (0: off, a parked robot neither senses nor moves).
+    /// A robot parked at its goal keeps its crossing yield: it tracks what moves round it, steps out of the way of a disc that would meet it standing, and drives back to its goal once clear (0: off, a parked robot neither senses nor moves, as up to version 7 of the defaults; 1 since version 8).
     pub parked_yield: f64,
 }
 

@@ -138,11 +138,9 @@ impl World {
                 (&maps.truth, &maps.known, &scratch.sensed, maps.static_clear(r.pose.position));
             scratch.clear[i] = clear;
             let world = SensedWorld { truth, known, discs, robots: n, clear };
-            // A parked robot's yield reads only the scan all round, when there is one.
-            if !scratch.watching[i] || track_angles.is_empty() {
-                cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
-                add_noise(&mut r.scan, p.sensing.range_noise_std, limits, rng);
-            }
+            // A parked robot casts its seven rays too: its clearance guard reads them.
+            cast(&world, Some(i), r.pose, (angles, limits), &mut r.scan);
+            add_noise(&mut r.scan, p.sensing.range_noise_std, limits, rng);
             if !track_angles.is_empty() {
                 // Beyond the paper (`tracking_rays`): the crossing yield's own rays all round.
                 if shared
@@ -164,7 +162,8 @@ impl World {
 
     /// Control: each acting robot's reference point (§5), then its
     /// controller ([`command`]: the impedance law, Eq. (1)-(5), the security
-    /// constraint, Eq. (6), and the tracking law, §5.3). A robot at its goal stops.
+    /// constraint, Eq. (6), and the tracking law, §5.3). A robot at its goal stops,
+    /// or with `parked_yield` keeps its crossing yield ([`parked_step`]).
     fn control(&mut self, dt: f64) {
         let World { params: p, maps, robots, scratch, time, track_angles, .. } = self;
         // The sensed discs of this step, robots first, hold the robots'
@@ -218,7 +217,8 @@ impl World {
     }
 
     /// Integration, Eq. (7)-(9): each acting robot's next pose from its
-    /// command; the others stay.
+    /// command, and each parked robot that still yields (`parked_yield`); the
+    /// others stay.
     fn integrate(&mut self, dt: f64) {
         let World { robots, scratch, .. } = self;
         scratch.next.clear();
@@ -320,8 +320,6 @@ impl World {
     }
 }
 
-/// Seeded range noise of standard deviation `noise` on a scan's readings; a
-/// reading pushed outside the sensor's `limits` is no reading and hit nothing.
 /// Beyond the paper (`parked_yield`): robot `r`, index `me` of the `n`
 /// robots, parked at its goal, given its command for the step
 /// ([`crate::sim::crossing::parked_drive`], then the clearance guard), with
@@ -354,6 +352,8 @@ fn parked_step(
     (r.cmd, r.yielding) = (guarded, yielding);
 }
 
+/// Seeded range noise of standard deviation `noise` on a scan's readings; a
+/// reading pushed outside the sensor's `limits` is no reading and hit nothing.
 fn add_noise(scan: &mut crate::sim::lidar::Scan, noise: f64, limits: (f64, f64), rng: &mut crate::sim::rng::Rng) {
     if noise <= 0.0 {
         return;
